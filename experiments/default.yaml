@@ -1,0 +1,113 @@
+# uavsim default configuration: every default of ../shared/SPEC.md §1–7 with its unit.
+# Derived values (N_r = antennas_x·antennas_y, slots = duration/dt, linear noise and
+# power) are computed by the code and must not be written here.
+# Override any key from the command line: --set channel.p_max_dbm=35
+
+scene:
+  x_max: 500.0          # m, area width
+  y_max: 500.0          # m, area depth
+  h_min: 100.0          # m, lowest UAV altitude
+  h_max: 150.0          # m, highest UAV altitude
+  duration: 200.0       # s, mission length T (one episode)
+  dt: 1.0               # s, slot length δt
+  n_uavs: 3             # N
+
+obstacles:
+  h_obs: 120.0                  # m, height of every obstacle, strictly inside (h_min, h_max)
+  n_cylinders: 2                # I
+  cylinder_radius: [20.0, 50.0] # m, radius ~ U[low, high]
+  n_rectangles: 3               # J
+  rect_half_side: [20.0, 60.0]  # m, each half-side ~ U[low, high]
+
+users:
+  n_users: 30             # K
+  indoor_fraction: 0.2    # fraction of UDs placed inside obstacles
+  layout_seed: 2018       # seeds obstacles, UD positions and initial urgency
+  layout: fixed           # fixed | per-episode (new layout every episode)
+  classes:                # urgency classes: lam in 1/(Mbit/s), target in Mbit/s, prob drawn
+    - {name: low, lam: 6.0, target_mbps: 2.0, prob: 0.5}
+    - {name: medium, lam: 8.0, target_mbps: 3.0, prob: 0.3}
+    - {name: high, lam: 12.0, target_mbps: 4.0, prob: 0.2}
+  switch_prob: 0.01       # per UD and slot, probability of redrawing the class
+  shaping_c: 8.0          # C of the satisfaction sigmoid (paper: C > 7)
+
+kinematics:
+  a_max: 5.0    # m/s², acceleration limit
+  v_max: 20.0   # m/s, speed limit
+  d_min: 3.0    # m, minimum UAV–UAV distance
+
+energy:
+  p_blade: 59.03     # W, blade-profile power P0
+  p_induced: 79.07   # W, induced hover power Pi
+  v0: 3.6            # m/s, mean rotor induced velocity in hover
+  u_tip: 120.0       # m/s, rotor blade tip speed
+  drag_ratio: 0.6    # d0, fuselage drag ratio
+  air_density: 1.225 # kg/m³, ρ
+  solidity: 0.05     # s, rotor solidity
+  rotor_area: 0.503  # m², A
+  battery_j: 20000.0 # J, E_UAV
+
+channel:
+  rho_db: -30.0          # dB, channel power gain at 1 m
+  path_loss_exp: 2.2     # β
+  rician_k: 10.0         # ς, linear Rician factor of an unblocked link
+  block_loss_db: 10.0    # dB, extra loss of a link crossing an obstacle (NLoS)
+  noise_dbm: -65.0       # dBm, σ² over the band
+  bandwidth_hz: 1000000.0 # Hz, B0 per UAV
+  p_max_dbm: 30.0        # dBm, P_max per UAV
+  antennas_x: 4          # A_x
+  antennas_y: 4          # A_y
+  spectrum: orthogonal   # orthogonal | shared (co-channel UAVs interfere)
+
+beamforming:
+  method: zf-wf          # zf-wf | equal | free (free: beams in the action, Pure-PPO)
+  solver: exact          # exact | bisection (Algorithm 1); equal to within tolerance
+  tolerance: 1.0e-9      # ε / P_max of the bisection
+  regularization: 1.0e-10 # δ of H Hᴴ + δI, relative to its mean diagonal
+  capacity: null         # K_n, UDs per UAV; null means N_r
+
+reward:
+  kappa0: 0.5       # per violating UAV-slot
+  kappa1: 0.2       # per (boundary overshoot / distance_unit)²
+  kappa2: 0.2       # per (cylinder depth / distance_unit)²
+  kappa3: 0.2       # per (rectangle depth / distance_unit)²
+  kappa4: 1.0       # UAV–UAV proximity, times exp(-d/d_min) when d < d_min
+  kappa5: 0.02      # bonus near a cylinder holding an associated UD, times exp(-gap/d_safe)
+  kappa6: 0.02      # same for a rectangle
+  d_safe: 10.0      # m
+  distance_unit: 10.0 # m
+
+action:
+  motion: true             # false: UAVs stay where they start (fixed scheme)
+  association: anchored    # anchored (gain dB + adjustment) | raw (policy only) | gain (no adjustment)
+  assoc_scale_db: 10.0     # dB, ± range of the policy's association adjustment
+
+training:
+  total_steps: 200000      # env steps over all envs (1,000 episodes of 200 slots)
+  n_envs: 8                # scenarios stepped together by the batched env
+  eval_episodes: 20        # evaluation episodes (seeds disjoint from training)
+  checkpoint_every: 20000  # env steps between checkpoints
+  ppo:
+    learning_rate: 0.0005
+    gamma: 0.99
+    batch_size: 256
+    n_steps: 200           # rollout length per env
+    n_epochs: 10
+    gae_lambda: 0.95
+    clip_range: 0.2
+    ent_coef: 0.0
+    net_arch: [256, 128]
+  ddpg:
+    learning_rate: 0.0005
+    gamma: 0.99
+    batch_size: 256
+    buffer_size: 50000
+    learning_starts: 1000
+    train_freq: 1          # env steps (per env) between updates
+    gradient_steps: 1      # updates per train_freq: update-to-data ratio = gradient_steps / n_envs
+    tau: 0.005
+    ou_sigma: 0.2
+    ou_theta: 0.15
+    net_arch: [256, 128]
+
+seed: 0   # episode seed: UAV starts, fading, urgency changes

@@ -1,0 +1,45 @@
+"""``uavsim scenario show``: draw the map of a configured scenario."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Annotated
+
+import numpy as np
+import typer
+
+from uavsim.cli.common import ConfigOpt, SetOpt, resolve_config, user_errors
+
+app = typer.Typer(help="Inspect scenarios.", no_args_is_help=True)
+
+
+@app.command("show")
+def show(
+    config: ConfigOpt = None,
+    sets: SetOpt = None,
+    out: Annotated[Path, typer.Option("--out", "-o", help="Image to write (.png/.pdf).")] = Path(
+        "figures/scenario.png"
+    ),
+    episode_seed: Annotated[int | None, typer.Option(help="Seed of the UAV starts.")] = None,
+) -> None:
+    """Draw obstacles (with height), UDs by urgency class, indoor UDs and UAV starts.
+
+    Example: uavsim scenario show --set obstacles.n_rectangles=6 --out map.png
+    """
+    with user_errors():
+        from uavsim.plotting.scenario_map import draw_scenario
+        from uavsim.plotting.style import save_figure
+        from uavsim.sim.layout import sample_layout, sample_uav_starts
+        from uavsim.sim.simulator import make_streams
+
+        cfg = resolve_config(config, sets)
+        layout = sample_layout(cfg, np.random.default_rng(cfg.users.layout_seed))
+        seed = cfg.seed if episode_seed is None else episode_seed
+        starts = sample_uav_starts(cfg, layout, make_streams(seed, 1)[0])
+        paths = save_figure(draw_scenario(cfg, layout, starts), out)
+        n_in = int(layout.indoor.sum())
+        typer.echo(
+            f"scenario: {len(layout.cylinders)} cylinders, {len(layout.rects)} rectangles, "
+            f"{len(layout.ud_xy)} UDs ({n_in} indoor), {len(starts)} UAVs"
+        )
+        typer.echo("wrote " + ", ".join(str(p) for p in paths))

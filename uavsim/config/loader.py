@@ -1,0 +1,131 @@
+"""Load a :class:`Config` from YAML files and ``key.path=value`` overrides.
+
+Every failure is a :class:`ConfigError` whose message is one line naming the key path,
+so the CLI can print it and exit with code 2 instead of a traceback.
+"""
+
+from __future__ import annotations
+
+import copy
+import hashlib
+import json
+from collections.abc import Iterable, Mapping
+from pathlib import Path
+from typing import Any
+
+import yaml
+from pydantic import ValidationError
+
+from uavsim.config.models import Config
+
+DEFAULT_CONFIG = Path(__file__).resolve().parents[2] / "experiments" / "default.yaml"
+
+
+class ConfigError(ValueError):
+    """A configuration problem, phrased as one line for the user."""
+
+
+def _read_yaml(path: Path) -> dict[str, Any]:
+    if not path.is_file():
+        raise ConfigError(f"config file not found: {path}")
+    try:
+        data = yaml.safe_load(path.read_text())
+    except yaml.YAMLError as exc:
+        mark = getattr(exc, "problem_mark", None)
+        where = f" (line {mark.line + 1}, column {mark.column + 1})" if mark else ""
+        raise ConfigError(f"{path}: malformed YAML{where}; fix the syntax and retry") from None
+    if data is None:
+        return {}
+    if not isinstance(data, dict):
+        raise ConfigError(
+            f"{path}: top level must be a mapping of sections, got {type(data).__name__}"
+        )
+    return data
+
+
+def deep_merge(base: Mapping[str, Any], update: Mapping[str, Any]) -> dict[str, Any]:
+    """Recursively merge ``update`` into a copy of ``base`` (mappings merge, others replace)."""
+    out = copy.deepcopy(dict(base))
+    for key, val in update.items():
+        if isinstance(val, Mapping) and isinstance(out.get(key), Mapping):
+            out[key] = deep_merge(out[key], val)
+        else:
+            out[key] = copy.deepcopy(val)
+    return out
+
+
+def parse_override(item: str) -> dict[str, Any]:
+    """``"channel.p_max_dbm=35"`` → ``{"channel": {"p_max_dbm": 35}}`` (value parsed as YAML)."""
+    key, sep, raw = item.partition("=")
+    key = key.strip()
+    if not sep or not key or any(not part for part in key.split(".")):
+        raise ConfigError(f"--set {item!r}: expected KEY.PATH=VALUE, e.g. channel.p_max_dbm=35")
+    try:
+        value = yaml.safe_load(raw) if raw.strip() else None
+    except yaml.YAMLError:
+        raise ConfigError(f"--set {item!r}: value is not valid YAML") from None
+    nested: dict[str, Any] = {}
+    cur = nested
+    parts = key.split(".")
+    for part in parts[:-1]:
+        cur = cur.setdefault(part, {})
+    cur[parts[-1]] = value
+    return nested
+
+
+def _format_validation_error(exc: ValidationError) -> str:
+    err = exc.errors()[0]
+    loc = ".".join(str(p) for p in err["loc"])
+    msg = err["msg"]
+    if err["type"] == "extra_forbidden":
+        msg = "unknown key (check the spelling against experiments/default.yaml)"
+    elif msg.startswith("Value error, "):
+        msg = msg.removeprefix("Value error, ")
+    more = len(exc.errors()) - 1
+    tail = f" (+{more} more)" if more else ""
+    got = err.get("input")
+    shown = (
+        ""
+        if err["type"] in ("extra_forbidden", "value_error") or isinstance(got, dict)
+        else (f" (got {got!r})")
+    )
+    where = f" at {loc}" if loc else ""
+    return f"config error{where}: {msg}{shown}{tail}"
+
+
+def build_config(data: Mapping[str, Any]) -> Config:
+    try:
+        return Config.model_validate(data)
+    except ValidationError as exc:
+        raise ConfigError(_format_validation_error(exc)) from None
+
+
+def load_config(
+    files: Iterable[str | Path] = (),
+    overrides: Iterable[str] = (),
+    *,
+    base: Mapping[str, Any] | None = None,
+) -> Config:
+    """Merge default.yaml, then ``files`` in order, then ``overrides``; validate once."""
+    if base is None:
+        base = _read_yaml(DEFAULT_CONFIG) if DEFAULT_CONFIG.is_file() else {}
+    data: dict[str, Any] = dict(base)
+    for f in files:
+        data = deep_merge(data, _read_yaml(Path(f)))
+    for item in overrides:
+        data = deep_merge(data, parse_override(item))
+    return build_config(data)
+
+
+def config_to_dict(cfg: Config) -> dict[str, Any]:
+    return cfg.model_dump(mode="json")
+
+
+def config_hash(cfg: Config) -> str:
+    """Short stable hash of the resolved config (identifies a sweep point)."""
+    blob = json.dumps(config_to_dict(cfg), sort_keys=True).encode()
+    return hashlib.sha256(blob).hexdigest()[:12]
+
+
+def dump_config(cfg: Config, path: Path) -> None:
+    path.write_text(yaml.safe_dump(config_to_dict(cfg), sort_keys=False))

@@ -1,0 +1,265 @@
+"""Typed configuration (SPEC §1–7). Every default here is mirrored, with its unit, in
+``experiments/default.yaml``; derived quantities are properties, never stored keys."""
+
+from __future__ import annotations
+
+import math
+from typing import Annotated, Literal
+
+from pydantic import BaseModel, ConfigDict, Field, field_validator, model_validator
+
+PosFloat = Annotated[float, Field(gt=0)]
+NonNegFloat = Annotated[float, Field(ge=0)]
+
+
+class _Strict(BaseModel):
+    """Unknown keys, NaN/inf and type coercion from strings are rejected."""
+
+    model_config = ConfigDict(extra="forbid", frozen=True, allow_inf_nan=False, strict=False)
+
+
+class SceneConfig(_Strict):
+    x_max: PosFloat = 500.0
+    y_max: PosFloat = 500.0
+    h_min: PosFloat = 100.0
+    h_max: PosFloat = 150.0
+    duration: PosFloat = 200.0
+    dt: PosFloat = 1.0
+    n_uavs: Annotated[int, Field(ge=1, le=64)] = 3
+
+    @model_validator(mode="after")
+    def _check(self) -> SceneConfig:
+        if self.h_min >= self.h_max:
+            raise ValueError("h_min must be below h_max")
+        if self.dt > self.duration:
+            raise ValueError("dt must not exceed duration")
+        return self
+
+    @property
+    def n_slots(self) -> int:
+        """Slots per episode, T/δt (the paper's EL = 500 contradicts this; SPEC §1)."""
+        return round(self.duration / self.dt)
+
+
+class ObstacleConfig(_Strict):
+    h_obs: PosFloat = 120.0
+    n_cylinders: Annotated[int, Field(ge=0, le=50)] = 2
+    cylinder_radius: tuple[PosFloat, PosFloat] = (20.0, 50.0)
+    n_rectangles: Annotated[int, Field(ge=0, le=50)] = 3
+    rect_half_side: tuple[PosFloat, PosFloat] = (20.0, 60.0)
+
+    @field_validator("cylinder_radius", "rect_half_side")
+    @classmethod
+    def _ordered(cls, v: tuple[float, float]) -> tuple[float, float]:
+        if v[0] > v[1]:
+            raise ValueError("range must be [low, high] with low <= high")
+        return v
+
+    @property
+    def n_obstacles(self) -> int:
+        return self.n_cylinders + self.n_rectangles
+
+
+class UrgencyClass(_Strict):
+    name: str
+    lam: PosFloat  # 1/(Mbit/s)
+    target_mbps: PosFloat
+    prob: Annotated[float, Field(ge=0, le=1)]
+
+
+def _default_classes() -> list[UrgencyClass]:
+    return [
+        UrgencyClass(name="low", lam=6.0, target_mbps=2.0, prob=0.5),
+        UrgencyClass(name="medium", lam=8.0, target_mbps=3.0, prob=0.3),
+        UrgencyClass(name="high", lam=12.0, target_mbps=4.0, prob=0.2),
+    ]
+
+
+class UsersConfig(_Strict):
+    n_users: Annotated[int, Field(ge=1, le=1000)] = 30
+    indoor_fraction: Annotated[float, Field(ge=0, le=1)] = 0.2
+    layout_seed: Annotated[int, Field(ge=0)] = 2018
+    layout: Literal["fixed", "per-episode"] = "fixed"
+    classes: list[UrgencyClass] = Field(default_factory=_default_classes, min_length=1)
+    switch_prob: Annotated[float, Field(ge=0, le=1)] = 0.01
+    shaping_c: PosFloat = 8.0
+
+    @model_validator(mode="after")
+    def _check(self) -> UsersConfig:
+        total = sum(c.prob for c in self.classes)
+        if not math.isclose(total, 1.0, abs_tol=1e-9):
+            raise ValueError(f"urgency class probabilities must sum to 1 (they sum to {total:g})")
+        return self
+
+    @property
+    def n_indoor(self) -> int:
+        return round(self.indoor_fraction * self.n_users)
+
+
+class KinematicsConfig(_Strict):
+    a_max: PosFloat = 5.0
+    v_max: PosFloat = 20.0
+    d_min: PosFloat = 3.0
+
+
+class EnergyConfig(_Strict):
+    """Zeng et al. 2019 rotary-wing model; SPEC §3 fixes the swapped Table II labels."""
+
+    p_blade: PosFloat = 59.03  # P0, W
+    p_induced: PosFloat = 79.07  # Pi, W
+    v0: PosFloat = 3.6  # mean rotor induced velocity in hover, m/s
+    u_tip: PosFloat = 120.0  # m/s
+    drag_ratio: PosFloat = 0.6  # d0
+    air_density: PosFloat = 1.225  # kg/m³
+    solidity: PosFloat = 0.05  # s
+    rotor_area: PosFloat = 0.503  # m²
+    battery_j: PosFloat = 20_000.0  # E_UAV, J
+
+
+class ChannelConfig(_Strict):
+    rho_db: float = -30.0  # channel power gain at 1 m, dB
+    path_loss_exp: Annotated[float, Field(ge=1.5, le=6)] = 2.2
+    rician_k: NonNegFloat = 10.0  # ς, linear
+    block_loss_db: NonNegFloat = 10.0
+    noise_dbm: float = -65.0
+    bandwidth_hz: PosFloat = 1e6
+    p_max_dbm: Annotated[float, Field(ge=-60, le=90)] = 30.0
+    antennas_x: Annotated[int, Field(ge=1, le=32)] = 4
+    antennas_y: Annotated[int, Field(ge=1, le=32)] = 4
+    spectrum: Literal["orthogonal", "shared"] = "orthogonal"
+
+    @property
+    def n_antennas(self) -> int:
+        """N_r = A_x·A_y."""
+        return self.antennas_x * self.antennas_y
+
+    @property
+    def noise_w(self) -> float:
+        return 10 ** ((self.noise_dbm - 30) / 10)
+
+    @property
+    def p_max_w(self) -> float:
+        return 10 ** ((self.p_max_dbm - 30) / 10)
+
+    @property
+    def rho_lin(self) -> float:
+        return 10 ** (self.rho_db / 10)
+
+
+class BeamformingConfig(_Strict):
+    method: Literal["zf-wf", "equal", "free"] = "zf-wf"
+    solver: Literal["exact", "bisection"] = "exact"
+    tolerance: Annotated[float, Field(gt=0, lt=1)] = 1e-9  # ε / P_max
+    regularization: Annotated[float, Field(ge=0, lt=1)] = 1e-10  # δ relative to mean Gram diag
+    capacity: Annotated[int, Field(ge=1)] | None = None  # K_n; None means K_n = N_r
+
+
+class RewardConfig(_Strict):
+    """Reward weights (SPEC §6); distances are measured in units of ``distance_unit``."""
+
+    kappa0: NonNegFloat = 0.5  # flat cost per violating UAV-slot
+    kappa1: NonNegFloat = 0.2  # boundary overshoot²
+    kappa2: NonNegFloat = 0.2  # cylinder depth²
+    kappa3: NonNegFloat = 0.2  # rectangle depth²
+    kappa4: NonNegFloat = 1.0  # UAV-UAV proximity
+    kappa5: NonNegFloat = 0.02  # bonus near a cylinder that holds a served UD
+    kappa6: NonNegFloat = 0.02  # bonus near a rectangle that holds a served UD
+    d_safe: PosFloat = 10.0  # m
+    distance_unit: PosFloat = 10.0  # m
+
+
+class ActionConfig(_Strict):
+    motion: bool = True  # False: UAVs never move (the `fixed` scheme)
+    association: Literal["anchored", "raw", "gain"] = "anchored"
+    assoc_scale_db: PosFloat = 10.0  # ± range of the policy's score adjustment
+
+
+class PPOConfig(_Strict):
+    learning_rate: PosFloat = 5e-4
+    gamma: Annotated[float, Field(gt=0, le=1)] = 0.99
+    batch_size: Annotated[int, Field(ge=8)] = 256
+    n_steps: Annotated[int, Field(ge=8)] = 200  # rollout length per env (one episode)
+    n_epochs: Annotated[int, Field(ge=1)] = 10
+    gae_lambda: Annotated[float, Field(ge=0, le=1)] = 0.95
+    clip_range: Annotated[float, Field(gt=0, lt=1)] = 0.2
+    ent_coef: NonNegFloat = 0.0
+    net_arch: list[Annotated[int, Field(ge=1)]] = Field(default_factory=lambda: [256, 128])
+
+
+class DDPGConfig(_Strict):
+    learning_rate: PosFloat = 5e-4
+    gamma: Annotated[float, Field(gt=0, le=1)] = 0.99
+    batch_size: Annotated[int, Field(ge=8)] = 256
+    buffer_size: Annotated[int, Field(ge=100)] = 50_000
+    learning_starts: Annotated[int, Field(ge=0)] = 1_000
+    train_freq: Annotated[int, Field(ge=1)] = 1  # env steps (per env) between updates
+    gradient_steps: Annotated[int, Field(ge=1)] = 1  # updates per train_freq; UTD = this/n_envs
+    tau: Annotated[float, Field(gt=0, le=1)] = 0.005
+    ou_sigma: PosFloat = 0.2
+    ou_theta: PosFloat = 0.15
+    net_arch: list[Annotated[int, Field(ge=1)]] = Field(default_factory=lambda: [256, 128])
+
+
+class TrainingConfig(_Strict):
+    total_steps: Annotated[int, Field(ge=1)] = 200_000  # env steps, all envs together
+    n_envs: Annotated[int, Field(ge=1, le=1024)] = 8  # scenarios stepped together (batched env)
+    eval_episodes: Annotated[int, Field(ge=1)] = 20
+    checkpoint_every: Annotated[int, Field(ge=1)] = 20_000  # env steps
+    ppo: PPOConfig = PPOConfig()
+    ddpg: DDPGConfig = DDPGConfig()
+
+
+class Config(_Strict):
+    """The whole run: the simulated world, the agent interface and the training budget."""
+
+    scene: SceneConfig = SceneConfig()
+    obstacles: ObstacleConfig = ObstacleConfig()
+    users: UsersConfig = UsersConfig()
+    kinematics: KinematicsConfig = KinematicsConfig()
+    energy: EnergyConfig = EnergyConfig()
+    channel: ChannelConfig = ChannelConfig()
+    beamforming: BeamformingConfig = BeamformingConfig()
+    reward: RewardConfig = RewardConfig()
+    action: ActionConfig = ActionConfig()
+    training: TrainingConfig = TrainingConfig()
+    seed: Annotated[int, Field(ge=0)] = 0  # episode seed (UAV starts, fading, urgency changes)
+
+    @model_validator(mode="after")
+    def _cross_checks(self) -> Config:
+        s, o, u, c = self.scene, self.obstacles, self.users, self.channel
+        if not s.h_min < o.h_obs < s.h_max:
+            raise ValueError(
+                f"obstacles.h_obs = {o.h_obs:g} m must lie strictly inside "
+                f"(scene.h_min, scene.h_max) = ({s.h_min:g}, {s.h_max:g}) m"
+            )
+        cap = self.capacity
+        if self.beamforming.method == "zf-wf" and cap > c.n_antennas:
+            raise ValueError(
+                f"beamforming.capacity K_n = {cap} exceeds N_r = {c.n_antennas}: "
+                "zero-forcing needs K_n <= N_r"
+            )
+        if u.n_indoor > 0 and o.n_obstacles == 0:
+            raise ValueError(
+                "users.indoor_fraction > 0 needs at least one obstacle "
+                "(set users.indoor_fraction=0 or add obstacles)"
+            )
+        side = min(s.x_max, s.y_max)
+        if 2 * o.cylinder_radius[1] >= side or 2 * o.rect_half_side[1] >= side:
+            raise ValueError(f"largest obstacle does not fit in the {s.x_max:g}×{s.y_max:g} m area")
+        used = o.n_cylinders * math.pi * o.cylinder_radius[1] ** 2
+        used += o.n_rectangles * 4 * o.rect_half_side[1] ** 2
+        if used > 0.6 * s.x_max * s.y_max:
+            raise ValueError(
+                "obstacles cannot fit: their largest footprints cover over 60 % of the area "
+                "(fewer or smaller obstacles, or a larger area)"
+            )
+        per_uav = (s.x_max * s.y_max) / max(s.n_uavs, 1)
+        if per_uav < (4 * self.kinematics.d_min) ** 2:
+            raise ValueError(f"{s.n_uavs} UAVs do not fit in the area at d_min spacing")
+        return self
+
+    @property
+    def capacity(self) -> int:
+        """K_n, the most UDs one UAV serves (defaults to N_r, ZF's limit)."""
+        cap = self.beamforming.capacity
+        return self.channel.n_antennas if cap is None else cap

@@ -1,0 +1,156 @@
+"""Zero-forcing precoding, water-filling (Algorithm 1) and the baseline beamformers.
+
+Shapes: channel rows ``H`` (..., K, N_r) with UD k receiving ``H[..., k, :] @ W[..., :, j]``
+from beam j; precoders ``W`` (..., N_r, K); powers in W. ``mask`` (..., K) marks the
+active UDs (rows that are really served); inactive columns of W are zero.
+"""
+
+from __future__ import annotations
+
+from typing import Literal
+
+import numpy as np
+
+_TINY = 1e-300
+
+
+def water_filling_exact(noise_over_gain: np.ndarray, p_max: np.ndarray | float) -> np.ndarray:
+    """Exact water-filling by sorting: p_k = [L − n_k]^+ with Σ p_k = p_max.
+
+    noise_over_gain: (..., K), n_k = σ²/g_k in W; ``inf`` marks an inactive UD (p = 0).
+    p_max: scalar or (...) W. Returns (..., K) W; all zeros where no UD is active.
+    """
+    n = np.asarray(noise_over_gain, dtype=float)
+    P = np.broadcast_to(np.asarray(p_max, dtype=float), n.shape[:-1])[..., None]
+    srt = np.sort(n, axis=-1)
+    finite = np.isfinite(srt)
+    csum = np.cumsum(np.where(finite, srt, 0.0), axis=-1)
+    m = np.arange(1, n.shape[-1] + 1)
+    level = (P + csum) / m
+    valid = finite & (level > srt)
+    count = np.sum(valid, axis=-1, keepdims=True)
+    idx = np.maximum(count - 1, 0)
+    L = np.take_along_axis(level, idx, axis=-1)
+    p = np.where(np.isfinite(n), np.maximum(L - n, 0.0), 0.0)
+    return np.where(count > 0, p, 0.0)
+
+
+def water_filling_bisection(
+    noise_over_gain: np.ndarray,
+    p_max: np.ndarray | float,
+    tol: float = 1e-9,
+    max_iter: int = 200,
+) -> np.ndarray:
+    """Algorithm 1 of the paper: bisection until |Σp − P_max| ≤ tol·P_max.
+
+    The paper bisects the dual variable μ; this bisects the water level 1/μ, the same
+    search, because float64 cannot resolve μ near 1/min(n_k) to the required accuracy
+    when one UD's n_k is tiny. Same shapes and conventions as :func:`water_filling_exact`.
+    """
+    n = np.asarray(noise_over_gain, dtype=float)
+    P = np.broadcast_to(np.asarray(p_max, dtype=float), n.shape[:-1])[..., None]
+    active = np.isfinite(n)
+    any_active = np.any(active, axis=-1, keepdims=True)
+    n_min = np.min(np.where(active, n, np.inf), axis=-1, keepdims=True)
+    n_min = np.where(any_active, n_min, 0.0)
+    lo, hi = n_min.copy(), n_min + P  # Σp(lo) = 0 ≤ P ≤ Σp(hi)
+    nz = np.where(active, n, 0.0)
+
+    def total(level: np.ndarray) -> np.ndarray:
+        return np.sum(np.where(active, np.maximum(level - nz, 0.0), 0.0), axis=-1, keepdims=True)
+
+    mid = 0.5 * (lo + hi)
+    for _ in range(max_iter):
+        mid = 0.5 * (lo + hi)
+        s = total(mid)
+        if np.all((np.abs(s - P) <= tol * P) | ~any_active):
+            break
+        over = s > P
+        hi = np.where(over, mid, hi)
+        lo = np.where(over, lo, mid)
+    p = np.where(active, np.maximum(mid - nz, 0.0), 0.0)
+    return np.where(any_active, p, 0.0)
+
+
+def water_filling(
+    noise_over_gain: np.ndarray,
+    p_max: np.ndarray | float,
+    solver: Literal["exact", "bisection"] = "exact",
+    tol: float = 1e-9,
+) -> np.ndarray:
+    """Water-filling power allocation (eq. power_allocation). See the two solvers."""
+    if solver == "bisection":
+        return water_filling_bisection(noise_over_gain, p_max, tol)
+    return water_filling_exact(noise_over_gain, p_max)
+
+
+def zf_precoder(
+    H: np.ndarray, mask: np.ndarray | None = None, regularization: float = 0.0
+) -> tuple[np.ndarray, np.ndarray]:
+    """Column-normalised zero-forcing directions and their effective gains.
+
+    W̃ = Hᴴ(H Hᴴ + δI)^−1 with δ = ``regularization``·mean(diag H Hᴴ) (δ = 0 is pure ZF;
+    a small δ keeps co-located UDs from producing NaN). Returns ``(W_dir, gain)``: W_dir
+    (..., N_r, K) with unit-norm active columns and gain (..., K) = |H_k w_k|², which is
+    1/[(H Hᴴ)^−1]_kk for pure ZF (SPEC §5 erratum: the water level uses σ²/g_k).
+    """
+    K = H.shape[-2]
+    if mask is None:
+        mask = np.ones(H.shape[:-1], dtype=bool)
+    Hm = np.where(mask[..., None], H, 0.0)
+    G = Hm @ np.conj(np.swapaxes(Hm, -1, -2))
+    diag = np.real(np.diagonal(G, axis1=-2, axis2=-1))
+    n_act = np.maximum(np.sum(mask, axis=-1), 1)
+    delta = regularization * np.sum(diag, axis=-1) / n_act
+    eye = np.eye(K)
+    both = mask[..., :, None] & mask[..., None, :]
+    G = np.where(both, G, 0.0) + eye * np.where(mask, delta[..., None], 1.0)[..., None, :]
+    Ginv = np.linalg.inv(G)
+    W = np.conj(np.swapaxes(Hm, -1, -2)) @ Ginv
+    norms = np.linalg.norm(W, axis=-2)
+    W_dir = W / np.maximum(norms, _TINY)[..., None, :]
+    W_dir = np.where(mask[..., None, :] & (norms[..., None, :] > _TINY), W_dir, 0.0)
+    gain = np.abs(np.sum(Hm * np.swapaxes(W_dir, -1, -2), axis=-1)) ** 2
+    return W_dir, np.where(mask, gain, 0.0)
+
+
+def zf_water_filling(
+    H: np.ndarray,
+    p_max: np.ndarray | float,
+    noise_power: float,
+    mask: np.ndarray | None = None,
+    solver: Literal["exact", "bisection"] = "exact",
+    tol: float = 1e-9,
+    regularization: float = 0.0,
+) -> np.ndarray:
+    """The proposed beamformer: ZF directions with water-filled powers (eq. zf_beamforming).
+
+    H: (..., K, N_r) rows; p_max W; noise_power σ² W. Returns W (..., N_r, K) with
+    ‖W‖²_F = p_max wherever a UD is active.
+    """
+    W_dir, gain = zf_precoder(H, mask, regularization)
+    n_over_g = np.where(gain > 0, noise_power / np.maximum(gain, _TINY), np.inf)
+    p = water_filling(n_over_g, p_max, solver, tol)
+    return W_dir * np.sqrt(p)[..., None, :]
+
+
+def equal_beams(mask: np.ndarray, n_antennas: int, p_max: np.ndarray | float) -> np.ndarray:
+    """Equal beamforming baseline, no CSI: w_k = √(P_max/(|U| N_r))·1 for each active UD.
+
+    mask: (..., K) bool. Returns (..., N_r, K) with ‖W‖²_F = p_max where |U| > 0.
+    """
+    n_act = np.maximum(np.sum(mask, axis=-1), 1)
+    amp = np.sqrt(np.asarray(p_max, dtype=float) / (n_act * n_antennas))
+    col = np.where(mask, amp[..., None], 0.0)  # (..., K)
+    return np.broadcast_to(
+        col[..., None, :], (*mask.shape[:-1], n_antennas, mask.shape[-1])
+    ).astype(complex)
+
+
+def free_beams(raw: np.ndarray, mask: np.ndarray, p_max: np.ndarray | float) -> np.ndarray:
+    """Pure-PPO beamforming: the policy's complex matrix, inactive columns zeroed and the
+    rest scaled to ‖W‖²_F = p_max. raw: (..., N_r, K) complex; mask: (..., K)."""
+    W = np.where(mask[..., None, :], raw, 0.0)
+    fro = np.sqrt(np.sum(np.abs(W) ** 2, axis=(-2, -1)))
+    scale = np.sqrt(np.asarray(p_max, dtype=float)) / np.maximum(fro, 1e-12)
+    return W * np.where(fro > 1e-12, scale, 0.0)[..., None, None]

@@ -1,0 +1,83 @@
+"""UPA steering, Rician channel with obstacle blockage (eq. channel, SPEC §4).
+
+Channel *rows*: ``H[..., n, k, :]`` is h_{n,k}ᴴ, so UD k receives ``H[..., n, k, :] @ w``
+from a beam w of UAV n. Powers in W, distances in m, gains linear unless named _db.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+
+@dataclass(frozen=True)
+class ChannelParams:
+    rho: float = 1e-3  # linear channel power gain at 1 m (−30 dB)
+    path_loss_exp: float = 2.2  # β
+    rician_k: float = 10.0  # ς of an unblocked link
+    block_loss_db: float = 10.0  # extra loss of a blocked (NLoS) link
+    antennas_x: int = 4
+    antennas_y: int = 4
+
+    @property
+    def n_antennas(self) -> int:
+        return self.antennas_x * self.antennas_y
+
+
+def upa_steering(direction: np.ndarray, antennas_x: int, antennas_y: int) -> np.ndarray:
+    """Steering vectors of a horizontal half-wavelength UPA facing the ground.
+
+    Element (a_x, a_y) has phase −π(u_x a_x + u_y a_y), u the unit vector from the UAV to
+    the UD (its direction cosines; SPEC §4 erratum: b f_c / c = ½ with c the speed of
+    light). Element index = a_x·A_y + a_y (x ⊗ y). direction: (..., 3) → (..., A_x·A_y).
+    """
+    ax = np.arange(antennas_x)
+    ay = np.arange(antennas_y)
+    ex = np.exp(-1j * np.pi * direction[..., 0:1] * ax)  # (..., A_x)
+    ey = np.exp(-1j * np.pi * direction[..., 1:2] * ay)  # (..., A_y)
+    return (ex[..., :, None] * ey[..., None, :]).reshape(*direction.shape[:-1], -1)
+
+
+def link_geometry(uav: np.ndarray, ud: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Distances (..., N, K) m and unit directions (..., N, K, 3) from UAVs to ground UDs.
+
+    uav: (..., N, 3) m; ud: (..., K, 2) m (UDs stand at z = 0).
+    """
+    ud3 = np.concatenate([ud, np.zeros_like(ud[..., :1])], axis=-1)
+    diff = ud3[..., None, :, :] - uav[..., :, None, :]
+    dist = np.maximum(np.linalg.norm(diff, axis=-1), 1.0)
+    return dist, diff / dist[..., None]
+
+
+def large_scale_gain_db(dist: np.ndarray, blocked: np.ndarray, p: ChannelParams) -> np.ndarray:
+    """Path loss and blockage, no fading: 10log10(ρ d^−β) − L_block·[blocked], dB."""
+    return 10 * np.log10(p.rho) - 10 * p.path_loss_exp * np.log10(dist) - p.block_loss_db * blocked
+
+
+def draw_fading(rng: np.random.Generator, shape: tuple[int, ...]) -> np.ndarray:
+    """i.i.d. CN(0, 1) samples of ``shape`` (complex128)."""
+    g = rng.standard_normal((*shape, 2))
+    return (g[..., 0] + 1j * g[..., 1]) * np.sqrt(0.5)
+
+
+def channel_rows(
+    dist: np.ndarray,
+    direction: np.ndarray,
+    blocked: np.ndarray,
+    fading: np.ndarray,
+    p: ChannelParams,
+) -> np.ndarray:
+    """Rician channel rows h_{n,k}ᴴ (SPEC §4).
+
+    h = √(ρ d^−β L) (√(ς/(1+ς)) a + √(1/(1+ς)) g), with ς → 0 and L = −L_block dB on
+    blocked links. dist: (..., N, K) m; direction: (..., N, K, 3); blocked: (..., N, K)
+    bool; fading: (..., N, K, N_r) CN(0, 1). Returns complex (..., N, K, N_r).
+    """
+    amp = np.sqrt(10 ** (large_scale_gain_db(dist, blocked, p) / 10))
+    k = np.where(blocked, 0.0, p.rician_k)
+    los_w = np.sqrt(k / (1.0 + k))
+    nlos_w = np.sqrt(1.0 / (1.0 + k))
+    a = upa_steering(direction, p.antennas_x, p.antennas_y)
+    h = amp[..., None] * (los_w[..., None] * a + nlos_w[..., None] * fading)
+    return np.conj(h)

@@ -1,0 +1,37 @@
+"""Downlink SINR and rate (eqs. SINR, rate; SPEC §4 erratum on the interference terms)."""
+
+from __future__ import annotations
+
+import numpy as np
+
+
+def received_power(H: np.ndarray, W: np.ndarray) -> np.ndarray:
+    """|hᴴ w_s|²: power each receiver row of ``H`` gets from each beam s of ``W``.
+
+    H: (..., K, N_r) channel rows; W: (..., N_r, S) beams. Returns (..., K, S) W.
+    """
+    return np.abs(H @ W) ** 2
+
+
+def downlink_sinr(
+    rx_own: np.ndarray,
+    slot: np.ndarray,
+    noise_power: float,
+    rx_other: np.ndarray | float = 0.0,
+) -> np.ndarray:
+    """SINR of each UD at its own beam of its serving UAV n.
+
+    SINR_k = |h_{n,k}ᴴ w_{n,k}|² / (Σ_{(j,i)≠(n,k)} |h_{j,k}ᴴ w_{j,i}|² + σ²): the paper's
+    w_{n,k}ᴴ h_{j,i} terms mix up receivers. rx_own: (..., K, S) power UD k receives
+    from each beam of its serving UAV; slot: (..., K) index of its own beam; rx_other:
+    (..., K) total power from every beam of the other UAVs (0 with orthogonal spectrum,
+    where each UAV has its own band). Returns (..., K).
+    """
+    signal = np.take_along_axis(rx_own, np.maximum(slot, 0)[..., None], axis=-1)[..., 0]
+    interference = np.maximum(np.sum(rx_own, axis=-1) - signal, 0.0) + rx_other
+    return signal / (interference + noise_power)
+
+
+def shannon_rate_mbps(sinr: np.ndarray, bandwidth_hz: float) -> np.ndarray:
+    """R = B0 log2(1 + SINR), in Mbit/s."""
+    return bandwidth_hz * np.log2(1.0 + sinr) / 1e6

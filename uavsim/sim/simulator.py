@@ -1,0 +1,404 @@
+"""The batched simulator: B scenarios stepped together with one set of numpy calls.
+
+Pure numpy (no gymnasium): the gymnasium env and the SB3 VecEnv are thin adapters over
+:class:`Simulator`. Scenario b draws all of its randomness (UAV starts, fading, urgency
+changes, per-episode layouts) from its own generator, so scenario b of a batch and a
+single scenario with the same stream produce identical numbers, and the draws never
+depend on the actions (common random numbers across schemes).
+
+Slot order: the action moves the UAVs (energy is spent at the slot's mean speed; a UAV
+whose battery empties fails), then the UAVs serve from their new positions: association
+→ channel → beamforming → SINR → satisfaction → reward; then urgency classes change.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import numpy as np
+
+from uavsim.config.models import Config
+from uavsim.physics.association import greedy_association, slot_layout
+from uavsim.physics.beamforming import equal_beams, free_beams, zf_water_filling
+from uavsim.physics.channel import (
+    ChannelParams,
+    channel_rows,
+    draw_fading,
+    large_scale_gain_db,
+    link_geometry,
+)
+from uavsim.physics.energy import PropulsionParams, propulsion_power
+from uavsim.physics.geometry import (
+    cylinder_signed_distance,
+    los_blocked,
+    obstacle_depths,
+    rect_signed_distance,
+)
+from uavsim.physics.kinematics import step_kinematics
+from uavsim.physics.rates import downlink_sinr, received_power, shannon_rate_mbps
+from uavsim.physics.satisfaction import satisfaction
+from uavsim.sim.layout import Layout, draw_urgency, sample_layout, sample_uav_starts
+from uavsim.sim.reward import compute_reward
+
+
+def make_streams(seed: int, n: int, offset: int = 0) -> list[np.random.Generator]:
+    """Independent generators for scenarios ``offset … offset+n−1`` of episode seed ``seed``."""
+    return [
+        np.random.Generator(np.random.PCG64(np.random.SeedSequence(seed, spawn_key=(offset + i,))))
+        for i in range(n)
+    ]
+
+
+@dataclass(frozen=True)
+class ActionLayout:
+    """Where each part of the flat action vector lives (all parts in [−1, 1])."""
+
+    motion: slice
+    association: slice
+    beams: slice
+    size: int
+
+
+@dataclass
+class SimState:
+    t: int
+    q: np.ndarray  # (B, N, 3) m
+    v: np.ndarray  # (B, N, 3) m/s
+    energy: np.ndarray  # (B, N) J
+    failed: np.ndarray  # (B, N) bool
+    cylinders: np.ndarray  # (B, I, 3)
+    rects: np.ndarray  # (B, J, 4)
+    ud: np.ndarray  # (B, K, 2)
+    ud_obstacle: np.ndarray  # (B, K) int
+    urgency: np.ndarray  # (B, K) int
+    rate: np.ndarray  # (B, K) Mbit/s of the last slot
+    sat: np.ndarray  # (B, K) satisfaction of the last slot
+    serving: np.ndarray  # (B, K) serving UAV of the last slot, −1
+
+
+class Simulator:
+    """B scenarios of one configuration. ``streams`` gives one generator per scenario."""
+
+    def __init__(self, cfg: Config, streams: Sequence[np.random.Generator]):
+        self.cfg = cfg
+        self.rngs = list(streams)
+        self.B = len(self.rngs)
+        s, c = cfg.scene, cfg.channel
+        self.N, self.K = s.n_uavs, cfg.users.n_users
+        self.Nr, self.cap = c.n_antennas, cfg.capacity
+        self.n_slots = s.n_slots
+        self.lo = np.array([0.0, 0.0, s.h_min])
+        self.hi = np.array([s.x_max, s.y_max, s.h_max])
+        self.chan = ChannelParams(
+            rho=c.rho_lin,
+            path_loss_exp=c.path_loss_exp,
+            rician_k=c.rician_k,
+            block_loss_db=c.block_loss_db,
+            antennas_x=c.antennas_x,
+            antennas_y=c.antennas_y,
+        )
+        e = cfg.energy
+        self.prop = PropulsionParams(
+            e.p_blade,
+            e.p_induced,
+            e.v0,
+            e.u_tip,
+            e.drag_ratio,
+            e.air_density,
+            e.solidity,
+            e.rotor_area,
+        )
+        cls = cfg.users.classes
+        self.lam = np.array([k.lam for k in cls])
+        self.target = np.array([k.target_mbps for k in cls])
+        self.class_probs = np.array([k.prob for k in cls])
+        self.action_layout = self._action_layout()
+        self.fixed_layout = (
+            sample_layout(cfg, np.random.default_rng(cfg.users.layout_seed))
+            if cfg.users.layout == "fixed"
+            else None
+        )
+        self.state: SimState | None = None
+
+    # ----------------------------------------------------------------- layout
+    def _action_layout(self) -> ActionLayout:
+        a = self.cfg.action
+        n_motion = 3 * self.N if a.motion else 0
+        n_assoc = self.N * self.K if a.association in ("anchored", "raw") else 0
+        n_beams = self.N * self.Nr * self.cap * 2 if self.cfg.beamforming.method == "free" else 0
+        m = slice(0, n_motion)
+        s = slice(n_motion, n_motion + n_assoc)
+        b = slice(n_motion + n_assoc, n_motion + n_assoc + n_beams)
+        return ActionLayout(m, s, b, n_motion + n_assoc + n_beams)
+
+    @property
+    def obs_size(self) -> int:
+        return 1 + 8 * self.N + (5 + len(self.lam)) * self.K
+
+    # ------------------------------------------------------------------ reset
+    def reset(self) -> np.ndarray:
+        layouts: list[Layout] = [
+            self.fixed_layout if self.fixed_layout is not None else sample_layout(self.cfg, r)
+            for r in self.rngs
+        ]
+        starts = np.stack(
+            [sample_uav_starts(self.cfg, lay, r) for lay, r in zip(layouts, self.rngs)]
+        )
+        B, N, K = self.B, self.N, self.K
+        self.state = SimState(
+            t=0,
+            q=starts,
+            v=np.zeros((B, N, 3)),
+            energy=np.full((B, N), self.cfg.energy.battery_j),
+            failed=np.zeros((B, N), dtype=bool),
+            cylinders=np.stack([lay.cylinders for lay in layouts]),
+            rects=np.stack([lay.rects for lay in layouts]),
+            ud=np.stack([lay.ud_xy for lay in layouts]),
+            ud_obstacle=np.stack([lay.ud_obstacle for lay in layouts]),
+            urgency=np.stack([lay.urgency for lay in layouts]),
+            rate=np.zeros((B, K)),
+            sat=np.zeros((B, K)),
+            serving=-np.ones((B, K), dtype=int),
+        )
+        return self.observe()
+
+    # ---------------------------------------------------------------- observe
+    def observe(self) -> np.ndarray:
+        """Normalised observation (B, obs_size), every entry in [−1, 1] (SPEC §7)."""
+        st, s = self.state, self.cfg.scene
+        assert st is not None, "call reset() first"
+        B = self.B
+        span = self.hi - self.lo
+        uav = np.concatenate(
+            [
+                (st.q - self.lo) / span,
+                st.v / self.cfg.kinematics.v_max,
+                (st.energy / self.cfg.energy.battery_j)[..., None],
+                (~st.failed)[..., None].astype(float),
+            ],
+            axis=-1,
+        )
+        onehot = np.eye(len(self.lam))[st.urgency]
+        ud = np.concatenate(
+            [
+                st.ud / np.array([s.x_max, s.y_max]),
+                onehot,
+                np.clip(st.rate / (2 * self.target.max()), 0.0, 1.0)[..., None],
+                st.sat[..., None],
+                (st.ud_obstacle >= 0)[..., None].astype(float),
+            ],
+            axis=-1,
+        )
+        obs = np.concatenate(
+            [np.full((B, 1), st.t / self.n_slots), uav.reshape(B, -1), ud.reshape(B, -1)], axis=-1
+        )
+        return np.clip(obs, -1.0, 1.0).astype(np.float32)
+
+    # ------------------------------------------------------------------- step
+    def association_scores(self, gain_db: np.ndarray, action: np.ndarray) -> np.ndarray:
+        """Per-pair scores (B, N, K): gain dB + policy adjustment (SPEC §7)."""
+        mode = self.cfg.action.association
+        if mode == "gain":
+            return gain_db
+        adj = action[:, self.action_layout.association].reshape(self.B, self.N, self.K)
+        if mode == "raw":
+            return adj
+        return gain_db + self.cfg.action.assoc_scale_db * adj
+
+    def step(self, action: np.ndarray) -> tuple[np.ndarray, np.ndarray, bool, dict]:
+        """Advance every scenario one slot. action: (B, action_size) in [−1, 1].
+
+        Returns (obs (B, obs_size), reward (B,), done, info) where info holds batched
+        arrays (leading axis B) of every reward term, per-UD rate and satisfaction,
+        violations by kind, residual energy and failures.
+        """
+        st, cfg = self.state, self.cfg
+        assert st is not None, "call reset() first"
+        B, N, K = self.B, self.N, self.K
+        act = np.clip(np.asarray(action, dtype=float).reshape(B, -1), -1.0, 1.0)
+        kin = cfg.kinematics
+
+        # 1. motion and energy
+        if cfg.action.motion:
+            accel = kin.a_max * act[:, self.action_layout.motion].reshape(B, N, 3)
+        else:
+            accel = np.zeros((B, N, 3))
+        if cfg.action.motion:
+            ks = step_kinematics(
+                st.q, st.v, accel, cfg.scene.dt, kin.a_max, kin.v_max, self.lo, self.hi, st.failed
+            )
+            q, v, overshoot, mean_speed = ks.q, ks.v, ks.overshoot, ks.mean_speed
+        else:
+            q, v = st.q, np.zeros_like(st.v)
+            overshoot, mean_speed = np.zeros((B, N)), np.zeros((B, N))
+        power = propulsion_power(mean_speed, self.prop)
+        spent = np.where(st.failed, 0.0, power * cfg.scene.dt)
+        energy = np.maximum(st.energy - spent, 0.0)
+        newly_failed = (~st.failed) & (energy <= 0.0)
+        failed = st.failed | newly_failed
+        alive = ~failed
+
+        # 2. geometry and association
+        h_obs = cfg.obstacles.h_obs
+        dist, direction = link_geometry(q, st.ud)
+        blocked = los_blocked(q, st.ud, st.cylinders, st.rects, h_obs)
+        gain_db = large_scale_gain_db(dist, blocked, self.chan)
+        scores = self.association_scores(gain_db, act)
+        serving = greedy_association(scores, self.cap, alive)
+
+        # 3. channel, beams, rates
+        H_srv, H_all = self._channels(serving, dist, direction, blocked)
+        ud_idx, valid = slot_layout(serving, N, self.cap)
+        H_slots = np.take_along_axis(H_srv[:, None], ud_idx[..., None], axis=-2)  # (B,N,cap,Nr)
+        p_max = np.where(alive, cfg.channel.p_max_w, 0.0)
+        W = self.beams(H_slots, valid, p_max, act)  # (B, N, Nr, cap)
+        served = serving >= 0
+        srv = np.maximum(serving, 0)
+        W_own = np.take_along_axis(W, srv[:, :, None, None], axis=1)  # (B, K, Nr, cap)
+        rx_own = received_power(H_srv[..., None, :], W_own)[..., 0, :]  # (B, K, cap)
+        rx_other: np.ndarray | float = 0.0
+        if H_all is not None:  # shared spectrum: every other UAV's beams interfere
+            rx_all = np.sum(received_power(H_all, W), axis=-1)  # (B, N, K)
+            rx_other = np.sum(rx_all, axis=1) - np.take_along_axis(rx_all, srv[:, None], 1)[:, 0]
+        slot = np.zeros((B, K), dtype=int)
+        b_i, n_i, s_i = np.nonzero(valid)
+        slot[b_i, ud_idx[b_i, n_i, s_i]] = s_i
+        sinr = np.where(served, downlink_sinr(rx_own, slot, cfg.channel.noise_w, rx_other), 0.0)
+        rate = shannon_rate_mbps(sinr, cfg.channel.bandwidth_hz)
+        sat = np.where(
+            serving >= 0,
+            satisfaction(rate, self.lam[st.urgency], self.target[st.urgency], cfg.users.shaping_c),
+            0.0,
+        )
+
+        # 4. constraints and reward
+        cyl_depth, rect_depth = obstacle_depths(q, st.cylinders, st.rects, h_obs)
+        cyl_depth = np.where(alive[..., None], cyl_depth, 0.0)
+        rect_depth = np.where(alive[..., None], rect_depth, 0.0)
+        diff = q[:, :, None, :] - q[:, None, :, :]
+        pair_dist = np.linalg.norm(diff, axis=-1)
+        live_pair = alive[:, :, None] & alive[:, None, :] & ~np.eye(N, dtype=bool)
+        pair_close = live_pair & (pair_dist < kin.d_min)
+        v_boundary = overshoot > 0
+        v_obstacle = np.any(cyl_depth > 0, axis=-1) | np.any(rect_depth > 0, axis=-1)
+        v_collision = np.any(pair_close, axis=-1)
+        violating = v_boundary | v_obstacle | v_collision
+        bonus_cyl, bonus_rect = self._approach_bonus(q, serving, st, alive)
+        terms = compute_reward(
+            cfg.reward,
+            sat,
+            violating,
+            overshoot,
+            cyl_depth,
+            rect_depth,
+            pair_dist,
+            pair_close,
+            kin.d_min,
+            bonus_cyl,
+            bonus_rect,
+        )
+
+        # 5. bookkeeping, urgency dynamics
+        reassoc = np.sum((st.serving >= 0) & (serving >= 0) & (serving != st.serving), axis=-1)
+        info = {
+            "reward_terms": terms._asdict(),
+            "rate_mbps": rate,
+            "satisfaction": sat,
+            "serving": serving,
+            "urgency": st.urgency.copy(),
+            "blocked_served": np.sum(
+                np.take_along_axis(blocked, np.maximum(serving, 0)[:, None, :], 1)[:, 0]
+                & (serving >= 0),
+                axis=-1,
+            ),
+            "violations": {
+                "boundary": np.sum(v_boundary, -1),
+                "obstacle": np.sum(v_obstacle, -1),
+                "collision": np.sum(v_collision, -1),
+            },
+            "violating_uavs": np.sum(violating, -1),
+            "energy_j": energy,
+            "failed": failed,
+            "new_failures": np.sum(newly_failed, -1),
+            "reassociations": reassoc,
+            "speed": np.linalg.norm(v, axis=-1),
+        }
+        switch = np.stack([r.uniform(size=K) for r in self.rngs]) < self.cfg.users.switch_prob
+        redraw = np.stack([draw_urgency(r, self.class_probs, K) for r in self.rngs])
+        urgency = np.where(switch, redraw, st.urgency)
+
+        st.t += 1
+        st.q, st.v, st.energy, st.failed = q, v, energy, failed
+        st.rate, st.sat, st.serving, st.urgency = rate, sat, serving, urgency
+        done = st.t >= self.n_slots
+        return self.observe(), terms.total, done, info
+
+    def _channels(
+        self, serving: np.ndarray, dist: np.ndarray, direction: np.ndarray, blocked: np.ndarray
+    ) -> tuple[np.ndarray, np.ndarray | None]:
+        """Channel rows of each UD's serving link (B, K, N_r) and, with shared spectrum,
+        of every link (B, N, K, N_r).
+
+        With orthogonal spectrum only the serving link of each UD is ever used, so one
+        CN(0, I) vector is drawn per UD and slot and given to that link: the same law as
+        drawing every link, at 1/N of the cost, and still independent of the actions.
+        """
+        N, K, Nr = self.N, self.K, self.Nr
+        if self.cfg.channel.spectrum == "shared":
+            fading = np.stack([draw_fading(r, (N, K, Nr)) for r in self.rngs])
+            H_all = channel_rows(dist, direction, blocked, fading, self.chan)
+            srv = np.maximum(serving, 0)[:, None, :, None]
+            return np.take_along_axis(H_all, srv, axis=1)[:, 0], H_all
+        fading = np.stack([draw_fading(r, (K, Nr)) for r in self.rngs])
+        srv = np.maximum(serving, 0)[:, None, :]
+        pick = lambda x: np.take_along_axis(x, srv, axis=1)[:, 0]  # noqa: E731
+        d_s = pick(dist)
+        dir_s = np.take_along_axis(direction, srv[..., None], axis=1)[:, 0]
+        return channel_rows(d_s, dir_s, pick(blocked), fading, self.chan), None
+
+    def beams(
+        self, H_slots: np.ndarray, valid: np.ndarray, p_max: np.ndarray, act: np.ndarray
+    ) -> np.ndarray:
+        """Each UAV's precoder (B, N, N_r, K_n) by the configured method (SPEC §5)."""
+        bf = self.cfg.beamforming
+        if bf.method == "equal":
+            return equal_beams(valid, self.Nr, p_max)
+        if bf.method == "free":
+            raw = act[:, self.action_layout.beams].reshape(self.B, self.N, self.Nr, self.cap, 2)
+            return free_beams(raw[..., 0] + 1j * raw[..., 1], valid, p_max)
+        return zf_water_filling(
+            H_slots,
+            p_max,
+            self.cfg.channel.noise_w,
+            valid,
+            bf.solver,
+            bf.tolerance,
+            bf.regularization,
+        )
+
+    def _approach_bonus(
+        self, q: np.ndarray, serving: np.ndarray, st: SimState, alive: np.ndarray
+    ) -> tuple[np.ndarray, np.ndarray]:
+        """exp(−gap/d_safe) for each (UAV, obstacle) where the obstacle holds a UD the UAV
+        serves and the UAV is outside its volume within d_safe of its footprint (or above
+        it); (B, N, I) and (B, N, J)."""
+        d_safe, h_obs = self.cfg.reward.d_safe, self.cfg.obstacles.h_obs
+        n_cyl = st.cylinders.shape[1]
+        n_obs = n_cyl + st.rects.shape[1]
+        if n_obs == 0:
+            return np.zeros((self.B, self.N, 0)), np.zeros((self.B, self.N, 0))
+        holds = np.zeros((self.B, self.N, n_obs), dtype=bool)
+        b_i, k_i = np.nonzero((serving >= 0) & (st.ud_obstacle >= 0))
+        holds[b_i, serving[b_i, k_i], st.ud_obstacle[b_i, k_i]] = True
+        gap = np.concatenate(
+            [
+                cylinder_signed_distance(q[..., :2], st.cylinders),
+                rect_signed_distance(q[..., :2], st.rects),
+            ],
+            axis=-1,
+        )
+        above = (q[..., 2] > h_obs)[..., None]
+        eligible = holds & alive[..., None] & (((gap > 0) & (gap <= d_safe)) | ((gap <= 0) & above))
+        bonus = np.where(eligible, np.exp(-np.maximum(gap, 0.0) / d_safe), 0.0)
+        return bonus[..., :n_cyl], bonus[..., n_cyl:]
