@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from typing import Any
+from typing import Any, ClassVar
 
 import gymnasium as gym
 import numpy as np
@@ -21,7 +21,7 @@ class UAVNetworkEnv(gym.Env):
     ``terminated=True`` (the time t/T is part of the observation).
     """
 
-    metadata = {"render_modes": []}
+    metadata: ClassVar[dict] = {"render_modes": []}
 
     def __init__(self, config: Config | None = None, stream: int = 0):
         self.config = config or Config()

@@ -24,7 +24,7 @@ def greedy_association(
     s = np.asarray(scores, dtype=float)
     if available is not None:
         s = np.where(available[..., :, None], s, -np.inf)
-    *lead, N, K = s.shape
+    N, K = s.shape[-2:]
     ok = np.isfinite(s) | (s == np.inf)
     held = np.zeros(s.shape, dtype=bool)
     rejected = ~ok

@@ -143,7 +143,7 @@ class Simulator:
             for r in self.rngs
         ]
         starts = np.stack(
-            [sample_uav_starts(self.cfg, lay, r) for lay, r in zip(layouts, self.rngs)]
+            [sample_uav_starts(self.cfg, lay, r) for lay, r in zip(layouts, self.rngs, strict=True)]
         )
         B, N, K = self.B, self.N, self.K
         self.state = SimState(
