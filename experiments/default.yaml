@@ -60,7 +60,7 @@ channel:
   spectrum: orthogonal   # orthogonal | shared (co-channel UAVs interfere)
 
 beamforming:
-  method: zf-wf          # zf-wf | equal | free (free: beams in the action, Pure-PPO)
+  method: zf-wf          # zf-wf | zf-sat (satisfaction-aware power) | equal | free (Pure-PPO)
   solver: exact          # exact | bisection (Algorithm 1); equal to within tolerance
   tolerance: 1.0e-9      # ε / P_max of the bisection
   regularization: 1.0e-10 # δ of H Hᴴ + δI, relative to its mean diagonal
@@ -87,15 +87,18 @@ training:
   n_envs: 8                # scenarios stepped together by the batched env
   eval_episodes: 20        # evaluation episodes (seeds disjoint from training)
   checkpoint_every: 20000  # env steps between checkpoints
+  normalize_reward: true   # scale rewards by a running return std (SB3 VecNormalize)
   ppo:
     learning_rate: 0.0005
     gamma: 0.99
     batch_size: 256
-    n_steps: 200           # rollout length per env
+    n_steps: 256           # rollout length per env (n_steps·n_envs divisible by batch_size)
     n_epochs: 10
     gae_lambda: 0.95
     clip_range: 0.2
+    target_kl: 0.02        # early-stop an update's epochs past this KL (null: never)
     ent_coef: 0.0
+    log_std_init: -0.5     # initial log std of the Gaussian policy
     net_arch: [256, 128]
   ddpg:
     learning_rate: 0.0005
@@ -103,11 +106,11 @@ training:
     batch_size: 256
     buffer_size: 50000
     learning_starts: 1000
-    train_freq: 1          # env steps (per env) between updates
-    gradient_steps: 1      # updates per train_freq: update-to-data ratio = gradient_steps / n_envs
+    train_freq: 1          # slots (per env) between update phases
+    utd_ratio: 1.0         # update-to-data ratio: gradient updates per env step collected
     tau: 0.005
     ou_sigma: 0.2
     ou_theta: 0.15
     net_arch: [256, 128]
 
-seed: 0   # episode seed: UAV starts, fading, urgency changes
+seed: 0   # training seed (< 2**32): policy init, UAV starts, fading, urgency changes

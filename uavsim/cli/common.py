@@ -44,7 +44,15 @@ def user_errors() -> Iterator[None]:
         sys.exit(130)
 
 
+PresetOpt = Annotated[
+    str | None,
+    typer.Option(
+        "--preset", "-p", help="Budget preset (experiments/presets): smoke, quick, paper."
+    ),
+]
+
+
 def resolve_config(
-    config: list[Path] | None, sets: list[str] | None, extra: list[str] = ()
+    config: list[Path] | None, sets: list[str] | None, preset: str | None = None
 ) -> Config:
-    return load_config(config or [], [*(sets or []), *extra])
+    return load_config(config or [], sets or [], preset=preset)

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import typer
 
-from uavsim.cli import scenario
+from uavsim.cli import plot, reproduce, scenario, sweep, train_eval
 
 app = typer.Typer(
     name="uavsim",
@@ -13,6 +13,11 @@ app = typer.Typer(
     pretty_exceptions_enable=False,
 )
 app.add_typer(scenario.app, name="scenario")
+app.command("train")(train_eval.train_command)
+app.command("evaluate")(train_eval.evaluate_command)
+app.command("plot")(plot.plot_command)
+app.command("reproduce")(reproduce.reproduce_command)
+app.command("sweep")(sweep.sweep_command)
 
 
 def main() -> None:

@@ -18,7 +18,9 @@ from pydantic import ValidationError
 
 from uavsim.config.models import Config
 
-DEFAULT_CONFIG = Path(__file__).resolve().parents[2] / "experiments" / "default.yaml"
+EXPERIMENTS = Path(__file__).resolve().parents[2] / "experiments"
+DEFAULT_CONFIG = EXPERIMENTS / "default.yaml"
+PRESETS = EXPERIMENTS / "presets"
 
 
 class ConfigError(ValueError):
@@ -100,16 +102,31 @@ def build_config(data: Mapping[str, Any]) -> Config:
         raise ConfigError(_format_validation_error(exc)) from None
 
 
+def preset_names() -> list[str]:
+    return sorted(p.stem for p in PRESETS.glob("*.yaml"))
+
+
+def preset_path(name: str) -> Path:
+    path = PRESETS / f"{name}.yaml"
+    if not path.is_file():
+        known = ", ".join(preset_names()) or "none found"
+        raise ConfigError(f"unknown preset {name!r}; known presets: {known}")
+    return path
+
+
 def load_config(
     files: Iterable[str | Path] = (),
     overrides: Iterable[str] = (),
     *,
+    preset: str | None = None,
     base: Mapping[str, Any] | None = None,
 ) -> Config:
-    """Merge default.yaml, then ``files`` in order, then ``overrides``; validate once."""
+    """Merge default.yaml, the preset, ``files`` in order, then ``overrides``; validate once."""
     if base is None:
         base = _read_yaml(DEFAULT_CONFIG) if DEFAULT_CONFIG.is_file() else {}
     data: dict[str, Any] = dict(base)
+    if preset is not None:
+        data = deep_merge(data, _read_yaml(preset_path(preset)))
     for f in files:
         data = deep_merge(data, _read_yaml(Path(f)))
     for item in overrides:

@@ -147,7 +147,7 @@ class ChannelConfig(_Strict):
 
 
 class BeamformingConfig(_Strict):
-    method: Literal["zf-wf", "equal", "free"] = "zf-wf"
+    method: Literal["zf-wf", "zf-sat", "equal", "free"] = "zf-wf"
     solver: Literal["exact", "bisection"] = "exact"
     tolerance: Annotated[float, Field(gt=0, lt=1)] = 1e-9  # ε / P_max
     regularization: Annotated[float, Field(ge=0, lt=1)] = 1e-10  # δ relative to mean Gram diag
@@ -178,11 +178,13 @@ class PPOConfig(_Strict):
     learning_rate: PosFloat = 5e-4
     gamma: Annotated[float, Field(gt=0, le=1)] = 0.99
     batch_size: Annotated[int, Field(ge=8)] = 256
-    n_steps: Annotated[int, Field(ge=8)] = 200  # rollout length per env (one episode)
+    n_steps: Annotated[int, Field(ge=8)] = 256  # rollout length per env
     n_epochs: Annotated[int, Field(ge=1)] = 10
     gae_lambda: Annotated[float, Field(ge=0, le=1)] = 0.95
     clip_range: Annotated[float, Field(gt=0, lt=1)] = 0.2
+    target_kl: Annotated[float, Field(gt=0)] | None = 0.02  # stop an update's epochs beyond it
     ent_coef: NonNegFloat = 0.0
+    log_std_init: float = -0.5  # initial log std of the Gaussian policy
     net_arch: list[Annotated[int, Field(ge=1)]] = Field(default_factory=lambda: [256, 128])
 
 
@@ -192,8 +194,8 @@ class DDPGConfig(_Strict):
     batch_size: Annotated[int, Field(ge=8)] = 256
     buffer_size: Annotated[int, Field(ge=100)] = 50_000
     learning_starts: Annotated[int, Field(ge=0)] = 1_000
-    train_freq: Annotated[int, Field(ge=1)] = 1  # env steps (per env) between updates
-    gradient_steps: Annotated[int, Field(ge=1)] = 1  # updates per train_freq; UTD = this/n_envs
+    train_freq: Annotated[int, Field(ge=1)] = 1  # slots (per env) between update phases
+    utd_ratio: Annotated[float, Field(gt=0, le=16)] = 1.0  # gradient updates per env step
     tau: Annotated[float, Field(gt=0, le=1)] = 0.005
     ou_sigma: PosFloat = 0.2
     ou_theta: PosFloat = 0.15
@@ -205,6 +207,7 @@ class TrainingConfig(_Strict):
     n_envs: Annotated[int, Field(ge=1, le=1024)] = 8  # scenarios stepped together (batched env)
     eval_episodes: Annotated[int, Field(ge=1)] = 20
     checkpoint_every: Annotated[int, Field(ge=1)] = 20_000  # env steps
+    normalize_reward: bool = True  # SB3 VecNormalize running reward scaling
     ppo: PPOConfig = PPOConfig()
     ddpg: DDPGConfig = DDPGConfig()
 
@@ -222,7 +225,9 @@ class Config(_Strict):
     reward: RewardConfig = RewardConfig()
     action: ActionConfig = ActionConfig()
     training: TrainingConfig = TrainingConfig()
-    seed: Annotated[int, Field(ge=0)] = 0  # episode seed (UAV starts, fading, urgency changes)
+    seed: Annotated[int, Field(ge=0, lt=2**32)] = (
+        0  # episode seed (UAV starts, fading, urgency changes)
+    )
 
     @model_validator(mode="after")
     def _cross_checks(self) -> Config:
@@ -233,7 +238,7 @@ class Config(_Strict):
                 f"(scene.h_min, scene.h_max) = ({s.h_min:g}, {s.h_max:g}) m"
             )
         cap = self.capacity
-        if self.beamforming.method == "zf-wf" and cap > c.n_antennas:
+        if self.beamforming.method in ("zf-wf", "zf-sat") and cap > c.n_antennas:
             raise ValueError(
                 f"beamforming.capacity K_n = {cap} exceeds N_r = {c.n_antennas}: "
                 "zero-forcing needs K_n <= N_r"
@@ -246,11 +251,12 @@ class Config(_Strict):
         side = min(s.x_max, s.y_max)
         if 2 * o.cylinder_radius[1] >= side or 2 * o.rect_half_side[1] >= side:
             raise ValueError(f"largest obstacle does not fit in the {s.x_max:g}×{s.y_max:g} m area")
-        used = o.n_cylinders * math.pi * o.cylinder_radius[1] ** 2
-        used += o.n_rectangles * 4 * o.rect_half_side[1] ** 2
-        if used > 0.6 * s.x_max * s.y_max:
+        r_mean = sum(o.cylinder_radius) / 2
+        w_mean = sum(o.rect_half_side) / 2
+        used = o.n_cylinders * math.pi * r_mean**2 + o.n_rectangles * 4 * w_mean**2
+        if used > 0.5 * s.x_max * s.y_max:
             raise ValueError(
-                "obstacles cannot fit: their largest footprints cover over 60 % of the area "
+                "obstacles cannot fit: their mean footprints cover over half of the area "
                 "(fewer or smaller obstacles, or a larger area)"
             )
         per_uav = (s.x_max * s.y_max) / max(s.n_uavs, 1)

@@ -14,7 +14,7 @@ import numpy as np
 from stable_baselines3.common.vec_env.base_vec_env import VecEnv, VecEnvIndices
 
 from uavsim.config.models import Config
-from uavsim.envs.spaces import action_space, observation_space, split_info
+from uavsim.envs.spaces import action_space, observation_space, split_infos
 from uavsim.sim.simulator import Simulator, make_streams
 
 
@@ -50,7 +50,9 @@ class UAVNetworkVecEnv(VecEnv):
             self.reset()
         obs, reward, done, info = self.sim.step(self._actions)
         self._episode_sat += np.mean(info["satisfaction"], axis=-1)
-        infos = [split_info(info, i) for i in range(self.num_envs)]
+        infos = split_infos(info, self.num_envs)
+        for inf, r in zip(infos, reward.tolist(), strict=True):
+            inf["reward"] = r  # unscaled, even under VecNormalize
         dones = np.full(self.num_envs, done)
         if done:
             for i, inf in enumerate(infos):

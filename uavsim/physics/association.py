@@ -28,21 +28,19 @@ def greedy_association(
     ok = np.isfinite(s) | (s == np.inf)
     held = np.zeros(s.shape, dtype=bool)
     rejected = ~ok
+    uav = np.arange(N)[:, None]  # (N, 1), to one-hot a UAV index per UD
     for _ in range(N * K + 1):  # each round rejects ≥ 1 pair or ends
         free = ~np.any(held, axis=-2)  # (..., K)
         cand = np.where(rejected, -np.inf, s)
-        best = np.argmax(cand, axis=-2)  # (..., K)
-        can = free & np.take_along_axis(~rejected, best[..., None, :], axis=-2)[..., 0, :]
+        best = np.argmax(cand, axis=-2)  # (..., K), each UD's best UAV not yet rejecting it
+        can = free & (np.max(cand, axis=-2) > -np.inf)
         if not np.any(can):
             break
-        propose = np.zeros_like(held)
-        np.put_along_axis(propose, best[..., None, :], can[..., None, :], axis=-2)
-        pool = held | propose
-        key = np.where(pool, s, -np.inf)
-        order = np.argsort(-key, axis=-1, kind="stable")
-        rank = np.empty_like(order)
-        np.put_along_axis(rank, order, np.arange(K), axis=-1)
-        keep = pool & (rank < capacity)
+        pool = held | ((uav == best[..., None, :]) & can[..., None, :])  # held + proposals
+        order = np.argsort(np.where(pool, -s, np.inf), axis=-1, kind="stable")  # best first
+        top = np.zeros_like(pool)
+        np.put_along_axis(top, order[..., :capacity], True, axis=-1)
+        keep = pool & top
         rejected |= pool & ~keep
         held = keep
     served = np.any(held, axis=-2)

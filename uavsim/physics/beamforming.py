@@ -94,24 +94,26 @@ def zf_precoder(
     (..., N_r, K) with unit-norm active columns and gain (..., K) = |H_k w_k|², which is
     1/[(H Hᴴ)^−1]_kk for pure ZF (SPEC §5 erratum: the water level uses σ²/g_k).
     """
-    K = H.shape[-2]
     if mask is None:
         mask = np.ones(H.shape[:-1], dtype=bool)
-    Hm = np.where(mask[..., None], H, 0.0)
-    G = Hm @ np.conj(np.swapaxes(Hm, -1, -2))
-    diag = np.real(np.diagonal(G, axis1=-2, axis2=-1))
+    Hm = np.where(mask[..., None], H, 0.0)  # inactive rows are exactly 0 ...
+    Hm_h = np.conj(np.swapaxes(Hm, -1, -2))  # Hmᴴ (..., N_r, K)
+    G = Hm @ Hm_h  # ... so are the inactive rows and columns of the Gram matrix
     n_act = np.maximum(np.sum(mask, axis=-1), 1)
-    delta = regularization * np.sum(diag, axis=-1) / n_act
-    eye = np.eye(K)
-    both = mask[..., :, None] & mask[..., None, :]
-    G = np.where(both, G, 0.0) + eye * np.where(mask, delta[..., None], 1.0)[..., None, :]
-    Ginv = np.linalg.inv(G)
-    W = np.conj(np.swapaxes(Hm, -1, -2)) @ Ginv
-    norms = np.linalg.norm(W, axis=-2)
-    W_dir = W / np.maximum(norms, _TINY)[..., None, :]
-    W_dir = np.where(mask[..., None, :] & (norms[..., None, :] > _TINY), W_dir, 0.0)
-    gain = np.abs(np.sum(Hm * np.swapaxes(W_dir, -1, -2), axis=-1)) ** 2
+    delta = regularization * np.sum(np.real(np.diagonal(G, axis1=-2, axis2=-1)), -1) / n_act
+    _add_to_diagonal(G, np.where(mask, delta[..., None], 1.0))  # δ if active, 1 if inactive
+    W = Hm_h @ np.linalg.inv(G)
+    norms = np.sqrt(np.vecdot(W, W, axis=-2).real)  # column norms ‖w_k‖
+    keep = mask & (norms > _TINY)
+    W_dir = W / np.where(keep, norms, np.inf)[..., None, :]  # unit columns; x / inf zeroes
+    gain = np.abs(np.einsum("...kr,...rk->...k", Hm, W_dir)) ** 2  # |h_k w_k|²
     return W_dir, np.where(mask, gain, 0.0)
+
+
+def _add_to_diagonal(G: np.ndarray, d: np.ndarray) -> None:
+    """G[..., k, k] += d[..., k] in place. G: (..., K, K); d: (..., K)."""
+    k = np.arange(G.shape[-1])
+    G[..., k, k] += d
 
 
 def zf_water_filling(
@@ -154,3 +156,64 @@ def free_beams(raw: np.ndarray, mask: np.ndarray, p_max: np.ndarray | float) -> 
     fro = np.sqrt(np.sum(np.abs(W) ** 2, axis=(-2, -1)))
     scale = np.sqrt(np.asarray(p_max, dtype=float)) / np.maximum(fro, 1e-12)
     return W * np.where(fro > 1e-12, scale, 0.0)[..., None, None]
+
+
+def satisfaction_power(
+    noise_over_gain: np.ndarray, p_max: np.ndarray | float, snr_needed: np.ndarray
+) -> np.ndarray:
+    """Satisfaction-aware power allocation (beyond the paper).
+
+    The satisfaction sigmoid saturates at the target rate, so power beyond a UD's target
+    is nearly wasted while a UD short of it loses most of its satisfaction. UD k needs
+    c_k = snr_needed_k · n_k to reach its target. UDs are served cheapest first while
+    Σc ≤ p_max (which maximises the number of UDs at target); the leftover goes to the
+    next-cheapest UD (partial satisfaction) or, when every active UD is at target, is
+    water-filled on top with noise n_k + c_k. noise_over_gain: (..., K), ``inf`` =
+    inactive; snr_needed: (..., K) linear. Returns (..., K) W with Σ = p_max.
+    """
+    n = np.asarray(noise_over_gain, dtype=float)
+    P = np.broadcast_to(np.asarray(p_max, dtype=float), n.shape[:-1])[..., None]
+    active = np.isfinite(n)
+    cost = np.where(active, snr_needed * np.where(active, n, 0.0), np.inf)
+    order = np.argsort(cost, axis=-1, kind="stable")
+    srt = np.take_along_axis(cost, order, axis=-1)
+    csum = np.cumsum(np.where(np.isfinite(srt), srt, 0.0), axis=-1)
+    take_sorted = np.isfinite(srt) & (csum <= P)
+    include = np.zeros_like(take_sorted)
+    np.put_along_axis(include, order, take_sorted, axis=-1)
+    spent = np.sum(np.where(include, cost, 0.0), axis=-1, keepdims=True)
+    leftover = np.maximum(P - spent, 0.0)
+    n_left = np.sum(take_sorted, axis=-1, keepdims=True)  # index of the next-cheapest
+    nxt_sorted = np.arange(n.shape[-1]) == np.minimum(n_left, n.shape[-1] - 1)
+    nxt_sorted &= np.isfinite(srt) & ~take_sorted
+    nxt = np.zeros_like(nxt_sorted)
+    np.put_along_axis(nxt, order, nxt_sorted, axis=-1)
+    has_next = np.any(nxt, axis=-1, keepdims=True)
+    topup = water_filling_exact(
+        np.where(include, n + np.where(include, cost, 0.0), np.inf), leftover[..., 0]
+    )
+    p = np.where(include, cost, 0.0)
+    p = p + np.where(has_next, np.where(nxt, leftover, 0.0), topup)
+    return np.where(active, p, 0.0)
+
+
+def zf_satisfaction(
+    H: np.ndarray,
+    p_max: np.ndarray | float,
+    noise_power: float,
+    mask: np.ndarray,
+    snr_needed: np.ndarray,
+    regularization: float = 0.0,
+) -> np.ndarray:
+    """ZF with satisfaction-aware power, in two passes: choose the UDs that can reach
+    their target (:func:`satisfaction_power`), then zero-force only among those that get
+    power (freeing the nulls spent on the others) and allocate again.
+    H: (..., K, N_r); mask, snr_needed: (..., K). Returns W (..., N_r, K)."""
+    W_dir, gain = zf_precoder(H, mask, regularization)
+    n_over_g = np.where(gain > 0, noise_power / np.maximum(gain, _TINY), np.inf)
+    powered = satisfaction_power(n_over_g, p_max, snr_needed) > 0
+    mask2 = mask & powered
+    W_dir, gain = zf_precoder(H, mask2, regularization)
+    n_over_g = np.where(gain > 0, noise_power / np.maximum(gain, _TINY), np.inf)
+    p = satisfaction_power(n_over_g, p_max, snr_needed)
+    return W_dir * np.sqrt(p)[..., None, :]

@@ -6,6 +6,7 @@ from a beam w of UAV n. Powers in W, distances in m, gains linear unless named _
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -46,7 +47,8 @@ def link_geometry(uav: np.ndarray, ud: np.ndarray) -> tuple[np.ndarray, np.ndarr
     """
     ud3 = np.concatenate([ud, np.zeros_like(ud[..., :1])], axis=-1)
     diff = ud3[..., None, :, :] - uav[..., :, None, :]
-    dist = np.maximum(np.linalg.norm(diff, axis=-1), 1.0)
+    sq = diff * diff  # the norm summed by component (no reduction over a length-3 axis)
+    dist = np.maximum(np.sqrt((sq[..., 0] + sq[..., 1]) + sq[..., 2]), 1.0)
     return dist, diff / dist[..., None]
 
 
@@ -55,10 +57,25 @@ def large_scale_gain_db(dist: np.ndarray, blocked: np.ndarray, p: ChannelParams)
     return 10 * np.log10(p.rho) - 10 * p.path_loss_exp * np.log10(dist) - p.block_loss_db * blocked
 
 
+def _complex_normal(g: np.ndarray) -> np.ndarray:
+    """CN(0, 1) from standard normals g (..., 2) holding (real, imaginary) pairs: the
+    pairs are reinterpreted as complex128 (the same numbers as g[..., 0] + 1j·g[..., 1])
+    and scaled by √½. Returns (...)."""
+    return np.sqrt(0.5) * np.ascontiguousarray(g).view(np.complex128)[..., 0]
+
+
 def draw_fading(rng: np.random.Generator, shape: tuple[int, ...]) -> np.ndarray:
     """i.i.d. CN(0, 1) samples of ``shape`` (complex128)."""
-    g = rng.standard_normal((*shape, 2))
-    return (g[..., 0] + 1j * g[..., 1]) * np.sqrt(0.5)
+    return _complex_normal(rng.standard_normal((*shape, 2)))
+
+
+def draw_fading_streams(rngs: Sequence[np.random.Generator], shape: tuple[int, ...]) -> np.ndarray:
+    """CN(0, 1) samples (len(rngs), *shape): row b is ``draw_fading(rngs[b], shape)``
+    (the same draws from the same stream), filled in place without per-row temporaries."""
+    g = np.empty((len(rngs), *shape, 2))
+    for row, rng in zip(g, rngs, strict=True):
+        rng.standard_normal(out=row)
+    return _complex_normal(g)
 
 
 def channel_rows(
@@ -76,8 +93,8 @@ def channel_rows(
     """
     amp = np.sqrt(10 ** (large_scale_gain_db(dist, blocked, p) / 10))
     k = np.where(blocked, 0.0, p.rician_k)
-    los_w = np.sqrt(k / (1.0 + k))
-    nlos_w = np.sqrt(1.0 / (1.0 + k))
+    los_w = amp * np.sqrt(k / (1.0 + k))  # real per-link weights, (..., N, K)
+    nlos_w = amp * np.sqrt(1.0 / (1.0 + k))
     a = upa_steering(direction, p.antennas_x, p.antennas_y)
-    h = amp[..., None] * (los_w[..., None] * a + nlos_w[..., None] * fading)
-    return np.conj(h)
+    h = los_w[..., None] * a + nlos_w[..., None] * fading
+    return np.conj(h, out=h)

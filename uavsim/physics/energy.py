@@ -41,16 +41,26 @@ def propulsion_power(
 
 
 def slot_mean_speed(v_start: np.ndarray, v_end: np.ndarray) -> np.ndarray:
-    """Mean speed over a slot of constant acceleration, by Simpson's rule (m/s).
+    """Exact mean speed over a slot of constant acceleration (m/s).
 
-    ‖v(τ)‖ is the norm of an affine function of τ, so Simpson on its three points is
-    accurate to well under 1 % for any slot. v_start, v_end: (..., 3) m/s → (...).
+    v(τ) = v0 + τ(v1 − v0), τ ∈ [0, 1]. Split v into a part h ⟂ d = v1 − v0 and a part
+    s(τ) along d; then ∫‖v‖dτ = [G(s1) − G(s0)]/‖d‖ with
+    G(s) = ½(s√(h² + s²) + h² asinh(s/h)). v_start, v_end: (..., 3) m/s → (...).
     """
-    mid = 0.5 * (v_start + v_end)
-    n0 = np.linalg.norm(v_start, axis=-1)
-    n1 = np.linalg.norm(v_end, axis=-1)
-    nm = np.linalg.norm(mid, axis=-1)
-    return (n0 + 4.0 * nm + n1) / 6.0
+    d = v_end - v_start
+    L = np.linalg.norm(d, axis=-1)
+    e = d / np.maximum(L, 1e-12)[..., None]
+    s0 = np.sum(v_start * e, axis=-1)
+    s1 = s0 + L
+    h = np.linalg.norm(v_start - s0[..., None] * e, axis=-1)
+    h_safe = np.maximum(h, 1e-300)
+
+    def antiderivative(x: np.ndarray) -> np.ndarray:
+        return 0.5 * (x * np.sqrt(h * h + x * x) + h * h * np.arcsinh(x / h_safe))
+
+    exact = (antiderivative(s1) - antiderivative(s0)) / np.maximum(L, 1e-12)
+    constant = np.linalg.norm(0.5 * (v_start + v_end), axis=-1)
+    return np.where(L > 1e-9, exact, constant)
 
 
 def energy_optimal_speed(params: PropulsionParams | None = None, v_max: float = 40.0) -> float:

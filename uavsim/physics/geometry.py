@@ -61,36 +61,66 @@ def box_overshoot(q: np.ndarray, lo: np.ndarray, hi: np.ndarray) -> np.ndarray:
     return np.sqrt(np.sum(excess * excess, axis=-1))
 
 
-def _segment_hits_circle(p0: np.ndarray, p1: np.ndarray, circ: np.ndarray) -> np.ndarray:
-    """2-D segments p0→p1 (..., M, 2) against circles (..., I, 3): passes the open disc."""
-    c = circ[..., None, :, :2]
-    r = circ[..., None, :, 2]
-    a = p0[..., :, None, :]
-    seg = (p1 - p0)[..., :, None, :]
-    L2 = np.sum(seg * seg, axis=-1)
-    t = np.clip(np.sum((c - a) * seg, axis=-1) / np.maximum(L2, _EPS), 0.0, 1.0)
-    closest = a + t[..., None] * seg
-    dist2 = np.sum((closest - c) ** 2, axis=-1)
-    return dist2 < r * r
+def _segment_hits_circle(
+    sx: np.ndarray, sy: np.ndarray, dx: np.ndarray, dy: np.ndarray, circ: np.ndarray
+) -> np.ndarray:
+    """2-D segments against circles: whether each segment passes the open disc.
+
+    A segment starts at (sx, sy) and has extent (dx, dy), all (..., M) m; circ is
+    (..., I, 3) rows (cx, cy, R). Returns bool (..., I, M): the segment axis is last so
+    that numpy's inner loops run over the many segments, not the few obstacles, and x
+    and y are separate arrays (no length-2 axis to reduce over).
+    """
+    cx, cy, r = (circ[..., :, i, None] for i in range(3))  # (..., I, 1)
+    ax, ay = sx[..., None, :], sy[..., None, :]  # (..., 1, M)
+    ex, ey = dx[..., None, :], dy[..., None, :]
+    L2 = ex * ex + ey * ey
+    t = np.clip(((cx - ax) * ex + (cy - ay) * ey) / np.maximum(L2, _EPS), 0.0, 1.0)
+    off_x = (ax + t * ex) - cx  # closest point on the segment, relative to the centre
+    off_y = (ay + t * ey) - cy
+    return off_x * off_x + off_y * off_y < r * r
 
 
-def _segment_hits_rect(p0: np.ndarray, p1: np.ndarray, rect: np.ndarray) -> np.ndarray:
-    """2-D segments (..., M, 2) against open rectangles (..., J, 4), Liang–Barsky slabs."""
-    a = p0[..., :, None, :] - rect[..., None, :, :2]  # start relative to centre
-    d = (p1 - p0)[..., :, None, :]
-    half = np.broadcast_to(rect[..., None, :, 2:4], np.broadcast_shapes(a.shape, d.shape))
-    flat = np.abs(d) < _EPS
+def _slab(a: np.ndarray, d: np.ndarray, half: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Liang–Barsky slab of one axis: the parameter interval [lo, hi] of the line
+    a + t·d inside the open slab |x| < half; (−inf, inf) or (inf, −inf) when d ≈ 0.
+
+    a, half: (..., J, M) or broadcastable; d: (..., 1, M), one value per segment.
+    """
     with np.errstate(divide="ignore", invalid="ignore"):
         t1 = (-half - a) / d
         t2 = (half - a) / d
-    lo = np.where(flat, np.where(np.abs(a) < half, -np.inf, np.inf), np.minimum(t1, t2))
-    hi = np.where(flat, np.where(np.abs(a) < half, np.inf, -np.inf), np.maximum(t1, t2))
-    t_in = np.maximum(np.max(lo, axis=-1), 0.0)
-    t_out = np.minimum(np.min(hi, axis=-1), 1.0)
-    # A zero-length segment inside the open rectangle counts as a hit.
-    degenerate = np.all(flat, axis=-1)
-    inside_point = np.all(np.abs(a) < half, axis=-1)
-    return np.where(degenerate, inside_point, t_in < t_out)
+    lo, hi = np.minimum(t1, t2), np.maximum(t1, t2)
+    flat = np.abs(d) < _EPS
+    if np.any(flat):  # rare: a segment parallel to this axis is inside for all t, or never
+        inside = np.abs(a) < half
+        lo = np.where(flat, np.where(inside, -np.inf, np.inf), lo)
+        hi = np.where(flat, np.where(inside, np.inf, -np.inf), hi)
+    return lo, hi
+
+
+def _segment_hits_rect(
+    sx: np.ndarray, sy: np.ndarray, dx: np.ndarray, dy: np.ndarray, rect: np.ndarray
+) -> np.ndarray:
+    """2-D segments against open rectangles, Liang–Barsky slabs.
+
+    Segments as in :func:`_segment_hits_circle` (..., M); rect (..., J, 4) rows
+    (cx, cy, w, h). Returns bool (..., J, M).
+    """
+    ax = sx[..., None, :] - rect[..., :, 0, None]  # start relative to the centre, (..., J, M)
+    ay = sy[..., None, :] - rect[..., :, 1, None]
+    w, h = rect[..., :, 2, None], rect[..., :, 3, None]
+    ex, ey = dx[..., None, :], dy[..., None, :]
+    lo_x, hi_x = _slab(ax, ex, w)
+    lo_y, hi_y = _slab(ay, ey, h)
+    t_in = np.maximum(np.maximum(lo_x, lo_y), 0.0)
+    t_out = np.minimum(np.minimum(hi_x, hi_y), 1.0)
+    hit = t_in < t_out
+    degenerate = (np.abs(ex) < _EPS) & (np.abs(ey) < _EPS)
+    if np.any(degenerate):  # a zero-length segment inside the open rectangle is a hit
+        inside_point = (np.abs(ax) < w) & (np.abs(ay) < h)
+        hit = np.where(degenerate, inside_point, hit)
+    return hit
 
 
 def los_blocked(
@@ -110,17 +140,19 @@ def los_blocked(
     """
     z = uav[..., :, None, 2]
     tau0 = np.clip((z - h_obs) / np.maximum(z, _EPS), 0.0, 1.0)  # (..., N, 1)
-    start = uav[..., :, None, :2] + tau0[..., None] * (ud[..., None, :, :] - uav[..., :, None, :2])
-    end = np.broadcast_to(ud[..., None, :, :], start.shape)
-    lead = start.shape[:-3]
-    n, k = start.shape[-3], start.shape[-2]
-    s = start.reshape(*lead, n * k, 2)
-    e = end.reshape(*lead, n * k, 2)
+    qx, qy = uav[..., :, None, 0], uav[..., :, None, 1]  # (..., N, 1)
+    ux, uy = ud[..., None, :, 0], ud[..., None, :, 1]  # (..., 1, K)
+    sx = qx + tau0 * (ux - qx)  # where the segment enters the obstacle layer, (..., N, K)
+    sy = qy + tau0 * (uy - qy)
+    dx, dy = ux - sx, uy - sy
+    lead = sx.shape[:-2]
+    n, k = sx.shape[-2:]
+    seg = [c.reshape(*lead, n * k) for c in (sx, sy, dx, dy)]
     hit = np.zeros((*lead, n * k), dtype=bool)
     if cylinders.shape[-2]:
-        hit |= np.any(_segment_hits_circle(s, e, cylinders), axis=-1)
+        hit |= np.any(_segment_hits_circle(*seg, cylinders), axis=-2)
     if rects.shape[-2]:
-        hit |= np.any(_segment_hits_rect(s, e, rects), axis=-1)
+        hit |= np.any(_segment_hits_rect(*seg, rects), axis=-2)
     return hit.reshape(*lead, n, k)
 
 

@@ -88,11 +88,15 @@ def _uniform_in_footprint(rng: np.random.Generator, kind: str, shape: np.ndarray
     return shape[:2] + rng.uniform(-0.99, 0.99, size=2) * shape[2:4]
 
 
+def urgency_from_uniform(u: np.ndarray, probs: np.ndarray) -> np.ndarray:
+    """Urgency class indices for uniform draws ``u`` (any shape) in [0, 1): class c where
+    u falls in the c-th interval of the cumulative ``probs`` (C,). Returns u's shape."""
+    return np.searchsorted(np.cumsum(probs), u, side="right").clip(0, len(probs) - 1)
+
+
 def draw_urgency(rng: np.random.Generator, probs: np.ndarray, size: int) -> np.ndarray:
     """Urgency class indices drawn from ``probs`` (C,), shape (size,)."""
-    return np.searchsorted(np.cumsum(probs), rng.uniform(size=size), side="right").clip(
-        0, len(probs) - 1
-    )
+    return urgency_from_uniform(rng.uniform(size=size), probs)
 
 
 def sample_layout(cfg: Config, rng: np.random.Generator) -> Layout:

@@ -15,16 +15,22 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from dataclasses import dataclass
+from typing import NamedTuple
 
 import numpy as np
 
 from uavsim.config.models import Config
 from uavsim.physics.association import greedy_association, slot_layout
-from uavsim.physics.beamforming import equal_beams, free_beams, zf_water_filling
+from uavsim.physics.beamforming import (
+    equal_beams,
+    free_beams,
+    zf_satisfaction,
+    zf_water_filling,
+)
 from uavsim.physics.channel import (
     ChannelParams,
     channel_rows,
-    draw_fading,
+    draw_fading_streams,
     large_scale_gain_db,
     link_geometry,
 )
@@ -38,7 +44,7 @@ from uavsim.physics.geometry import (
 from uavsim.physics.kinematics import step_kinematics
 from uavsim.physics.rates import downlink_sinr, received_power, shannon_rate_mbps
 from uavsim.physics.satisfaction import satisfaction
-from uavsim.sim.layout import Layout, draw_urgency, sample_layout, sample_uav_starts
+from uavsim.sim.layout import Layout, sample_layout, sample_uav_starts, urgency_from_uniform
 from uavsim.sim.reward import compute_reward
 
 
@@ -58,6 +64,14 @@ class ActionLayout:
     association: slice
     beams: slice
     size: int
+
+
+class SlotNoise(NamedTuple):
+    """Every random draw of one slot (SPEC §4, §6), drawn before the slot is simulated."""
+
+    fading: np.ndarray  # (B, K, N_r) or, shared spectrum, (B, N, K, N_r) CN(0, 1)
+    switch: np.ndarray  # (B, K) bool, the UD redraws its urgency class this slot
+    redraw: np.ndarray  # (B, K) int, the class it would redraw
 
 
 @dataclass
@@ -120,6 +134,10 @@ class Simulator:
             else None
         )
         self.state: SimState | None = None
+        # index helpers for per-scenario gathers: x[self._b_col, idx (B, K)] → (B, K, ...)
+        self._b_col = np.arange(self.B)[:, None]
+        self._b_3d = np.arange(self.B)[:, None, None]
+        self._k_row = np.arange(self.K)[None, :]
 
     # ----------------------------------------------------------------- layout
     def _action_layout(self) -> ActionLayout:
@@ -218,6 +236,7 @@ class Simulator:
         B, N, K = self.B, self.N, self.K
         act = np.clip(np.asarray(action, dtype=float).reshape(B, -1), -1.0, 1.0)
         kin = cfg.kinematics
+        noise = self._draw_slot_noise()
 
         # 1. motion and energy
         if cfg.action.motion:
@@ -248,23 +267,12 @@ class Simulator:
         serving = greedy_association(scores, self.cap, alive)
 
         # 3. channel, beams, rates
-        H_srv, H_all = self._channels(serving, dist, direction, blocked)
+        H_srv, H_all = self._channels(serving, dist, direction, blocked, noise.fading)
         ud_idx, valid = slot_layout(serving, N, self.cap)
-        H_slots = np.take_along_axis(H_srv[:, None], ud_idx[..., None], axis=-2)  # (B,N,cap,Nr)
+        H_slots = H_srv[self._b_3d, ud_idx]  # (B, N, cap, Nr): row s = UAV n's s-th UD
         p_max = np.where(alive, cfg.channel.p_max_w, 0.0)
-        W = self.beams(H_slots, valid, p_max, act)  # (B, N, Nr, cap)
-        served = serving >= 0
-        srv = np.maximum(serving, 0)
-        W_own = np.take_along_axis(W, srv[:, :, None, None], axis=1)  # (B, K, Nr, cap)
-        rx_own = received_power(H_srv[..., None, :], W_own)[..., 0, :]  # (B, K, cap)
-        rx_other: np.ndarray | float = 0.0
-        if H_all is not None:  # shared spectrum: every other UAV's beams interfere
-            rx_all = np.sum(received_power(H_all, W), axis=-1)  # (B, N, K)
-            rx_other = np.sum(rx_all, axis=1) - np.take_along_axis(rx_all, srv[:, None], 1)[:, 0]
-        slot = np.zeros((B, K), dtype=int)
-        b_i, n_i, s_i = np.nonzero(valid)
-        slot[b_i, ud_idx[b_i, n_i, s_i]] = s_i
-        sinr = np.where(served, downlink_sinr(rx_own, slot, cfg.channel.noise_w, rx_other), 0.0)
+        W = self.beams(H_slots, valid, p_max, act, ud_idx)  # (B, N, Nr, cap)
+        sinr = self._sinr(serving, ud_idx, valid, H_slots, W, H_all)
         rate = shannon_rate_mbps(sinr, cfg.channel.bandwidth_hz)
         sat = np.where(
             serving >= 0,
@@ -274,11 +282,12 @@ class Simulator:
 
         # 4. constraints and reward
         cyl_depth, rect_depth = obstacle_depths(q, st.cylinders, st.rects, h_obs)
-        cyl_depth = np.where(alive[..., None], cyl_depth, 0.0)
-        rect_depth = np.where(alive[..., None], rect_depth, 0.0)
+        flew = ~st.failed  # UAVs that moved this slot (including one that just failed)
+        cyl_depth = np.where(flew[..., None], cyl_depth, 0.0)
+        rect_depth = np.where(flew[..., None], rect_depth, 0.0)
         diff = q[:, :, None, :] - q[:, None, :, :]
         pair_dist = np.linalg.norm(diff, axis=-1)
-        live_pair = alive[:, :, None] & alive[:, None, :] & ~np.eye(N, dtype=bool)
+        live_pair = flew[:, :, None] & flew[:, None, :] & ~np.eye(N, dtype=bool)
         pair_close = live_pair & (pair_dist < kin.d_min)
         v_boundary = overshoot > 0
         v_obstacle = np.any(cyl_depth > 0, axis=-1) | np.any(rect_depth > 0, axis=-1)
@@ -308,8 +317,7 @@ class Simulator:
             "serving": serving,
             "urgency": st.urgency.copy(),
             "blocked_served": np.sum(
-                np.take_along_axis(blocked, np.maximum(serving, 0)[:, None, :], 1)[:, 0]
-                & (serving >= 0),
+                blocked[self._b_col, np.maximum(serving, 0), self._k_row] & (serving >= 0),
                 axis=-1,
             ),
             "violations": {
@@ -324,9 +332,7 @@ class Simulator:
             "reassociations": reassoc,
             "speed": np.linalg.norm(v, axis=-1),
         }
-        switch = np.stack([r.uniform(size=K) for r in self.rngs]) < self.cfg.users.switch_prob
-        redraw = np.stack([draw_urgency(r, self.class_probs, K) for r in self.rngs])
-        urgency = np.where(switch, redraw, st.urgency)
+        urgency = np.where(noise.switch, noise.redraw, st.urgency)
 
         st.t += 1
         st.q, st.v, st.energy, st.failed = q, v, energy, failed
@@ -334,31 +340,81 @@ class Simulator:
         done = st.t >= self.n_slots
         return self.observe(), terms.total, done, info
 
+    def _draw_slot_noise(self) -> SlotNoise:
+        """All random draws of one slot. Scenario b draws from its own stream, in a fixed
+        order that never depends on the actions: fading (standard normals), then K
+        uniforms for the urgency switches, then K uniforms for the redrawn classes."""
+        B, N, K, Nr = self.B, self.N, self.K, self.Nr
+        shape = (N, K, Nr) if self.cfg.channel.spectrum == "shared" else (K, Nr)
+        fading = draw_fading_streams(self.rngs, shape)
+        u = np.empty((B, 2, K))
+        for row, rng in zip(u, self.rngs, strict=True):
+            rng.random(out=row)
+        return SlotNoise(
+            fading=fading,
+            switch=u[:, 0] < self.cfg.users.switch_prob,
+            redraw=urgency_from_uniform(u[:, 1], self.class_probs),
+        )
+
     def _channels(
-        self, serving: np.ndarray, dist: np.ndarray, direction: np.ndarray, blocked: np.ndarray
+        self,
+        serving: np.ndarray,
+        dist: np.ndarray,
+        direction: np.ndarray,
+        blocked: np.ndarray,
+        fading: np.ndarray,
     ) -> tuple[np.ndarray, np.ndarray | None]:
         """Channel rows of each UD's serving link (B, K, N_r) and, with shared spectrum,
         of every link (B, N, K, N_r).
 
         With orthogonal spectrum only the serving link of each UD is ever used, so one
-        CN(0, I) vector is drawn per UD and slot and given to that link: the same law as
-        drawing every link, at 1/N of the cost, and still independent of the actions.
+        CN(0, I) vector is drawn per UD and slot (``fading`` (B, K, N_r)) and given to that
+        link: the same law as drawing every link, at 1/N of the cost, and still
+        independent of the actions. Shared spectrum: ``fading`` is (B, N, K, N_r).
         """
-        N, K, Nr = self.N, self.K, self.Nr
+        srv = np.maximum(serving, 0)  # (B, K); unserved UDs read UAV 0 (never used)
         if self.cfg.channel.spectrum == "shared":
-            fading = np.stack([draw_fading(r, (N, K, Nr)) for r in self.rngs])
             H_all = channel_rows(dist, direction, blocked, fading, self.chan)
-            srv = np.maximum(serving, 0)[:, None, :, None]
-            return np.take_along_axis(H_all, srv, axis=1)[:, 0], H_all
-        fading = np.stack([draw_fading(r, (K, Nr)) for r in self.rngs])
-        srv = np.maximum(serving, 0)[:, None, :]
-        pick = lambda x: np.take_along_axis(x, srv, axis=1)[:, 0]  # noqa: E731
-        d_s = pick(dist)
-        dir_s = np.take_along_axis(direction, srv[..., None], axis=1)[:, 0]
-        return channel_rows(d_s, dir_s, pick(blocked), fading, self.chan), None
+            return H_all[self._b_col, srv, self._k_row], H_all
+        own = (self._b_col, srv, self._k_row)
+        return channel_rows(dist[own], direction[own], blocked[own], fading, self.chan), None
+
+    def _sinr(
+        self,
+        serving: np.ndarray,
+        ud_idx: np.ndarray,
+        valid: np.ndarray,
+        H_slots: np.ndarray,
+        W: np.ndarray,
+        H_all: np.ndarray | None,
+    ) -> np.ndarray:
+        """SINR (B, K) of each UD at its own beam, 0 for unserved UDs.
+
+        serving (B, K); ud_idx, valid (B, N, K_n) from :func:`slot_layout`; H_slots
+        (B, N, K_n, N_r) the rows of each UAV's UDs; W (B, N, N_r, K_n); H_all
+        (B, N, K, N_r) with shared spectrum, else None. The power UD k gets from each
+        beam of its UAV n is row (n, slot of k) of the per-UAV |H_slots W|² (B, N, K_n,
+        K_n): the same numbers as |h_kᴴ W_n|², without gathering a precoder per UD.
+        """
+        srv = np.maximum(serving, 0)
+        slot = np.zeros((self.B, self.K), dtype=int)
+        b_i, n_i, s_i = np.nonzero(valid)
+        slot[b_i, ud_idx[b_i, n_i, s_i]] = s_i
+        rx_own = received_power(H_slots, W)[self._b_col, srv, slot]  # (B, K, cap)
+        rx_other: np.ndarray | float = 0.0
+        if H_all is not None:  # shared spectrum: every other UAV's beams interfere
+            rx_all = np.sum(received_power(H_all, W), axis=-1)  # (B, N, K)
+            rx_other = np.sum(rx_all, axis=1) - rx_all[self._b_col, srv, self._k_row]
+        sinr = downlink_sinr(rx_own, slot, self.cfg.channel.noise_w, rx_other)
+        return np.where(serving >= 0, sinr, 0.0)
 
     def beams(
-        self, H_slots: np.ndarray, valid: np.ndarray, p_max: np.ndarray, act: np.ndarray
+        self,
+        H_slots: np.ndarray,
+        valid: np.ndarray,
+        p_max: np.ndarray,
+        act: np.ndarray,
+        ud_idx: np.ndarray,
     ) -> np.ndarray:
         """Each UAV's precoder (B, N, N_r, K_n) by the configured method (SPEC §5)."""
         bf = self.cfg.beamforming
@@ -367,6 +423,12 @@ class Simulator:
         if bf.method == "free":
             raw = act[:, self.action_layout.beams].reshape(self.B, self.N, self.Nr, self.cap, 2)
             return free_beams(raw[..., 0] + 1j * raw[..., 1], valid, p_max)
+        if bf.method == "zf-sat":
+            target = self.target[np.take_along_axis(self.state.urgency[:, None], ud_idx, axis=-1)]
+            snr_needed = 2.0 ** (target * 1e6 / self.cfg.channel.bandwidth_hz) - 1.0
+            return zf_satisfaction(
+                H_slots, p_max, self.cfg.channel.noise_w, valid, snr_needed, bf.regularization
+            )
         return zf_water_filling(
             H_slots,
             p_max,

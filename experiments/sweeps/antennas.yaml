@@ -1,0 +1,14 @@
+# Fig. 7: mean satisfaction vs the number of antennas N_r = A_x·A_y (K = 30, N = 3).
+figure: fig7
+label: antennas per UAV N_r
+points:
+  - {x: 4, set: {channel.antennas_x: 2, channel.antennas_y: 2}}
+  - {x: 9, set: {channel.antennas_x: 3, channel.antennas_y: 3}}
+  - {x: 16, set: {channel.antennas_x: 4, channel.antennas_y: 4}}
+  - {x: 25, set: {channel.antennas_x: 5, channel.antennas_y: 5}}
+  - {x: 36, set: {channel.antennas_x: 6, channel.antennas_y: 6}}
+schemes: [proposed, pure-ppo, ddpg, equal-bf, fixed, heuristic, proposed-sat]
+seeds: [0, 1, 2]
+presets:
+  smoke: {points: [4, 9], seeds: [0], schemes: [proposed, fixed, heuristic]}
+  quick: {seeds: [0, 1]}

@@ -1,0 +1,10 @@
+# Fig. 5: mean satisfaction vs the number of UAVs N (K = 30).
+figure: fig5
+label: number of UAVs N
+key: scene.n_uavs
+values: [1, 2, 3, 4, 5, 6]
+schemes: [proposed, pure-ppo, ddpg, equal-bf, fixed, heuristic, proposed-sat]
+seeds: [0, 1, 2]
+presets:
+  smoke: {values: [2, 3], seeds: [0], schemes: [proposed, fixed, heuristic]}
+  quick: {values: [1, 2, 3, 4, 6], seeds: [0, 1]}

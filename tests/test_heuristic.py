@@ -1,0 +1,125 @@
+"""The ``heuristic`` scheme: a strong, honest, learning-free baseline (SPEC §8).
+
+If it does not beat ``fixed``, or breaks the constraints, the heuristic is broken and
+"beats heuristic" would mean nothing."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from uavsim.config import Config
+from uavsim.config.loader import build_config, config_to_dict, deep_merge
+from uavsim.physics.energy import energy_optimal_speed
+from uavsim.runner.evaluation import eval_streams, evaluate_controller
+from uavsim.schemes import get_scheme
+from uavsim.schemes.heuristic import HeuristicController, capacity_kmeans
+from uavsim.sim.simulator import Simulator
+
+EPISODES = 4
+
+
+def _configure(name: str, patch: dict | None = None) -> Config:
+    data = config_to_dict(Config())
+    if patch:
+        data = deep_merge(data, patch)
+    return get_scheme(name).configure(build_config(data))
+
+
+def _rollout(cfg: Config, episodes: int) -> dict[str, np.ndarray]:
+    """Run the heuristic, recording violations, finiteness and the speeds of UAVs that
+    are circling their hover point (the controller's orbit phase)."""
+    sim = Simulator(cfg, eval_streams(episodes))
+    ctrl = HeuristicController(cfg)
+    ctrl.reset(sim)
+    obs = sim.reset()
+    viol = {k: 0 for k in ("boundary", "obstacle", "collision")}
+    orbit_speeds: list[np.ndarray] = []
+    finite = True
+    sat = np.zeros(sim.B)
+    for _ in range(sim.n_slots):
+        action = ctrl.act(obs, sim)
+        finite &= bool(np.all(np.isfinite(action)) and np.all(np.abs(action) <= 1.0))
+        orbiting = ctrl.orbiting.copy() & ~sim.state.failed
+        obs, reward, _, info = sim.step(action)
+        finite &= bool(np.all(np.isfinite(obs)) and np.all(np.isfinite(reward)))
+        for k in viol:
+            viol[k] += int(info["violations"][k].sum())
+        orbit_speeds.append(info["speed"][orbiting])
+        sat += info["satisfaction"].mean(-1)
+    return {
+        **viol,
+        "orbit_speed": np.concatenate(orbit_speeds),
+        "finite": finite,
+        "failed": sim.state.failed.sum(),
+        "sat": sat / sim.n_slots,
+    }
+
+
+@pytest.fixture(scope="module")
+def default_rollout() -> dict[str, np.ndarray]:
+    return _rollout(_configure("heuristic"), EPISODES)
+
+
+def test_scheme_is_registered_with_gain_association():
+    scheme = get_scheme("heuristic")
+    assert not scheme.learns
+    cfg = scheme.configure(Config())
+    assert cfg.action.association == "gain"
+    assert cfg.beamforming.method == "zf-wf"
+    assert cfg.action.motion
+
+
+def test_no_violations_and_no_failures(default_rollout):
+    r = default_rollout
+    assert r["finite"]
+    assert r["boundary"] == 0
+    assert r["obstacle"] == 0
+    assert r["collision"] == 0
+    assert r["failed"] == 0  # circling at v* outlasts the 200 s episode
+
+
+def test_circles_at_energy_optimal_speed(default_rollout):
+    speeds = default_rollout["orbit_speed"]
+    assert len(speeds) > 0.6 * EPISODES * 3 * 200  # most UAV-slots are spent circling
+    assert np.mean(speeds) == pytest.approx(energy_optimal_speed(), abs=0.3)
+
+
+def test_beats_fixed():
+    heur_cfg = _configure("heuristic")
+    heur = evaluate_controller(heur_cfg, HeuristicController(heur_cfg), EPISODES).metrics
+    fixed = get_scheme("fixed")
+    fixed_cfg = fixed.configure(Config())
+    base = evaluate_controller(fixed_cfg, fixed.controller(fixed_cfg), EPISODES).metrics
+    assert heur["mean_satisfaction"].mean() > base["mean_satisfaction"].mean() + 0.1
+    # common random numbers: it should win every single episode
+    assert np.all(heur["mean_satisfaction"].values > base["mean_satisfaction"].values)
+
+
+@pytest.mark.parametrize(
+    "patch",
+    [
+        {"scene": {"n_uavs": 1}, "users": {"n_users": 5}},
+        {"obstacles": {"n_cylinders": 0, "n_rectangles": 0}, "users": {"indoor_fraction": 0}},
+        {"obstacles": {"n_rectangles": 8}},
+        {"scene": {"n_uavs": 6}},
+    ],
+    ids=["N1-K5", "no-obstacles", "J8", "N6"],
+)
+def test_odd_configs_run_clean(patch):
+    patch = deep_merge(patch, {"scene": {"duration": 60.0}})
+    r = _rollout(_configure("heuristic", patch), 2)
+    assert r["finite"]
+    assert r["boundary"] == 0
+    assert r["obstacle"] == 0
+    assert r["collision"] == 0
+    assert np.all(r["sat"] > 0)
+
+
+def test_capacity_kmeans_respects_capacity():
+    rng = np.random.default_rng(0)
+    xy = np.concatenate([rng.normal(100, 10, (20, 2)), rng.normal(400, 10, (4, 2))])
+    centres, labels = capacity_kmeans(xy, np.ones(len(xy)), 3, 9, seed=1, iters=10)
+    assert centres.shape == (3, 2)
+    assert np.all(labels >= 0)
+    assert np.bincount(labels, minlength=3).max() <= 9

@@ -1,0 +1,17 @@
+"""The code base stays ruff-clean (lint rules in pyproject.toml)."""
+
+import shutil
+import subprocess
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+@pytest.mark.skipif(
+    shutil.which("ruff") is None, reason="ruff not installed (pip install -e .[dev])"
+)
+def test_ruff_clean() -> None:
+    res = subprocess.run(["ruff", "check", "."], cwd=ROOT, capture_output=True, text=True)
+    assert res.returncode == 0, res.stdout + res.stderr

@@ -1,0 +1,87 @@
+"""Reward terms (SPEC §6) by hand, directly and through the simulator."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from uavsim.config import load_config
+from uavsim.config.models import RewardConfig
+from uavsim.envs import UAVNetworkEnv
+from uavsim.sim.reward import compute_reward
+
+
+def test_compute_reward_hand_case():
+    """Defaults κ0 = 0.5, κ1 = κ2 = κ3 = 0.2, κ4 = 1, κ5 = κ6 = 0.02, unit 10 m:
+    satisfaction mean(1, 0)            = 0.5
+    flat       0.5·1 violating UAV     = 0.5
+    boundary   0.2·(10 m/10)²          = 0.2
+    cylinder   0.2·(20 m/10)²          = 0.8
+    rectangle  0.2·(5 m/10)²           = 0.05
+    collision  1·e^(−1.5/3) (one pair) = 0.60653
+    bonus      0.02·0.5 + 0.02·0.25    = 0.015
+    total = 0.5 − 0.5 − 0.2 − 0.8 − 0.05 − 0.60653 + 0.015 = −1.64153."""
+    pair_dist = np.array([[[0.0, 1.5], [1.5, 0.0]]])
+    pair_close = np.array([[[False, True], [True, False]]])  # both triangles: counted once
+    terms = compute_reward(
+        RewardConfig(),
+        sat=np.array([[1.0, 0.0]]),
+        violating=np.array([[True, False]]),
+        overshoot=np.array([[10.0, 0.0]]),
+        cyl_depth=np.array([[[20.0], [0.0]]]),
+        rect_depth=np.array([[[0.0], [5.0]]]),
+        pair_dist=pair_dist,
+        pair_close=pair_close,
+        d_min=3.0,
+        bonus_cyl=np.array([[[0.5], [0.0]]]),
+        bonus_rect=np.array([[[0.0], [0.25]]]),
+    )
+    assert terms.satisfaction[0] == pytest.approx(0.5)
+    assert terms.flat[0] == pytest.approx(0.5)
+    assert terms.boundary[0] == pytest.approx(0.2)
+    assert terms.cylinder[0] == pytest.approx(0.8)
+    assert terms.rectangle[0] == pytest.approx(0.05)
+    assert terms.collision[0] == pytest.approx(math.exp(-0.5))
+    assert terms.bonus[0] == pytest.approx(0.015)
+    assert terms.total[0] == pytest.approx(-1.64153, abs=1e-5)
+
+
+def _fixed_env(extra: list[str]) -> UAVNetworkEnv:
+    cfg = load_config(
+        overrides=[
+            "action.motion=false",
+            "action.association=gain",
+            "scene.duration=5",
+            "scene.n_uavs=2",
+            *extra,
+        ]
+    )
+    env = UAVNetworkEnv(cfg)
+    env.reset(seed=0)
+    return env
+
+
+def test_uav_inside_cylinder_is_an_obstacle_violation():
+    env = _fixed_env(["obstacles.h_obs=130"])
+    cx, cy, r = env.sim.state.cylinders[0, 0]
+    # UAV 0 at the centre of cylinder 0 at 110 m < h_obs: depth = R. UAV 1 far above all.
+    env.sim.state.q[0] = [[cx, cy, 110.0], [cx, cy, 140.0]]
+    _, _, _, _, info = env.step(np.zeros(env.action_space.shape, dtype=np.float32))
+    assert info["violations"]["obstacle"] == 1
+    assert info["violations"]["collision"] == 0  # 30 m apart
+    assert info["violating_uavs"] == 1
+    assert info["reward_terms"]["cylinder"] == pytest.approx(0.2 * (r / 10.0) ** 2)
+    assert info["reward_terms"]["flat"] == pytest.approx(0.5)
+
+
+def test_close_uavs_are_a_collision_violation():
+    env = _fixed_env([])
+    # Two UAVs 1.5 m apart in open air above every obstacle.
+    env.sim.state.q[0] = [[250.0, 250.0, 140.0], [251.5, 250.0, 140.0]]
+    _, _, _, _, info = env.step(np.zeros(env.action_space.shape, dtype=np.float32))
+    assert info["violations"]["collision"] == 2  # both UAVs violate
+    assert info["violating_uavs"] == 2
+    assert info["reward_terms"]["collision"] == pytest.approx(math.exp(-0.5))  # one pair
+    assert info["reward_terms"]["flat"] == pytest.approx(2 * 0.5)

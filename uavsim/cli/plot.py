@@ -1,0 +1,56 @@
+"""``uavsim plot FIGURE``: draw a paper figure from result files only."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Annotated
+
+import typer
+
+from uavsim.cli.common import user_errors
+
+
+def figure_registry() -> dict:
+    from uavsim.plotting import sweep_figures as sf
+    from uavsim.plotting import training_figures as tf
+
+    return {
+        "fig4a": (lambda root: tf.fig4a(root / "runs"), "satisfaction vs training steps"),
+        "fig4b": (lambda root: tf.fig4b(root / "runs"), "proposed over several seeds"),
+        "fig5": (sf.fig5, "satisfaction vs number of UAVs"),
+        "fig6": (sf.fig6, "satisfaction vs number of UDs"),
+        "fig7": (sf.fig7, "satisfaction vs antennas"),
+        "fig8": (sf.fig8, "satisfaction vs P_max"),
+        "fig9": (sf.fig9, "satisfaction vs obstacle height"),
+        "fig10": (sf.fig10, "satisfaction vs rectangular obstacles"),
+        "fig11": (lambda root: tf.fig11(root / "runs"), "3-D trajectories, proposed vs pure-ppo"),
+    }
+
+
+def plot_command(
+    figure: Annotated[str, typer.Argument(help="fig4a, fig4b, fig5 … fig11, or all.")],
+    preset: Annotated[str, typer.Option("--preset", "-p", help="Which results to draw.")] = "quick",
+    results: Annotated[
+        Path | None, typer.Option(help="Results folder; default results/PRESET.")
+    ] = None,
+    out: Annotated[Path | None, typer.Option(help="Figure folder; default figures/PRESET.")] = None,
+) -> None:
+    """Draw a figure (PNG + PDF) from result files; no training or simulation runs.
+
+    Example: uavsim plot fig4a --preset quick   (reads results/quick, writes figures/quick)
+    """
+    with user_errors():
+        from uavsim.errors import UserError
+        from uavsim.plotting.style import save_figure
+
+        registry = figure_registry()
+        names = list(registry) if figure == "all" else [figure]
+        for name in names:
+            if name not in registry:
+                raise UserError(f"unknown figure {name!r}; known: {', '.join(registry)}, all")
+        root = results or Path("results") / preset
+        dest = out or Path("figures") / preset
+        for name in names:
+            draw, _ = registry[name]
+            paths = save_figure(draw(root), dest / f"{name}.png")
+            typer.echo("wrote " + ", ".join(str(p) for p in paths))

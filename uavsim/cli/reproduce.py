@@ -1,0 +1,114 @@
+"""``uavsim reproduce --preset P``: every run, table and figure of a preset, end to end."""
+
+from __future__ import annotations
+
+import time
+from pathlib import Path
+from typing import Annotated
+
+import typer
+
+from uavsim.cli.common import SetOpt, user_errors
+
+STEPS_PER_CPU_SECOND = 700.0  # measured training throughput of one worker, roughly
+
+
+def estimate_cpu_seconds(specs) -> float:
+    from uavsim.schemes import get_scheme
+
+    total = 0.0
+    for s in specs:
+        t = s.config["training"]
+        slots = t["eval_episodes"] * s.config["scene"]["duration"] / s.config["scene"]["dt"]
+        total += slots / 2000.0 + 2.0
+        if get_scheme(s.scheme).learns:
+            total += t["total_steps"] / STEPS_PER_CPU_SECOND + 3.0
+    return total
+
+
+def reproduce_command(
+    preset: Annotated[str, typer.Option("--preset", "-p", help="smoke, quick or paper.")] = "smoke",
+    workers: Annotated[int, typer.Option(help="Parallel worker processes.")] = 2,
+    results: Annotated[Path | None, typer.Option(help="Default results/PRESET.")] = None,
+    figures: Annotated[Path | None, typer.Option(help="Default figures/PRESET.")] = None,
+    sets: SetOpt = None,
+    dry_run: Annotated[
+        bool, typer.Option(help="Only print the number of runs and CPU time.")
+    ] = False,
+) -> None:
+    """Train and evaluate every scheme of the preset on the default scenario and over every
+    sweep, then write the evaluation table, the sweep CSVs, Figs. 4–11 and claims.md.
+    Finished runs are skipped, so an interrupted call just resumes.
+
+    Example: uavsim reproduce --preset smoke   (a few minutes on 2 cores)
+    """
+    with user_errors():
+        from uavsim.cli.plot import figure_registry
+        from uavsim.plotting.style import save_figure
+        from uavsim.runner.claims import claims_markdown, judge_all
+        from uavsim.runner.reproduce import default_specs, write_table
+        from uavsim.runner.run_folder import atomic_write_text
+        from uavsim.runner.sweep import (
+            load_sweep,
+            sweep_names,
+            sweep_specs,
+            sweep_table,
+            write_sweep_csv,
+        )
+        from uavsim.runner.tasks import is_done, run_all
+
+        if workers < 1:
+            from uavsim.errors import UserError
+
+            raise UserError("--workers must be at least 1")
+        root = results or Path("results") / preset
+        fig_dir = figures or Path("figures") / preset
+        specs = default_specs(preset, root, sets or [])
+        n_default = len(specs)
+        sweeps = {}
+        for name in sweep_names():
+            stem, sw = load_sweep(name)
+            sweeps[stem] = (len(specs), sweep_specs(stem, sw, preset, root, sets or []))
+            specs = specs + sweeps[stem][1]
+        todo = [s for s in specs if not is_done(s)]
+        cpu = estimate_cpu_seconds(todo)
+        typer.echo(
+            f"reproduce {preset}: {len(specs)} runs ({len(specs) - len(todo)} already done), "
+            f"about {cpu / 60:.1f} CPU-minutes left, {workers} worker(s)"
+        )
+        if dry_run:
+            return
+        t0, done = time.perf_counter(), [0]
+        where = {s.run_dir: i for i, s in enumerate(specs)}
+        finished: dict[int, dict] = {}
+
+        def report(spec, summary) -> None:
+            done[0] += 1
+            i = where[spec.run_dir]
+            finished[i] = summary
+            for stem, (start, sw_specs) in sweeps.items():
+                if start <= i < start + len(sw_specs):
+                    local = {
+                        j - start: finished[j]
+                        for j in finished
+                        if start <= j < start + len(sw_specs)
+                    }
+                    write_sweep_csv(
+                        root / "sweeps" / f"{stem}.csv", sweep_table(stem, sw_specs, local)
+                    )
+            typer.echo(
+                f"[{done[0]}/{len(specs)}] {spec.label}: mean satisfaction "
+                f"{summary['mean_satisfaction']:.3f} ({time.perf_counter() - t0:.0f} s)"
+            )
+
+        summaries = run_all(specs, workers, report)
+        table = write_table(summaries[:n_default], specs[:n_default], root)
+        typer.echo(f"wrote {root}/evaluation.csv and evaluation.md")
+        for name, (draw, _) in figure_registry().items():
+            paths = save_figure(draw(root), fig_dir / f"{name}.png")
+            typer.echo("wrote " + ", ".join(str(p) for p in paths))
+        claims = judge_all(root)
+        atomic_write_text(root / "claims.md", claims_markdown(claims, preset))
+        typer.echo(f"wrote {root}/claims.md: " + ", ".join(f"{c.cid} {c.verdict}" for c in claims))
+        best = table.iloc[0]
+        typer.echo(f"best scheme: {best['scheme']} ({best['mean_satisfaction']:.3f})")

@@ -1,0 +1,84 @@
+"""``uavsim sweep NAME``: run a YAML-defined sweep into a tidy CSV."""
+
+from __future__ import annotations
+
+import time
+from pathlib import Path
+from typing import Annotated, Literal
+
+import typer
+
+from uavsim.cli.common import SetOpt, user_errors
+
+
+def run_sweep(
+    name: str,
+    preset: str,
+    results: Path,
+    workers: int,
+    backend: str,
+    ray_address: str | None,
+    sets: list[str],
+    echo=typer.echo,
+) -> Path:
+    from uavsim.runner.sweep import load_sweep, sweep_specs, sweep_table, write_sweep_csv
+    from uavsim.runner.tasks import is_done, run_all, run_all_ray
+
+    stem, sweep = load_sweep(name)
+    specs = sweep_specs(stem, sweep, preset, results, sets)
+    csv = results / "sweeps" / f"{stem}.csv"
+    index = {s.run_dir: i for i, s in enumerate(specs)}
+    summaries: dict[int, dict] = {}
+    n_done = sum(is_done(s) for s in specs)
+    echo(f"sweep {stem} ({sweep.figure}, {preset}): {len(specs)} runs, {n_done} already done")
+    t0 = time.perf_counter()
+
+    def done(spec, summary) -> None:
+        summaries[index[spec.run_dir]] = summary
+        write_sweep_csv(csv, sweep_table(stem, specs, summaries))
+        echo(
+            f"  [{len(summaries)}/{len(specs)}] {spec.label}: "
+            f"{summary['mean_satisfaction']:.3f} ({time.perf_counter() - t0:.0f} s)"
+        )
+
+    if backend == "ray":
+        run_all_ray(specs, ray_address, done)
+    else:
+        run_all(specs, workers, done)
+    echo(f"wrote {csv}")
+    return csv
+
+
+def sweep_command(
+    name: Annotated[
+        str,
+        typer.Argument(
+            help="uav-count, ud-count, antennas, power, "
+            "obstacle-height, rect-count, or a YAML path."
+        ),
+    ],
+    preset: Annotated[str, typer.Option("--preset", "-p", help="smoke, quick or paper.")] = "quick",
+    workers: Annotated[int, typer.Option(help="Local worker processes.")] = 2,
+    backend: Annotated[Literal["local", "ray"], typer.Option(help="local pool or Ray.")] = "local",
+    ray_address: Annotated[str | None, typer.Option(help="Ray cluster, e.g. auto.")] = None,
+    results: Annotated[Path | None, typer.Option(help="Default results/PRESET.")] = None,
+    sets: SetOpt = None,
+) -> None:
+    """Run every point × scheme × seed of a sweep; finished runs are skipped.
+
+    Example: uavsim sweep uav-count --preset smoke && uavsim plot fig5 --preset smoke
+    """
+    with user_errors():
+        from uavsim.errors import UserError
+
+        if workers < 1:
+            raise UserError("--workers must be at least 1")
+        run_sweep(
+            name,
+            preset,
+            results or Path("results") / preset,
+            workers,
+            backend,
+            ray_address,
+            sets or [],
+        )

@@ -1,0 +1,118 @@
+"""``uavsim train`` and ``uavsim evaluate``."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Annotated
+
+import typer
+
+from uavsim.cli.common import ConfigOpt, PresetOpt, SetOpt, resolve_config, user_errors
+from uavsim.cli.progress import training_progress
+
+
+def train_command(
+    scheme: Annotated[str, typer.Option("--scheme", help="proposed, pure-ppo, ddpg, equal-bf, …")],
+    config: ConfigOpt = None,
+    sets: SetOpt = None,
+    preset: PresetOpt = None,
+    steps: Annotated[
+        int | None, typer.Option(help="Total env steps (overrides the preset).")
+    ] = None,
+    seed: Annotated[int | None, typer.Option(help="Training seed.")] = None,
+    out: Annotated[Path | None, typer.Option(help="Run folder; default runs/SCHEME-sSEED.")] = None,
+    resume: Annotated[bool, typer.Option(help="Continue from the last checkpoint.")] = False,
+    tensorboard: Annotated[bool, typer.Option(help="Also log to OUT/tb.")] = False,
+    evaluate: Annotated[bool, typer.Option(help="Evaluate the final policy.")] = True,
+) -> None:
+    """Train a learning scheme; writes a reproducible run folder.
+
+    Example: uavsim train --scheme proposed --preset quick --seed 1 --out runs/proposed-s1
+    """
+    with user_errors():
+        from uavsim.runner.evaluation import evaluate_controller, write_evaluation
+        from uavsim.runner.training import PolicyController, load_model, train
+        from uavsim.schemes import get_scheme
+
+        sch = get_scheme(scheme)
+        extra = [*(sets or [])]
+        if steps is not None:
+            extra.append(f"training.total_steps={steps}")
+        if seed is not None:
+            extra.append(f"seed={seed}")
+        cfg = sch.configure(resolve_config(config, extra, preset))
+        run_dir = out or Path("runs") / f"{sch.name}-s{cfg.seed}"
+        with training_progress(cfg.training.total_steps, f"train {sch.name}") as progress:
+            train(sch, cfg, run_dir, resume=resume, tensorboard=tensorboard, progress=progress)
+        typer.echo(f"trained {sch.name} → {run_dir}")
+        if evaluate:
+            model = load_model(sch.algo, run_dir / "model.zip")
+            res = evaluate_controller(cfg, PolicyController(model), cfg.training.eval_episodes)
+            write_evaluation(res, cfg, run_dir / "eval", sch.name)
+            _print_summary(sch.name, res.summary())
+
+
+def evaluate_command(
+    target: Annotated[
+        str, typer.Argument(help="A run folder, or a scheme that needs no training.")
+    ],
+    episodes: Annotated[int | None, typer.Option(help="Evaluation episodes.")] = None,
+    config: ConfigOpt = None,
+    sets: SetOpt = None,
+    preset: PresetOpt = None,
+    out: Annotated[Path | None, typer.Option(help="Output folder (schemes only).")] = None,
+) -> None:
+    """Evaluate the deterministic policy over seeds disjoint from training.
+
+    Examples: uavsim evaluate runs/proposed-s0 --episodes 20;
+    uavsim evaluate heuristic --preset quick --out runs/heuristic
+    """
+    with user_errors():
+        from uavsim.errors import UserError
+        from uavsim.runner.evaluation import evaluate_controller, write_evaluation
+        from uavsim.runner.run_folder import read_manifest, read_run_config, write_manifest
+        from uavsim.runner.training import PolicyController, load_model
+        from uavsim.schemes import get_scheme
+
+        path = Path(target)
+        if path.is_dir():
+            if config or sets or preset:
+                raise UserError("a run folder carries its own config; drop --config/--set/--preset")
+            manifest = read_manifest(path)
+            sch = get_scheme(manifest["scheme"])
+            cfg = read_run_config(path)
+            if sch.learns:
+                if not (path / "model.zip").is_file():
+                    raise UserError(
+                        f"{path} has no model.zip; finish it with `uavsim train --resume`"
+                    )
+                controller = PolicyController(load_model(sch.algo, path / "model.zip"))
+            else:
+                controller = sch.controller(cfg)
+            out_dir = path / "eval"
+        else:
+            sch = get_scheme(target)
+            if sch.learns:
+                raise UserError(
+                    f"{target!r} must be trained first: uavsim train --scheme {target}, "
+                    "then evaluate its run folder"
+                )
+            cfg = sch.configure(resolve_config(config, sets, preset))
+            run_dir = out or Path("runs") / f"{sch.name}-s{cfg.seed}"
+            write_manifest(run_dir, cfg, sch.name, {"algo": None})
+            controller = sch.controller(cfg)
+            out_dir = run_dir / "eval"
+        n = episodes or cfg.training.eval_episodes
+        res = evaluate_controller(cfg, controller, n)
+        write_evaluation(res, cfg, out_dir, sch.name)
+        _print_summary(sch.name, res.summary())
+        typer.echo(f"wrote {out_dir}/metrics.csv and trajectory.csv")
+
+
+def _print_summary(name: str, s: dict[str, float]) -> None:
+    typer.echo(
+        f"{name}: mean satisfaction {s['mean_satisfaction']:.3f} ± {s['mean_satisfaction_std']:.3f}"
+        f" | served {s['served_fraction']:.2f} | violations b/o/c "
+        f"{s['viol_boundary']:.1f}/{s['viol_obstacle']:.1f}/{s['viol_collision']:.1f}"
+        f" | UAV failures {s['uav_failures']:.2f}"
+    )

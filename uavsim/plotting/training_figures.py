@@ -1,0 +1,188 @@
+"""Fig. 4 (learning curves) and Fig. 11 (trajectories), drawn from run folders only."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import matplotlib.pyplot as plt
+import numpy as np
+import pandas as pd
+from mpl_toolkits.mplot3d.art3d import Poly3DCollection
+
+from uavsim.errors import UserError
+from uavsim.plotting.results import find_runs, read_csv, read_curve, read_layout
+from uavsim.plotting.style import COLUMN_WIDTH_IN, SCHEME_COLORS, URGENCY_COLORS, apply_style
+
+FIG4A_SCHEMES = ("proposed", "pure-ppo", "ddpg")
+
+
+def _smoothed(curve: pd.DataFrame, window: int) -> pd.DataFrame:
+    out = curve[["env_steps"]].copy()
+    out["sat"] = curve["mean_satisfaction"].rolling(window, min_periods=1).mean()
+    return out
+
+
+def _on_grid(curves: list[pd.DataFrame]) -> tuple[np.ndarray, np.ndarray]:
+    """Interpolate smoothed curves of several seeds onto their common step range."""
+    end = min(c["env_steps"].iloc[-1] for c in curves)
+    start = max(c["env_steps"].iloc[0] for c in curves)
+    grid = np.linspace(start, end, 200) if end > start else np.array([end])
+    return grid, np.stack([np.interp(grid, c["env_steps"], c["sat"]) for c in curves])
+
+
+def fig4a(runs_root: Path, window: int = 10) -> plt.Figure:
+    """Mean episode satisfaction vs training steps for proposed, pure-ppo and ddpg:
+    smoothed per seed, mean line and min–max band over seeds."""
+    runs = find_runs(runs_root, FIG4A_SCHEMES)
+    if not runs:
+        raise UserError(f"no proposed/pure-ppo/ddpg runs under {runs_root}; train them first")
+    apply_style()
+    fig, ax = plt.subplots(figsize=(COLUMN_WIDTH_IN, 2.5))
+    for scheme in FIG4A_SCHEMES:
+        curves = [_smoothed(read_curve(r), window) for r in runs if r.scheme == scheme]
+        if not curves:
+            continue
+        grid, ys = _on_grid(curves)
+        color = SCHEME_COLORS.get(scheme)
+        ax.plot(grid / 1e3, ys.mean(0), color=color, label=f"{scheme} ({len(curves)} seeds)")
+        if len(curves) > 1:
+            ax.fill_between(grid / 1e3, ys.min(0), ys.max(0), color=color, alpha=0.2, lw=0)
+    ax.set_xlabel("training steps (×10³)")
+    ax.set_ylabel("mean user satisfaction")
+    ax.grid(alpha=0.3)
+    ax.legend()
+    return fig
+
+
+def fig4b(runs_root: Path, scheme: str = "proposed", window: int = 10) -> plt.Figure:
+    """One smoothed learning curve per training seed of ``scheme``."""
+    runs = [r for r in find_runs(runs_root, (scheme,))]
+    if not runs:
+        raise UserError(f"no {scheme} runs under {runs_root}; train some seeds first")
+    apply_style()
+    fig, ax = plt.subplots(figsize=(COLUMN_WIDTH_IN, 2.5))
+    cmap = plt.get_cmap("viridis")
+    for i, r in enumerate(runs):
+        c = _smoothed(read_curve(r), window)
+        ax.plot(
+            c["env_steps"] / 1e3,
+            c["sat"],
+            color=cmap(i / max(len(runs) - 1, 1)),
+            label=f"seed {r.seed}",
+        )
+    ax.set_xlabel("training steps (×10³)")
+    ax.set_ylabel("mean user satisfaction")
+    ax.set_title(f"{scheme}: training seeds")
+    ax.grid(alpha=0.3)
+    ax.legend(ncol=2)
+    return fig
+
+
+def _box_faces(cx: float, cy: float, w: float, h: float, top: float) -> list[list[tuple]]:
+    x0, x1, y0, y1 = cx - w, cx + w, cy - h, cy + h
+    b = [(x0, y0, 0), (x1, y0, 0), (x1, y1, 0), (x0, y1, 0)]
+    t = [(x, y, top) for x, y, _ in b]
+    sides = [[b[i], b[(i + 1) % 4], t[(i + 1) % 4], t[i]] for i in range(4)]
+    return [t, *sides]
+
+
+def _draw_obstacles_3d(ax, layout: dict) -> None:
+    top = layout["h_obs"]
+    for cx, cy, r in layout["cylinders"]:
+        th = np.linspace(0, 2 * np.pi, 40)
+        zz = np.array([0.0, top])
+        TH, ZZ = np.meshgrid(th, zz)
+        ax.plot_surface(
+            cx + r * np.cos(TH), cy + r * np.sin(TH), ZZ, color="#9a9a9a", alpha=0.35, lw=0
+        )
+    for cx, cy, w, h in layout["rects"]:
+        ax.add_collection3d(
+            Poly3DCollection(
+                _box_faces(cx, cy, w, h, top), fc="#c8b89a", ec="#5a4a30", lw=0.3, alpha=0.35
+            )
+        )
+
+
+def _draw_obstacles_2d(ax, layout: dict) -> None:
+    from matplotlib.patches import Circle, Rectangle
+
+    for cx, cy, r in layout["cylinders"]:
+        ax.add_patch(Circle((cx, cy), r, fc="#b0b0b0", ec="#404040", lw=0.6, alpha=0.7))
+    for cx, cy, w, h in layout["rects"]:
+        ax.add_patch(
+            Rectangle((cx - w, cy - h), 2 * w, 2 * h, fc="#c8b89a", ec="#5a4a30", lw=0.6, alpha=0.7)
+        )
+
+
+def fig11(
+    runs_root: Path, schemes: tuple[str, str] = ("proposed", "pure-ppo"), episode: int = 0
+) -> plt.Figure:
+    """3-D trajectories (top) and top views (bottom) of one evaluation episode for each
+    scheme: obstacles as solids, UDs coloured by urgency (squares indoors), start ○ and
+    end × marks."""
+    runs = {r.scheme: r for r in find_runs(runs_root, schemes)}
+    missing = [s for s in schemes if s not in runs]
+    if missing:
+        raise UserError(
+            f"no evaluated run of {missing} under {runs_root}; train and evaluate first"
+        )
+    apply_style()
+    fig = plt.figure(figsize=(2 * COLUMN_WIDTH_IN, 2 * COLUMN_WIDTH_IN * 0.95))
+    for col, scheme in enumerate(schemes):
+        run = runs[scheme]
+        layout = read_layout(run)
+        traj = read_csv(
+            run.path / "eval" / "trajectory.csv", ["episode", "slot", "uav", "x", "y", "z"]
+        )
+        traj = traj[traj["episode"] == episode]
+        if traj.empty:
+            raise UserError(f"{run.path}/eval/trajectory.csv has no episode {episode}")
+        ud = np.array(layout["ud_xy"])
+        indoor = np.array(layout["ud_obstacle"]) >= 0
+        colors = [URGENCY_COLORS[u % len(URGENCY_COLORS)] for u in layout["urgency"]]
+        ax3 = fig.add_subplot(2, 2, col + 1, projection="3d")
+        _draw_obstacles_3d(ax3, layout)
+        ax3.scatter(ud[:, 0], ud[:, 1], 0, c=colors, s=6, depthshade=False)
+        ax2 = fig.add_subplot(2, 2, col + 3)
+        _draw_obstacles_2d(ax2, layout)
+        ax2.scatter(ud[~indoor, 0], ud[~indoor, 1], c=np.array(colors)[~indoor], s=8, zorder=3)
+        ax2.scatter(
+            ud[indoor, 0],
+            ud[indoor, 1],
+            c=np.array(colors)[indoor],
+            s=12,
+            marker="s",
+            ec="k",
+            lw=0.4,
+            zorder=3,
+        )
+        for n, g in traj.groupby("uav"):
+            g = g.sort_values("slot")
+            color = plt.get_cmap("tab10")(int(n))
+            ax3.plot(g["x"], g["y"], g["z"], color=color, lw=1.0, label=f"UAV {n}")
+            ax3.scatter(
+                g["x"].iloc[0], g["y"].iloc[0], g["z"].iloc[0], color=color, marker="o", s=14
+            )
+            ax3.scatter(
+                g["x"].iloc[-1], g["y"].iloc[-1], g["z"].iloc[-1], color=color, marker="x", s=18
+            )
+            ax2.plot(g["x"], g["y"], color=color, lw=1.0)
+            ax2.scatter(g["x"].iloc[0], g["y"].iloc[0], color=color, marker="o", s=14, zorder=4)
+            ax2.scatter(g["x"].iloc[-1], g["y"].iloc[-1], color=color, marker="x", s=18, zorder=4)
+        xmax, ymax = layout["area"]
+        ax3.set_xlim(0, xmax)
+        ax3.set_ylim(0, ymax)
+        ax3.set_zlim(0, layout["altitude"][1])
+        ax3.set_xlabel("x (m)", labelpad=-6)
+        ax3.set_ylabel("y (m)", labelpad=-6)
+        ax3.set_zlabel("z (m)", labelpad=-6)
+        ax3.tick_params(pad=-3)
+        ax3.set_title(f"{scheme}: 3-D trajectories")
+        ax3.legend(loc="upper left", fontsize=6)
+        ax2.set_xlim(0, xmax)
+        ax2.set_ylim(0, ymax)
+        ax2.set_aspect("equal")
+        ax2.set_xlabel("x (m)")
+        ax2.set_ylabel("y (m)")
+        ax2.set_title(f"{scheme}: top view (○ start, × end)")
+    return fig

@@ -1,0 +1,1 @@
+"""Experiment runner: evaluation, training runs, run folders (above schemes and envs)."""

@@ -1,0 +1,151 @@
+"""Evaluate a controller over M episodes whose seeds are disjoint from every training seed.
+
+Evaluation episode j uses stream ``SeedSequence(EVAL_ENTROPY + j)``; training seeds are
+below 2**32 (config), so the two never meet, and every scheme sees the same UAV starts,
+fading and urgency changes (common random numbers).
+"""
+
+from __future__ import annotations
+
+import json
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from uavsim.config.models import Config
+from uavsim.schemes.base import Controller
+from uavsim.sim.simulator import Simulator
+
+EVAL_ENTROPY = 2**40
+
+
+def eval_streams(n: int, first: int = 0) -> list[np.random.Generator]:
+    return [
+        np.random.Generator(np.random.PCG64(np.random.SeedSequence(EVAL_ENTROPY + first + j)))
+        for j in range(n)
+    ]
+
+
+@dataclass
+class EvalResult:
+    metrics: pd.DataFrame  # one row per episode
+    trajectory: pd.DataFrame  # one row per (episode, slot, UAV) for the recorded episodes
+
+    def summary(self) -> dict[str, float]:
+        num = self.metrics.select_dtypes("number").drop(columns=["episode"], errors="ignore")
+        out = {f"{c}": float(num[c].mean()) for c in num.columns}
+        out["mean_satisfaction_std"] = float(self.metrics["mean_satisfaction"].std(ddof=0))
+        return out
+
+
+def evaluate_controller(
+    cfg: Config,
+    controller: Controller,
+    episodes: int,
+    trajectory_episodes: int = 2,
+    first_episode: int = 0,
+) -> EvalResult:
+    """Run ``episodes`` evaluation episodes at once (one batched simulator)."""
+    sim = Simulator(cfg, eval_streams(episodes, first_episode))
+    controller.reset(sim)
+    obs = sim.reset()
+    B, K, T = sim.B, sim.K, sim.n_slots
+    n_cls = len(sim.lam)
+    sat_sum = np.zeros(B)
+    cls_sum = np.zeros((B, n_cls))
+    cls_cnt = np.zeros((B, n_cls))
+    served = np.zeros(B)
+    blocked = np.zeros(B)
+    ret = np.zeros(B)
+    viol = {k: np.zeros(B) for k in ("boundary", "obstacle", "collision")}
+    reassoc = np.zeros(B)
+    first_fail = np.full(B, np.nan)
+    traj: list[dict] = []
+    n_traj = min(trajectory_episodes, B)
+    for t in range(T):
+        obs, reward, _, info = sim.step(controller.act(obs, sim))
+        sat = info["satisfaction"]
+        sat_sum += sat.sum(-1)
+        onehot = np.eye(n_cls)[info["urgency"]]  # (B, K, C)
+        cls_sum += np.einsum("bk,bkc->bc", sat, onehot)
+        cls_cnt += onehot.sum(1)
+        n_served = (info["serving"] >= 0).sum(-1)
+        served += n_served
+        blocked += info["blocked_served"]
+        ret += reward
+        for k in viol:
+            viol[k] += info["violations"][k]
+        reassoc += info["reassociations"]
+        any_fail = info["failed"].any(-1)
+        first_fail = np.where(np.isnan(first_fail) & any_fail, t + 1, first_fail)
+        st = sim.state
+        for b in range(n_traj):
+            for n in range(sim.N):
+                traj.append(
+                    {
+                        "episode": first_episode + b,
+                        "slot": t + 1,
+                        "uav": n,
+                        "x": st.q[b, n, 0],
+                        "y": st.q[b, n, 1],
+                        "z": st.q[b, n, 2],
+                        "speed": info["speed"][b, n],
+                        "energy_j": info["energy_j"][b, n],
+                        "failed": bool(info["failed"][b, n]),
+                        "served_uds": int((info["serving"][b] == n).sum()),
+                    }
+                )
+    st = sim.state
+    with np.errstate(invalid="ignore", divide="ignore"):
+        per_class = np.where(cls_cnt > 0, cls_sum / np.maximum(cls_cnt, 1), np.nan)
+    rows = {
+        "episode": np.arange(first_episode, first_episode + B),
+        "mean_satisfaction": sat_sum / (K * T),
+        "s_total": sat_sum,
+        "return": ret,
+        **{f"sat_{c.name}": per_class[:, i] for i, c in enumerate(cfg.users.classes)},
+        "served_fraction": served / (K * T),
+        "blocked_fraction": blocked / np.maximum(served, 1),
+        "viol_boundary": viol["boundary"],
+        "viol_obstacle": viol["obstacle"],
+        "viol_collision": viol["collision"],
+        "energy_used_j": (cfg.energy.battery_j - st.energy).sum(-1),
+        "uav_failures": st.failed.sum(-1),
+        "first_failure_slot": first_fail,
+        "reassociations": reassoc,
+    }
+    return EvalResult(pd.DataFrame(rows), pd.DataFrame(traj))
+
+
+def layout_record(cfg: Config) -> dict:
+    """The fixed layout of ``cfg`` as plain lists (for figures drawn from files only)."""
+    lay = Simulator(cfg, eval_streams(1)).fixed_layout
+    if lay is None:
+        return {}
+    return {
+        "cylinders": lay.cylinders.tolist(),
+        "rects": lay.rects.tolist(),
+        "ud_xy": lay.ud_xy.tolist(),
+        "ud_obstacle": lay.ud_obstacle.tolist(),
+        "urgency": lay.urgency.tolist(),
+        "h_obs": cfg.obstacles.h_obs,
+        "area": [cfg.scene.x_max, cfg.scene.y_max],
+        "altitude": [cfg.scene.h_min, cfg.scene.h_max],
+    }
+
+
+def write_evaluation(result: EvalResult, cfg: Config, out_dir: Path, scheme: str) -> Path:
+    """``out_dir``/metrics.csv, trajectory.csv, layout.json and summary.json (atomic)."""
+    from uavsim.runner.run_folder import atomic_write_csv, atomic_write_text
+
+    out_dir.mkdir(parents=True, exist_ok=True)
+    metrics = result.metrics.copy()
+    metrics.insert(0, "scheme", scheme)
+    atomic_write_csv(metrics, out_dir / "metrics.csv")
+    atomic_write_csv(result.trajectory, out_dir / "trajectory.csv")
+    atomic_write_text(out_dir / "layout.json", json.dumps(layout_record(cfg)))
+    summary = {"scheme": scheme, "episodes": len(metrics), **result.summary()}
+    atomic_write_text(out_dir / "summary.json", json.dumps(summary, indent=2, sort_keys=True))
+    return out_dir

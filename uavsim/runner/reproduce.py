@@ -1,0 +1,110 @@
+"""``uavsim reproduce``: every run behind the default-scenario figures and table.
+
+The plan (schemes, seeds per preset) lives in ``experiments/reproduce.yaml``. Runs go to
+``results/PRESET/runs/SCHEME-sSEED``; the table to ``results/PRESET/evaluation.{csv,md}``.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pandas as pd
+import yaml
+from pydantic import BaseModel, ConfigDict, Field, ValidationError
+
+from uavsim.config.loader import EXPERIMENTS, config_to_dict, load_config
+from uavsim.errors import UserError
+from uavsim.runner.run_folder import atomic_write_csv, atomic_write_text
+from uavsim.runner.tasks import RunSpec
+from uavsim.schemes import get_scheme
+
+PLAN_FILE = EXPERIMENTS / "reproduce.yaml"
+TABLE_COLUMNS = [
+    "mean_satisfaction",
+    "sat_low",
+    "sat_medium",
+    "sat_high",
+    "served_fraction",
+    "viol_boundary",
+    "viol_obstacle",
+    "viol_collision",
+    "uav_failures",
+    "first_failure_slot",
+    "energy_used_j",
+]
+
+
+class PresetPlan(BaseModel):
+    model_config = ConfigDict(extra="forbid")
+    seeds: dict[str, list[int]] = Field(min_length=1)
+
+    def seeds_of(self, scheme: str) -> list[int]:
+        return self.seeds.get(scheme, self.seeds.get("default", [0]))
+
+
+class Plan(BaseModel):
+    model_config = ConfigDict(extra="forbid")
+    schemes: list[str] = Field(min_length=1)
+    presets: dict[str, PresetPlan]
+
+
+def load_plan(path: Path = PLAN_FILE) -> Plan:
+    try:
+        plan = Plan.model_validate(yaml.safe_load(path.read_text()))
+    except (yaml.YAMLError, ValidationError) as exc:
+        raise UserError(f"{path}: invalid plan ({str(exc).splitlines()[0]})") from None
+    for s in plan.schemes:
+        get_scheme(s)
+    return plan
+
+
+def default_specs(preset: str, results: Path, sets: list[str] = ()) -> list[RunSpec]:
+    plan = load_plan()
+    if preset not in plan.presets:
+        raise UserError(f"{PLAN_FILE} has no plan for preset {preset!r}")
+    specs = []
+    for name in plan.schemes:
+        scheme = get_scheme(name)
+        for seed in plan.presets[preset].seeds_of(name):
+            cfg = scheme.configure(load_config([], [*sets, f"seed={seed}"], preset=preset))
+            specs.append(RunSpec(name, results / "runs" / f"{name}-s{seed}", config_to_dict(cfg)))
+    return specs
+
+
+def write_table(summaries: list[dict], specs: list[RunSpec], results: Path) -> pd.DataFrame:
+    """Per scheme: mean over seeds of each run's mean over evaluation episodes, and the
+    std over all evaluation episodes of all seeds."""
+    frames = []
+    for spec in specs:
+        m = pd.read_csv(spec.run_dir / "eval" / "metrics.csv")
+        m["seed"] = spec.config.get("seed", 0)
+        frames.append(m)
+    allm = pd.concat(frames, ignore_index=True)
+    g = allm.groupby("scheme", sort=False)
+    table = g[TABLE_COLUMNS].mean()
+    table.insert(1, "std_satisfaction", g["mean_satisfaction"].std(ddof=0))
+    table.insert(0, "episodes", g.size())
+    table.insert(0, "seeds", g["seed"].nunique())
+    table = table.sort_values("mean_satisfaction", ascending=False).reset_index()
+    atomic_write_csv(table, results / "evaluation.csv")
+    atomic_write_text(results / "evaluation.md", table_markdown(table))
+    return table
+
+
+def table_markdown(t: pd.DataFrame) -> str:
+    head = (
+        "| scheme | seeds × episodes | mean satisfaction | low / medium / high | served | "
+        "violations b / o / c per episode | UAV failures | first failure (slot) |\n"
+        "|---|---|---|---|---|---|---|---|\n"
+    )
+    rows = []
+    for r in t.itertuples():
+        ff = "–" if pd.isna(r.first_failure_slot) else f"{r.first_failure_slot:.0f}"
+        rows.append(
+            f"| {r.scheme} | {r.seeds} × {r.episodes // max(r.seeds, 1)} | "
+            f"{r.mean_satisfaction:.3f} ± {r.std_satisfaction:.3f} | "
+            f"{r.sat_low:.2f} / {r.sat_medium:.2f} / {r.sat_high:.2f} | {r.served_fraction:.2f} | "
+            f"{r.viol_boundary:.1f} / {r.viol_obstacle:.1f} / {r.viol_collision:.1f} | "
+            f"{r.uav_failures:.2f} | {ff} |"
+        )
+    return head + "\n".join(rows) + "\n"

@@ -1,0 +1,196 @@
+"""YAML-defined parameter sweeps (Figs. 5–10).
+
+A sweep file in ``experiments/sweeps/NAME.yaml`` names a figure, the swept key and its
+values (or explicit points, each a set of overrides), the schemes and the seeds, and
+per-preset reductions. Each point × scheme × seed is one run folder under
+``results/PRESET/sweeps/NAME/``; the tidy CSV ``results/PRESET/sweeps/NAME.csv`` holds
+one row per finished run and is rewritten atomically after each run, so a killed sweep
+loses nothing and a rerun skips what is done.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any
+
+import pandas as pd
+import yaml
+from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
+
+from uavsim.config.loader import (
+    EXPERIMENTS,
+    ConfigError,
+    config_hash,
+    config_to_dict,
+    load_config,
+)
+from uavsim.errors import UserError
+from uavsim.runner.run_folder import atomic_write_csv
+from uavsim.runner.tasks import RunSpec
+from uavsim.schemes import get_scheme
+
+SWEEPS = EXPERIMENTS / "sweeps"
+FIGURES = ("fig5", "fig6", "fig7", "fig8", "fig9", "fig10")
+METRICS = [
+    "mean_satisfaction",
+    "mean_satisfaction_std",
+    "s_total",
+    "return",
+    "sat_low",
+    "sat_medium",
+    "sat_high",
+    "served_fraction",
+    "blocked_fraction",
+    "viol_boundary",
+    "viol_obstacle",
+    "viol_collision",
+    "energy_used_j",
+    "uav_failures",
+    "first_failure_slot",
+    "reassociations",
+]
+CSV_COLUMNS = ["sweep", "x", "scheme", "seed", *METRICS, "episodes", "config_hash", "run_dir"]
+
+
+class _Strict(BaseModel):
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+
+class Point(_Strict):
+    x: float
+    set: dict[str, Any] = Field(default_factory=dict)
+
+
+class PresetReduction(_Strict):
+    values: list[float] | None = Field(default=None, min_length=1)
+    points: list[float] | None = Field(default=None, min_length=1)  # x values to keep
+    seeds: list[int] | None = Field(default=None, min_length=1)
+    schemes: list[str] | None = Field(default=None, min_length=1)
+
+
+class SweepFile(_Strict):
+    figure: str
+    label: str
+    key: str | None = None
+    values: list[float] | None = Field(default=None, min_length=1)
+    points: list[Point] | None = Field(default=None, min_length=1)
+    schemes: list[str] = Field(min_length=1)
+    seeds: list[int] = Field(min_length=1)
+    set: dict[str, Any] = Field(default_factory=dict)
+    presets: dict[str, PresetReduction] = Field(default_factory=dict)
+
+    @model_validator(mode="after")
+    def _shape(self) -> SweepFile:
+        if self.figure not in FIGURES:
+            raise ValueError(f"figure must be one of {', '.join(FIGURES)}")
+        if (self.key is None) == (self.points is None):
+            raise ValueError("give either key + values or points")
+        if self.key is not None and not self.values:
+            raise ValueError("key needs a non-empty values list")
+        return self
+
+    def resolved_points(self, preset: str) -> list[Point]:
+        red = self.presets.get(preset, PresetReduction())
+        if self.key is not None:
+            values = red.values or self.values or []
+            return [Point(x=v, set={self.key: _num(v)}) for v in values]
+        pts = self.points or []
+        if red.points:
+            keep = set(red.points)
+            pts = [p for p in pts if p.x in keep]
+        return pts
+
+    def resolved(self, preset: str) -> tuple[list[Point], list[str], list[int]]:
+        red = self.presets.get(preset, PresetReduction())
+        return self.resolved_points(preset), red.schemes or self.schemes, red.seeds or self.seeds
+
+
+def _num(v: float) -> int | float:
+    return int(v) if float(v).is_integer() else v
+
+
+def sweep_names() -> list[str]:
+    return sorted(p.stem for p in SWEEPS.glob("*.yaml"))
+
+
+def load_sweep(name_or_path: str) -> tuple[str, SweepFile]:
+    path = Path(name_or_path)
+    if not path.suffix:
+        path = SWEEPS / f"{name_or_path}.yaml"
+    if not path.is_file():
+        raise UserError(f"unknown sweep {name_or_path!r}; known sweeps: {', '.join(sweep_names())}")
+    try:
+        data = yaml.safe_load(path.read_text())
+    except yaml.YAMLError:
+        raise UserError(f"{path}: malformed YAML") from None
+    try:
+        sweep = SweepFile.model_validate(data or {})
+    except ValidationError as exc:
+        err = exc.errors()[0]
+        loc = ".".join(str(p) for p in err["loc"])
+        msg = "unknown key" if err["type"] == "extra_forbidden" else err["msg"]
+        msg = msg.removeprefix("Value error, ")
+        raise UserError(f"{path}: {loc + ': ' if loc else ''}{msg}") from None
+    for s in sweep.schemes:
+        get_scheme(s)
+    for red in sweep.presets.values():
+        for s in red.schemes or []:
+            get_scheme(s)
+    return path.stem, sweep
+
+
+def _overrides(d: dict[str, Any]) -> list[str]:
+    return [
+        f"{k}={yaml.safe_dump(v, default_flow_style=True).strip().removesuffix('...').strip()}"
+        for k, v in d.items()
+    ]
+
+
+def sweep_specs(
+    name: str, sweep: SweepFile, preset: str, results: Path, sets: list[str] = ()
+) -> list[RunSpec]:
+    points, schemes, seeds = sweep.resolved(preset)
+    base_dir = results / "sweeps" / name
+    specs = []
+    for p in points:
+        for scheme_name in schemes:
+            scheme = get_scheme(scheme_name)
+            for seed in seeds:
+                over = [*_overrides(sweep.set), *_overrides(p.set), *sets, f"seed={seed}"]
+                try:
+                    cfg = scheme.configure(load_config([], over, preset=preset))
+                except ConfigError as exc:
+                    raise UserError(f"sweep {name}, point x={p.x:g}: {exc}") from None
+                run_dir = base_dir / scheme_name / f"x{_num(p.x)}-s{seed}"
+                tags = (("sweep", name), ("x", p.x))
+                specs.append(RunSpec(scheme_name, run_dir, config_to_dict(cfg), tags))
+    return specs
+
+
+def sweep_table(name: str, specs: list[RunSpec], summaries: dict[int, dict]) -> pd.DataFrame:
+    """The tidy table of the finished runs among ``specs``."""
+    from uavsim.config.loader import build_config
+
+    rows = []
+    for i, spec in enumerate(specs):
+        if i not in summaries:
+            continue
+        s = summaries[i]
+        tags = dict(spec.tags)
+        rows.append(
+            {
+                "sweep": name,
+                "x": tags["x"],
+                "scheme": spec.scheme,
+                "seed": spec.config.get("seed", 0),
+                **{m: s.get(m) for m in METRICS},
+                "episodes": s.get("episodes"),
+                "config_hash": config_hash(build_config(spec.config)),
+                "run_dir": str(spec.run_dir),
+            }
+        )
+    return pd.DataFrame(rows, columns=CSV_COLUMNS)
+
+
+def write_sweep_csv(path: Path, table: pd.DataFrame) -> None:
+    atomic_write_csv(table.sort_values(["x", "scheme", "seed"]), path)

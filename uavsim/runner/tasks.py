@@ -1,0 +1,157 @@
+"""Run specifications and their execution, locally in a process pool.
+
+A :class:`RunSpec` names one (scheme, resolved config) pair and its run folder.
+:func:`execute` is idempotent: a finished run is skipped, an interrupted training resumes
+from its last checkpoint, a missing evaluation is redone. So a killed batch of runs is
+simply started again.
+"""
+
+from __future__ import annotations
+
+import os
+from collections.abc import Callable, Sequence
+from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
+from dataclasses import dataclass
+from multiprocessing import get_context
+from pathlib import Path
+from typing import Any
+
+THREAD_VARS = ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS")
+
+
+@dataclass(frozen=True)
+class RunSpec:
+    scheme: str
+    run_dir: Path
+    config: dict[str, Any]  # the resolved config, scheme patch already applied
+    tags: tuple[tuple[str, Any], ...] = ()  # e.g. (("sweep", "uav-count"), ("value", 3))
+
+    @property
+    def label(self) -> str:
+        return f"{self.scheme} s{self.config.get('seed', 0)} " + " ".join(
+            f"{k}={v}" for k, v in self.tags if k != "sweep"
+        )
+
+
+def is_done(spec: RunSpec) -> bool:
+    return (spec.run_dir / "eval" / "summary.json").is_file()
+
+
+def execute(spec: RunSpec) -> dict[str, Any]:
+    """Train (if the scheme learns and no model exists) and evaluate one run."""
+    import json
+
+    from uavsim.config.loader import build_config
+    from uavsim.runner.evaluation import evaluate_controller, write_evaluation
+    from uavsim.runner.run_folder import write_manifest
+    from uavsim.runner.training import PolicyController, load_model, train
+    from uavsim.schemes import get_scheme
+
+    summary_path = spec.run_dir / "eval" / "summary.json"
+    if summary_path.is_file():
+        return json.loads(summary_path.read_text())
+    cfg = build_config(spec.config)
+    scheme = get_scheme(spec.scheme)
+    extra = {k: v for k, v in spec.tags}
+    if scheme.learns:
+        train(scheme, cfg, spec.run_dir, resume=True, extra_manifest=extra)
+        controller = PolicyController(load_model(scheme.algo, spec.run_dir / "model.zip"))
+    else:
+        write_manifest(spec.run_dir, cfg, scheme.name, {"algo": None, **extra})
+        controller = scheme.controller(cfg)
+    res = evaluate_controller(cfg, controller, cfg.training.eval_episodes)
+    write_evaluation(res, cfg, spec.run_dir / "eval", scheme.name)
+    return json.loads(summary_path.read_text())
+
+
+def _init_worker() -> None:
+    import torch
+
+    torch.set_num_threads(1)
+
+
+def run_all(
+    specs: Sequence[RunSpec],
+    workers: int = 1,
+    on_done: Callable[[RunSpec, dict[str, Any]], None] | None = None,
+) -> list[dict[str, Any]]:
+    """Execute every spec (finished ones are skipped) with ``workers`` processes; BLAS and
+    torch use one thread per worker so the cores are not oversubscribed."""
+    results: dict[int, dict[str, Any]] = {}
+    todo = [i for i, s in enumerate(specs) if not is_done(s)]
+    for i, s in enumerate(specs):
+        if i not in todo:
+            results[i] = execute(s)
+            if on_done:
+                on_done(s, results[i])
+    if workers <= 1 or len(todo) <= 1:
+        for i in todo:
+            results[i] = execute(specs[i])
+            if on_done:
+                on_done(specs[i], results[i])
+        return [results[i] for i in range(len(specs))]
+    saved = {v: os.environ.get(v) for v in THREAD_VARS}
+    os.environ.update({v: "1" for v in THREAD_VARS})
+    try:
+        with ProcessPoolExecutor(workers, get_context("spawn"), initializer=_init_worker) as pool:
+            pending = {pool.submit(execute, specs[i]): i for i in todo}
+            while pending:
+                finished, _ = wait(pending, return_when=FIRST_COMPLETED)
+                for fut in finished:
+                    i = pending.pop(fut)
+                    results[i] = fut.result()
+                    if on_done:
+                        on_done(specs[i], results[i])
+    finally:
+        for v, old in saved.items():
+            if old is None:
+                os.environ.pop(v, None)
+            else:
+                os.environ[v] = old
+    return [results[i] for i in range(len(specs))]
+
+
+def run_all_ray(
+    specs: Sequence[RunSpec],
+    address: str | None = None,
+    on_done: Callable[[RunSpec, dict[str, Any]], None] | None = None,
+    retries: int = 2,
+) -> list[dict[str, Any]]:
+    """Execute every spec as a Ray task (``retries`` retries on worker failure). With
+    ``address=None`` a local Ray runtime is started; ``"auto"`` joins a running cluster
+    (``ray start --head``). Run folders must be on storage every node sees."""
+    try:
+        import ray
+    except ImportError:
+        from uavsim.errors import UserError
+
+        raise UserError("the ray backend needs Ray: pip install -e '.[ray]'") from None
+    started = not ray.is_initialized()
+    if started:
+        ray.init(
+            address=address,
+            include_dashboard=False,
+            log_to_driver=False,
+            runtime_env={"env_vars": {v: "1" for v in THREAD_VARS}},
+        )
+    try:
+        task = ray.remote(num_cpus=1, max_retries=retries)(execute)
+        results: dict[int, dict[str, Any]] = {}
+        refs = {}
+        for i, s in enumerate(specs):
+            if is_done(s):
+                results[i] = execute(s)
+                if on_done:
+                    on_done(s, results[i])
+            else:
+                refs[task.remote(s)] = i
+        while refs:
+            ready, _ = ray.wait(list(refs), num_returns=1)
+            i = refs.pop(ready[0])
+            results[i] = ray.get(ready[0])
+            if on_done:
+                on_done(specs[i], results[i])
+        return [results[i] for i in range(len(specs))]
+    finally:
+        if started:
+            ray.shutdown()

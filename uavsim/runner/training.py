@@ -1,0 +1,255 @@
+"""Train a learning scheme with stable-baselines3 on the batched env.
+
+Writes a run folder (see :mod:`uavsim.runner.run_folder`): the learning curve (one row
+per training episode of all envs), periodic checkpoints and the final ``model.zip``.
+"""
+
+from __future__ import annotations
+
+import json
+import time
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import pandas as pd
+import torch
+from stable_baselines3 import DDPG, PPO
+from stable_baselines3.common.base_class import BaseAlgorithm
+from stable_baselines3.common.callbacks import BaseCallback
+from stable_baselines3.common.noise import OrnsteinUhlenbeckActionNoise, VectorizedActionNoise
+from stable_baselines3.common.vec_env import VecNormalize
+
+from uavsim.config.models import Config
+from uavsim.envs.vec_env import UAVNetworkVecEnv
+from uavsim.errors import UserError
+from uavsim.runner.run_folder import atomic_write_csv, atomic_write_text, write_manifest
+from uavsim.schemes.base import Scheme
+
+CURVE_COLUMNS = [
+    "env_steps",
+    "episode",
+    "mean_satisfaction",
+    "std_satisfaction",
+    "mean_return",
+    "violations_per_episode",
+    "uav_failures",
+    "wall_time_s",  # timing column: differs between identical runs
+]
+ALGOS: dict[str, type[BaseAlgorithm]] = {"ppo": PPO, "ddpg": DDPG}
+
+
+def build_model(algo: str, cfg: Config, venv: UAVNetworkVecEnv, tensorboard: Path | None):
+    t = cfg.training
+    tb = str(tensorboard) if tensorboard else None
+    if algo == "ppo":
+        p = t.ppo
+        return PPO(
+            "MlpPolicy",
+            venv,
+            learning_rate=p.learning_rate,
+            n_steps=p.n_steps,
+            batch_size=p.batch_size,
+            n_epochs=p.n_epochs,
+            gamma=p.gamma,
+            gae_lambda=p.gae_lambda,
+            clip_range=p.clip_range,
+            target_kl=p.target_kl,
+            ent_coef=p.ent_coef,
+            policy_kwargs={
+                "net_arch": {"pi": list(p.net_arch), "vf": list(p.net_arch)},
+                "log_std_init": p.log_std_init,
+            },
+            seed=cfg.seed,
+            device="cpu",
+            tensorboard_log=tb,
+            verbose=0,
+        )
+    d = t.ddpg
+    n_act = venv.action_space.shape[0]
+    noise = VectorizedActionNoise(
+        OrnsteinUhlenbeckActionNoise(
+            mean=np.zeros(n_act), sigma=d.ou_sigma * np.ones(n_act), theta=d.ou_theta
+        ),
+        venv.num_envs,
+    )
+    grad_steps = max(1, round(d.utd_ratio * d.train_freq * venv.num_envs))
+    return DDPG(
+        "MlpPolicy",
+        venv,
+        learning_rate=d.learning_rate,
+        buffer_size=d.buffer_size,
+        learning_starts=d.learning_starts,
+        batch_size=d.batch_size,
+        tau=d.tau,
+        gamma=d.gamma,
+        train_freq=(d.train_freq, "step"),
+        gradient_steps=grad_steps,
+        action_noise=noise,
+        policy_kwargs={"net_arch": list(d.net_arch)},
+        seed=cfg.seed,
+        device="cpu",
+        tensorboard_log=tb,
+        verbose=0,
+    )
+
+
+class RunLogger(BaseCallback):
+    """Learning-curve rows at every episode end, checkpoints, and a progress bar."""
+
+    def __init__(self, run_dir: Path, cfg: Config, total: int, rows: list[dict], progress):
+        super().__init__()
+        self.run_dir = run_dir
+        self.cfg = cfg
+        self.total = total
+        self.rows = rows
+        self.progress = progress
+        self.every = cfg.training.checkpoint_every
+        self.next_ckpt = 0
+        self.returns: np.ndarray | None = None
+        self.violations: np.ndarray | None = None
+        self.t0 = time.perf_counter()
+        self.wall_offset = rows[-1]["wall_time_s"] if rows else 0.0
+
+    def _on_training_start(self) -> None:
+        n = self.training_env.num_envs
+        self.returns = np.zeros(n)
+        self.violations = np.zeros(n)
+        self.next_ckpt = (self.num_timesteps // self.every + 1) * self.every
+
+    def _on_step(self) -> bool:
+        infos = self.locals["infos"]
+        self.returns += [i["reward"] for i in infos]
+        self.violations += [i["violating_uavs"] for i in infos]
+        if self.locals["dones"][0]:
+            sat = np.array([i["episode_satisfaction"] for i in infos])
+            row = {
+                "env_steps": self.num_timesteps,
+                "episode": (self.rows[-1]["episode"] + 1) if self.rows else 1,
+                "mean_satisfaction": float(sat.mean()),
+                "std_satisfaction": float(sat.std()),
+                "mean_return": float(self.returns.mean()),
+                "violations_per_episode": float(self.violations.mean()),
+                "uav_failures": float(np.mean([i["failed"].sum() for i in infos])),
+                "wall_time_s": round(self.wall_offset + time.perf_counter() - self.t0, 3),
+            }
+            self.rows.append(row)
+            self.returns[:] = 0.0
+            self.violations[:] = 0.0
+            atomic_write_csv(
+                pd.DataFrame(self.rows, columns=CURVE_COLUMNS), self.run_dir / "curve.csv"
+            )
+            if self.num_timesteps >= self.next_ckpt:
+                save_checkpoint(self.model, self.run_dir, self.num_timesteps)
+                self.next_ckpt += self.every
+            self.progress(self.num_timesteps, row["mean_satisfaction"])
+        return True
+
+
+def reward_normalizer(venv: UAVNetworkVecEnv, cfg: Config, algo: str = "ppo") -> VecNormalize:
+    """SB3's running reward scaling (observations are already in [−1, 1]). Without it the
+    value loss of returns of O(100) dominates the clipped gradient and the policy barely
+    moves; it changes the learning signal's scale only, not the task."""
+    gamma = cfg.training.ppo.gamma if algo == "ppo" else cfg.training.ddpg.gamma
+    return VecNormalize(
+        venv, norm_obs=False, norm_reward=cfg.training.normalize_reward, gamma=gamma
+    )
+
+
+def save_checkpoint(model: BaseAlgorithm, run_dir: Path, steps: int) -> None:
+    ckpt = run_dir / "checkpoints"
+    ckpt.mkdir(parents=True, exist_ok=True)
+    path = ckpt / f"step_{steps:09d}.zip"
+    tmp = ckpt / f".tmp_{steps:09d}.zip"
+    model.save(tmp)
+    norm = model.get_vec_normalize_env()
+    if norm is not None:
+        norm.save(str(path.with_suffix(".vecnormalize.pkl")))
+    tmp.replace(path)
+    atomic_write_text(ckpt / "latest.json", json.dumps({"steps": steps, "file": path.name}))
+
+
+def latest_checkpoint(run_dir: Path) -> tuple[Path, int] | None:
+    meta = run_dir / "checkpoints" / "latest.json"
+    if not meta.is_file():
+        return None
+    try:
+        info = json.loads(meta.read_text())
+        path = run_dir / "checkpoints" / info["file"]
+    except (json.JSONDecodeError, KeyError):
+        raise UserError(f"{meta} is corrupted; delete the run folder and train again") from None
+    if not path.is_file():
+        raise UserError(f"checkpoint {path} is missing; delete the run folder and train again")
+    return path, int(info["steps"])
+
+
+def load_model(algo: str, path: Path, venv: UAVNetworkVecEnv | None = None) -> BaseAlgorithm:
+    try:
+        return ALGOS[algo].load(path, env=venv, device="cpu")
+    except Exception as exc:  # corrupt zips raise many different errors inside SB3/torch
+        raise UserError(f"cannot load model {path} ({type(exc).__name__}); retrain it") from None
+
+
+def train(
+    scheme: Scheme,
+    cfg: Config,
+    run_dir: Path,
+    *,
+    resume: bool = False,
+    tensorboard: bool = False,
+    progress=None,
+    extra_manifest: dict[str, Any] | None = None,
+) -> Path:
+    """Train ``scheme`` on ``cfg`` (already patched by the scheme) into ``run_dir``."""
+    if not scheme.learns:
+        raise UserError(
+            f"scheme {scheme.name!r} does not learn; run `uavsim evaluate {scheme.name}`"
+        )
+    run_dir = Path(run_dir)
+    total = cfg.training.total_steps
+    if (run_dir / "model.zip").exists() and not resume:
+        raise UserError(f"{run_dir} already holds a trained model; use --resume or another --out")
+    if run_dir.exists() and any(run_dir.iterdir()) and not resume:
+        raise UserError(f"{run_dir} is not empty; use --resume to continue it or another --out")
+    torch.set_num_threads(1)
+    base = UAVNetworkVecEnv(cfg, n_envs=cfg.training.n_envs, seed=cfg.seed)
+    rows: list[dict] = []
+    found = latest_checkpoint(run_dir) if resume else None
+    if found:
+        path, steps = found
+        venv = VecNormalize.load(str(path.with_suffix(".vecnormalize.pkl")), base)
+        model = load_model(scheme.algo, path, venv)
+        model.num_timesteps = steps
+        curve = run_dir / "curve.csv"
+        if curve.is_file():
+            rows = [r for r in pd.read_csv(curve).to_dict("records") if r["env_steps"] <= steps]
+    else:
+        if resume and (run_dir / "model.zip").exists():
+            return run_dir  # already finished
+        run_dir.mkdir(parents=True, exist_ok=True)
+        write_manifest(run_dir, cfg, scheme.name, {"algo": scheme.algo, **(extra_manifest or {})})
+        tb = run_dir / "tb" if tensorboard else None
+        venv = reward_normalizer(base, cfg, scheme.algo)
+        model = build_model(scheme.algo, cfg, venv, tb)
+    logger = RunLogger(run_dir, cfg, total, rows, progress or (lambda steps, sat: None))
+    remaining = max(0, total - model.num_timesteps)
+    if remaining:
+        model.learn(remaining, callback=logger, reset_num_timesteps=not found, tb_log_name="tb")
+    tmp = run_dir / ".model.tmp.zip"
+    model.save(tmp)
+    tmp.replace(run_dir / "model.zip")
+    return run_dir
+
+
+class PolicyController:
+    """A trained SB3 policy as a :class:`~uavsim.schemes.base.Controller` (deterministic)."""
+
+    def __init__(self, model: BaseAlgorithm):
+        self.model = model
+
+    def reset(self, sim) -> None:
+        pass
+
+    def act(self, obs: np.ndarray, sim) -> np.ndarray:
+        action, _ = self.model.predict(obs, deterministic=True)
+        return action

@@ -1,0 +1,67 @@
+"""Schemes: how actions are chosen. A scheme is a config patch (what the env simulates,
+e.g. the beamformer) plus either a learner (PPO/DDPG, trained by ``uavsim train``) or a
+controller that needs no training. Register new schemes with :func:`register`."""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Mapping
+from dataclasses import dataclass, field
+from typing import Any, Literal, Protocol
+
+import numpy as np
+
+from uavsim.config.loader import build_config, config_to_dict, deep_merge
+from uavsim.config.models import Config
+from uavsim.errors import UserError
+from uavsim.sim.simulator import Simulator
+
+
+class Controller(Protocol):
+    """Chooses the actions of every scenario of a simulator, slot by slot."""
+
+    def reset(self, sim: Simulator) -> None: ...
+
+    def act(self, obs: np.ndarray, sim: Simulator) -> np.ndarray:
+        """obs (B, obs_size) → actions (B, action_size) in [−1, 1]."""
+        ...
+
+
+@dataclass(frozen=True)
+class Scheme:
+    name: str
+    summary: str
+    patch: Mapping[str, Any] = field(default_factory=dict)  # merged over the user's config
+    algo: Literal["ppo", "ddpg"] | None = None  # learner; None = no training
+    controller: Callable[[Config], Controller] | None = None  # for schemes without a learner
+
+    @property
+    def learns(self) -> bool:
+        return self.algo is not None
+
+    def configure(self, cfg: Config) -> Config:
+        """The user's config with this scheme's patch applied (validated again)."""
+        return build_config(deep_merge(config_to_dict(cfg), self.patch))
+
+
+_REGISTRY: dict[str, Scheme] = {}
+
+
+def register(scheme: Scheme) -> Scheme:
+    if scheme.name in _REGISTRY:
+        raise ValueError(f"scheme {scheme.name!r} is registered twice")
+    if (scheme.algo is None) == (scheme.controller is None):
+        raise ValueError(f"scheme {scheme.name!r} needs exactly one of algo and controller")
+    _REGISTRY[scheme.name] = scheme
+    return scheme
+
+
+def get_scheme(name: str) -> Scheme:
+    try:
+        return _REGISTRY[name]
+    except KeyError:
+        known = ", ".join(sorted(_REGISTRY))
+        raise UserError(f"unknown scheme {name!r}; known schemes: {known}") from None
+
+
+def scheme_names() -> list[str]:
+    return list(_REGISTRY)

@@ -1,0 +1,85 @@
+"""The paper's schemes (SPEC §8): proposed, pure-ppo, ddpg, equal-bf, fixed, and a
+uniformly random controller used for calibration."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from uavsim.config.models import Config
+from uavsim.schemes.base import Scheme, register
+from uavsim.sim.simulator import Simulator
+
+register(
+    Scheme(
+        "proposed",
+        "PPO steers the UAVs and adjusts the association; ZF beams with water-filling.",
+        algo="ppo",
+    )
+)
+register(
+    Scheme(
+        "pure-ppo",
+        "PPO also outputs the beamforming matrices (no ZF, no water-filling).",
+        patch={"beamforming": {"method": "free"}},
+        algo="ppo",
+    )
+)
+register(
+    Scheme(
+        "ddpg",
+        "DDPG in place of PPO, same action and ZF water-filling.",
+        algo="ddpg",
+    )
+)
+register(
+    Scheme(
+        "equal-bf",
+        "PPO trained with equal beamforming (no CSI) instead of ZF water-filling.",
+        patch={"beamforming": {"method": "equal"}},
+        algo="ppo",
+    )
+)
+
+
+class NullController:
+    """Sends empty actions: everything the scheme does lives in its config patch."""
+
+    def __init__(self, cfg: Config):
+        self.cfg = cfg
+
+    def reset(self, sim: Simulator) -> None:
+        pass
+
+    def act(self, obs: np.ndarray, sim: Simulator) -> np.ndarray:
+        return np.zeros((sim.B, sim.action_layout.size))
+
+
+class RandomController:
+    """Uniform actions in [−1, 1] from its own seeded generator."""
+
+    def __init__(self, cfg: Config, seed: int = 12345):
+        self.seed = seed
+        self.rng = np.random.default_rng(seed)
+
+    def reset(self, sim: Simulator) -> None:
+        self.rng = np.random.default_rng(self.seed)
+
+    def act(self, obs: np.ndarray, sim: Simulator) -> np.ndarray:
+        return self.rng.uniform(-1.0, 1.0, (sim.B, sim.action_layout.size))
+
+
+register(
+    Scheme(
+        "fixed",
+        "UAVs hover at their starts; association by channel gain; ZF water-filling.",
+        patch={"action": {"motion": False, "association": "gain"}},
+        controller=NullController,
+    )
+)
+register(
+    Scheme(
+        "random",
+        "Uniformly random accelerations and association adjustments (calibration only).",
+        controller=RandomController,
+    )
+)

@@ -1,0 +1,604 @@
+"""The ``heuristic`` scheme (SPEC §8): a strong, learning-free baseline.
+
+Plan once per episode, at :meth:`HeuristicController.reset`, from what a planner knows
+(the layout, the UAV starts, the current urgency classes; never the fading):
+
+1. **Clusters.** Capacity-constrained, urgency-weighted k-means of the UDs into N
+   clusters (capacity K_n): k-means++ initialisation, then alternating a
+   capacity-respecting assignment (:func:`scipy.optimize.linear_sum_assignment` on
+   the centres replicated K_n times) with centre updates weighted by each UD's target
+   rate.
+2. **Hover points.** Each cluster's UAV gets a grid of candidate orbit centres around
+   the cluster centre at a few altitudes; candidates whose circling orbit would enter
+   an obstacle volume or leave the area are rejected. Candidates are scored by the
+   *modelled* mean satisfaction of all UDs over the orbit, with the simulator's own
+   association rule (greedy by large-scale gain, blockage included) and a ZF
+   water-filling SNR model (g_k = G_k (N_r − |C| + 1), the i.i.d. ZF gain), by
+   coordinate ascent over the UAVs (each UAV's candidates scored with the others fixed).
+3. **Clusters → UAVs** by :func:`~scipy.optimize.linear_sum_assignment` on the
+   distances from the UAV starts, so each UAV flies to a nearby hover point.
+
+Fly, slot by slot, with a velocity-command controller a = (v_des − v)/δt (the
+simulator projects a onto ‖a‖ ≤ a_max): a Lyapunov guidance vector field that leads
+each UAV onto a circle of radius R around its hover point and then keeps it there,
+at the energy-optimal speed on the orbit (circling at ≈ 9.7 m/s outlasts the episode
+where hovering dies at 145 s) and, in transit, at the fastest speed up to the
+max-range speed that the battery can still afford until the end of the episode. A UAV
+whose low-altitude path would cross an (inflated) obstacle footprint climbs above
+H_obs first; a short-range repulsion keeps UAVs apart, and commands are limited near
+the box faces.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, replace
+from typing import NamedTuple
+
+import numpy as np
+from scipy.cluster.vq import kmeans2
+from scipy.optimize import linear_sum_assignment
+
+from uavsim.config.models import Config
+from uavsim.physics.association import greedy_association, slot_layout
+from uavsim.physics.beamforming import water_filling_exact, zf_water_filling
+from uavsim.physics.channel import (
+    channel_rows,
+    draw_fading,
+    large_scale_gain_db,
+    link_geometry,
+)
+from uavsim.physics.energy import PropulsionParams, energy_optimal_speed, propulsion_power
+from uavsim.physics.geometry import cylinder_signed_distance, los_blocked, rect_signed_distance
+from uavsim.physics.rates import received_power
+from uavsim.physics.satisfaction import satisfaction
+from uavsim.schemes.base import Scheme, register
+from uavsim.sim.simulator import Simulator
+
+
+@dataclass(frozen=True)
+class HeuristicParams:
+    """Tuning of the heuristic (metres, seconds, m/s unless stated)."""
+
+    seed: int = 2018  # k-means++ initialisation
+    kmeans_iters: int = 10
+    orbit_radius: float = 20.0  # guidance radius R, raised to ≥ 1.05 v*²/a_max (19.9 m)
+    grid_half: float = 80.0  # candidate orbit centres within ±grid_half of the cluster centre
+    grid_step: float = 10.0
+    n_orbit_samples: int = 6  # orbit points averaged when scoring a candidate
+    ascent_sweeps: int = 2  # coordinate-ascent sweeps over the UAVs
+    mc_top: int = 40  # candidates re-scored by Monte Carlo (0: i.i.d. model only)
+    mc_samples: int = 4  # fading draws per orbit point in the Monte-Carlo score
+    restarts: int = 1  # k-means seeds tried; the plan with the best modelled score wins
+    obstacle_margin: float = 12.0  # orbit clearance from footprints below H_obs + alt_margin
+    boundary_margin: float = 10.0  # orbit clearance from the area edges
+    alt_margin: float = 4.0  # altitudes this far above H_obs count as "above the obstacles"
+    cruise_clearance: float = 10.0  # transit altitude above H_obs when the path is blocked
+    uav_separation: float = 10.0  # extra horizontal gap between two orbits at similar height
+    lookahead: float = 1.0  # slots ahead at which the guidance field is evaluated
+    arrive_tol: float = 8.0  # |r − R| below this latches the orbit phase
+    transit_decel: float = 2.0  # m/s² used to slow down towards the orbit
+    kz: float = 0.5  # altitude-hold gain, 1/s
+    vz_max: float = 6.0  # vertical speed limit of the altitude hold
+    repulse_range: float = 15.0  # UAV–UAV repulsion starts below this distance
+    energy_reserve_j: float = 150.0  # kept back when choosing the transit speed
+
+
+# ----------------------------------------------------------------------------- planning
+def expected_class_weights(
+    urgency: np.ndarray, class_probs: np.ndarray, switch_prob: float, n_slots: int
+) -> np.ndarray:
+    """Episode-averaged probability of each UD's urgency class, (K,) int → (K, C).
+
+    A UD keeps its class with probability (1 − p) per slot, else redraws from the class
+    distribution π, so P(class at t) = (1−p)^t δ_current + (1 − (1−p)^t) π.
+    """
+    keep = float(np.mean((1.0 - switch_prob) ** np.arange(n_slots)))
+    onehot = np.eye(len(class_probs))[urgency]
+    return keep * onehot + (1.0 - keep) * class_probs[None, :]
+
+
+def capacity_kmeans(
+    xy: np.ndarray, weight: np.ndarray, n_clusters: int, capacity: int, seed: int, iters: int
+) -> tuple[np.ndarray, np.ndarray]:
+    """Capacity-constrained, weighted k-means.
+
+    xy (K, 2) m, weight (K,) > 0. Returns (centres (n_clusters, 2) m, labels (K,) int,
+    −1 for UDs left out when K > n_clusters·capacity). With fewer UDs than clusters,
+    the spare centres are spread on a ring around the UDs' centroid.
+    """
+    K = len(xy)
+    if K < n_clusters:
+        centroid = xy.mean(axis=0)
+        ang = 2 * np.pi * np.arange(n_clusters - K) / max(n_clusters - K, 1)
+        spare = centroid + 60.0 * np.stack([np.cos(ang), np.sin(ang)], -1)
+        return np.concatenate([xy, spare]), np.arange(K)
+    centres, _ = kmeans2(xy, n_clusters, minit="++", rng=np.random.default_rng(seed))
+    labels = -np.ones(K, dtype=int)
+    for _ in range(iters):
+        cost = np.sum((xy[:, None, :] - centres[None]) ** 2, axis=-1)  # (K, n_clusters)
+        rows, cols = linear_sum_assignment(np.repeat(cost, capacity, axis=1))
+        new = -np.ones(K, dtype=int)
+        new[rows] = cols // capacity
+        for c in range(n_clusters):
+            m = new == c
+            if np.any(m):
+                centres[c] = np.average(xy[m], axis=0, weights=weight[m])
+        if np.array_equal(new, labels):
+            break
+        labels = new
+    return centres, labels
+
+
+def orbit_is_clear(
+    centres: np.ndarray,
+    radius: float,
+    margin: float,
+    cylinders: np.ndarray,
+    rects: np.ndarray,
+) -> np.ndarray:
+    """Whether discs of ``radius + margin`` around centres (P, 2) m miss every footprint
+    (cylinders (I, 3), rects (J, 4)). Returns (P,) bool."""
+    clear = np.ones(len(centres), dtype=bool)
+    need = radius + margin
+    if len(cylinders):
+        clear &= np.all(cylinder_signed_distance(centres, cylinders) > need, axis=-1)
+    if len(rects):
+        clear &= np.all(rect_signed_distance(centres, rects) > need, axis=-1)
+    return clear
+
+
+class Links(NamedTuple):
+    """Large-scale UAV→UD link geometry; leading axes (..., N) or (...) for one UAV."""
+
+    dist: np.ndarray  # (..., K) m
+    direction: np.ndarray  # (..., K, 3) unit vectors UAV → UD
+    blocked: np.ndarray  # (..., K) bool
+    gain_db: np.ndarray  # (..., K) path loss and blockage, no fading
+
+
+class LinkModel:
+    """Modelled mean satisfaction of one scenario's UDs for given UAV positions, with the
+    simulator's association rule (greedy by large-scale gain, blockage included) and the
+    episode-averaged urgency classes. Two rate models:
+
+    * :meth:`iid_satisfaction`: fading-free, ZF gain g_k = G_k (N_r − |C| + 1) (its mean
+      under i.i.d. Rayleigh fading), sum-rate water-filling. Cheap, but blind to the
+      correlation of nearby UDs' line-of-sight steering vectors, so optimistic.
+    * :meth:`mc_satisfaction`: the simulator's own channel model (Rician rows with UPA
+      steering and blockage) with ``samples`` fading draws from the model's *own*
+      generator (never the simulator's), ZF water-filling beams, SINR and satisfaction.
+    """
+
+    def __init__(self, sim: Simulator, b: int, seed: int = 0):
+        st, cfg = sim.state, sim.cfg
+        assert st is not None
+        self.sim, self.cfg = sim, cfg
+        self.ud = st.ud[b]
+        self.cylinders, self.rects = st.cylinders[b], st.rects[b]
+        self.h_obs = cfg.obstacles.h_obs
+        self.w = expected_class_weights(
+            st.urgency[b], sim.class_probs, cfg.users.switch_prob, sim.n_slots
+        )  # (K, C)
+        self.seed = seed
+
+    def links(self, pos: np.ndarray) -> Links:
+        """pos (..., 3) m of single UAVs → their links to every UD, shapes (..., K)."""
+        flat = pos.reshape(-1, 1, 3)
+        dist, direction = link_geometry(flat, self.ud)
+        blocked = los_blocked(flat, self.ud, self.cylinders, self.rects, self.h_obs)
+        gain_db = large_scale_gain_db(dist, blocked, self.sim.chan)
+        lead = pos.shape[:-1]
+        return Links(
+            dist.reshape(*lead, -1),
+            direction.reshape(*lead, -1, 3),
+            blocked.reshape(*lead, -1),
+            gain_db.reshape(*lead, -1),
+        )
+
+    def _expected_sat(self, rate: np.ndarray) -> np.ndarray:
+        """rate (..., K) Mbit/s → satisfaction (..., K) averaged over each UD's classes."""
+        sim = self.sim
+        f = satisfaction(rate[..., None], sim.lam, sim.target, self.cfg.users.shaping_c)
+        return np.sum(f * self.w, axis=-1)
+
+    def iid_satisfaction(self, links: Links) -> np.ndarray:
+        """Links of all N UAVs, (..., N, K) → modelled mean satisfaction (...)."""
+        sim, ch = self.sim, self.cfg.channel
+        serving = greedy_association(links.gain_db, sim.cap)  # (..., K)
+        member = serving[..., None, :] == np.arange(sim.N)[:, None]  # (..., N, K)
+        load = member.sum(-1, keepdims=True)
+        zf_gain = 10 ** (links.gain_db / 10) * np.maximum(sim.Nr - load + 1, 1)
+        n_over_g = np.where(member, ch.noise_w / zf_gain, np.inf)
+        p = water_filling_exact(n_over_g, ch.p_max_w)
+        snr = np.sum(np.where(member, p / n_over_g, 0.0), axis=-2)  # (..., K)
+        rate = ch.bandwidth_hz * np.log2(1.0 + snr) / 1e6
+        return (self._expected_sat(rate) * (serving >= 0)).mean(-1)
+
+    def mc_satisfaction(self, links: Links, samples: int, chunk: int = 512) -> np.ndarray:
+        """Links (..., N, K) → Monte-Carlo mean satisfaction (...) over ``samples`` draws."""
+        lead = links.dist.shape[:-2]
+        flat = Links(*(x.reshape(-1, *x.shape[len(lead) :]) for x in links))
+        out = [
+            self._mc(Links(*(x[i : i + chunk] for x in flat)), samples)
+            for i in range(0, len(flat.dist), chunk)
+        ]
+        return np.concatenate(out).reshape(lead)
+
+    def _mc(self, links: Links, samples: int) -> np.ndarray:
+        """Links (X, N, K) → (X,)."""
+        sim, ch, bf = self.sim, self.cfg.channel, self.cfg.beamforming
+        serving = greedy_association(links.gain_db, sim.cap)  # (X, K)
+        idx, valid = slot_layout(serving, sim.N, sim.cap)  # (X, N, cap)
+        d = np.take_along_axis(links.dist, idx, -1)
+        u = np.take_along_axis(links.direction, idx[..., None], -2)
+        bl = np.take_along_axis(links.blocked, idx, -1)
+        # the same draws for every configuration (common random numbers): candidates
+        # are compared on equal fading, so ranking noise stays small
+        rng = np.random.default_rng(self.seed)
+        fading = draw_fading(rng, (samples, 1, *idx.shape[1:], sim.Nr))
+        H = channel_rows(d, u, bl, fading, sim.chan)  # (S, X, N, cap, N_r)
+        W = zf_water_filling(
+            H, ch.p_max_w, ch.noise_w, valid, "exact", bf.tolerance, bf.regularization
+        )
+        rx = received_power(H, W)  # (S, X, N, cap, cap)
+        sig = np.diagonal(rx, axis1=-2, axis2=-1)
+        sinr = sig / (np.maximum(rx.sum(-1) - sig, 0.0) + ch.noise_w)
+        rate = ch.bandwidth_hz * np.log2(1.0 + sinr) / 1e6
+        f = satisfaction(rate[..., None], sim.lam, sim.target, self.cfg.users.shaping_c)
+        s = np.sum(f * self.w[idx], axis=-1) * valid  # (S, X, N, cap)
+        return s.sum((-1, -2)).mean(0) / sim.K
+
+
+def orbit_points(centres: np.ndarray, radius: float, n: int) -> np.ndarray:
+    """(..., 3) orbit centres → (n, ..., 3) points on the horizontal circles, same phase."""
+    ang = 2 * np.pi * np.arange(n) / n
+    off = np.stack([np.cos(ang), np.sin(ang), np.zeros(n)], -1) * radius  # (n, 3)
+    return centres[None] + off.reshape(n, *([1] * (centres.ndim - 1)), 3)
+
+
+def candidate_altitudes(cfg: Config, p: HeuristicParams) -> np.ndarray:
+    """A few orbit altitudes (m): low, below H_obs, just above it, and high."""
+    s, h = cfg.scene, cfg.obstacles.h_obs
+    lo, hi = s.h_min + 3.0, s.h_max - 3.0
+    alts = [lo, 0.5 * (lo + h), h + p.alt_margin + 1.0, 0.5 * (h + hi)]
+    return np.unique(np.clip(alts, lo, hi))
+
+
+def candidate_grid(
+    centre: np.ndarray, cfg: Config, p: HeuristicParams, cylinders: np.ndarray, rects: np.ndarray
+) -> np.ndarray:
+    """Feasible orbit centres (P, 3) m around a cluster centre (2,) m: the orbit stays
+    inside the area and, below H_obs + alt_margin, clear of every footprint."""
+    s, R = cfg.scene, p.orbit_radius
+    off = np.arange(-p.grid_half, p.grid_half + 1e-9, p.grid_step)
+    gx, gy = np.meshgrid(centre[0] + off, centre[1] + off, indexing="ij")
+    xy = np.stack([gx.ravel(), gy.ravel()], -1)
+    edge = R + p.boundary_margin
+    inside = np.all((xy >= edge) & (xy <= np.array([s.x_max, s.y_max]) - edge), axis=-1)
+    if not np.any(inside):  # tiny area: fall back to the middle
+        xy = np.array([[0.5 * s.x_max, 0.5 * s.y_max]])
+        inside = np.ones(1, dtype=bool)
+    xy = xy[inside]
+    clear = orbit_is_clear(xy, R, p.obstacle_margin, cylinders, rects)
+    out = []
+    for z in candidate_altitudes(cfg, p):
+        ok = clear if z <= cfg.obstacles.h_obs + p.alt_margin else np.ones(len(xy), bool)
+        out.append(np.concatenate([xy[ok], np.full((ok.sum(), 1), z)], -1))
+    cand = np.concatenate(out)
+    if len(cand) == 0:  # every low orbit blocked and no high altitude: go as high as allowed
+        cand = np.concatenate([xy, np.full((len(xy), 1), s.h_max - 3.0)], -1)
+    return cand
+
+
+def separated(cand: np.ndarray, others: np.ndarray, p: HeuristicParams) -> np.ndarray:
+    """Candidates (P, 3) whose orbit keeps clear of the other UAVs' orbits (M, 3)."""
+    if len(others) == 0:
+        return np.ones(len(cand), dtype=bool)
+    dxy = np.linalg.norm(cand[:, None, :2] - others[None, :, :2], axis=-1)
+    dz = np.abs(cand[:, None, 2] - others[None, :, 2])
+    return np.all((dxy >= 2 * p.orbit_radius + p.uav_separation) | (dz >= 6.0), axis=-1)
+
+
+def plan_hover_points(sim: Simulator, b: int, p: HeuristicParams) -> np.ndarray:
+    """Orbit centres (N, 3) m for scenario b, in cluster order (not yet matched to UAVs):
+    the best, by modelled satisfaction, of ``restarts`` k-means seeds each refined by
+    :func:`ascend`."""
+    st = sim.state
+    assert st is not None
+    model = LinkModel(sim, b, p.seed)
+    rate_weight = model.w @ sim.target  # expected target rate, Mbit/s
+    best, best_score = np.empty((0, 3)), -np.inf
+    for seed in range(p.seed, p.seed + max(p.restarts, 1)):
+        centres, _ = capacity_kmeans(st.ud[b], rate_weight, sim.N, sim.cap, seed, p.kmeans_iters)
+        hover, score = ascend(sim, b, model, centres, p)
+        if score > best_score:
+            best, best_score = hover, score
+    return best
+
+
+def ascend(
+    sim: Simulator, b: int, model: LinkModel, centres: np.ndarray, p: HeuristicParams
+) -> tuple[np.ndarray, float]:
+    """Coordinate ascent from cluster centres (N, 2) m: each UAV in turn moves to its best
+    candidate orbit around its cluster centre, the others fixed. Each candidate's orbit
+    links are computed once (they do not depend on the other UAVs); only association and
+    rates are re-evaluated. The current choice is always re-scored, so the modelled
+    score never falls. Returns (orbit centres (N, 3) m, final modelled score)."""
+    st, cfg = sim.state, sim.cfg
+    assert st is not None
+    cands = [candidate_grid(c, cfg, p, st.cylinders[b], st.rects[b]) for c in centres]
+    links = [model.links(orbit_points(c, p.orbit_radius, p.n_orbit_samples)) for c in cands]
+    # start from each cluster's candidate nearest its centre, at the middle altitude
+    mid_z = 0.5 * (cfg.scene.h_min + cfg.scene.h_max)
+    pick = [
+        int(np.argmin(np.sum((c[:, :2] - ctr) ** 2, -1) + (c[:, 2] - mid_z) ** 2))
+        for c, ctr in zip(cands, centres, strict=True)
+    ]
+    score = -np.inf
+    for _ in range(p.ascent_sweeps):
+        for n in range(sim.N):
+            hover = np.stack([c[i] for c, i in zip(cands, pick, strict=True)])
+            ok = np.flatnonzero(separated(cands[n], np.delete(hover, n, axis=0), p))
+            if len(ok) == 0:
+                continue
+            scores = score_candidates(model, links, pick, n, ok, p)
+            pick[n] = int(ok[np.argmax(scores)])
+            score = float(np.max(scores))
+    return np.stack([c[i] for c, i in zip(cands, pick, strict=True)]), score
+
+
+def score_candidates(
+    model: LinkModel,
+    links: list[Links],
+    pick: list[int],
+    n: int,
+    ok: np.ndarray,
+    p: HeuristicParams,
+) -> np.ndarray:
+    """Modelled mean satisfaction (P,) of moving UAV n to each of its candidates ``ok``
+    (P,) indices, the others staying at their ``pick``, averaged over the orbits.
+
+    ``links[m]`` holds UAV m's candidate orbit links, shapes (M, P_m, K). The i.i.d.
+    model screens every candidate; the best ``mc_top`` are scored again by Monte Carlo
+    (the others get −inf).
+    """
+
+    def joint(sel: np.ndarray) -> Links:
+        """Links (M, len(sel), N, K) with UAV n at its candidates ``sel``."""
+        parts = []
+        for m, lk in enumerate(links):
+            take = sel if m == n else np.full(len(sel), pick[m])
+            parts.append(Links(*(x[:, take] for x in lk)))
+        return Links(*(np.stack(xs, axis=2) for xs in zip(*parts, strict=True)))
+
+    score = model.iid_satisfaction(joint(ok)).mean(0)
+    if p.mc_top > 0 and p.mc_samples > 0:
+        top = np.argsort(-score, kind="stable")[: p.mc_top]
+        current = np.flatnonzero(ok == pick[n])
+        top = np.union1d(top, current)
+        mc = model.mc_satisfaction(joint(ok[top]), p.mc_samples).mean(0)
+        score = np.full(len(ok), -np.inf)
+        score[top] = mc
+    return score
+
+
+def match_to_uavs(hover: np.ndarray, starts: np.ndarray) -> np.ndarray:
+    """Reorder hover points (N, 3) so UAV n (starts (N, 3)) gets a nearby one (min total
+    distance). Returns (N, 3)."""
+    cost = np.linalg.norm(starts[:, None, :] - hover[None], axis=-1)
+    rows, cols = linear_sum_assignment(cost)
+    out = np.empty_like(hover)
+    out[rows] = hover[cols]
+    return out
+
+
+# ------------------------------------------------------------------------------ flight
+def guidance_field(d: np.ndarray, radius: float) -> np.ndarray:
+    """Unit Lyapunov guidance field for a counter-clockwise circle of radius R.
+
+    d (..., 2) m: offset of the UAV from the orbit centre. Far away it points at the
+    centre, on the circle it is tangent, and it converges onto the circle from any
+    point. Returns unit vectors (..., 2).
+    """
+    r = np.linalg.norm(d, axis=-1, keepdims=True)
+    tangent = np.stack([-d[..., 1], d[..., 0]], -1)
+    v = -(r**2 - radius**2) * d + 2 * r * radius * tangent
+    norm = np.linalg.norm(v, axis=-1, keepdims=True)
+    fallback = np.broadcast_to(np.array([1.0, 0.0]), v.shape)
+    return np.where(norm > 1e-9, v / np.maximum(norm, 1e-9), fallback)
+
+
+class HeuristicController:
+    """Learning-free controller: plan at reset, then guidance-field flight (see module)."""
+
+    def __init__(self, cfg: Config, params: HeuristicParams | None = None):
+        self.cfg = cfg
+        e = cfg.energy
+        self.prop = PropulsionParams(
+            e.p_blade,
+            e.p_induced,
+            e.v0,
+            e.u_tip,
+            e.drag_ratio,
+            e.air_density,
+            e.solidity,
+            e.rotor_area,
+        )
+        self.v_star = energy_optimal_speed(self.prop, cfg.kinematics.v_max)
+        p = params or HeuristicParams()
+        # the orbit must be flyable at v*: centripetal v*²/R ≤ a_max, with 5 % to spare
+        r_min = 1.05 * self.v_star**2 / cfg.kinematics.a_max
+        self.p = replace(p, orbit_radius=max(p.orbit_radius, r_min))
+        grid = np.linspace(self.v_star, cfg.kinematics.v_max, 400)
+        self.v_range = float(grid[np.argmin(propulsion_power(grid, self.prop) / grid)])
+        self.hover: np.ndarray | None = None  # (B, N, 3) m
+        self.orbiting: np.ndarray | None = None  # (B, N) bool
+
+    # ------------------------------------------------------------------ planning
+    def reset(self, sim: Simulator) -> None:
+        """Nothing to do before the simulator resets; the plan is made on the first act."""
+        self.hover = None
+        self.orbiting = None
+
+    def _plan(self, sim: Simulator) -> None:
+        st = sim.state
+        assert st is not None
+        cache: dict[bytes, np.ndarray] = {}
+        hover = np.empty((sim.B, sim.N, 3))
+        for b in range(sim.B):
+            key = b"".join(
+                np.ascontiguousarray(a).tobytes()
+                for a in (st.cylinders[b], st.rects[b], st.ud[b], st.urgency[b])
+            )
+            if key not in cache:
+                cache[key] = plan_hover_points(sim, b, self.p)
+            hover[b] = match_to_uavs(cache[key], st.q[b])
+        self.hover = hover
+        self.orbiting = np.zeros((sim.B, sim.N), dtype=bool)
+
+    # -------------------------------------------------------------------- flight
+    def act(self, obs: np.ndarray, sim: Simulator) -> np.ndarray:
+        """Accelerations towards the commanded velocities, (B, action_size) in [−1, 1]."""
+        st, cfg = sim.state, sim.cfg
+        assert st is not None
+        if self.hover is None or st.t == 0:
+            self._plan(sim)
+        assert self.hover is not None and self.orbiting is not None
+        v_des = self.desired_velocity(sim)
+        a = (v_des - st.v) / cfg.scene.dt
+        a = np.where(st.failed[..., None], 0.0, a)
+        out = np.zeros((sim.B, sim.action_layout.size))
+        if cfg.action.motion:
+            a_max = cfg.kinematics.a_max
+            norm = np.linalg.norm(a, axis=-1, keepdims=True)
+            a = a * np.minimum(1.0, a_max / np.maximum(norm, 1e-12))
+            out[:, sim.action_layout.motion] = (a / a_max).reshape(sim.B, -1)
+        return np.clip(out, -1.0, 1.0)
+
+    def desired_velocity(self, sim: Simulator) -> np.ndarray:
+        """Commanded velocities (B, N, 3) m/s from the state and the plan."""
+        st, cfg, p = sim.state, sim.cfg, self.p
+        assert st is not None and self.hover is not None and self.orbiting is not None
+        R = p.orbit_radius
+        # steer by the field one slot ahead: taken at the current point, the discrete
+        # orbit settles well outside R (the velocity lags the turning field)
+        d = st.q[..., :2] + p.lookahead * cfg.scene.dt * st.v[..., :2] - self.hover[..., :2]
+        r = np.linalg.norm(d, axis=-1)
+        self.orbiting |= np.abs(r - R) < p.arrive_tol
+        speed = np.where(
+            self.orbiting,
+            self.v_star,
+            np.minimum(
+                self.transit_speed(sim, r),
+                np.sqrt(self.v_star**2 + 2 * p.transit_decel * np.maximum(r - R, 0.0)),
+            ),
+        )
+        vh = guidance_field(d, R) * speed[..., None]
+        z_cmd, vh = self.altitude_command(sim, vh)
+        vz = np.clip(p.kz * (z_cmd - st.q[..., 2]), -p.vz_max, p.vz_max)
+        v = np.concatenate([vh, vz[..., None]], -1)
+        v = v + self.repulsion(sim)
+        return self.limit_at_walls(sim, v)
+
+    def transit_speed(self, sim: Simulator, r: np.ndarray) -> np.ndarray:
+        """Fastest transit speed (B, N) m/s in [v*, v_cap] the battery affords: flying the
+        remaining distance at V, then circling at v* until T, must leave the reserve.
+        v_cap is the max-range speed (min P(V)/V); allowing up to v_max measured no
+        better (the time saved is a second or two)."""
+        st, cfg, p = sim.state, sim.cfg, self.p
+        assert st is not None and self.hover is not None
+        grid = np.linspace(self.v_star, self.v_range, 40)
+        dist = np.maximum(r - p.orbit_radius, 0.0) + np.abs(self.hover[..., 2] - st.q[..., 2])
+        t_left = (sim.n_slots - st.t) * cfg.scene.dt
+        t_fly = dist[..., None] / grid  # (B, N, G)
+        p_star = propulsion_power(self.v_star, self.prop)
+        need = propulsion_power(grid, self.prop) * t_fly + p_star * np.maximum(t_left - t_fly, 0.0)
+        ok = st.energy[..., None] - need >= p.energy_reserve_j
+        return np.where(ok, grid, self.v_star).max(-1)
+
+    def altitude_command(self, sim: Simulator, vh: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Target altitude (B, N) m and the horizontal velocity (B, N, 2), slowed while a
+        low UAV climbs over an obstacle in its way."""
+        st, cfg, p = sim.state, sim.cfg, self.p
+        assert st is not None and self.hover is not None and self.orbiting is not None
+        h_obs = cfg.obstacles.h_obs
+        lo, hi = cfg.scene.h_min + 3.0, cfg.scene.h_max - 3.0
+        z_hover = self.hover[..., 2]
+        z_cruise = np.clip(np.maximum(h_obs + p.cruise_clearance, z_hover), lo, hi)
+        inflate = p.orbit_radius + p.obstacle_margin
+        cyl = st.cylinders.copy()
+        cyl[..., 2] += inflate
+        rect = st.rects.copy()
+        rect[..., 2:] += inflate
+        B, N = st.q.shape[:2]
+        ground = np.concatenate([st.q[..., :2], np.zeros((B, N, 1))], -1)
+        path_blocked = np.diagonal(
+            los_blocked(ground, self.hover[..., :2], cyl, rect, h_obs), axis1=-2, axis2=-1
+        )  # (B, N): the horizontal segment UAV → hover centre
+        low_ok = ~path_blocked | self.orbiting
+        z_cmd = np.where(low_ok, z_hover, z_cruise)
+        # below the obstacle tops and not allowed low: hold back horizontally while climbing
+        gap = self.footprint_gap(sim)
+        climbing = ~low_ok & (st.q[..., 2] < h_obs + 2.0)
+        allowed = np.sqrt(2 * cfg.kinematics.a_max * 0.5 * np.maximum(gap - 6.0, 0.0))
+        sp = np.linalg.norm(vh, axis=-1)
+        scale = np.where(climbing, np.minimum(1.0, allowed / np.maximum(sp, 1e-9)), 1.0)
+        return z_cmd, vh * scale[..., None]
+
+    @staticmethod
+    def footprint_gap(sim: Simulator) -> np.ndarray:
+        """Horizontal distance (B, N) m from each UAV to the nearest footprint (inf if none)."""
+        st = sim.state
+        assert st is not None
+        xy = st.q[..., :2]
+        gap = np.full(xy.shape[:-1], np.inf)
+        if st.cylinders.shape[1]:
+            gap = np.minimum(gap, cylinder_signed_distance(xy, st.cylinders).min(-1))
+        if st.rects.shape[1]:
+            gap = np.minimum(gap, rect_signed_distance(xy, st.rects).min(-1))
+        return gap
+
+    def repulsion(self, sim: Simulator) -> np.ndarray:
+        """Velocity (B, N, 3) m/s pushing live UAVs apart below ``repulse_range``; mostly
+        vertical (the higher UAV of a pair goes up) so orbits are barely disturbed."""
+        st, p = sim.state, self.p
+        assert st is not None
+        N = st.q.shape[1]
+        diff = st.q[:, :, None, :] - st.q[:, None, :, :]  # (B, N, N, 3)
+        dist = np.linalg.norm(diff, axis=-1)
+        alive = ~st.failed
+        near = (
+            (dist < p.repulse_range)
+            & alive[:, :, None]
+            & alive[:, None, :]
+            & ~np.eye(N, dtype=bool)
+        )
+        strength = np.where(near, (p.repulse_range - dist) / p.repulse_range, 0.0)
+        order = np.sign(np.arange(N)[:, None] - np.arange(N)[None, :]).astype(float)
+        up = np.where(np.abs(diff[..., 2]) > 0.5, np.sign(diff[..., 2]), order)
+        unit = diff / np.maximum(dist, 1e-9)[..., None]
+        push = 4.0 * unit
+        push[..., 2] = 4.0 * up
+        return np.sum(strength[..., None] * push, axis=2)
+
+    @staticmethod
+    def limit_at_walls(sim: Simulator, v: np.ndarray) -> np.ndarray:
+        """Cap each velocity component pointing at a box face to what can still stop
+        2 m short of it at a_max/2, (B, N, 3) m/s."""
+        st, cfg = sim.state, sim.cfg
+        assert st is not None
+        a = 0.5 * cfg.kinematics.a_max
+        room_hi = np.maximum(sim.hi - st.q - 2.0, 0.0)
+        room_lo = np.maximum(st.q - sim.lo - 2.0, 0.0)
+        return np.clip(v, -np.sqrt(2 * a * room_lo), np.sqrt(2 * a * room_hi))
+
+
+register(
+    Scheme(
+        "heuristic",
+        "Capacity-constrained urgency-weighted k-means hover points scored by modelled "
+        "link quality incl. blockage, circled at the energy-optimal speed; ZF water-filling.",
+        patch={"action": {"association": "gain"}},
+        controller=HeuristicController,
+    )
+)
