@@ -7,8 +7,9 @@ Measures, in one run and with the default configuration ``uavsim.config.Config()
 
 with random actions generated before timing, a warm-up, and episode resets included
 (the VecEnv auto-resets; the single env is reset when its episode ends). Each case is
-timed ``--repeats`` times, interleaved so a concurrent load hits all cases alike, and the
-best repeat is reported. The ratio column is each case's steps/s over the single env's.
+timed ``--repeats`` times, interleaved so that a concurrent load hits every case alike,
+and the best repeat is kept. "× single" is a case's steps/s over the single env's, by
+wall-clock time and by process CPU time (the CPU ratio is steadier on a busy machine).
 
     python benchmarks/env_throughput.py [--steps N] [--repeats R] [--json PATH]
 """
@@ -29,92 +30,99 @@ from uavsim.envs import UAVNetworkEnv, UAVNetworkVecEnv
 
 BATCH_SIZES = (1, 8, 64)
 
+Timer = Callable[[], tuple[float, float]]  # runs one timing: (wall s, CPU s)
 
-def single_env_runner(cfg: Config, n_steps: int, warmup: int, seed: int) -> Callable[[], float]:
-    """Build one gymnasium env, step it ``warmup`` times, and return a function that steps
-    it ``n_steps`` more times (reset when an episode ends) and returns the seconds."""
+
+def _timed(body: Callable[[], None]) -> tuple[float, float]:
+    """Wall-clock and process CPU seconds of one call of ``body``."""
+    wall, cpu = time.perf_counter(), time.process_time()
+    body()
+    return time.perf_counter() - wall, time.process_time() - cpu
+
+
+def single_env_timer(cfg: Config, n_steps: int, warmup: int, seed: int) -> Timer:
+    """Build one gymnasium env, step it ``warmup`` times, and return a timer that steps it
+    ``n_steps`` more times (resetting when an episode ends)."""
     env = UAVNetworkEnv(cfg)
     env.reset(seed=seed)
     rng = np.random.default_rng(seed)
     actions = rng.uniform(-1.0, 1.0, size=(n_steps, *env.action_space.shape)).astype(np.float32)
 
-    def run(batch: np.ndarray = actions) -> float:
-        start = time.perf_counter()
+    def run(batch: np.ndarray) -> None:
         for action in batch:
             _, _, terminated, truncated, _ = env.step(action)
             if terminated or truncated:
                 env.reset()
-        return time.perf_counter() - start
 
     run(actions[:warmup])
-    return run
+    return lambda: _timed(lambda: run(actions))
 
 
-def vec_env_runner(
-    cfg: Config, n_envs: int, n_calls: int, warmup: int, seed: int
-) -> Callable[[], float]:
-    """Build a VecEnv of ``n_envs`` scenarios, step it ``warmup`` times, and return a
-    function that steps it ``n_calls`` more times (auto-resetting) and returns the seconds."""
+def vec_env_timer(cfg: Config, n_envs: int, n_calls: int, warmup: int, seed: int) -> Timer:
+    """Build a VecEnv of ``n_envs`` scenarios, step it ``warmup`` times, and return a timer
+    that steps it ``n_calls`` more times (auto-resetting)."""
     venv = UAVNetworkVecEnv(cfg, n_envs=n_envs, seed=seed)
     venv.reset()
     rng = np.random.default_rng(seed)
     shape = (n_calls, n_envs, *venv.action_space.shape)
     actions = rng.uniform(-1.0, 1.0, size=shape).astype(np.float32)
 
-    def run(batch: np.ndarray = actions) -> float:
-        start = time.perf_counter()
+    def run(batch: np.ndarray) -> None:
         for action in batch:
             venv.step_async(action)
             venv.step_wait()
-        return time.perf_counter() - start
 
     run(actions[:warmup])
-    return run
+    return lambda: _timed(lambda: run(actions))
 
 
 def measure(n_steps: int, repeats: int, warmup: int, seed: int = 0) -> list[dict]:
-    """Best-of-``repeats`` steps/s of every case; one row per case.
+    """Best-of-``repeats`` throughput of every case; one row per case.
 
     The single env takes ``n_steps`` steps per timing; a VecEnv of B scenarios takes
     ⌈n_steps / B⌉ calls, i.e. about the same number of scenario-slots.
     """
     cfg = Config()
-    cases: list[tuple[str, int, int, Callable[[], float]]] = [
-        ("UAVNetworkEnv loop", 1, n_steps, single_env_runner(cfg, n_steps, warmup, seed))
+    cases: list[tuple[str, int, int, Timer]] = [
+        ("UAVNetworkEnv loop", 1, n_steps, single_env_timer(cfg, n_steps, warmup, seed))
     ]
     for B in BATCH_SIZES:
         n_calls = max(1, -(-n_steps // B))
-        runner = vec_env_runner(cfg, B, n_calls, max(1, warmup // B), seed)
-        cases.append((f"UAVNetworkVecEnv B={B}", B, n_calls, runner))
-    best = [np.inf] * len(cases)
+        timer = vec_env_timer(cfg, B, n_calls, max(1, warmup // B), seed)
+        cases.append((f"UAVNetworkVecEnv B={B}", B, n_calls, timer))
+    wall = [np.inf] * len(cases)
+    cpu = [np.inf] * len(cases)
     for _ in range(repeats):  # interleaved, so a concurrent load hits every case alike
         for i, case in enumerate(cases):
-            best[i] = min(best[i], case[3]())
-    base_rate = n_steps / best[0]
+            w, c = case[3]()
+            wall[i], cpu[i] = min(wall[i], w), min(cpu[i], c)
+    base_wall, base_cpu = n_steps / wall[0], n_steps / cpu[0]
     rows = []
-    for (name, B, calls, _), seconds in zip(cases, best, strict=True):
-        rate = calls * B / seconds
+    for (name, B, calls, _), w, c in zip(cases, wall, cpu, strict=True):
+        slots = calls * B
         rows.append(
             {
                 "case": name,
                 "B": B,
                 "calls": calls,
-                "slots": calls * B,
-                "seconds": seconds,
-                "ms_per_call": 1e3 * seconds / calls,
-                "steps_per_s": rate,
-                "ratio_vs_single": rate / base_rate,
+                "slots": slots,
+                "seconds": w,
+                "cpu_seconds": c,
+                "ms_per_call": 1e3 * w / calls,
+                "steps_per_s": slots / w,
+                "ratio_vs_single": slots / w / base_wall,
+                "cpu_ratio_vs_single": slots / c / base_cpu,
             }
         )
     return rows
 
 
 def print_table(rows: list[dict]) -> None:
-    print(f"{'case':<24}{'B':>4}{'ms/call':>10}{'steps/s':>11}{'× single':>10}")
+    print(f"{'case':<24}{'B':>4}{'ms/call':>10}{'steps/s':>10}{'× single':>10}{'× (CPU)':>9}")
     for r in rows:
         print(
-            f"{r['case']:<24}{r['B']:>4}{r['ms_per_call']:>10.3f}"
-            f"{r['steps_per_s']:>11.0f}{r['ratio_vs_single']:>10.2f}"
+            f"{r['case']:<24}{r['B']:>4}{r['ms_per_call']:>10.3f}{r['steps_per_s']:>10.0f}"
+            f"{r['ratio_vs_single']:>10.2f}{r['cpu_ratio_vs_single']:>9.2f}"
         )
 
 
@@ -128,7 +136,12 @@ def main(argv: list[str] | None = None) -> None:
     rows = measure(args.steps, args.repeats, args.warmup)
     print_table(rows)
     if args.json is not None:
-        meta = {"python": platform.python_version(), "numpy": np.__version__, "steps": args.steps}
+        meta = {
+            "python": platform.python_version(),
+            "numpy": np.__version__,
+            "steps": args.steps,
+            "repeats": args.repeats,
+        }
         args.json.write_text(json.dumps({"meta": meta, "rows": rows}, indent=2) + "\n")
 
 

@@ -96,9 +96,11 @@ training:
     n_epochs: 10
     gae_lambda: 0.95
     clip_range: 0.2
-    target_kl: 0.02        # early-stop an update's epochs past this KL (null: never)
+    target_kl: null        # early-stop an update's epochs past this KL (null: never)
     ent_coef: 0.0
-    log_std_init: -0.5     # initial log std of the Gaussian policy
+    log_std_init: -1.0     # initial log std of the Gaussian policy (std 0.37 of the ±1 range)
+    log_std_init_association: null  # initial log std of the association adjustments (null: same)
+    use_sde: false         # generalised state-dependent exploration (gSDE) instead of white noise
     net_arch: [256, 128]
   ddpg:
     learning_rate: 0.0005

@@ -126,3 +126,25 @@ def test_vec_env_scenarios_differ():
     venv = UAVNetworkVecEnv(load_config(overrides=SMALL_OVERRIDES), n_envs=3, seed=0)
     obs = venv.reset()
     assert not np.array_equal(obs[0], obs[1]) and not np.array_equal(obs[1], obs[2])
+
+
+def test_vec_env_equals_single_env_with_bisection_solver():
+    """The simulator promises that 'scenario b of a batch and a single scenario with the
+    same stream produce identical numbers' for every configuration, including
+    beamforming.solver=bisection (Algorithm 1)."""
+    cfg = load_config(overrides=["beamforming.solver=bisection", "scene.duration=20"])
+    s, B = 13, 3
+    venv = UAVNetworkVecEnv(cfg, n_envs=B, seed=s)
+    venv.reset()
+    envs = [UAVNetworkEnv(cfg, stream=i) for i in range(B)]
+    for env in envs:
+        env.reset(seed=s)
+    rng = np.random.default_rng(3)
+    for t in range(20):
+        actions = rng.uniform(-1, 1, (B, *venv.action_space.shape)).astype(np.float32)
+        _, _, _, vinfos = venv.step(actions)
+        for i, env in enumerate(envs):
+            info = env.step(actions[i])[-1]
+            np.testing.assert_array_equal(
+                vinfos[i]["rate_mbps"], info["rate_mbps"], err_msg=f"slot {t}, scenario {i}"
+            )

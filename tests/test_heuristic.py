@@ -13,7 +13,7 @@ from uavsim.config.loader import build_config, config_to_dict, deep_merge
 from uavsim.physics.energy import energy_optimal_speed
 from uavsim.runner.evaluation import eval_streams, evaluate_controller
 from uavsim.schemes import get_scheme
-from uavsim.schemes.heuristic import HeuristicController, capacity_kmeans
+from uavsim.schemes.heuristic import HeuristicController, HeuristicParams, capacity_kmeans
 from uavsim.sim.simulator import Simulator
 
 EPISODES = 4
@@ -26,11 +26,13 @@ def _configure(name: str, patch: dict | None = None) -> Config:
     return get_scheme(name).configure(build_config(data))
 
 
-def _rollout(cfg: Config, episodes: int) -> dict[str, np.ndarray]:
+def _rollout(
+    cfg: Config, episodes: int, params: HeuristicParams | None = None
+) -> dict[str, np.ndarray]:
     """Run the heuristic, recording violations, finiteness and the speeds of UAVs that
     are circling their hover point (the controller's orbit phase)."""
     sim = Simulator(cfg, eval_streams(episodes))
-    ctrl = HeuristicController(cfg)
+    ctrl = HeuristicController(cfg, params)
     ctrl.reset(sim)
     obs = sim.reset()
     viol = {k: 0 for k in ("boundary", "obstacle", "collision")}
@@ -85,15 +87,14 @@ def test_circles_at_energy_optimal_speed(default_rollout):
     assert np.mean(speeds) == pytest.approx(energy_optimal_speed(), abs=0.3)
 
 
-def test_beats_fixed():
-    heur_cfg = _configure("heuristic")
-    heur = evaluate_controller(heur_cfg, HeuristicController(heur_cfg), EPISODES).metrics
+def test_beats_fixed(default_rollout):
+    # the rollout ran on the same evaluation streams (common random numbers)
     fixed = get_scheme("fixed")
     fixed_cfg = fixed.configure(Config())
     base = evaluate_controller(fixed_cfg, fixed.controller(fixed_cfg), EPISODES).metrics
-    assert heur["mean_satisfaction"].mean() > base["mean_satisfaction"].mean() + 0.1
-    # common random numbers: it should win every single episode
-    assert np.all(heur["mean_satisfaction"].values > base["mean_satisfaction"].values)
+    heur = default_rollout["sat"]
+    assert heur.mean() > base["mean_satisfaction"].mean() + 0.2  # measured 0.86 vs 0.40
+    assert np.all(heur > base["mean_satisfaction"].values)  # every single episode
 
 
 @pytest.mark.parametrize(
@@ -108,7 +109,8 @@ def test_beats_fixed():
 )
 def test_odd_configs_run_clean(patch):
     patch = deep_merge(patch, {"scene": {"duration": 60.0}})
-    r = _rollout(_configure("heuristic", patch), 2)
+    # a lighter planner keeps this fast; the code paths are the same
+    r = _rollout(_configure("heuristic", patch), 2, HeuristicParams(mc_top=8, ascent_sweeps=1))
     assert r["finite"]
     assert r["boundary"] == 0
     assert r["obstacle"] == 0

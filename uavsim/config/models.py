@@ -10,12 +10,13 @@ from pydantic import BaseModel, ConfigDict, Field, field_validator, model_valida
 
 PosFloat = Annotated[float, Field(gt=0)]
 NonNegFloat = Annotated[float, Field(ge=0)]
+Range = Annotated[tuple[PosFloat, PosFloat], Field(strict=False)]
 
 
 class _Strict(BaseModel):
-    """Unknown keys, NaN/inf and type coercion from strings are rejected."""
+    """Unknown keys, NaN/inf and type coercion (e.g. from strings) are rejected."""
 
-    model_config = ConfigDict(extra="forbid", frozen=True, allow_inf_nan=False, strict=False)
+    model_config = ConfigDict(extra="forbid", frozen=True, allow_inf_nan=False, strict=True)
 
 
 class SceneConfig(_Strict):
@@ -30,9 +31,9 @@ class SceneConfig(_Strict):
     @model_validator(mode="after")
     def _check(self) -> SceneConfig:
         if self.h_min >= self.h_max:
-            raise ValueError("h_min must be below h_max")
+            raise ValueError("scene.h_min must be below scene.h_max")
         if self.dt > self.duration:
-            raise ValueError("dt must not exceed duration")
+            raise ValueError("scene.dt must not exceed scene.duration")
         return self
 
     @property
@@ -44,16 +45,20 @@ class SceneConfig(_Strict):
 class ObstacleConfig(_Strict):
     h_obs: PosFloat = 120.0
     n_cylinders: Annotated[int, Field(ge=0, le=50)] = 2
-    cylinder_radius: tuple[PosFloat, PosFloat] = (20.0, 50.0)
+    cylinder_radius: Range = (20.0, 50.0)
     n_rectangles: Annotated[int, Field(ge=0, le=50)] = 3
-    rect_half_side: tuple[PosFloat, PosFloat] = (20.0, 60.0)
+    rect_half_side: Range = (20.0, 60.0)
 
-    @field_validator("cylinder_radius", "rect_half_side")
+    @field_validator("cylinder_radius", "rect_half_side", mode="before")
     @classmethod
-    def _ordered(cls, v: tuple[float, float]) -> tuple[float, float]:
+    def _ordered(cls, v: object) -> tuple[float, float]:
+        if not isinstance(v, list | tuple) or len(v) != 2:
+            raise ValueError("must be a [low, high] pair")
+        if any(isinstance(x, bool) or not isinstance(x, int | float) for x in v):
+            raise ValueError("must be a [low, high] pair of numbers")
         if v[0] > v[1]:
             raise ValueError("range must be [low, high] with low <= high")
-        return v
+        return (float(v[0]), float(v[1]))
 
     @property
     def n_obstacles(self) -> int:
@@ -182,9 +187,11 @@ class PPOConfig(_Strict):
     n_epochs: Annotated[int, Field(ge=1)] = 10
     gae_lambda: Annotated[float, Field(ge=0, le=1)] = 0.95
     clip_range: Annotated[float, Field(gt=0, lt=1)] = 0.2
-    target_kl: Annotated[float, Field(gt=0)] | None = 0.02  # stop an update's epochs beyond it
+    target_kl: Annotated[float, Field(gt=0)] | None = None  # stop an update's epochs beyond it
     ent_coef: NonNegFloat = 0.0
-    log_std_init: float = -0.5  # initial log std of the Gaussian policy
+    log_std_init: float = -1.0  # initial log std of the Gaussian policy
+    log_std_init_association: float | None = None  # for the association part; None: same
+    use_sde: bool = False  # generalised state-dependent exploration (gSDE)
     net_arch: list[Annotated[int, Field(ge=1)]] = Field(default_factory=lambda: [256, 128])
 
 
@@ -250,18 +257,24 @@ class Config(_Strict):
             )
         side = min(s.x_max, s.y_max)
         if 2 * o.cylinder_radius[1] >= side or 2 * o.rect_half_side[1] >= side:
-            raise ValueError(f"largest obstacle does not fit in the {s.x_max:g}×{s.y_max:g} m area")
+            raise ValueError(
+                "obstacles.cylinder_radius / obstacles.rect_half_side: the largest obstacle "
+                f"does not fit in the {s.x_max:g}×{s.y_max:g} m area (scene.x_max, scene.y_max)"
+            )
         r_mean = sum(o.cylinder_radius) / 2
         w_mean = sum(o.rect_half_side) / 2
         used = o.n_cylinders * math.pi * r_mean**2 + o.n_rectangles * 4 * w_mean**2
         if used > 0.5 * s.x_max * s.y_max:
             raise ValueError(
-                "obstacles cannot fit: their mean footprints cover over half of the area "
+                "obstacles.n_cylinders / obstacles.n_rectangles: obstacles cannot fit, their "
+                "mean footprints cover over half of the area "
                 "(fewer or smaller obstacles, or a larger area)"
             )
         per_uav = (s.x_max * s.y_max) / max(s.n_uavs, 1)
         if per_uav < (4 * self.kinematics.d_min) ** 2:
-            raise ValueError(f"{s.n_uavs} UAVs do not fit in the area at d_min spacing")
+            raise ValueError(
+                f"scene.n_uavs: {s.n_uavs} UAVs do not fit in the area at kinematics.d_min spacing"
+            )
         return self
 
     @property

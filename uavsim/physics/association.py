@@ -29,6 +29,7 @@ def greedy_association(
     held = np.zeros(s.shape, dtype=bool)
     rejected = ~ok
     uav = np.arange(N)[:, None]  # (N, 1), to one-hot a UAV index per UD
+    neg = -s  # ascending sort key: best score first
     for _ in range(N * K + 1):  # each round rejects ≥ 1 pair or ends
         free = ~np.any(held, axis=-2)  # (..., K)
         cand = np.where(rejected, -np.inf, s)
@@ -37,7 +38,7 @@ def greedy_association(
         if not np.any(can):
             break
         pool = held | ((uav == best[..., None, :]) & can[..., None, :])  # held + proposals
-        order = np.argsort(np.where(pool, -s, np.inf), axis=-1, kind="stable")  # best first
+        order = np.argsort(np.where(pool, neg, np.inf), axis=-1, kind="stable")
         top = np.zeros_like(pool)
         np.put_along_axis(top, order[..., :capacity], True, axis=-1)
         keep = pool & top
@@ -59,7 +60,7 @@ def greedy_association_reference(
         n, k = divmod(int(flat), K)
         if available is not None and not available[n]:
             continue
-        if not np.isfinite(scores[n, k]) or serving[k] >= 0 or load[n] >= capacity:
+        if not scores[n, k] > -np.inf or serving[k] >= 0 or load[n] >= capacity:
             continue
         serving[k] = n
         load[n] += 1

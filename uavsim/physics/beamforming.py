@@ -18,20 +18,21 @@ def water_filling_exact(noise_over_gain: np.ndarray, p_max: np.ndarray | float) 
     """Exact water-filling by sorting: p_k = [L − n_k]^+ with Σ p_k = p_max.
 
     noise_over_gain: (..., K), n_k = σ²/g_k in W; ``inf`` marks an inactive UD (p = 0).
-    p_max: scalar or (...) W. Returns (..., K) W; all zeros where no UD is active.
+    p_max: scalar or (...) W. Returns (..., K) W; all zeros where no UD is active. The
+    level is measured from min n_k, so Σp = p_max holds to rounding even when n ≫ p_max.
     """
     n = np.asarray(noise_over_gain, dtype=float)
     P = np.broadcast_to(np.asarray(p_max, dtype=float), n.shape[:-1])[..., None]
     srt = np.sort(n, axis=-1)
     finite = np.isfinite(srt)
-    csum = np.cumsum(np.where(finite, srt, 0.0), axis=-1)
-    m = np.arange(1, n.shape[-1] + 1)
-    level = (P + csum) / m
-    valid = finite & (level > srt)
+    base = np.where(finite[..., :1], srt[..., :1], 0.0)  # min n_k
+    rel = np.where(finite, srt - base, 0.0)
+    level = (P + np.cumsum(rel, axis=-1)) / np.arange(1, n.shape[-1] + 1)  # above base
+    valid = finite & (level > rel)
     count = np.sum(valid, axis=-1, keepdims=True)
-    idx = np.maximum(count - 1, 0)
-    L = np.take_along_axis(level, idx, axis=-1)
-    p = np.where(np.isfinite(n), np.maximum(L - n, 0.0), 0.0)
+    L = np.take_along_axis(level, np.maximum(count - 1, 0), axis=-1)
+    active = np.isfinite(n)
+    p = np.where(active, np.maximum(L - np.where(active, n - base, 0.0), 0.0), 0.0)
     return np.where(count > 0, p, 0.0)
 
 
@@ -43,32 +44,37 @@ def water_filling_bisection(
 ) -> np.ndarray:
     """Algorithm 1 of the paper: bisection until |Σp − P_max| ≤ tol·P_max.
 
-    The paper bisects the dual variable μ; this bisects the water level 1/μ, the same
-    search, because float64 cannot resolve μ near 1/min(n_k) to the required accuracy
-    when one UD's n_k is tiny. Same shapes and conventions as :func:`water_filling_exact`.
+    The paper bisects the dual variable μ; this bisects the water level 1/μ (measured
+    from min n_k), the same search, because float64 cannot resolve μ near 1/min(n_k) to
+    the required accuracy when one UD's n_k is tiny. Each row stops at its own
+    convergence, so a row's result never depends on the other rows of the batch.
+    Same shapes and conventions as :func:`water_filling_exact`.
     """
     n = np.asarray(noise_over_gain, dtype=float)
     P = np.broadcast_to(np.asarray(p_max, dtype=float), n.shape[:-1])[..., None]
     active = np.isfinite(n)
     any_active = np.any(active, axis=-1, keepdims=True)
-    n_min = np.min(np.where(active, n, np.inf), axis=-1, keepdims=True)
-    n_min = np.where(any_active, n_min, 0.0)
-    lo, hi = n_min.copy(), n_min + P  # Σp(lo) = 0 ≤ P ≤ Σp(hi)
-    nz = np.where(active, n, 0.0)
+    base = np.min(np.where(active, n, np.inf), axis=-1, keepdims=True)
+    rel = np.where(active, n - np.where(any_active, base, 0.0), 0.0)
+    lo, hi = np.zeros_like(P), P.copy()  # Σp(lo) = 0 ≤ P ≤ Σp(hi)
 
     def total(level: np.ndarray) -> np.ndarray:
-        return np.sum(np.where(active, np.maximum(level - nz, 0.0), 0.0), axis=-1, keepdims=True)
+        return np.sum(np.where(active, np.maximum(level - rel, 0.0), 0.0), axis=-1, keepdims=True)
 
-    mid = 0.5 * (lo + hi)
+    done = ~any_active
+    level = 0.5 * (lo + hi)
     for _ in range(max_iter):
         mid = 0.5 * (lo + hi)
         s = total(mid)
-        if np.all((np.abs(s - P) <= tol * P) | ~any_active):
+        level = np.where(done, level, mid)
+        done = done | (np.abs(s - P) <= tol * P)
+        if np.all(done):
             break
-        over = s > P
+        over = (s > P) & ~done
+        under = (s <= P) & ~done
         hi = np.where(over, mid, hi)
-        lo = np.where(over, lo, mid)
-    p = np.where(active, np.maximum(mid - nz, 0.0), 0.0)
+        lo = np.where(under, mid, lo)
+    p = np.where(active, np.maximum(level - rel, 0.0), 0.0)
     return np.where(any_active, p, 0.0)
 
 
@@ -103,11 +109,18 @@ def zf_precoder(
     delta = regularization * np.sum(np.real(np.diagonal(G, axis1=-2, axis2=-1)), -1) / n_act
     _add_to_diagonal(G, np.where(mask, delta[..., None], 1.0))  # δ if active, 1 if inactive
     W = Hm_h @ np.linalg.inv(G)
-    norms = np.sqrt(np.vecdot(W, W, axis=-2).real)  # column norms ‖w_k‖
+    norms = _column_norms(W)
     keep = mask & (norms > _TINY)
     W_dir = W / np.where(keep, norms, np.inf)[..., None, :]  # unit columns; x / inf zeroes
     gain = np.abs(np.einsum("...kr,...rk->...k", Hm, W_dir)) ** 2  # |h_k w_k|²
     return W_dir, np.where(mask, gain, 0.0)
+
+
+def _column_norms(W: np.ndarray) -> np.ndarray:
+    """Euclidean norms (..., K) of the columns of complex W (..., N_r, K), summed as
+    Σ_r (Re² + Im²) over real and imaginary views (no complex temporaries)."""
+    re, im = W.real, W.imag
+    return np.sqrt(np.einsum("...rk,...rk->...k", re, re) + np.einsum("...rk,...rk->...k", im, im))
 
 
 def _add_to_diagonal(G: np.ndarray, d: np.ndarray) -> None:

@@ -10,7 +10,8 @@ def received_power(H: np.ndarray, W: np.ndarray) -> np.ndarray:
 
     H: (..., K, N_r) channel rows; W: (..., N_r, S) beams. Returns (..., K, S) W.
     """
-    return np.abs(H @ W) ** 2
+    y = H @ W
+    return y.real**2 + y.imag**2
 
 
 def downlink_sinr(

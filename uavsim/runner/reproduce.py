@@ -12,7 +12,7 @@ import pandas as pd
 import yaml
 from pydantic import BaseModel, ConfigDict, Field, ValidationError
 
-from uavsim.config.loader import EXPERIMENTS, config_to_dict, load_config
+from uavsim.config.loader import EXPERIMENTS, config_to_dict, load_config, yaml_load
 from uavsim.errors import UserError
 from uavsim.runner.run_folder import atomic_write_csv, atomic_write_text
 from uavsim.runner.tasks import RunSpec
@@ -50,7 +50,7 @@ class Plan(BaseModel):
 
 def load_plan(path: Path = PLAN_FILE) -> Plan:
     try:
-        plan = Plan.model_validate(yaml.safe_load(path.read_text()))
+        plan = Plan.model_validate(yaml_load(path.read_text()))
     except (yaml.YAMLError, ValidationError) as exc:
         raise UserError(f"{path}: invalid plan ({str(exc).splitlines()[0]})") from None
     for s in plan.schemes:

@@ -20,7 +20,7 @@ from typing import Any
 import pandas as pd
 import yaml
 
-from uavsim.config.loader import build_config, config_hash, config_to_dict
+from uavsim.config.loader import build_config, config_hash, config_to_dict, yaml_load
 from uavsim.config.models import Config
 from uavsim.errors import UserError
 
@@ -100,7 +100,7 @@ def read_run_config(run_dir: Path) -> Config:
     if not path.is_file():
         raise UserError(f"{run_dir} has no config.yaml; it is not a complete run folder")
     try:
-        data = yaml.safe_load(path.read_text())
+        data = yaml_load(path.read_text())
     except yaml.YAMLError:
         raise UserError(f"{path} is corrupted (not YAML)") from None
     return build_config(data or {})

@@ -23,6 +23,7 @@ from uavsim.config.loader import (
     config_hash,
     config_to_dict,
     load_config,
+    yaml_load,
 )
 from uavsim.errors import UserError
 from uavsim.runner.run_folder import atomic_write_csv
@@ -120,7 +121,7 @@ def load_sweep(name_or_path: str) -> tuple[str, SweepFile]:
     if not path.is_file():
         raise UserError(f"unknown sweep {name_or_path!r}; known sweeps: {', '.join(sweep_names())}")
     try:
-        data = yaml.safe_load(path.read_text())
+        data = yaml_load(path.read_text())
     except yaml.YAMLError:
         raise UserError(f"{path}: malformed YAML") from None
     try:

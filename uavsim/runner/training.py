@@ -44,7 +44,7 @@ def build_model(algo: str, cfg: Config, venv: UAVNetworkVecEnv, tensorboard: Pat
     tb = str(tensorboard) if tensorboard else None
     if algo == "ppo":
         p = t.ppo
-        return PPO(
+        model = PPO(
             "MlpPolicy",
             venv,
             learning_rate=p.learning_rate,
@@ -56,6 +56,7 @@ def build_model(algo: str, cfg: Config, venv: UAVNetworkVecEnv, tensorboard: Pat
             clip_range=p.clip_range,
             target_kl=p.target_kl,
             ent_coef=p.ent_coef,
+            use_sde=p.use_sde,
             policy_kwargs={
                 "net_arch": {"pi": list(p.net_arch), "vf": list(p.net_arch)},
                 "log_std_init": p.log_std_init,
@@ -65,6 +66,11 @@ def build_model(algo: str, cfg: Config, venv: UAVNetworkVecEnv, tensorboard: Pat
             tensorboard_log=tb,
             verbose=0,
         )
+        if p.log_std_init_association is not None:
+            part = venv.get_attr("sim")[0].action_layout.association
+            with torch.no_grad():
+                model.policy.log_std[part] = p.log_std_init_association
+        return model
     d = t.ddpg
     n_act = venv.action_space.shape[0]
     noise = VectorizedActionNoise(

@@ -233,7 +233,7 @@ class Simulator:
         """
         st, cfg = self.state, self.cfg
         assert st is not None, "call reset() first"
-        B, N, K = self.B, self.N, self.K
+        B, N = self.B, self.N
         act = np.clip(np.asarray(action, dtype=float).reshape(B, -1), -1.0, 1.0)
         kin = cfg.kinematics
         noise = self._draw_slot_noise()

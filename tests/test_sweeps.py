@@ -1,0 +1,117 @@
+"""Sweeps end to end on a tiny budget: CSV schema, resume after a crash, bad files (issue 4)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pandas as pd
+import pytest
+from typer.testing import CliRunner
+
+from uavsim.cli.main import app
+from uavsim.runner.sweep import CSV_COLUMNS
+
+runner = CliRunner()
+TINY_SETS = [
+    "--set", "scene.duration=10",
+    "--set", "users.n_users=8",
+    "--set", "training.total_steps=40",
+    "--set", "training.n_envs=2",
+    "--set", "training.ppo.n_steps=20",
+    "--set", "training.ppo.batch_size=20",
+]
+
+
+def write_sweep(path: Path, body: str) -> Path:
+    path.write_text(body)
+    return path
+
+
+GOOD = """
+figure: fig5
+label: number of UAVs N
+key: scene.n_uavs
+values: [1, 2]
+schemes: [fixed, proposed]
+seeds: [0]
+"""
+
+
+def test_sweep_end_to_end_and_plot(tmp_path) -> None:
+    sweep = write_sweep(tmp_path / "uav-count.yaml", GOOD)
+    res = runner.invoke(app, ["sweep", str(sweep), "--preset", "smoke", "--workers", "1",
+                              "--results", str(tmp_path / "res"), *TINY_SETS])
+    assert res.exit_code == 0, res.output
+    csv = tmp_path / "res" / "sweeps" / "uav-count.csv"
+    df = pd.read_csv(csv)
+    assert list(df.columns) == CSV_COLUMNS
+    assert len(df) == 4 and sorted(df["x"].unique()) == [1, 2]
+    assert df["mean_satisfaction"].between(0, 1).all()
+    assert df["config_hash"].nunique() == 4
+    res = runner.invoke(app, ["plot", "fig5", "--results", str(tmp_path / "res"),
+                              "--out", str(tmp_path / "fig")])
+    assert res.exit_code == 0, res.output
+    assert (tmp_path / "fig" / "fig5.png").is_file()
+
+
+def test_sweep_resumes_after_a_crash(tmp_path, monkeypatch) -> None:
+    import uavsim.runner.tasks as tasks
+
+    sweep = write_sweep(tmp_path / "uav-count.yaml", GOOD)
+    args = ["sweep", str(sweep), "--preset", "smoke", "--workers", "1",
+            "--results", str(tmp_path / "res"), *TINY_SETS]
+    real = tasks.execute
+    calls = {"n": 0}
+
+    def crashing(spec):
+        calls["n"] += 1
+        if calls["n"] == 3:
+            raise RuntimeError("induced crash")
+        return real(spec)
+
+    monkeypatch.setattr(tasks, "execute", crashing)
+    with pytest.raises(RuntimeError, match="induced crash"):
+        runner.invoke(app, args, catch_exceptions=False)
+    csv = tmp_path / "res" / "sweeps" / "uav-count.csv"
+    before = pd.read_csv(csv)
+    assert len(before) == 2  # the two finished runs are kept
+    monkeypatch.setattr(tasks, "execute", real)
+    res = runner.invoke(app, args)
+    assert res.exit_code == 0, res.output
+    assert "2 already done" in res.output
+    after = pd.read_csv(csv)
+    assert len(after) == 4 and not after.duplicated(["x", "scheme", "seed"]).any()
+    kept = after.merge(before, on=["x", "scheme", "seed"], suffixes=("", "_old"))
+    assert (kept["mean_satisfaction"] == kept["mean_satisfaction_old"]).all()
+
+
+@pytest.mark.parametrize(
+    ("body", "needle"),
+    [
+        (GOOD + "colour: red\n", "colour: unknown key"),
+        (GOOD.replace("values: [1, 2]", "values: []"), "values"),
+        (GOOD.replace("[fixed, proposed]", "[fixed, nope]"), "unknown scheme 'nope'"),
+        (GOOD.replace("fig5", "fig99"), "figure must be one of"),
+        (GOOD.replace("key: scene.n_uavs", "key: scene.n_drones"), "scene.n_drones"),
+        ("figure: [unclosed\n", "malformed YAML"),
+    ],
+)
+def test_bad_sweep_files_are_one_line_errors(tmp_path, body, needle) -> None:
+    sweep = write_sweep(tmp_path / "bad.yaml", body)
+    res = runner.invoke(app, ["sweep", str(sweep), "--preset", "smoke",
+                              "--results", str(tmp_path / "res")])
+    assert res.exit_code == 2, res.output
+    assert needle in res.output
+    assert "Traceback" not in res.output
+    assert len(res.output.strip().splitlines()) == 1
+
+
+def test_unknown_sweep_name_lists_the_known_ones(tmp_path) -> None:
+    res = runner.invoke(app, ["sweep", "nope", "--results", str(tmp_path)])
+    assert res.exit_code == 2 and "uav-count" in res.output
+
+
+def test_reproduce_dry_run_counts_runs() -> None:
+    res = runner.invoke(app, ["reproduce", "--preset", "quick", "--dry-run"])
+    assert res.exit_code == 0, res.output
+    assert "runs" in res.output and "CPU-minutes" in res.output

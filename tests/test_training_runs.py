@@ -1,0 +1,141 @@
+"""Training, evaluation and plotting end to end on tiny budgets (issue 3)."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import pandas as pd
+import pytest
+from typer.testing import CliRunner
+
+from uavsim.cli.main import app
+from uavsim.runner.training import CURVE_COLUMNS
+
+TINY = [
+    "--preset",
+    "smoke",
+    "--set",
+    "scene.duration=10",
+    "--set",
+    "users.n_users=8",
+    "--set",
+    "training.n_envs=2",
+    "--set",
+    "training.ppo.n_steps=20",
+    "--set",
+    "training.ppo.batch_size=20",
+    "--set",
+    "training.ddpg.learning_starts=10",
+    "--set",
+    "training.checkpoint_every=40",
+]
+runner = CliRunner()
+
+
+def invoke(*args: str):
+    return runner.invoke(app, list(args), catch_exceptions=False)
+
+
+@pytest.fixture(scope="module")
+def trained(tmp_path_factory) -> dict[str, Path]:
+    root = tmp_path_factory.mktemp("runs")
+    out = {}
+    for scheme in ("proposed", "pure-ppo", "ddpg", "equal-bf", "proposed-sat"):
+        run = root / "runs" / f"{scheme}-s0"
+        res = invoke("train", "--scheme", scheme, *TINY, "--steps", "80", "--out", str(run))
+        assert res.exit_code == 0, res.output
+        out[scheme] = run
+    return out
+
+
+@pytest.mark.parametrize("scheme", ["proposed", "pure-ppo", "ddpg", "equal-bf", "proposed-sat"])
+def test_training_writes_a_complete_run_folder(trained, scheme) -> None:
+    run = trained[scheme]
+    manifest = json.loads((run / "manifest.json").read_text())
+    assert manifest["scheme"] == scheme and manifest["seed"] == 0
+    assert {"numpy", "torch", "stable-baselines3"} <= set(manifest["packages"])
+    assert "commit" in manifest["git"]
+    curve = pd.read_csv(run / "curve.csv")
+    assert list(curve.columns) == CURVE_COLUMNS
+    assert curve["env_steps"].is_monotonic_increasing
+    assert curve["env_steps"].iloc[-1] == 80  # 4 episodes of 10 slots × 2 envs
+    assert curve["mean_satisfaction"].between(0, 1).all()
+    assert (run / "model.zip").is_file()
+    assert json.loads((run / "checkpoints" / "latest.json").read_text())["steps"] == 80
+    from uavsim.runner.training import load_model
+    from uavsim.schemes import get_scheme
+
+    model = load_model(get_scheme(scheme).algo, run / "model.zip")
+    assert model.num_timesteps == 80
+    metrics = pd.read_csv(run / "eval" / "metrics.csv")
+    assert len(metrics) == 2 and metrics["mean_satisfaction"].between(0, 1).all()
+
+
+def test_resume_continues_the_step_count(tmp_path) -> None:
+    run = tmp_path / "run"
+    assert (
+        invoke(
+            "train",
+            "--scheme",
+            "proposed",
+            *TINY,
+            "--steps",
+            "40",
+            "--out",
+            str(run),
+            "--no-evaluate",
+        ).exit_code
+        == 0
+    )
+    again = runner.invoke(
+        app, ["train", "--scheme", "proposed", *TINY, "--steps", "40", "--out", str(run)]
+    )
+    assert again.exit_code == 2 and "--resume" in again.output
+    res = invoke(
+        "train",
+        "--scheme",
+        "proposed",
+        *TINY,
+        "--steps",
+        "80",
+        "--out",
+        str(run),
+        "--resume",
+        "--no-evaluate",
+    )
+    assert res.exit_code == 0, res.output
+    curve = pd.read_csv(run / "curve.csv")
+    assert curve["env_steps"].tolist() == [20, 40, 60, 80]
+    assert curve["episode"].tolist() == [1, 2, 3, 4]
+
+
+def test_evaluating_fixed_twice_gives_identical_csvs(tmp_path) -> None:
+    a, b = tmp_path / "a", tmp_path / "b"
+    for out in (a, b):
+        res = invoke("evaluate", "fixed", *TINY, "--episodes", "3", "--out", str(out))
+        assert res.exit_code == 0, res.output
+    for name in ("metrics.csv", "trajectory.csv"):
+        assert (a / "eval" / name).read_bytes() == (b / "eval" / name).read_bytes()
+    m = pd.read_csv(a / "eval" / "metrics.csv")
+    assert (m["viol_boundary"] == 0).all() and (m["viol_obstacle"] == 0).all()
+
+
+def test_plot_commands_draw_from_run_folders(trained, tmp_path) -> None:
+    root = trained["proposed"].parents[1]
+    for fig in ("fig4a", "fig4b", "fig11"):
+        res = invoke("plot", fig, "--results", str(root), "--out", str(tmp_path))
+        assert res.exit_code == 0, res.output
+        assert (tmp_path / f"{fig}.png").stat().st_size > 10_000
+        assert (tmp_path / f"{fig}.pdf").is_file()
+
+
+def test_plot_before_results_is_a_one_line_error(tmp_path) -> None:
+    res = runner.invoke(app, ["plot", "fig4a", "--results", str(tmp_path / "none")])
+    assert res.exit_code == 2
+    assert "no results" in res.output and "Traceback" not in res.output
+
+
+def test_unknown_scheme_is_a_one_line_error() -> None:
+    res = runner.invoke(app, ["train", "--scheme", "nope"])
+    assert res.exit_code == 2 and "unknown scheme 'nope'" in res.output
