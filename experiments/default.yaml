@@ -76,6 +76,9 @@ reward:
   kappa6: 0.02      # same for a rectangle
   d_safe: 10.0      # m
   distance_unit: 10.0 # m
+  shaping: 0.5        # potential-based shaping near the box faces, F = γΦ(s') − Φ(s) (0: off)
+  shaping_margin: 20.0 # m, band along each face (at most a quarter of the box side)
+  shaping_gamma: 0.99 # γ of the shaping; set it to the learner's discount
 
 action:
   motion: true             # false: UAVs stay where they start (fixed scheme)

@@ -105,7 +105,7 @@ def test_satisfaction_info_matches_sigmoid_of_rate():
 
 
 def test_reward_is_mean_satisfaction_without_penalties():
-    zero = [f"reward.kappa{i}=0" for i in range(7)]
+    zero = [f"reward.kappa{i}=0" for i in range(7)] + ["reward.shaping=0"]
     env = UAVNetworkEnv(load_config(overrides=SMALL_OVERRIDES + zero))
     env.reset(seed=2)
     for _ in range(20):

@@ -39,8 +39,12 @@ def _rollout(
     orbit_speeds: list[np.ndarray] = []
     finite = True
     sat = np.zeros(sim.B)
+    untouched = True
     for _ in range(sim.n_slots):
+        before = [r.bit_generator.state for r in sim.rngs]
         action = ctrl.act(obs, sim)
+        # honest: the controller never draws from the simulator's streams (the fading)
+        untouched &= before == [r.bit_generator.state for r in sim.rngs]
         finite &= bool(np.all(np.isfinite(action)) and np.all(np.abs(action) <= 1.0))
         orbiting = ctrl.orbiting.copy() & ~sim.state.failed
         obs, reward, _, info = sim.step(action)
@@ -53,6 +57,7 @@ def _rollout(
         **viol,
         "orbit_speed": np.concatenate(orbit_speeds),
         "finite": finite,
+        "untouched": untouched,
         "failed": sim.state.failed.sum(),
         "sat": sat / sim.n_slots,
     }
@@ -75,6 +80,7 @@ def test_scheme_is_registered_with_gain_association():
 def test_no_violations_and_no_failures(default_rollout):
     r = default_rollout
     assert r["finite"]
+    assert r["untouched"]
     assert r["boundary"] == 0
     assert r["obstacle"] == 0
     assert r["collision"] == 0
@@ -84,7 +90,9 @@ def test_no_violations_and_no_failures(default_rollout):
 def test_circles_at_energy_optimal_speed(default_rollout):
     speeds = default_rollout["orbit_speed"]
     assert len(speeds) > 0.6 * EPISODES * 3 * 200  # most UAV-slots are spent circling
-    assert np.mean(speeds) == pytest.approx(energy_optimal_speed(), abs=0.3)
+    v_star = energy_optimal_speed()
+    assert np.mean(speeds) == pytest.approx(v_star, abs=0.3)
+    assert np.percentile(np.abs(speeds - v_star), 90) < 0.5  # steady, not just on average
 
 
 def test_beats_fixed(default_rollout):

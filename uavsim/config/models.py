@@ -171,6 +171,9 @@ class RewardConfig(_Strict):
     kappa6: NonNegFloat = 0.02  # bonus near a rectangle that holds a served UD
     d_safe: PosFloat = 10.0  # m
     distance_unit: PosFloat = 10.0  # m
+    shaping: NonNegFloat = 0.5  # weight of potential-based boundary shaping (0: off)
+    shaping_margin: PosFloat = 20.0  # m, band along the box faces where Φ < 0
+    shaping_gamma: Annotated[float, Field(gt=0, le=1)] = 0.99  # γ of F = γΦ(s') − Φ(s)
 
 
 class ActionConfig(_Strict):

@@ -68,11 +68,11 @@ class HeuristicParams:
     seed: int = 2018  # k-means++ initialisation
     kmeans_iters: int = 10
     orbit_radius: float = 20.0  # guidance radius R, raised to ≥ 1.05 v*²/a_max (19.9 m)
-    grid_half: float = 80.0  # candidate orbit centres within ±grid_half of the cluster centre
+    grid_half: float = 100.0  # candidate orbit centres within ±grid_half of the cluster centre
     grid_step: float = 10.0
     n_orbit_samples: int = 6  # orbit points averaged when scoring a candidate
     ascent_sweeps: int = 2  # coordinate-ascent sweeps over the UAVs
-    mc_top: int = 40  # candidates re-scored by Monte Carlo (0: i.i.d. model only)
+    mc_top: int = 20  # candidates re-scored by Monte Carlo (0: i.i.d. model only)
     mc_samples: int = 4  # fading draws per orbit point in the Monte-Carlo score
     restarts: int = 1  # k-means seeds tried; the plan with the best modelled score wins
     obstacle_margin: float = 12.0  # orbit clearance from footprints below H_obs + alt_margin

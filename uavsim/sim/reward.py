@@ -18,6 +18,7 @@ class RewardTerms(NamedTuple):
     rectangle: np.ndarray  # (B,) κ3 Σ depth²
     collision: np.ndarray  # (B,) κ4 Σ_{n<n'} exp(−d/d_min)[d < d_min]
     bonus: np.ndarray  # (B,) κ5/κ6 Σ exp(−gap/d_safe)
+    shaping: np.ndarray  # (B,) potential-based boundary shaping γΦ(s') − Φ(s)
 
     @property
     def total(self) -> np.ndarray:
@@ -29,7 +30,25 @@ class RewardTerms(NamedTuple):
             - self.rectangle
             - self.collision
             + self.bonus
+            + self.shaping
         )
+
+
+def boundary_potential(
+    q: np.ndarray, lo: np.ndarray, hi: np.ndarray, margin: float, live: np.ndarray
+) -> np.ndarray:
+    """Φ(s) = −Σ_n Σ_axes [(m − (q − lo))₊² + (m − (hi − q))₊²] / m² ≤ 0 over live UAVs,
+    with per-axis margin m = min(margin, (hi − lo)/4). q: (B, N, 3) m; live (B, N).
+
+    Used as potential-based shaping F = γΦ(s') − Φ(s) (Ng, Harada & Russell 1999): it
+    gives an immediate signal when a UAV nears the box, and since Σγᵗ F telescopes to
+    boundary terms it leaves the optimal policy — and every evaluation metric — unchanged.
+    """
+    m = np.minimum(margin, (hi - lo) / 4.0)
+    near_lo = np.maximum(m - (q - lo), 0.0) / m
+    near_hi = np.maximum(m - (hi - q), 0.0) / m
+    per_uav = np.sum(near_lo**2 + near_hi**2, axis=-1)
+    return -np.sum(np.where(live, per_uav, 0.0), axis=-1)
 
 
 def compute_reward(
@@ -44,11 +63,12 @@ def compute_reward(
     d_min: float,
     bonus_cyl: np.ndarray,
     bonus_rect: np.ndarray,
+    shaping: np.ndarray | None = None,
 ) -> RewardTerms:
     """sat (B, K) per-UD satisfaction; violating (B, N) bool; overshoot (B, N) m;
     cyl_depth (B, N, I) m; rect_depth (B, N, J) m; pair_dist, pair_close (B, N, N) m/bool
     (upper triangle used); bonus_cyl (B, N, I), bonus_rect (B, N, J) exp(−gap/d_safe) of
-    eligible pairs, 0 elsewhere."""
+    eligible pairs, 0 elsewhere; shaping (B,) the boundary shaping term, already weighted."""
     u = cfg.distance_unit
     iu = np.triu(np.ones(pair_dist.shape[-2:], dtype=bool), k=1)
     close = pair_close & iu
@@ -61,4 +81,5 @@ def compute_reward(
         collision=cfg.kappa4 * np.sum(np.where(close, np.exp(-pair_dist / d_min), 0.0), (-2, -1)),
         bonus=cfg.kappa5 * np.sum(bonus_cyl, axis=(-2, -1))
         + cfg.kappa6 * np.sum(bonus_rect, axis=(-2, -1)),
+        shaping=np.zeros(sat.shape[:-1]) if shaping is None else shaping,
     )

@@ -45,7 +45,7 @@ from uavsim.physics.kinematics import step_kinematics
 from uavsim.physics.rates import downlink_sinr, received_power, shannon_rate_mbps
 from uavsim.physics.satisfaction import satisfaction
 from uavsim.sim.layout import Layout, sample_layout, sample_uav_starts, urgency_from_uniform
-from uavsim.sim.reward import compute_reward
+from uavsim.sim.reward import boundary_potential, compute_reward
 
 
 def make_streams(seed: int, n: int, offset: int = 0) -> list[np.random.Generator]:
@@ -179,6 +179,10 @@ class Simulator:
             sat=np.zeros((B, K)),
             serving=-np.ones((B, K), dtype=int),
         )
+        live = np.ones((B, N), dtype=bool)
+        self._phi = boundary_potential(
+            starts, self.lo, self.hi, self.cfg.reward.shaping_margin, live
+        )
         return self.observe()
 
     # ---------------------------------------------------------------- observe
@@ -306,6 +310,7 @@ class Simulator:
             kin.d_min,
             bonus_cyl,
             bonus_rect,
+            self._shaping(q, alive, st.t + 1 >= self.n_slots),
         )
 
         # 5. bookkeeping, urgency dynamics
@@ -355,6 +360,20 @@ class Simulator:
             switch=u[:, 0] < self.cfg.users.switch_prob,
             redraw=urgency_from_uniform(u[:, 1], self.class_probs),
         )
+
+    def _shaping(self, q: np.ndarray, alive: np.ndarray, terminal: bool) -> np.ndarray:
+        """κ_s(γΦ(s') − Φ(s)) with Φ(terminal) = 0, so shaping never changes the optimum."""
+        r = self.cfg.reward
+        if r.shaping == 0:
+            return np.zeros(self.B)
+        phi = (
+            np.zeros(self.B)
+            if terminal
+            else boundary_potential(q, self.lo, self.hi, r.shaping_margin, alive)
+        )
+        out = r.shaping * (r.shaping_gamma * phi - self._phi)
+        self._phi = phi
+        return out
 
     def _channels(
         self,
