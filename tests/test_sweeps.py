@@ -115,3 +115,16 @@ def test_reproduce_dry_run_counts_runs() -> None:
     res = runner.invoke(app, ["reproduce", "--preset", "quick", "--dry-run"])
     assert res.exit_code == 0, res.output
     assert "runs" in res.output and "CPU-minutes" in res.output
+
+
+def test_ray_backend_matches_local_backend(tmp_path) -> None:
+    pytest.importorskip("ray")
+    sweep = write_sweep(tmp_path / "uav-count.yaml", GOOD.replace("[fixed, proposed]", "[fixed]"))
+    tables = {}
+    for backend in ("local", "ray"):
+        res = runner.invoke(app, ["sweep", str(sweep), "--preset", "smoke", "--backend", backend,
+                                  "--results", str(tmp_path / backend), *TINY_SETS])
+        assert res.exit_code == 0, res.output
+        df = pd.read_csv(tmp_path / backend / "sweeps" / "uav-count.csv")
+        tables[backend] = df.drop(columns=["run_dir"])
+    pd.testing.assert_frame_equal(tables["local"], tables["ray"])

@@ -35,6 +35,9 @@ def reproduce_command(
     dry_run: Annotated[
         bool, typer.Option(help="Only print the number of runs and CPU time.")
     ] = False,
+    part: Annotated[
+        str, typer.Option(help="all, default (Figs. 4, 11 and the table) or sweeps (Figs. 5–10).")
+    ] = "all",
 ) -> None:
     """Train and evaluate every scheme of the preset on the default scenario and over every
     sweep, then write the evaluation table, the sweep CSVs, Figs. 4–11 and claims.md.
@@ -61,12 +64,16 @@ def reproduce_command(
             from uavsim.errors import UserError
 
             raise UserError("--workers must be at least 1")
+        if part not in ("all", "default", "sweeps"):
+            from uavsim.errors import UserError
+
+            raise UserError(f"--part must be all, default or sweeps, not {part!r}")
         root = results or Path("results") / preset
         fig_dir = figures or Path("figures") / preset
-        specs = default_specs(preset, root, sets or [])
+        specs = default_specs(preset, root, sets or []) if part != "sweeps" else []
         n_default = len(specs)
         sweeps = {}
-        for name in sweep_names():
+        for name in sweep_names() if part != "default" else []:
             stem, sw = load_sweep(name)
             sweeps[stem] = (len(specs), sweep_specs(stem, sw, preset, root, sets or []))
             specs = specs + sweeps[stem][1]
@@ -102,13 +109,20 @@ def reproduce_command(
             )
 
         summaries = run_all(specs, workers, report)
-        table = write_table(summaries[:n_default], specs[:n_default], root)
-        typer.echo(f"wrote {root}/evaluation.csv and evaluation.md")
+        if n_default:
+            table = write_table(summaries[:n_default], specs[:n_default], root)
+            typer.echo(f"wrote {root}/evaluation.csv and evaluation.md")
+        default_figs = {"fig4a", "fig4b", "fig11"}
         for name, (draw, _) in figure_registry().items():
+            if (name in default_figs and part == "sweeps") or (
+                name not in default_figs and part == "default"
+            ):
+                continue
             paths = save_figure(draw(root), fig_dir / f"{name}.png")
             typer.echo("wrote " + ", ".join(str(p) for p in paths))
         claims = judge_all(root)
         atomic_write_text(root / "claims.md", claims_markdown(claims, preset))
         typer.echo(f"wrote {root}/claims.md: " + ", ".join(f"{c.cid} {c.verdict}" for c in claims))
-        best = table.iloc[0]
-        typer.echo(f"best scheme: {best['scheme']} ({best['mean_satisfaction']:.3f})")
+        if n_default:
+            best = table.iloc[0]
+            typer.echo(f"best scheme: {best['scheme']} ({best['mean_satisfaction']:.3f})")

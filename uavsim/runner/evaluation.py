@@ -49,8 +49,8 @@ def evaluate_controller(
 ) -> EvalResult:
     """Run ``episodes`` evaluation episodes at once (one batched simulator)."""
     sim = Simulator(cfg, eval_streams(episodes, first_episode))
-    controller.reset(sim)
     obs = sim.reset()
+    controller.reset(sim)
     B, K, T = sim.B, sim.K, sim.n_slots
     n_cls = len(sim.lam)
     sat_sum = np.zeros(B)

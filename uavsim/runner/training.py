@@ -217,6 +217,13 @@ def train(
         raise UserError(f"{run_dir} already holds a trained model; use --resume or another --out")
     if run_dir.exists() and any(run_dir.iterdir()) and not resume:
         raise UserError(f"{run_dir} is not empty; use --resume to continue it or another --out")
+    if tensorboard:
+        try:
+            import tensorboard as _tb  # noqa: F401
+        except ImportError:
+            raise UserError(
+                "--tensorboard needs the tensorboard package: pip install tensorboard"
+            ) from None
     torch.set_num_threads(1)
     base = UAVNetworkVecEnv(cfg, n_envs=cfg.training.n_envs, seed=cfg.seed)
     rows: list[dict] = []

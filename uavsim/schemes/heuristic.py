@@ -325,7 +325,7 @@ def plan_hover_points(sim: Simulator, b: int, p: HeuristicParams) -> np.ndarray:
     for seed in range(p.seed, p.seed + max(p.restarts, 1)):
         centres, _ = capacity_kmeans(st.ud[b], rate_weight, sim.N, sim.cap, seed, p.kmeans_iters)
         hover, score = ascend(sim, b, model, centres, p)
-        if score > best_score:
+        if len(best) == 0 or score > best_score:
             best, best_score = hover, score
     return best
 
@@ -562,6 +562,7 @@ class HeuristicController:
         rect = st.rects.copy()
         rect[..., 2:] += inflate
         B, N = st.q.shape[:2]
+        # a "UAV" at z = 0 makes los_blocked test the horizontal segment itself
         ground = np.concatenate([st.q[..., :2], np.zeros((B, N, 1))], -1)
         path_blocked = np.diagonal(
             los_blocked(ground, self.hover[..., :2], cyl, rect, h_obs), axis1=-2, axis2=-1
