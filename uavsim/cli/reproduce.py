@@ -72,11 +72,13 @@ def reproduce_command(
         fig_dir = figures or Path("figures") / preset
         specs = default_specs(preset, root, sets or []) if part != "sweeps" else []
         n_default = len(specs)
-        sweeps = {}
+        sweeps: dict[str, list] = {}
         for name in sweep_names() if part != "default" else []:
             stem, sw = load_sweep(name)
-            sweeps[stem] = (len(specs), sweep_specs(stem, sw, preset, root, sets or []))
-            specs = specs + sweeps[stem][1]
+            sweeps[stem] = sweep_specs(stem, sw, preset, root, sets or [])
+        # Seed-major order: every point of every sweep gets one seed before any gets two.
+        swept = sorted((s for v in sweeps.values() for s in v), key=lambda s: s.config["seed"])
+        specs = specs + swept
         todo = [s for s in specs if not is_done(s)]
         cpu = estimate_cpu_seconds(todo)
         typer.echo(
@@ -86,23 +88,19 @@ def reproduce_command(
         if dry_run:
             return
         t0, done = time.perf_counter(), [0]
-        where = {s.run_dir: i for i, s in enumerate(specs)}
-        finished: dict[int, dict] = {}
+        sweep_of = {s.run_dir: stem for stem, v in sweeps.items() for s in v}
+        finished: dict[Path, dict] = {}
 
         def report(spec, summary) -> None:
             done[0] += 1
-            i = where[spec.run_dir]
-            finished[i] = summary
-            for stem, (start, sw_specs) in sweeps.items():
-                if start <= i < start + len(sw_specs):
-                    local = {
-                        j - start: finished[j]
-                        for j in finished
-                        if start <= j < start + len(sw_specs)
-                    }
-                    write_sweep_csv(
-                        root / "sweeps" / f"{stem}.csv", sweep_table(stem, sw_specs, local)
-                    )
+            finished[spec.run_dir] = summary
+            stem = sweep_of.get(spec.run_dir)
+            if stem is not None:
+                sw_specs = sweeps[stem]
+                local = {
+                    j: finished[s.run_dir] for j, s in enumerate(sw_specs) if s.run_dir in finished
+                }
+                write_sweep_csv(root / "sweeps" / f"{stem}.csv", sweep_table(stem, sw_specs, local))
             typer.echo(
                 f"[{done[0]}/{len(specs)}] {spec.label}: mean satisfaction "
                 f"{summary['mean_satisfaction']:.3f} ({time.perf_counter() - t0:.0f} s)"

@@ -67,6 +67,7 @@ class PresetReduction(_Strict):
     points: list[float] | None = Field(default=None, min_length=1)  # x values to keep
     seeds: list[int] | None = Field(default=None, min_length=1)
     schemes: list[str] | None = Field(default=None, min_length=1)
+    set: dict[str, Any] = Field(default_factory=dict)  # extra overrides for this preset
 
 
 class SweepFile(_Strict):
@@ -157,7 +158,9 @@ def sweep_specs(
         for scheme_name in schemes:
             scheme = get_scheme(scheme_name)
             for seed in seeds:
-                over = [*_overrides(sweep.set), *_overrides(p.set), *sets, f"seed={seed}"]
+                red = sweep.presets.get(preset)
+                extra = _overrides(red.set) if red else []
+                over = [*_overrides(sweep.set), *extra, *_overrides(p.set), *sets, f"seed={seed}"]
                 try:
                     cfg = scheme.configure(load_config([], over, preset=preset))
                 except ConfigError as exc:

@@ -78,6 +78,7 @@ def run_all(
     """Execute every spec (finished ones are skipped) with ``workers`` processes; BLAS and
     torch use one thread per worker so the cores are not oversubscribed."""
     results: dict[int, dict[str, Any]] = {}
+    failures: list[str] = []
     todo = [i for i, s in enumerate(specs) if not is_done(s)]
     for i, s in enumerate(specs):
         if i not in todo:
@@ -86,9 +87,16 @@ def run_all(
                 on_done(s, results[i])
     if workers <= 1 or len(todo) <= 1:
         for i in todo:
-            results[i] = execute(specs[i])
+            try:
+                results[i] = execute(specs[i])
+            except (KeyboardInterrupt, SystemExit):
+                raise
+            except Exception as exc:  # one failed run must not lose the others
+                failures.append(f"{specs[i].run_dir} ({type(exc).__name__}: {exc})")
+                continue
             if on_done:
                 on_done(specs[i], results[i])
+        _raise_failures(failures)
         return [results[i] for i in range(len(specs))]
     saved = {v: os.environ.get(v) for v in THREAD_VARS}
     os.environ.update({v: "1" for v in THREAD_VARS})
@@ -99,7 +107,11 @@ def run_all(
                 finished, _ = wait(pending, return_when=FIRST_COMPLETED)
                 for fut in finished:
                     i = pending.pop(fut)
-                    results[i] = fut.result()
+                    try:
+                        results[i] = fut.result()
+                    except Exception as exc:  # one failed run must not lose the others
+                        failures.append(f"{specs[i].run_dir} ({type(exc).__name__}: {exc})")
+                        continue
                     if on_done:
                         on_done(specs[i], results[i])
     finally:
@@ -108,7 +120,20 @@ def run_all(
                 os.environ.pop(v, None)
             else:
                 os.environ[v] = old
+    _raise_failures(failures)
     return [results[i] for i in range(len(specs))]
+
+
+def _raise_failures(failures: list[str]) -> None:
+    if failures:
+        from uavsim.errors import UserError
+
+        shown = "; ".join(f[:200] for f in failures[:3])
+        more = f" (+{len(failures) - 3} more)" if len(failures) > 3 else ""
+        raise UserError(
+            f"{len(failures)} run(s) failed: {shown}{more}; finished runs are kept, "
+            "rerun the same command to retry the rest"
+        )
 
 
 def run_all_ray(

@@ -20,7 +20,10 @@ register(
     Scheme(
         "pure-ppo",
         "PPO also outputs the beamforming matrices (no ZF, no water-filling).",
-        patch={"beamforming": {"method": "free"}},
+        # With ~1,600 action dimensions the PPO log-ratio overflows and the policy turns
+        # NaN within a few updates; a KL stop (checked before each minibatch step) keeps
+        # it finite. It is the only setting that differs from `proposed`.
+        patch={"beamforming": {"method": "free"}, "training": {"ppo": {"target_kl": 0.05}}},
         algo="ppo",
     )
 )
