@@ -228,6 +228,18 @@ def train(
     base = UAVNetworkVecEnv(cfg, n_envs=cfg.training.n_envs, seed=cfg.seed)
     rows: list[dict] = []
     found = latest_checkpoint(run_dir) if resume else None
+    if resume and (run_dir / "config.yaml").is_file():
+        from uavsim.runner.run_folder import read_run_config
+
+        old = read_run_config(run_dir)
+        same_budget = old.model_copy(
+            update={"training": old.training.model_copy(update={"total_steps": total})}
+        )
+        if same_budget != cfg:  # only the step budget may change on resume
+            raise UserError(
+                f"{run_dir} was trained with another config; resume it with that config "
+                "or train into another --out"
+            )
     if found:
         path, steps = found
         venv = VecNormalize.load(str(path.with_suffix(".vecnormalize.pkl")), base)
