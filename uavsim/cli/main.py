@@ -17,6 +17,7 @@ app.command("train")(train_eval.train_command)
 app.command("evaluate")(train_eval.evaluate_command)
 app.command("plot")(plot.plot_command)
 app.command("reproduce")(reproduce.reproduce_command)
+app.command("claims")(reproduce.claims_command)
 app.command("sweep")(sweep.sweep_command)
 
 

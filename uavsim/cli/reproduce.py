@@ -124,3 +124,26 @@ def reproduce_command(
         if n_default:
             best = table.iloc[0]
             typer.echo(f"best scheme: {best['scheme']} ({best['mean_satisfaction']:.3f})")
+
+
+def claims_command(
+    preset: Annotated[
+        str, typer.Option("--preset", "-p", help="Which results to judge.")
+    ] = "quick",
+    results: Annotated[Path | None, typer.Option(help="Default results/PRESET.")] = None,
+) -> None:
+    """Judge the paper's claims C1–C10 from existing result files into claims.md.
+
+    Example: uavsim claims --preset quick   (reads results/quick, no simulation)
+    """
+    with user_errors():
+        from uavsim.errors import UserError
+        from uavsim.runner.claims import claims_markdown, judge_all
+        from uavsim.runner.run_folder import atomic_write_text
+
+        root = results or Path("results") / preset
+        if not root.is_dir():
+            raise UserError(f"no results at {root}; run `uavsim reproduce --preset {preset}` first")
+        claims = judge_all(root)
+        atomic_write_text(root / "claims.md", claims_markdown(claims, preset))
+        typer.echo(f"wrote {root}/claims.md: " + ", ".join(f"{c.cid} {c.verdict}" for c in claims))

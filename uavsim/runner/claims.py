@@ -53,23 +53,26 @@ def late_instability(curve: pd.DataFrame) -> float:
 
 def c1_convergence(curves: dict[str, list[pd.DataFrame]]) -> Claim:
     """Holds if proposed's median convergence step < pure-ppo's and ddpg's late-training
-    std is > 1.5× proposed's; inconclusive if a scheme is missing or proposed rose < 0.02."""
+    std is > 1.5× proposed's; inconclusive if a scheme is missing or if proposed or
+    pure-ppo rose < 0.02 (a flat curve has no convergence step to compare)."""
     text = "proposed converges in fewer steps than pure-ppo; ddpg does not converge stably"
     if not all(curves.get(s) for s in ("proposed", "pure-ppo", "ddpg")):
         return Claim("C1", text, INCONCLUSIVE, "needs runs of proposed, pure-ppo and ddpg")
     conv = {s: [steps_to_converge(c) for c in curves[s]] for s in ("proposed", "pure-ppo")}
     med = {s: float(np.nanmedian([x for x, _ in v])) for s, v in conv.items()}
     rise = float(np.mean([r for _, r in conv["proposed"]]))
+    rise_pp = float(np.mean([r for _, r in conv["pure-ppo"]]))
     inst = {
         s: float(np.mean([late_instability(c) for c in curves[s]])) for s in ("proposed", "ddpg")
     }
     ev = (
         f"steps to 90 % of the rise: proposed {med['proposed']:.0f}, pure-ppo "
-        f"{med['pure-ppo']:.0f}; proposed rise {rise:+.3f}; late std ddpg "
-        f"{inst['ddpg']:.4f} vs proposed {inst['proposed']:.4f}"
+        f"{med['pure-ppo']:.0f}; rise proposed {rise:+.3f}, pure-ppo {rise_pp:+.3f}; "
+        f"late std ddpg {inst['ddpg']:.4f} vs proposed {inst['proposed']:.4f}"
     )
-    if rise < 0.02:
-        return Claim("C1", text, INCONCLUSIVE, ev + " (proposed barely learns)")
+    if rise < 0.02 or rise_pp < 0.02:
+        flat = "proposed" if rise < 0.02 else "pure-ppo"
+        return Claim("C1", text, INCONCLUSIVE, ev + f" ({flat} barely learns: no step to compare)")
     ok = med["proposed"] < med["pure-ppo"] and inst["ddpg"] > 1.5 * inst["proposed"]
     return Claim("C1", text, HOLDS if ok else FAILS, ev)
 
