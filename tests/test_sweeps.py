@@ -13,12 +13,18 @@ from uavsim.runner.sweep import CSV_COLUMNS
 
 runner = CliRunner()
 TINY_SETS = [
-    "--set", "scene.duration=10",
-    "--set", "users.n_users=8",
-    "--set", "training.total_steps=40",
-    "--set", "training.n_envs=2",
-    "--set", "training.ppo.n_steps=20",
-    "--set", "training.ppo.batch_size=20",
+    "--set",
+    "scene.duration=10",
+    "--set",
+    "users.n_users=8",
+    "--set",
+    "training.total_steps=40",
+    "--set",
+    "training.n_envs=2",
+    "--set",
+    "training.ppo.n_steps=20",
+    "--set",
+    "training.ppo.batch_size=20",
 ]
 
 
@@ -39,8 +45,20 @@ seeds: [0]
 
 def test_sweep_end_to_end_and_plot(tmp_path) -> None:
     sweep = write_sweep(tmp_path / "uav-count.yaml", GOOD)
-    res = runner.invoke(app, ["sweep", str(sweep), "--preset", "smoke", "--workers", "1",
-                              "--results", str(tmp_path / "res"), *TINY_SETS])
+    res = runner.invoke(
+        app,
+        [
+            "sweep",
+            str(sweep),
+            "--preset",
+            "smoke",
+            "--workers",
+            "1",
+            "--results",
+            str(tmp_path / "res"),
+            *TINY_SETS,
+        ],
+    )
     assert res.exit_code == 0, res.output
     csv = tmp_path / "res" / "sweeps" / "uav-count.csv"
     df = pd.read_csv(csv)
@@ -48,30 +66,40 @@ def test_sweep_end_to_end_and_plot(tmp_path) -> None:
     assert len(df) == 4 and sorted(df["x"].unique()) == [1, 2]
     assert df["mean_satisfaction"].between(0, 1).all()
     assert df["config_hash"].nunique() == 4
-    res = runner.invoke(app, ["plot", "fig5", "--results", str(tmp_path / "res"),
-                              "--out", str(tmp_path / "fig")])
+    res = runner.invoke(
+        app, ["plot", "fig5", "--results", str(tmp_path / "res"), "--out", str(tmp_path / "fig")]
+    )
     assert res.exit_code == 0, res.output
     assert (tmp_path / "fig" / "fig5.png").is_file()
 
 
-def test_sweep_resumes_after_a_crash(tmp_path, monkeypatch) -> None:
+def test_sweep_resumes_after_an_interrupt(tmp_path, monkeypatch) -> None:
     import uavsim.runner.tasks as tasks
 
     sweep = write_sweep(tmp_path / "uav-count.yaml", GOOD)
-    args = ["sweep", str(sweep), "--preset", "smoke", "--workers", "1",
-            "--results", str(tmp_path / "res"), *TINY_SETS]
+    args = [
+        "sweep",
+        str(sweep),
+        "--preset",
+        "smoke",
+        "--workers",
+        "1",
+        "--results",
+        str(tmp_path / "res"),
+        *TINY_SETS,
+    ]
     real = tasks.execute
     calls = {"n": 0}
 
-    def crashing(spec):
+    def interrupted(spec):
         calls["n"] += 1
         if calls["n"] == 3:
-            raise RuntimeError("induced crash")
+            raise KeyboardInterrupt  # as if the process were killed mid-sweep
         return real(spec)
 
-    monkeypatch.setattr(tasks, "execute", crashing)
-    with pytest.raises(RuntimeError, match="induced crash"):
-        runner.invoke(app, args, catch_exceptions=False)
+    monkeypatch.setattr(tasks, "execute", interrupted)
+    res = runner.invoke(app, args)
+    assert res.exit_code != 0
     csv = tmp_path / "res" / "sweeps" / "uav-count.csv"
     before = pd.read_csv(csv)
     assert len(before) == 2  # the two finished runs are kept
@@ -83,6 +111,39 @@ def test_sweep_resumes_after_a_crash(tmp_path, monkeypatch) -> None:
     assert len(after) == 4 and not after.duplicated(["x", "scheme", "seed"]).any()
     kept = after.merge(before, on=["x", "scheme", "seed"], suffixes=("", "_old"))
     assert (kept["mean_satisfaction"] == kept["mean_satisfaction_old"]).all()
+
+
+def test_a_failing_run_does_not_lose_the_others(tmp_path, monkeypatch) -> None:
+    import uavsim.runner.tasks as tasks
+
+    sweep = write_sweep(tmp_path / "uav-count.yaml", GOOD)
+    args = [
+        "sweep",
+        str(sweep),
+        "--preset",
+        "smoke",
+        "--workers",
+        "1",
+        "--results",
+        str(tmp_path / "res"),
+        *TINY_SETS,
+    ]
+    real = tasks.execute
+
+    def failing(spec):
+        if spec.scheme == "proposed" and dict(spec.tags)["x"] == 1:
+            raise RuntimeError("induced failure")
+        return real(spec)
+
+    monkeypatch.setattr(tasks, "execute", failing)
+    res = runner.invoke(app, args)
+    assert res.exit_code == 2
+    assert "1 run(s) failed" in res.output and "induced failure" in res.output
+    assert "rerun the same command" in res.output and "Traceback" not in res.output
+    assert len(pd.read_csv(tmp_path / "res" / "sweeps" / "uav-count.csv")) == 3
+    monkeypatch.setattr(tasks, "execute", real)
+    assert runner.invoke(app, args).exit_code == 0
+    assert len(pd.read_csv(tmp_path / "res" / "sweeps" / "uav-count.csv")) == 4
 
 
 @pytest.mark.parametrize(
@@ -98,8 +159,9 @@ def test_sweep_resumes_after_a_crash(tmp_path, monkeypatch) -> None:
 )
 def test_bad_sweep_files_are_one_line_errors(tmp_path, body, needle) -> None:
     sweep = write_sweep(tmp_path / "bad.yaml", body)
-    res = runner.invoke(app, ["sweep", str(sweep), "--preset", "smoke",
-                              "--results", str(tmp_path / "res")])
+    res = runner.invoke(
+        app, ["sweep", str(sweep), "--preset", "smoke", "--results", str(tmp_path / "res")]
+    )
     assert res.exit_code == 2, res.output
     assert needle in res.output
     assert "Traceback" not in res.output
@@ -122,8 +184,20 @@ def test_ray_backend_matches_local_backend(tmp_path) -> None:
     sweep = write_sweep(tmp_path / "uav-count.yaml", GOOD.replace("[fixed, proposed]", "[fixed]"))
     tables = {}
     for backend in ("local", "ray"):
-        res = runner.invoke(app, ["sweep", str(sweep), "--preset", "smoke", "--backend", backend,
-                                  "--results", str(tmp_path / backend), *TINY_SETS])
+        res = runner.invoke(
+            app,
+            [
+                "sweep",
+                str(sweep),
+                "--preset",
+                "smoke",
+                "--backend",
+                backend,
+                "--results",
+                str(tmp_path / backend),
+                *TINY_SETS,
+            ],
+        )
         assert res.exit_code == 0, res.output
         df = pd.read_csv(tmp_path / backend / "sweeps" / "uav-count.csv")
         tables[backend] = df.drop(columns=["run_dir"])

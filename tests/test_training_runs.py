@@ -139,3 +139,16 @@ def test_plot_before_results_is_a_one_line_error(tmp_path) -> None:
 def test_unknown_scheme_is_a_one_line_error() -> None:
     res = runner.invoke(app, ["train", "--scheme", "nope"])
     assert res.exit_code == 2 and "unknown scheme 'nope'" in res.output
+
+
+def test_training_twice_gives_identical_curves_and_evaluations(tmp_path) -> None:
+    runs = []
+    for name in ("a", "b"):
+        out = tmp_path / name
+        res = invoke("train", "--scheme", "proposed", *TINY, "--steps", "80", "--out", str(out))
+        assert res.exit_code == 0, res.output
+        runs.append(out)
+    a, b = (pd.read_csv(r / "curve.csv").drop(columns=["wall_time_s"]) for r in runs)
+    pd.testing.assert_frame_equal(a, b)
+    for name in ("metrics.csv", "trajectory.csv"):
+        assert (runs[0] / "eval" / name).read_bytes() == (runs[1] / "eval" / name).read_bytes()

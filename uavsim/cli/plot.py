@@ -24,6 +24,7 @@ def figure_registry() -> dict:
         "fig9": (sf.fig9, "satisfaction vs obstacle height"),
         "fig10": (sf.fig10, "satisfaction vs rectangular obstacles"),
         "fig11": (lambda root: tf.fig11(root / "runs"), "3-D trajectories, proposed vs pure-ppo"),
+        "spectrum": (sf.spectrum_study, "study: orthogonal vs shared spectrum"),
     }
 
 

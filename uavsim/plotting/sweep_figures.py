@@ -92,3 +92,33 @@ def fig9(root: Path) -> plt.Figure:
 def fig10(root: Path) -> plt.Figure:
     """Satisfaction vs the number of rectangular obstacles J."""
     return sweep_figure(root / "sweeps" / "rect-count.csv", "rectangular obstacles J", "Fig. 10")
+
+
+def spectrum_study(root: Path) -> plt.Figure:
+    """Beyond the paper: each scheme's satisfaction with orthogonal vs shared spectrum
+    (default point), mean ± 95 % CI over seeds."""
+    df = read_csv(root / "sweeps" / "spectrum.csv", ["x", "scheme", "seed", "mean_satisfaction"])
+    if df.empty:
+        raise UserError("the spectrum study has no finished runs; run `uavsim sweep spectrum`")
+    agg = aggregate(df)
+    schemes = list(dict.fromkeys(agg["scheme"]))
+    apply_style()
+    fig, ax = plt.subplots(figsize=(COLUMN_WIDTH_IN, 2.4))
+    width = 0.38
+    for j, (x, label) in enumerate(((0, "orthogonal"), (1, "shared"))):
+        g = agg[agg["x"] == x].set_index("scheme").reindex(schemes)
+        ax.bar(
+            np.arange(len(schemes)) + (j - 0.5) * width,
+            g["mean"],
+            width,
+            yerr=g["ci"],
+            capsize=2,
+            label=label,
+            color=("#4c72b0", "#dd8452")[j],
+        )
+    ax.set_xticks(np.arange(len(schemes)), schemes, rotation=20)
+    ax.set_ylabel("mean user satisfaction")
+    ax.set_title("Spectrum: orthogonal bands vs shared")
+    ax.grid(alpha=0.3, axis="y")
+    ax.legend()
+    return fig

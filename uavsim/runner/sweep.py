@@ -31,7 +31,7 @@ from uavsim.runner.tasks import RunSpec
 from uavsim.schemes import get_scheme
 
 SWEEPS = EXPERIMENTS / "sweeps"
-FIGURES = ("fig5", "fig6", "fig7", "fig8", "fig9", "fig10")
+FIGURES = ("fig5", "fig6", "fig7", "fig8", "fig9", "fig10", "spectrum")
 METRICS = [
     "mean_satisfaction",
     "mean_satisfaction_std",
