@@ -53,11 +53,12 @@ from uavsim.physics.channel import (
     large_scale_gain_db,
     link_geometry,
 )
-from uavsim.physics.energy import PropulsionParams, energy_optimal_speed, propulsion_power
+from uavsim.physics.energy import energy_optimal_speed, propulsion_power
 from uavsim.physics.geometry import cylinder_signed_distance, los_blocked, rect_signed_distance
 from uavsim.physics.rates import received_power
 from uavsim.physics.satisfaction import satisfaction
 from uavsim.schemes.base import Scheme, register
+from uavsim.sim.params import propulsion_params
 from uavsim.sim.simulator import Simulator
 
 
@@ -427,17 +428,7 @@ class HeuristicController:
 
     def __init__(self, cfg: Config, params: HeuristicParams | None = None):
         self.cfg = cfg
-        e = cfg.energy
-        self.prop = PropulsionParams(
-            e.p_blade,
-            e.p_induced,
-            e.v0,
-            e.u_tip,
-            e.drag_ratio,
-            e.air_density,
-            e.solidity,
-            e.rotor_area,
-        )
+        self.prop = propulsion_params(cfg)
         self.v_star = energy_optimal_speed(self.prop, cfg.kinematics.v_max)
         p = params or HeuristicParams()
         # the orbit must be flyable at v*: centripetal v*²/R ≤ a_max, with 5 % to spare

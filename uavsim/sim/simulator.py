@@ -28,13 +28,12 @@ from uavsim.physics.beamforming import (
     zf_water_filling,
 )
 from uavsim.physics.channel import (
-    ChannelParams,
     channel_rows,
     draw_fading_streams,
     large_scale_gain_db,
     link_geometry,
 )
-from uavsim.physics.energy import PropulsionParams, propulsion_power
+from uavsim.physics.energy import propulsion_power
 from uavsim.physics.geometry import (
     cylinder_signed_distance,
     los_blocked,
@@ -45,6 +44,7 @@ from uavsim.physics.kinematics import step_kinematics
 from uavsim.physics.rates import downlink_sinr, received_power, shannon_rate_mbps
 from uavsim.physics.satisfaction import satisfaction
 from uavsim.sim.layout import Layout, sample_layout, sample_uav_starts, urgency_from_uniform
+from uavsim.sim.params import channel_params, propulsion_params
 from uavsim.sim.reward import boundary_potential, compute_reward
 
 
@@ -104,25 +104,8 @@ class Simulator:
         self.n_slots = s.n_slots
         self.lo = np.array([0.0, 0.0, s.h_min])
         self.hi = np.array([s.x_max, s.y_max, s.h_max])
-        self.chan = ChannelParams(
-            rho=c.rho_lin,
-            path_loss_exp=c.path_loss_exp,
-            rician_k=c.rician_k,
-            block_loss_db=c.block_loss_db,
-            antennas_x=c.antennas_x,
-            antennas_y=c.antennas_y,
-        )
-        e = cfg.energy
-        self.prop = PropulsionParams(
-            e.p_blade,
-            e.p_induced,
-            e.v0,
-            e.u_tip,
-            e.drag_ratio,
-            e.air_density,
-            e.solidity,
-            e.rotor_area,
-        )
+        self.chan = channel_params(cfg)
+        self.prop = propulsion_params(cfg)
         cls = cfg.users.classes
         self.lam = np.array([k.lam for k in cls])
         self.target = np.array([k.target_mbps for k in cls])
