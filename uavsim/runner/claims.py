@@ -118,21 +118,22 @@ def trend_claim(cid: str, text: str, df: pd.DataFrame | None, sign: int) -> Clai
 
 
 def c4_small_k(df: pd.DataFrame | None) -> Claim:
-    """Holds if at the smallest K every scheme except equal-bf reaches ≥ 0.8 and the spread
-    between schemes is smaller there than at the largest K."""
+    """Holds if at the smallest K every scheme of the paper (proposed and its four
+    baselines) reaches ≥ 0.8 and the spread between them is smaller there than at the
+    largest K. Schemes beyond the paper are listed but not judged."""
     text = "at small K all schemes are near-optimal"
     if df is None:
         return Claim("C4", text, INCONCLUSIVE, "ud-count sweep not run")
     m = df.groupby(["x", "scheme"])["mean_satisfaction"].mean().unstack()
     lo, hi = m.index.min(), m.index.max()
-    row_lo = m.loc[lo].drop(labels=["equal-bf"], errors="ignore")
+    paper = [s for s in ("proposed", *PAPER_BASELINES) if s in m.columns]
+    row_lo, row_hi = m.loc[lo, paper], m.loc[hi, paper]
     spread_lo = float(row_lo.max() - row_lo.min())
-    row_hi = m.loc[hi].drop(labels=["equal-bf"], errors="ignore")
     spread_hi = float(row_hi.max() - row_hi.min())
     ev = (
         f"K={lo:g}: "
         + ", ".join(f"{s} {v:.3f}" for s, v in row_lo.items())
-        + f" (spread {spread_lo:.3f}); K={hi:g} spread {spread_hi:.3f}; equal-bf excluded"
+        + f" (spread {spread_lo:.3f}); K={hi:g} spread {spread_hi:.3f}"
     )
     ok = float(row_lo.min()) >= 0.8 and spread_lo < spread_hi
     return Claim("C4", text, HOLDS if ok else FAILS, ev)
