@@ -68,6 +68,9 @@ def reproduce_command(
             from uavsim.errors import UserError
 
             raise UserError(f"--part must be all, default or sweeps, not {part!r}")
+        from uavsim.config.loader import preset_path
+
+        preset_path(preset)  # unknown presets stop here, with the known ones listed
         root = results or Path("results") / preset
         fig_dir = figures or Path("figures") / preset
         specs = default_specs(preset, root, sets or []) if part != "sweeps" else []
