@@ -21,10 +21,9 @@ def run_sweep(
     sets: list[str],
     echo=typer.echo,
 ) -> Path:
+    from uavsim.config.loader import preset_path
     from uavsim.runner.sweep import load_sweep, sweep_specs, sweep_table, write_sweep_csv
     from uavsim.runner.tasks import is_done, run_all, run_all_ray
-
-    from uavsim.config.loader import preset_path
 
     preset_path(preset)
     stem, sweep = load_sweep(name)
