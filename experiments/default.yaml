@@ -82,6 +82,7 @@ reward:
 
 action:
   motion: true             # false: UAVs stay where they start (fixed scheme)
+  motion_mode: acceleration # acceleration (a/a_max, SPEC) | velocity (tracked v_cmd/v_max)
   association: anchored    # anchored (gain dB + adjustment) | raw (policy only) | gain (no adjustment)
   assoc_scale_db: 10.0     # dB, ± range of the policy's association adjustment
 

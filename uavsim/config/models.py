@@ -178,6 +178,9 @@ class RewardConfig(_Strict):
 
 class ActionConfig(_Strict):
     motion: bool = True  # False: UAVs never move (the `fixed` scheme)
+    # acceleration: the action is a/a_max (SPEC §2). velocity: the action is a commanded
+    # velocity v/v_max that the autopilot tracks with a = (v_cmd − v)/δt, ‖a‖ ≤ a_max.
+    motion_mode: Literal["acceleration", "velocity"] = "acceleration"
     association: Literal["anchored", "raw", "gain"] = "anchored"
     assoc_scale_db: PosFloat = 10.0  # ± range of the policy's score adjustment
 

@@ -227,10 +227,11 @@ class Simulator:
 
         # 1. motion and energy
         if cfg.action.motion:
-            accel = kin.a_max * act[:, self.action_layout.motion].reshape(B, N, 3)
-        else:
-            accel = np.zeros((B, N, 3))
-        if cfg.action.motion:
+            u = act[:, self.action_layout.motion].reshape(B, N, 3)
+            if cfg.action.motion_mode == "velocity":  # a = (v_cmd − v)/δt, ‖a‖ ≤ a_max below
+                accel = (kin.v_max * u - st.v) / cfg.scene.dt
+            else:
+                accel = kin.a_max * u
             ks = step_kinematics(
                 st.q, st.v, accel, cfg.scene.dt, kin.a_max, kin.v_max, self.lo, self.hi, st.failed
             )
