@@ -11,4 +11,4 @@ schemes: [proposed, pure-ppo, ddpg, equal-bf, fixed, heuristic, proposed-sat]
 seeds: [0, 1, 2]
 presets:
   smoke: {points: [4, 9], seeds: [0], schemes: [proposed, fixed, heuristic]}
-  quick: {points: [4, 16, 36], seeds: [0, 1], set: {training.total_steps: 50000}}
+  quick: {points: [4, 16, 36], seeds: [0], set: {training.total_steps: 50000}}

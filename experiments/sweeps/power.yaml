@@ -7,4 +7,4 @@ schemes: [proposed, pure-ppo, ddpg, equal-bf, fixed, heuristic, proposed-sat]
 seeds: [0, 1, 2]
 presets:
   smoke: {values: [25, 35], seeds: [0], schemes: [proposed, fixed, heuristic]}
-  quick: {values: [20, 30, 40], seeds: [0, 1], set: {training.total_steps: 50000}}
+  quick: {values: [20, 30, 40], seeds: [0], set: {training.total_steps: 50000}}

@@ -7,4 +7,4 @@ schemes: [proposed, pure-ppo, ddpg, equal-bf, fixed, heuristic, proposed-sat]
 seeds: [0, 1, 2]
 presets:
   smoke: {values: [0, 4], seeds: [0], schemes: [proposed, fixed, heuristic]}
-  quick: {values: [0, 4, 8], seeds: [0, 1], set: {training.total_steps: 50000}}
+  quick: {values: [0, 4, 8], seeds: [0], set: {training.total_steps: 50000}}

@@ -7,4 +7,4 @@ schemes: [proposed, pure-ppo, ddpg, equal-bf, fixed, heuristic, proposed-sat]
 seeds: [0, 1, 2]
 presets:
   smoke: {values: [2, 3], seeds: [0], schemes: [proposed, fixed, heuristic]}
-  quick: {values: [1, 3, 5], seeds: [0, 1], set: {training.total_steps: 50000}}
+  quick: {values: [1, 3, 5], seeds: [0], set: {training.total_steps: 50000}}
