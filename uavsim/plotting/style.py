@@ -19,7 +19,8 @@ SCHEME_COLORS = {
     "fixed": "#7f7f7f",
     "equal-bf": "#9467bd",
     "heuristic": "#ff7f0e",
-    "maxweight": "#8c564b",
+    "proposed-sat": "#17becf",
+    "random": "#bcbd22",
 }
 
 
