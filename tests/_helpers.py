@@ -14,5 +14,22 @@ SMALL_OVERRIDES = [
 ]
 
 
+# A tiny training budget for CLI tests: 10-slot episodes, 2 envs, 20-step rollouts.
+TINY_TRAINING = {
+    "scene.duration": 10,
+    "users.n_users": 8,
+    "training.n_envs": 2,
+    "training.ppo.n_steps": 20,
+    "training.ppo.batch_size": 20,
+    "training.ddpg.learning_starts": 10,
+    "training.checkpoint_every": 40,
+}
+
+
+def set_args(overrides: dict) -> list[str]:
+    """``{"a.b": 1}`` → ``["--set", "a.b=1"]`` for the CLI."""
+    return [arg for key, val in overrides.items() for arg in ("--set", f"{key}={val}")]
+
+
 def complex_normal(rng: np.random.Generator, shape: tuple[int, ...]) -> np.ndarray:
     return rng.standard_normal(shape) + 1j * rng.standard_normal(shape)

@@ -11,6 +11,7 @@ import time
 from pathlib import Path
 
 import pandas as pd
+from _helpers import TINY_TRAINING, set_args
 
 ARGS = [
     "train",
@@ -18,18 +19,7 @@ ARGS = [
     "proposed",
     "--preset",
     "smoke",
-    "--set",
-    "scene.duration=10",
-    "--set",
-    "users.n_users=8",
-    "--set",
-    "training.n_envs=2",
-    "--set",
-    "training.ppo.n_steps=20",
-    "--set",
-    "training.ppo.batch_size=20",
-    "--set",
-    "training.checkpoint_every=40",
+    *set_args(TINY_TRAINING),
     "--no-evaluate",
 ]
 

@@ -6,26 +6,14 @@ from pathlib import Path
 
 import pandas as pd
 import pytest
+from _helpers import TINY_TRAINING, set_args
 from typer.testing import CliRunner
 
 from uavsim.cli.main import app
 from uavsim.runner.sweep import CSV_COLUMNS
 
 runner = CliRunner()
-TINY_SETS = [
-    "--set",
-    "scene.duration=10",
-    "--set",
-    "users.n_users=8",
-    "--set",
-    "training.total_steps=40",
-    "--set",
-    "training.n_envs=2",
-    "--set",
-    "training.ppo.n_steps=20",
-    "--set",
-    "training.ppo.batch_size=20",
-]
+TINY_SETS = set_args({**TINY_TRAINING, "training.total_steps": 40})
 
 
 def write_sweep(path: Path, body: str) -> Path:
@@ -73,11 +61,11 @@ def test_sweep_end_to_end_and_plot(tmp_path) -> None:
     assert (tmp_path / "fig" / "fig5.png").is_file()
 
 
-def test_sweep_resumes_after_an_interrupt(tmp_path, monkeypatch) -> None:
-    import uavsim.runner.tasks as tasks
-
+def tiny_sweep_args(tmp_path: Path) -> list[str]:
+    """`uavsim sweep` of the GOOD sweep file on a tiny budget, one worker."""
     sweep = write_sweep(tmp_path / "uav-count.yaml", GOOD)
-    args = [
+    res = str(tmp_path / "res")
+    return [
         "sweep",
         str(sweep),
         "--preset",
@@ -85,9 +73,15 @@ def test_sweep_resumes_after_an_interrupt(tmp_path, monkeypatch) -> None:
         "--workers",
         "1",
         "--results",
-        str(tmp_path / "res"),
+        res,
         *TINY_SETS,
     ]
+
+
+def test_sweep_resumes_after_an_interrupt(tmp_path, monkeypatch) -> None:
+    import uavsim.runner.tasks as tasks
+
+    args = tiny_sweep_args(tmp_path)
     real = tasks.execute
     calls = {"n": 0}
 
@@ -116,18 +110,7 @@ def test_sweep_resumes_after_an_interrupt(tmp_path, monkeypatch) -> None:
 def test_a_failing_run_does_not_lose_the_others(tmp_path, monkeypatch) -> None:
     import uavsim.runner.tasks as tasks
 
-    sweep = write_sweep(tmp_path / "uav-count.yaml", GOOD)
-    args = [
-        "sweep",
-        str(sweep),
-        "--preset",
-        "smoke",
-        "--workers",
-        "1",
-        "--results",
-        str(tmp_path / "res"),
-        *TINY_SETS,
-    ]
+    args = tiny_sweep_args(tmp_path)
     real = tasks.execute
 
     def failing(spec):

@@ -7,29 +7,13 @@ from pathlib import Path
 
 import pandas as pd
 import pytest
+from _helpers import TINY_TRAINING, set_args
 from typer.testing import CliRunner
 
 from uavsim.cli.main import app
 from uavsim.runner.training import CURVE_COLUMNS
 
-TINY = [
-    "--preset",
-    "smoke",
-    "--set",
-    "scene.duration=10",
-    "--set",
-    "users.n_users=8",
-    "--set",
-    "training.n_envs=2",
-    "--set",
-    "training.ppo.n_steps=20",
-    "--set",
-    "training.ppo.batch_size=20",
-    "--set",
-    "training.ddpg.learning_starts=10",
-    "--set",
-    "training.checkpoint_every=40",
-]
+TINY = ["--preset", "smoke", *set_args(TINY_TRAINING)]
 runner = CliRunner()
 
 
