@@ -5,7 +5,6 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Annotated
 
-import numpy as np
 import typer
 
 from uavsim.cli.common import ConfigOpt, SetOpt, resolve_config, user_errors
@@ -29,11 +28,11 @@ def show(
     with user_errors():
         from uavsim.plotting.scenario_map import draw_scenario
         from uavsim.plotting.style import save_figure
-        from uavsim.sim.layout import sample_layout, sample_uav_starts
+        from uavsim.sim.layout import sample_uav_starts, seeded_layout
         from uavsim.sim.simulator import make_streams
 
         cfg = resolve_config(config, sets)
-        layout = sample_layout(cfg, np.random.default_rng(cfg.users.layout_seed))
+        layout = seeded_layout(cfg)
         seed = cfg.seed if episode_seed is None else episode_seed
         starts = sample_uav_starts(cfg, layout, make_streams(seed, 1)[0])
         paths = save_figure(draw_scenario(cfg, layout, starts), out)

@@ -31,7 +31,7 @@ def train_command(
     """
     with user_errors():
         from uavsim.runner.evaluation import evaluate_controller, write_evaluation
-        from uavsim.runner.training import PolicyController, load_model, train
+        from uavsim.runner.training import scheme_controller, train
         from uavsim.schemes import get_scheme
 
         sch = get_scheme(scheme)
@@ -46,8 +46,8 @@ def train_command(
             train(sch, cfg, run_dir, resume=resume, tensorboard=tensorboard, progress=progress)
         typer.echo(f"trained {sch.name} → {run_dir}")
         if evaluate:
-            model = load_model(sch.algo, run_dir / "model.zip")
-            res = evaluate_controller(cfg, PolicyController(model), cfg.training.eval_episodes)
+            controller = scheme_controller(sch, cfg, run_dir)
+            res = evaluate_controller(cfg, controller, cfg.training.eval_episodes)
             write_evaluation(res, cfg, run_dir / "eval", sch.name)
             _print_summary(sch.name, res.summary())
 
@@ -71,7 +71,7 @@ def evaluate_command(
         from uavsim.errors import UserError
         from uavsim.runner.evaluation import evaluate_controller, write_evaluation
         from uavsim.runner.run_folder import read_manifest, read_run_config, write_manifest
-        from uavsim.runner.training import PolicyController, load_model
+        from uavsim.runner.training import scheme_controller
         from uavsim.schemes import get_scheme
 
         path = Path(target)
@@ -81,14 +81,7 @@ def evaluate_command(
             manifest = read_manifest(path)
             sch = get_scheme(manifest["scheme"])
             cfg = read_run_config(path)
-            if sch.learns:
-                if not (path / "model.zip").is_file():
-                    raise UserError(
-                        f"{path} has no model.zip; finish it with `uavsim train --resume`"
-                    )
-                controller = PolicyController(load_model(sch.algo, path / "model.zip"))
-            else:
-                controller = sch.controller(cfg)
+            controller = scheme_controller(sch, cfg, path)
             out_dir = path / "eval"
         else:
             sch = get_scheme(target)

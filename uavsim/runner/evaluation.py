@@ -16,6 +16,7 @@ import pandas as pd
 
 from uavsim.config.models import Config
 from uavsim.schemes.base import Controller
+from uavsim.sim.layout import seeded_layout
 from uavsim.sim.simulator import Simulator
 
 EVAL_ENTROPY = 2**40
@@ -121,9 +122,9 @@ def evaluate_controller(
 
 def layout_record(cfg: Config) -> dict:
     """The fixed layout of ``cfg`` as plain lists (for figures drawn from files only)."""
-    lay = Simulator(cfg, eval_streams(1)).fixed_layout
-    if lay is None:
+    if cfg.users.layout != "fixed":
         return {}
+    lay = seeded_layout(cfg)
     return {
         "cylinders": lay.cylinders.tolist(),
         "rects": lay.rects.tolist(),

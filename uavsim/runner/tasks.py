@@ -44,7 +44,7 @@ def execute(spec: RunSpec) -> dict[str, Any]:
     from uavsim.config.loader import build_config
     from uavsim.runner.evaluation import evaluate_controller, write_evaluation
     from uavsim.runner.run_folder import write_manifest
-    from uavsim.runner.training import PolicyController, load_model, train
+    from uavsim.runner.training import scheme_controller, train
     from uavsim.schemes import get_scheme
 
     summary_path = spec.run_dir / "eval" / "summary.json"
@@ -55,10 +55,9 @@ def execute(spec: RunSpec) -> dict[str, Any]:
     extra = {k: v for k, v in spec.tags}
     if scheme.learns:
         train(scheme, cfg, spec.run_dir, resume=True, extra_manifest=extra)
-        controller = PolicyController(load_model(scheme.algo, spec.run_dir / "model.zip"))
     else:
         write_manifest(spec.run_dir, cfg, scheme.name, {"algo": None, **extra})
-        controller = scheme.controller(cfg)
+    controller = scheme_controller(scheme, cfg, spec.run_dir)
     res = evaluate_controller(cfg, controller, cfg.training.eval_episodes)
     write_evaluation(res, cfg, spec.run_dir / "eval", scheme.name)
     return json.loads(summary_path.read_text())

@@ -278,3 +278,14 @@ class PolicyController:
     def act(self, obs: np.ndarray, sim) -> np.ndarray:
         action, _ = self.model.predict(obs, deterministic=True)
         return action
+
+
+def scheme_controller(scheme: Scheme, cfg: Config, run_dir: Path):
+    """The controller that evaluates ``scheme``: its trained policy from
+    ``run_dir/model.zip`` if it learns, else its own controller."""
+    if not scheme.learns:
+        return scheme.controller(cfg)
+    path = Path(run_dir) / "model.zip"
+    if not path.is_file():
+        raise UserError(f"{run_dir} has no model.zip; finish it with `uavsim train --resume`")
+    return PolicyController(load_model(scheme.algo, path))

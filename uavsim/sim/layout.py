@@ -127,6 +127,11 @@ def sample_layout(cfg: Config, rng: np.random.Generator) -> Layout:
     return Layout(cyl, rect, ud, holder, urgency)
 
 
+def seeded_layout(cfg: Config) -> Layout:
+    """The layout drawn from ``users.layout_seed``: the scenario's fixed layout."""
+    return sample_layout(cfg, np.random.default_rng(cfg.users.layout_seed))
+
+
 def sample_uav_starts(cfg: Config, layout: Layout, rng: np.random.Generator) -> np.ndarray:
     """(N, 3) start positions: uniform in the area, altitude U[H_min, H_max], not inside an
     obstacle volume, pairwise ≥ d_min apart (SPEC §1)."""

@@ -43,7 +43,13 @@ from uavsim.physics.geometry import (
 from uavsim.physics.kinematics import step_kinematics
 from uavsim.physics.rates import downlink_sinr, received_power, shannon_rate_mbps
 from uavsim.physics.satisfaction import satisfaction
-from uavsim.sim.layout import Layout, sample_layout, sample_uav_starts, urgency_from_uniform
+from uavsim.sim.layout import (
+    Layout,
+    sample_layout,
+    sample_uav_starts,
+    seeded_layout,
+    urgency_from_uniform,
+)
 from uavsim.sim.params import channel_params, propulsion_params
 from uavsim.sim.reward import boundary_potential, compute_reward
 
@@ -111,11 +117,7 @@ class Simulator:
         self.target = np.array([k.target_mbps for k in cls])
         self.class_probs = np.array([k.prob for k in cls])
         self.action_layout = self._action_layout()
-        self.fixed_layout = (
-            sample_layout(cfg, np.random.default_rng(cfg.users.layout_seed))
-            if cfg.users.layout == "fixed"
-            else None
-        )
+        self.fixed_layout = seeded_layout(cfg) if cfg.users.layout == "fixed" else None
         self.state: SimState | None = None
         # index helpers for per-scenario gathers: x[self._b_col, idx (B, K)] → (B, K, ...)
         self._b_col = np.arange(self.B)[:, None]
