@@ -5,7 +5,9 @@ from __future__ import annotations
 
 from pathlib import Path
 
+import pandas as pd
 import pytest
+from _helpers import TINY_TRAINING, set_args
 from typer.testing import CliRunner
 
 from uavsim.cli.main import app
@@ -48,6 +50,24 @@ CONFIG_CASES = [
     ("channel.spectrum=wifi", "channel.spectrum"),
     ("beamforming.method=mmse", "beamforming.method"),
     ("scene", "KEY.PATH=VALUE"),
+    # unknown keys at every level: top, section, subsection, list item
+    ("training.ppo.lr=1e-3", "training.ppo.lr: unknown key"),
+    (
+        "users.classes=[{name: a, lam: 1, target_mbps: 1, prob: 1, colour: red}]",
+        "users.classes.0.colour: unknown key",
+    ),
+    # derived values are computed, never set
+    ("channel.n_antennas=8", "set channel.antennas_x and channel.antennas_y"),
+    ("scene.n_slots=100", "set scene.duration and scene.dt"),
+    ("channel.p_max_w=1", "set channel.p_max_dbm"),
+    # wrong types and impossible values
+    ("training.ppo.net_arch=big", "training.ppo.net_arch"),
+    ("action.motion=3", "action.motion"),
+    ("kinematics.v_max=-1", "kinematics.v_max"),
+    ("seed=-1", "seed"),
+    ("scene.dt=3", "not a whole number"),
+    ("users.classes=[{name: a, lam: 1, target_mbps: 1, prob: 0.5}]", "sum to 1"),
+    ("scene.h_min=160", "scene.h_min must be below scene.h_max"),
 ]
 
 
@@ -84,6 +104,12 @@ def test_too_many_uavs_for_d_min(tmp_path) -> None:
         str(tmp_path / "m.png"),
     )
     assert_one_line_error(res, "scene.n_uavs")
+
+
+def test_unknown_key_in_a_config_file(tmp_path) -> None:
+    cfg = tmp_path / "c.yaml"
+    cfg.write_text("scene:\n  n_uavs: 2\ntrainig:\n  n_envs: 4\n")
+    assert_one_line_error(run("scenario", "show", "--config", str(cfg)), "trainig: unknown key")
 
 
 def test_malformed_and_missing_yaml(tmp_path) -> None:
@@ -165,3 +191,58 @@ def test_existing_run_is_never_overwritten(tmp_path) -> None:
     assert_one_line_error(res, "not empty")
     assert (run_dir / "keep.txt").read_text() == "precious"
     assert sorted(p.name for p in Path(run_dir).iterdir()) == ["keep.txt"]
+
+
+def tiny_train(run_dir: Path, steps: int, *extra: str):
+    return run(
+        "train", "--scheme", "proposed", "--preset", "smoke", "--steps", str(steps),
+        *set_args({**TINY_TRAINING, "training.checkpoint_every": 20}),
+        "--out", str(run_dir), "--no-evaluate", *extra,
+    )  # fmt: skip
+
+
+def test_corrupted_newest_checkpoint_resumes_from_the_one_before(tmp_path) -> None:
+    run_dir = tmp_path / "run"
+    assert tiny_train(run_dir, 40).exit_code == 0
+    (run_dir / "model.zip").unlink()  # as if killed after the second checkpoint
+    newest = run_dir / "checkpoints" / "step_000000040.zip"
+    newest.write_bytes(b"garbage")
+    (run_dir / "checkpoints" / "latest.json").write_text("{not json")
+    res = tiny_train(run_dir, 60, "--resume")
+    assert res.exit_code == 0, res.output
+    assert "skipping unreadable checkpoint step_000000040.zip" in res.output
+    curve = pd.read_csv(run_dir / "curve.csv")
+    assert curve["env_steps"].tolist() == [20, 40, 60]  # steps 21–40 were redone once
+
+
+def test_all_checkpoints_corrupted_is_a_one_line_error(tmp_path) -> None:
+    run_dir = tmp_path / "run"
+    assert tiny_train(run_dir, 40).exit_code == 0
+    (run_dir / "model.zip").unlink()
+    for ckpt in (run_dir / "checkpoints").glob("*.zip"):
+        ckpt.write_bytes(b"garbage")
+    before = {p: p.read_bytes() for p in run_dir.rglob("*") if p.is_file()}
+    res = tiny_train(run_dir, 60, "--resume")
+    assert res.exit_code == 2 and "Traceback" not in res.output
+    assert res.output.strip().splitlines()[-1].startswith("error: no checkpoint in")
+    assert {p: p.read_bytes() for p in run_dir.rglob("*") if p.is_file()} == before
+
+
+def test_truncated_learning_curve_is_a_one_line_error(tmp_path) -> None:
+    run_dir = tmp_path / "res" / "runs" / "proposed-s0"
+    assert tiny_train(run_dir, 40).exit_code == 0
+    curve = run_dir / "curve.csv"
+    cut = curve.read_bytes()[:-25]  # the last row cut mid-number, as by a full disk
+    curve.write_bytes(cut)
+    res = run("plot", "fig4a", "--results", str(tmp_path / "res"), "--out", str(tmp_path / "f"))
+    assert_one_line_error(res, "curve.csv is truncated or corrupted")
+    assert curve.read_bytes() == cut
+    assert not (tmp_path / "f").exists()
+
+
+def test_truncated_evaluation_table_stops_claims(tmp_path) -> None:
+    res_dir = tmp_path / "res"
+    res_dir.mkdir()
+    (res_dir / "evaluation.csv").write_bytes(b"scheme,seeds,mean_satisfaction\nfixed,1,0.4")
+    assert_one_line_error(run("claims", "--results", str(res_dir)), "evaluation.csv is truncated")
+    assert not (res_dir / "claims.md").exists()

@@ -118,6 +118,20 @@ def test_too_many_uavs_for_d_min():
     config_error("scene.n_uavs=64", "kinematics.d_min=20")
 
 
+def test_one_uav_fits_any_area():
+    load_config(
+        overrides=[
+            "scene.n_uavs=1",
+            "kinematics.d_min=30",
+            "scene.x_max=50",
+            "scene.y_max=50",
+            "obstacles.n_cylinders=0",
+            "obstacles.n_rectangles=0",
+            "users.indoor_fraction=0",
+        ]
+    )
+
+
 def test_too_many_uavs_message_names_key_path():
     msg = config_error("scene.n_uavs=64", "kinematics.d_min=20")
     assert re.search(r"\b(scene\.n_uavs|kinematics\.d_min)\b", msg), msg

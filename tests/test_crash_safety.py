@@ -58,3 +58,79 @@ def test_kill_9_during_training_then_resume(tmp_path: Path) -> None:
     assert curve["env_steps"].iloc[-1] == steps + 40
     assert curve["episode"].tolist() == list(range(1, len(curve) + 1))
     assert (run / "model.zip").is_file()
+
+
+SWEEP = """
+figure: fig5
+label: number of UAVs N
+key: scene.n_uavs
+values: [1, 2]
+schemes: [fixed, proposed]
+seeds: [0]
+"""
+
+
+def sweep_cmd(tmp_path: Path, results: str) -> list[str]:
+    sweep = tmp_path / "uav-count.yaml"
+    sweep.write_text(SWEEP)
+    return uavsim(
+        "sweep", str(sweep), "--preset", "smoke", "--workers", "1", "--results",
+        str(tmp_path / results), *set_args({**TINY_TRAINING, "training.total_steps": 400}),
+    )  # fmt: skip
+
+
+def test_kill_9_during_sweep_keeps_finished_runs_and_rerun_completes(tmp_path: Path) -> None:
+    csv = tmp_path / "res" / "sweeps" / "uav-count.csv"
+    proc = subprocess.Popen(
+        sweep_cmd(tmp_path, "res"),
+        stdout=subprocess.DEVNULL,
+        stderr=subprocess.DEVNULL,
+        start_new_session=True,  # its own process group: the kill takes the workers too
+    )
+    deadline = time.time() + 180
+    while time.time() < deadline and not (csv.is_file() and len(pd.read_csv(csv)) >= 2):
+        time.sleep(0.1)
+    os.killpg(proc.pid, signal.SIGKILL)
+    proc.wait()
+    before = pd.read_csv(csv)  # readable: rewritten atomically after each finished run
+    assert 2 <= len(before) < 4, "kill -9 should land while proposed is still training"
+    res = subprocess.run(sweep_cmd(tmp_path, "res"), capture_output=True, text=True, timeout=300)
+    assert res.returncode == 0, res.stderr
+    assert f"{len(before)} already done" in res.stdout + res.stderr
+    after = pd.read_csv(csv)
+    assert len(after) == 4 and not after.duplicated(["x", "scheme", "seed"]).any()
+    kept = before.merge(after, on=["x", "scheme", "seed"], suffixes=("_old", ""))
+    assert len(kept) == len(before)
+    assert (kept["mean_satisfaction_old"] == kept["mean_satisfaction"]).all()
+
+
+def test_kill_9_during_plot_never_leaves_a_broken_figure(tmp_path: Path) -> None:
+    """Kill `plot` while it writes fig5.png: the file on disk is always the complete
+    figure (drawn to a temporary file and renamed), and a rerun completes."""
+    sweeps = tmp_path / "res" / "sweeps"
+    sweeps.mkdir(parents=True)
+    rows = [
+        {"sweep": "uav-count", "x": n, "scheme": s, "seed": 0, "mean_satisfaction": v * n / 4,
+         "episodes": 20}
+        for n in (1, 2, 3, 4) for s, v in (("proposed", 0.8), ("fixed", 0.5))
+    ]  # fmt: skip
+    pd.DataFrame(rows).to_csv(sweeps / "uav-count.csv", index=False)
+    csv_bytes = (sweeps / "uav-count.csv").read_bytes()
+    out = tmp_path / "fig"
+    cmd = uavsim("plot", "fig5", "--results", str(tmp_path / "res"), "--out", str(out))
+    subprocess.run(cmd, check=True, capture_output=True, timeout=120)
+    good = (out / "fig5.png").read_bytes()
+    killed_mid_write = 0
+    for _ in range(4):
+        proc = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+        while proc.poll() is None and not any(out.glob(".fig5.*.tmp")):
+            time.sleep(0.002)
+        if proc.poll() is None:
+            os.kill(proc.pid, signal.SIGKILL)
+            killed_mid_write += 1
+        proc.wait()
+        assert (out / "fig5.png").read_bytes() == good  # never truncated, never a mix
+        assert (sweeps / "uav-count.csv").read_bytes() == csv_bytes
+    assert killed_mid_write >= 1
+    subprocess.run(cmd, check=True, capture_output=True, timeout=120)
+    assert (out / "fig5.png").read_bytes() == good

@@ -185,3 +185,17 @@ def test_ray_backend_matches_local_backend(tmp_path) -> None:
         df = pd.read_csv(tmp_path / backend / "sweeps" / "uav-count.csv")
         tables[backend] = df.drop(columns=["run_dir"])
     pd.testing.assert_frame_equal(tables["local"], tables["ray"])
+
+
+def test_same_sweep_twice_gives_byte_identical_csvs(tmp_path) -> None:
+    """The sweep CSV has no timing column and stores run folders relative to itself, so
+    the same command in two results folders writes the same bytes (issue #5)."""
+    csvs = []
+    for name in ("a", "b"):
+        args = tiny_sweep_args(tmp_path)
+        args[args.index("--results") + 1] = str(tmp_path / name)
+        res = runner.invoke(app, args)
+        assert res.exit_code == 0, res.output
+        csvs.append((tmp_path / name / "sweeps" / "uav-count.csv").read_bytes())
+    assert csvs[0] == csvs[1]
+    assert b"uav-count/proposed/x1-s0" in csvs[0]

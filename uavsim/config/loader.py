@@ -98,11 +98,26 @@ def parse_override(item: str) -> dict[str, Any]:
     return nested
 
 
+# Values the code derives: writing one in YAML is an error that says what to set instead.
+DERIVED_KEYS = {
+    "channel.n_antennas": "channel.antennas_x and channel.antennas_y (N_r = A_x·A_y)",
+    "scene.n_slots": "scene.duration and scene.dt (slots = T/δt)",
+    "channel.noise_w": "channel.noise_dbm",
+    "channel.p_max_w": "channel.p_max_dbm",
+    "channel.rho_lin": "channel.rho_db",
+    "obstacles.n_obstacles": "obstacles.n_cylinders and obstacles.n_rectangles",
+    "users.n_indoor": "users.indoor_fraction",
+    "capacity": "beamforming.capacity",
+}
+
+
 def _format_validation_error(exc: ValidationError) -> str:
     err = exc.errors()[0]
     loc = ".".join(str(p) for p in err["loc"])
     msg = err["msg"]
-    if err["type"] == "extra_forbidden":
+    if err["type"] == "extra_forbidden" and loc in DERIVED_KEYS:
+        msg = f"derived by the code, not set; set {DERIVED_KEYS[loc]} instead"
+    elif err["type"] == "extra_forbidden":
         msg = "unknown key (check the spelling against experiments/default.yaml)"
     elif msg.startswith("Value error, "):
         msg = msg.removeprefix("Value error, ")

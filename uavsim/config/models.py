@@ -34,6 +34,9 @@ class SceneConfig(_Strict):
             raise ValueError("scene.h_min must be below scene.h_max")
         if self.dt > self.duration:
             raise ValueError("scene.dt must not exceed scene.duration")
+        slots = self.duration / self.dt
+        if abs(slots - round(slots)) > 1e-9 * slots:
+            raise ValueError(f"scene.duration / scene.dt = {slots:.4g} slots is not a whole number")
         return self
 
     @property
@@ -262,7 +265,9 @@ class Config(_Strict):
                 "(set users.indoor_fraction=0 or add obstacles)"
             )
         side = min(s.x_max, s.y_max)
-        if 2 * o.cylinder_radius[1] >= side or 2 * o.rect_half_side[1] >= side:
+        too_big_cyl = o.n_cylinders > 0 and 2 * o.cylinder_radius[1] >= side
+        too_big_rect = o.n_rectangles > 0 and 2 * o.rect_half_side[1] >= side
+        if too_big_cyl or too_big_rect:
             raise ValueError(
                 "obstacles.cylinder_radius / obstacles.rect_half_side: the largest obstacle "
                 f"does not fit in the {s.x_max:g}×{s.y_max:g} m area (scene.x_max, scene.y_max)"
@@ -276,8 +281,8 @@ class Config(_Strict):
                 "mean footprints cover over half of the area "
                 "(fewer or smaller obstacles, or a larger area)"
             )
-        per_uav = (s.x_max * s.y_max) / max(s.n_uavs, 1)
-        if per_uav < (4 * self.kinematics.d_min) ** 2:
+        per_uav = (s.x_max * s.y_max) / s.n_uavs
+        if s.n_uavs > 1 and per_uav < (4 * self.kinematics.d_min) ** 2:
             raise ValueError(
                 f"scene.n_uavs: {s.n_uavs} UAVs do not fit in the area at kinematics.d_min spacing"
             )

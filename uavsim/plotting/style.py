@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import os
+import tempfile
 from pathlib import Path
 
 import matplotlib
@@ -48,10 +50,24 @@ def save_figure(fig: plt.Figure, out: Path) -> list[Path]:
     if out.suffix == "":
         out = out.with_suffix(".png")
     paths = [out]
-    fig.savefig(out)
     if out.suffix.lower() != ".pdf":
-        pdf = out.with_suffix(".pdf")
-        fig.savefig(pdf)
-        paths.append(pdf)
+        paths.append(out.with_suffix(".pdf"))
+    for path in paths:
+        _atomic_savefig(fig, path)
     plt.close(fig)
     return paths
+
+
+def _atomic_savefig(fig: plt.Figure, path: Path) -> None:
+    """Draw into a temporary file next to ``path`` and rename it: a killed ``plot`` never
+    leaves a truncated figure in place of a good one."""
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    os.close(fd)
+    try:
+        fmt = path.suffix.lstrip(".").lower()
+        # no creation date in PDFs: the same result files redraw byte-identical figures
+        fig.savefig(tmp, format=fmt, metadata={"CreationDate": None} if fmt == "pdf" else None)
+        os.replace(tmp, path)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise

@@ -11,8 +11,8 @@ import pandas as pd
 from scipy import stats
 
 from uavsim.errors import UserError
-from uavsim.plotting.results import read_csv
 from uavsim.plotting.style import COLUMN_WIDTH_IN, SCHEME_COLORS, apply_style
+from uavsim.result_files import read_result_csv
 
 MARKERS = "osD^v<>ph*"
 
@@ -34,7 +34,7 @@ def aggregate(df: pd.DataFrame, metric: str = "mean_satisfaction") -> pd.DataFra
 
 
 def sweep_figure(csv: Path, xlabel: str, title: str) -> plt.Figure:
-    df = read_csv(csv, ["x", "scheme", "seed", "mean_satisfaction"])
+    df = read_result_csv(csv, ["x", "scheme", "seed", "mean_satisfaction"])
     if df.empty:
         raise UserError(f"{csv} has no finished runs yet; run the sweep first")
     agg = aggregate(df)
@@ -97,7 +97,9 @@ def fig10(root: Path) -> plt.Figure:
 def spectrum_study(root: Path) -> plt.Figure:
     """Beyond the paper: each scheme's satisfaction with orthogonal vs shared spectrum
     (default point), mean ± 95 % CI over seeds."""
-    df = read_csv(root / "sweeps" / "spectrum.csv", ["x", "scheme", "seed", "mean_satisfaction"])
+    df = read_result_csv(
+        root / "sweeps" / "spectrum.csv", ["x", "scheme", "seed", "mean_satisfaction"]
+    )
     if df.empty:
         raise UserError("the spectrum study has no finished runs; run `uavsim sweep spectrum`")
     agg = aggregate(df)

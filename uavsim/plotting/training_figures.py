@@ -10,8 +10,8 @@ import pandas as pd
 from mpl_toolkits.mplot3d.art3d import Poly3DCollection
 
 from uavsim.errors import UserError
-from uavsim.plotting.results import find_runs, read_csv, read_curve, read_layout
 from uavsim.plotting.style import COLUMN_WIDTH_IN, SCHEME_COLORS, URGENCY_COLORS, apply_style
+from uavsim.result_files import find_runs, read_curve, read_layout, read_result_csv
 
 FIG4A_SCHEMES = ("proposed", "pure-ppo", "ddpg")
 
@@ -131,7 +131,7 @@ def fig11(
     for col, scheme in enumerate(schemes):
         run = runs[scheme]
         layout = read_layout(run)
-        traj = read_csv(
+        traj = read_result_csv(
             run.path / "eval" / "trajectory.csv", ["episode", "slot", "uav", "x", "y", "z"]
         )
         traj = traj[traj["episode"] == episode]

@@ -7,13 +7,14 @@ here, before looking at any result, and documented in each function.
 
 from __future__ import annotations
 
-import json
 from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 import pandas as pd
 from scipy import stats
+
+from uavsim.result_files import find_runs, read_curve, read_result_csv, read_result_json
 
 PAPER_BASELINES = ("pure-ppo", "ddpg", "fixed", "equal-bf")
 HOLDS, FAILS, INCONCLUSIVE = "holds", "fails", "inconclusive"
@@ -205,8 +206,9 @@ def c9_dominance(sweeps: dict[str, pd.DataFrame], table: pd.DataFrame | None) ->
 def approach_ratio(run_dir: Path) -> float:
     """Mean over recorded episodes of (distance from the nearest live UAV to each
     UD-holding obstacle in the last half of the episode) / (that distance at slot 1)."""
-    traj = pd.read_csv(run_dir / "eval" / "trajectory.csv")
-    lay = json.loads((run_dir / "eval" / "layout.json").read_text())
+    fix = f"rerun `uavsim evaluate {run_dir}`"
+    traj = read_result_csv(run_dir / "eval" / "trajectory.csv", ["episode", "x", "y"], fix)
+    lay = read_result_json(run_dir / "eval" / "layout.json", fix)
     holders = sorted({o for o in lay["ud_obstacle"] if o >= 0})
     shapes = [("c", c) for c in lay["cylinders"]] + [("r", r) for r in lay["rects"]]
     ratios = []
@@ -251,7 +253,6 @@ def c10_obstacles(table: pd.DataFrame | None, runs_root: Path) -> Claim:
 
 def judge_all(results: Path) -> list[Claim]:
     """Every claim from ``results`` (runs/, evaluation.csv, sweeps/*.csv)."""
-    from uavsim.plotting.results import find_runs, read_curve
 
     curves: dict[str, list[pd.DataFrame]] = {}
     runs_root = results / "runs"
@@ -259,14 +260,13 @@ def judge_all(results: Path) -> list[Claim]:
         for r in find_runs(runs_root):
             if (r.path / "curve.csv").is_file():
                 curves.setdefault(r.scheme, []).append(read_curve(r))
-    table = (
-        pd.read_csv(results / "evaluation.csv") if (results / "evaluation.csv").is_file() else None
-    )
+    evaluation = results / "evaluation.csv"
+    table = read_result_csv(evaluation, ["scheme"]) if evaluation.is_file() else None
     sweeps = {}
     for name in ("uav-count", "ud-count", "antennas", "power", "obstacle-height", "rect-count"):
         p = results / "sweeps" / f"{name}.csv"
         if p.is_file():
-            df = pd.read_csv(p)
+            df = read_result_csv(p, ["x", "scheme", "seed", "mean_satisfaction"])
             if not df.empty:
                 sweeps[name] = df
     return [

@@ -23,6 +23,7 @@ import yaml
 from uavsim.config.loader import build_config, config_hash, config_to_dict, yaml_load
 from uavsim.config.models import Config
 from uavsim.errors import UserError
+from uavsim.result_files import read_result_json
 
 PACKAGES = ("uavsim", "numpy", "scipy", "torch", "stable-baselines3", "gymnasium", "pydantic")
 REPO_ROOT = Path(__file__).resolve().parents[2]
@@ -89,10 +90,7 @@ def read_manifest(run_dir: Path) -> dict[str, Any]:
     path = Path(run_dir) / "manifest.json"
     if not path.is_file():
         raise UserError(f"{run_dir} is not a run folder (no manifest.json); train one first")
-    try:
-        return json.loads(path.read_text())
-    except json.JSONDecodeError:
-        raise UserError(f"{path} is corrupted (not JSON); retrain or restore it") from None
+    return read_result_json(path, "retrain or restore it")
 
 
 def read_run_config(run_dir: Path) -> Config:

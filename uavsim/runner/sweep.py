@@ -190,7 +190,8 @@ def sweep_table(name: str, specs: list[RunSpec], summaries: dict[int, dict]) -> 
                 **{m: s.get(m) for m in METRICS},
                 "episodes": s.get("episodes"),
                 "config_hash": config_hash(build_config(spec.config)),
-                "run_dir": str(spec.run_dir),
+                # relative to the CSV's folder, so results move and compare across folders
+                "run_dir": spec.run_dir.relative_to(spec.run_dir.parents[2]).as_posix(),
             }
         )
     return pd.DataFrame(rows, columns=CSV_COLUMNS)

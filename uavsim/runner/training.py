@@ -7,6 +7,8 @@ per training episode of all envs), periodic checkpoints and the final ``model.zi
 from __future__ import annotations
 
 import json
+import pickle
+import sys
 import time
 from pathlib import Path
 from typing import Any
@@ -175,18 +177,38 @@ def save_checkpoint(model: BaseAlgorithm, run_dir: Path, steps: int) -> None:
     atomic_write_text(ckpt / "latest.json", json.dumps({"steps": steps, "file": path.name}))
 
 
-def latest_checkpoint(run_dir: Path) -> tuple[Path, int] | None:
-    meta = run_dir / "checkpoints" / "latest.json"
-    if not meta.is_file():
-        return None
-    try:
-        info = json.loads(meta.read_text())
-        path = run_dir / "checkpoints" / info["file"]
-    except (json.JSONDecodeError, KeyError):
-        raise UserError(f"{meta} is corrupted; delete the run folder and train again") from None
-    if not path.is_file():
-        raise UserError(f"checkpoint {path} is missing; delete the run folder and train again")
-    return path, int(info["steps"])
+def saved_checkpoints(run_dir: Path) -> list[tuple[Path, int]]:
+    """Every ``checkpoints/step_*.zip`` of ``run_dir`` as (path, steps), newest first.
+
+    Read from the file names (``latest.json`` is only a pointer for people), so a lost or
+    corrupted pointer never hides the checkpoints themselves."""
+    out = []
+    for path in (run_dir / "checkpoints").glob("step_*.zip"):
+        try:
+            out.append((path, int(path.stem.removeprefix("step_"))))
+        except ValueError:
+            continue
+    return sorted(out, key=lambda item: item[1], reverse=True)
+
+
+def load_checkpoint(algo: str, run_dir: Path, base: UAVNetworkVecEnv):
+    """The newest checkpoint of ``run_dir`` that loads, as (model, steps), or None if the
+    folder has none. A corrupted newest checkpoint falls back to the one before it (with a
+    warning); nothing is deleted."""
+    found = saved_checkpoints(run_dir)
+    for path, steps in found:
+        try:
+            venv = VecNormalize.load(str(path.with_suffix(".vecnormalize.pkl")), base)
+            return load_model(algo, path, venv), steps
+        except (UserError, OSError, EOFError, pickle.UnpicklingError, ValueError) as exc:
+            reason = exc if isinstance(exc, UserError) else type(exc).__name__
+            print(f"warning: skipping unreadable checkpoint {path.name}: {reason}", file=sys.stderr)
+    if found:
+        raise UserError(
+            f"no checkpoint in {run_dir / 'checkpoints'} can be read; "
+            "train into another --out (this folder is left as it is)"
+        )
+    return None
 
 
 def load_model(algo: str, path: Path, venv: UAVNetworkVecEnv | None = None) -> BaseAlgorithm:
@@ -227,7 +249,6 @@ def train(
     torch.set_num_threads(1)
     base = UAVNetworkVecEnv(cfg, n_envs=cfg.training.n_envs, seed=cfg.seed)
     rows: list[dict] = []
-    found = latest_checkpoint(run_dir) if resume else None
     if resume and (run_dir / "config.yaml").is_file():
         from uavsim.runner.run_folder import read_run_config
 
@@ -240,10 +261,9 @@ def train(
                 f"{run_dir} was trained with another config; resume it with that config "
                 "or train into another --out"
             )
+    found = load_checkpoint(scheme.algo, run_dir, base) if resume else None
     if found:
-        path, steps = found
-        venv = VecNormalize.load(str(path.with_suffix(".vecnormalize.pkl")), base)
-        model = load_model(scheme.algo, path, venv)
+        model, steps = found
         model.num_timesteps = steps
         curve = run_dir / "curve.csv"
         if curve.is_file():

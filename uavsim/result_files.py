@@ -1,0 +1,84 @@
+"""Reading result files (CSV, JSON, run folders) with one-line errors that say what to do.
+
+Plotting and the claims report read results only through here: they never simulate, so
+figures redraw without retraining.
+
+Every result file uavsim writes is written atomically and ends with a newline, so a file
+that does not, or whose rows lack required values, was cut short by something else."""
+
+from __future__ import annotations
+
+import json
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import pandas as pd
+
+from uavsim.errors import UserError
+
+
+def read_result_csv(path: Path, required: list[str], fix: str = "") -> pd.DataFrame:
+    """The CSV at ``path`` with the ``required`` columns filled in every row, or a
+    UserError. ``fix`` says how to regenerate it (default: rerun what wrote it)."""
+    fix = fix or "rerun the command that wrote it"
+    path = Path(path)
+    if not path.is_file():
+        raise UserError(f"missing {path}; {fix}")
+    raw = path.read_bytes()
+    truncated = UserError(f"{path} is truncated or corrupted; {fix}")
+    if raw and not raw.endswith(b"\n"):
+        raise truncated
+    try:
+        df = pd.read_csv(path)
+    except (pd.errors.ParserError, pd.errors.EmptyDataError, UnicodeDecodeError):
+        raise truncated from None
+    missing = [c for c in required if c not in df.columns]
+    if missing:
+        raise UserError(f"{path} lacks columns {missing}; it was written by another version")
+    if df[required].isna().to_numpy().any():
+        raise truncated
+    return df
+
+
+def read_result_json(path: Path, fix: str = "") -> Any:
+    """The JSON document at ``path``, or a UserError."""
+    fix = fix or "rerun the command that wrote it"
+    path = Path(path)
+    if not path.is_file():
+        raise UserError(f"missing {path}; {fix}")
+    try:
+        return json.loads(path.read_text())
+    except (json.JSONDecodeError, UnicodeDecodeError):
+        raise UserError(f"{path} is corrupted; {fix}") from None
+
+
+@dataclass(frozen=True)
+class RunRecord:
+    path: Path
+    scheme: str
+    seed: int
+
+
+def find_runs(root: Path, schemes: tuple[str, ...] | None = None) -> list[RunRecord]:
+    """Run folders (a manifest.json) below ``root``, sorted by scheme then seed."""
+    root = Path(root)
+    if not root.is_dir():
+        raise UserError(f"no results at {root}; train or evaluate first (see README)")
+    runs = []
+    for manifest in sorted(root.rglob("manifest.json")):
+        info = read_result_json(manifest, "retrain that run or restore the file")
+        if schemes is None or info.get("scheme") in schemes:
+            runs.append(RunRecord(manifest.parent, info["scheme"], int(info.get("seed", 0))))
+    return sorted(runs, key=lambda r: (r.scheme, r.seed, str(r.path)))
+
+
+def read_curve(run: RunRecord) -> pd.DataFrame:
+    fix = f"rerun `uavsim train --resume --out {run.path}`"
+    return read_result_csv(run.path / "curve.csv", ["env_steps", "mean_satisfaction"], fix)
+
+
+def read_layout(run: RunRecord) -> dict:
+    return read_result_json(
+        run.path / "eval" / "layout.json", f"run `uavsim evaluate {run.path}` first"
+    )
