@@ -246,3 +246,15 @@ def test_truncated_evaluation_table_stops_claims(tmp_path) -> None:
     (res_dir / "evaluation.csv").write_bytes(b"scheme,seeds,mean_satisfaction\nfixed,1,0.4")
     assert_one_line_error(run("claims", "--results", str(res_dir)), "evaluation.csv is truncated")
     assert not (res_dir / "claims.md").exists()
+
+
+def test_evaluating_another_config_into_an_existing_folder_is_refused(tmp_path) -> None:
+    out = tmp_path / "fixed"
+    base = ("evaluate", "fixed", "--episodes", "1", "--set", "scene.duration=5", "--out", str(out))
+    assert run(*base).exit_code == 0
+    before = {p: p.read_bytes() for p in out.rglob("*") if p.is_file()}
+    res = run(*base, "--set", "channel.p_max_dbm=40")
+    assert_one_line_error(res, "holds an evaluation of another config")
+    assert {p: p.read_bytes() for p in out.rglob("*") if p.is_file()} == before
+    assert run(*base).exit_code == 0  # the same config re-evaluates (same numbers)
+    assert (out / "eval" / "metrics.csv").read_bytes() == before[out / "eval" / "metrics.csv"]

@@ -2,6 +2,13 @@
 
 from __future__ import annotations
 
+import os
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
 from typer.testing import CliRunner
 
 from uavsim.cli.main import app
@@ -48,3 +55,48 @@ def test_unknown_key_exits_2(tmp_path):
     text = _all_output(result)
     assert result.exit_code == 2, text
     assert "scene.nope" in text and "Traceback" not in text
+
+
+SUBCOMMANDS = [
+    ["train"], ["evaluate"], ["plot"], ["reproduce"], ["claims"], ["sweep"],
+    ["scenario"], ["scenario", "show"],
+]  # fmt: skip
+
+
+@pytest.mark.parametrize("cmd", SUBCOMMANDS, ids=[" ".join(c) for c in SUBCOMMANDS])
+def test_every_subcommand_help_has_an_example(cmd):
+    res = runner.invoke(app, [*cmd, "--help"])
+    assert res.exit_code == 0 and "Example" in res.output, res.output
+
+
+def test_figure_names_match_the_registry():
+    from uavsim.cli.plot import FIGURES, figure_registry
+
+    assert tuple(figure_registry()) == FIGURES
+
+
+@pytest.mark.parametrize(
+    ("words", "expected"),
+    [
+        ("uavsim pl", {"plot"}),
+        ("uavsim plot fig1", {"fig10", "fig11"}),
+        ("uavsim train --scheme pro", {"proposed", "proposed-sat"}),
+        ("uavsim evaluate he", {"heuristic"}),
+        ("uavsim sweep uav", {"uav-count"}),
+        ("uavsim reproduce --preset q", {"quick"}),
+        ("uavsim reproduce --part s", {"sweeps"}),
+    ],
+)
+def test_shell_completion(words, expected):
+    """What bash gets from `uavsim --install-completion` when TAB is pressed."""
+    env = {
+        **os.environ,
+        "_UAVSIM_COMPLETE": "complete_bash",
+        "COMP_WORDS": words,
+        "COMP_CWORD": str(len(words.split()) - 1),
+    }
+    script = Path(sys.executable).with_name("uavsim")  # the installed console script
+    exe = str(script) if script.is_file() else shutil.which("uavsim")
+    assert exe, "the uavsim console script is not installed (pip install -e .)"
+    out = subprocess.run([exe], env=env, capture_output=True, text=True)
+    assert set(out.stdout.split()) == expected, out.stderr

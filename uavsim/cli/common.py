@@ -14,6 +14,47 @@ from uavsim.config import Config, ConfigError, load_config
 from uavsim.errors import UserError
 from uavsim.sim.layout import LayoutError
 
+# ------------------------------------------------------------- shell completion
+# `uavsim --install-completion` once; then TAB completes commands, options and these names.
+
+
+def _starting(names: list[str], incomplete: str) -> list[str]:
+    return [n for n in names if n.startswith(incomplete)]
+
+
+def complete_scheme(incomplete: str) -> list[str]:
+    from uavsim.schemes import scheme_names
+
+    return _starting(scheme_names(), incomplete)
+
+
+def complete_learning_scheme(incomplete: str) -> list[str]:
+    from uavsim.schemes import get_scheme, scheme_names
+
+    return _starting([n for n in scheme_names() if get_scheme(n).learns], incomplete)
+
+
+def complete_eval_target(incomplete: str) -> list[str]:
+    """Schemes that need no training, and run folders (directories) by path."""
+    from uavsim.schemes import get_scheme, scheme_names
+
+    names = [n for n in scheme_names() if not get_scheme(n).learns]
+    folders = sorted(str(p) for p in Path().glob(f"{incomplete}*") if p.is_dir())
+    return _starting(names, incomplete) + folders
+
+
+def complete_preset(incomplete: str) -> list[str]:
+    from uavsim.config.loader import preset_names
+
+    return _starting(preset_names(), incomplete)
+
+
+def complete_sweep(incomplete: str) -> list[str]:
+    from uavsim.runner.sweep import sweep_names
+
+    return _starting(sweep_names(), incomplete)
+
+
 ConfigOpt = Annotated[
     list[Path] | None,
     typer.Option("--config", "-c", help="YAML file(s) merged over experiments/default.yaml."),
@@ -47,7 +88,10 @@ def user_errors() -> Iterator[None]:
 PresetOpt = Annotated[
     str | None,
     typer.Option(
-        "--preset", "-p", help="Budget preset (experiments/presets): smoke, quick, paper."
+        "--preset",
+        "-p",
+        help="Budget preset (experiments/presets): smoke, quick, paper.",
+        autocompletion=complete_preset,
     ),
 ]
 

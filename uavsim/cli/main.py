@@ -8,7 +8,12 @@ from uavsim.cli import plot, reproduce, scenario, sweep, train_eval
 
 app = typer.Typer(
     name="uavsim",
-    help="Simulate, train and evaluate UAV base stations among obstacles.",
+    help=(
+        "Simulate, train and evaluate UAV base stations among obstacles.\n\n"
+        "Start with: uavsim reproduce --preset smoke   (every scheme, figure and claim on a "
+        "tiny budget); then uavsim COMMAND --help. Shell completion: "
+        "uavsim --install-completion."
+    ),
     no_args_is_help=True,
     pretty_exceptions_enable=False,
 )

@@ -7,7 +7,15 @@ from typing import Annotated
 
 import typer
 
-from uavsim.cli.common import user_errors
+from uavsim.cli.common import complete_preset, user_errors
+
+# The figure names, without importing matplotlib (shell completion, help); a test checks
+# that they match figure_registry().
+FIGURES = ("fig4a", "fig4b", "fig5", "fig6", "fig7", "fig8", "fig9", "fig10", "fig11", "spectrum")
+
+
+def complete_figure(incomplete: str) -> list[str]:
+    return [n for n in (*FIGURES, "all") if n.startswith(incomplete)]
 
 
 def figure_registry() -> dict:
@@ -29,8 +37,18 @@ def figure_registry() -> dict:
 
 
 def plot_command(
-    figure: Annotated[str, typer.Argument(help="fig4a, fig4b, fig5 … fig11, or all.")],
-    preset: Annotated[str, typer.Option("--preset", "-p", help="Which results to draw.")] = "quick",
+    figure: Annotated[
+        str,
+        typer.Argument(
+            help="fig4a, fig4b, fig5 … fig11, spectrum, or all.", autocompletion=complete_figure
+        ),
+    ],
+    preset: Annotated[
+        str,
+        typer.Option(
+            "--preset", "-p", help="Which results to draw.", autocompletion=complete_preset
+        ),
+    ] = "quick",
     results: Annotated[
         Path | None, typer.Option(help="Results folder; default results/PRESET.")
     ] = None,

@@ -8,7 +8,7 @@ from typing import Annotated
 
 import typer
 
-from uavsim.cli.common import SetOpt, user_errors
+from uavsim.cli.common import SetOpt, complete_preset, user_errors
 
 STEPS_PER_CPU_SECOND = 700.0  # measured training throughput of one worker, roughly
 
@@ -27,7 +27,12 @@ def estimate_cpu_seconds(specs) -> float:
 
 
 def reproduce_command(
-    preset: Annotated[str, typer.Option("--preset", "-p", help="smoke, quick or paper.")] = "smoke",
+    preset: Annotated[
+        str,
+        typer.Option(
+            "--preset", "-p", help="smoke, quick or paper.", autocompletion=complete_preset
+        ),
+    ] = "smoke",
     workers: Annotated[int, typer.Option(help="Parallel worker processes.")] = 2,
     results: Annotated[Path | None, typer.Option(help="Default results/PRESET.")] = None,
     figures: Annotated[Path | None, typer.Option(help="Default figures/PRESET.")] = None,
@@ -36,14 +41,23 @@ def reproduce_command(
         bool, typer.Option(help="Only print the number of runs and CPU time.")
     ] = False,
     part: Annotated[
-        str, typer.Option(help="all, default (Figs. 4, 11 and the table) or sweeps (Figs. 5–10).")
+        str,
+        typer.Option(
+            help="all, default (Figs. 4, 11 and the table) or sweeps (Figs. 5–10).",
+            autocompletion=lambda incomplete: [
+                p for p in ("all", "default", "sweeps") if p.startswith(incomplete)
+            ],
+        ),
     ] = "all",
 ) -> None:
-    """Train and evaluate every scheme of the preset on the default scenario and over every
-    sweep, then write the evaluation table, the sweep CSVs, Figs. 4–11 and claims.md.
-    Finished runs are skipped, so an interrupted call just resumes.
+    """Reproduce a preset: every run, the table, Figs. 4–11 and claims.md.
 
-    Example: uavsim reproduce --preset smoke   (a few minutes on 2 cores)
+    Trains and evaluates every scheme on the default scenario and over every sweep, then
+    writes results/PRESET/evaluation.{csv,md}, the sweep CSVs, figures/PRESET/ and
+    results/PRESET/claims.md. Finished runs are skipped, so an interrupted call resumes.
+
+    Example: uavsim reproduce --preset smoke   (about a minute on 2 cores);
+    uavsim reproduce --preset quick --dry-run   (runs and CPU time, nothing is run)
     """
     with user_errors():
         from uavsim.cli.plot import figure_registry
@@ -131,7 +145,10 @@ def reproduce_command(
 
 def claims_command(
     preset: Annotated[
-        str, typer.Option("--preset", "-p", help="Which results to judge.")
+        str,
+        typer.Option(
+            "--preset", "-p", help="Which results to judge.", autocompletion=complete_preset
+        ),
     ] = "quick",
     results: Annotated[Path | None, typer.Option(help="Default results/PRESET.")] = None,
 ) -> None:

@@ -9,16 +9,19 @@ import typer
 
 from uavsim.cli.common import ConfigOpt, SetOpt, resolve_config, user_errors
 
-app = typer.Typer(help="Inspect scenarios.", no_args_is_help=True)
+app = typer.Typer(
+    help="Inspect scenarios.\n\nExample: uavsim scenario show --out map.png",
+    no_args_is_help=True,
+)
 
 
 @app.command("show")
 def show(
     config: ConfigOpt = None,
     sets: SetOpt = None,
-    out: Annotated[Path, typer.Option("--out", "-o", help="Image to write (.png/.pdf).")] = Path(
-        "figures/scenario.png"
-    ),
+    out: Annotated[
+        Path, typer.Option("--out", "-o", help="Image to write (.png, plus a .pdf twin).")
+    ] = Path("scenario.png"),
     episode_seed: Annotated[int | None, typer.Option(help="Seed of the UAV starts.")] = None,
 ) -> None:
     """Draw obstacles (with height), UDs by urgency class, indoor UDs and UAV starts.

@@ -8,7 +8,7 @@ from typing import Annotated, Literal
 
 import typer
 
-from uavsim.cli.common import SetOpt, user_errors
+from uavsim.cli.common import SetOpt, complete_preset, complete_sweep, user_errors
 
 
 def run_sweep(
@@ -56,10 +56,16 @@ def sweep_command(
         str,
         typer.Argument(
             help="uav-count, ud-count, antennas, power, "
-            "obstacle-height, rect-count, or a YAML path."
+            "obstacle-height, rect-count, spectrum, or a YAML path.",
+            autocompletion=complete_sweep,
         ),
     ],
-    preset: Annotated[str, typer.Option("--preset", "-p", help="smoke, quick or paper.")] = "quick",
+    preset: Annotated[
+        str,
+        typer.Option(
+            "--preset", "-p", help="smoke, quick or paper.", autocompletion=complete_preset
+        ),
+    ] = "quick",
     workers: Annotated[int, typer.Option(help="Local worker processes.")] = 2,
     backend: Annotated[Literal["local", "ray"], typer.Option(help="local pool or Ray.")] = "local",
     ray_address: Annotated[str | None, typer.Option(help="Ray cluster, e.g. auto.")] = None,

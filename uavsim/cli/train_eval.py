@@ -7,12 +7,27 @@ from typing import Annotated
 
 import typer
 
-from uavsim.cli.common import ConfigOpt, PresetOpt, SetOpt, resolve_config, user_errors
+from uavsim.cli.common import (
+    ConfigOpt,
+    PresetOpt,
+    SetOpt,
+    complete_eval_target,
+    complete_learning_scheme,
+    resolve_config,
+    user_errors,
+)
 from uavsim.cli.progress import training_progress
 
 
 def train_command(
-    scheme: Annotated[str, typer.Option("--scheme", help="proposed, pure-ppo, ddpg, equal-bf, …")],
+    scheme: Annotated[
+        str,
+        typer.Option(
+            "--scheme",
+            help="A learning scheme: proposed, pure-ppo, ddpg, equal-bf, proposed-sat.",
+            autocompletion=complete_learning_scheme,
+        ),
+    ],
     config: ConfigOpt = None,
     sets: SetOpt = None,
     preset: PresetOpt = None,
@@ -54,7 +69,11 @@ def train_command(
 
 def evaluate_command(
     target: Annotated[
-        str, typer.Argument(help="A run folder, or a scheme that needs no training.")
+        str,
+        typer.Argument(
+            help="A run folder, or a scheme that needs no training (fixed, heuristic, random).",
+            autocompletion=complete_eval_target,
+        ),
     ],
     episodes: Annotated[int | None, typer.Option(help="Evaluation episodes.")] = None,
     config: ConfigOpt = None,
@@ -92,6 +111,11 @@ def evaluate_command(
                 )
             cfg = sch.configure(resolve_config(config, sets, preset))
             run_dir = out or Path("runs") / f"{sch.name}-s{cfg.seed}"
+            if (run_dir / "config.yaml").is_file() and read_run_config(run_dir) != cfg:
+                raise UserError(
+                    f"{run_dir} holds an evaluation of another config; "
+                    "pass another --out (the folder is left as it is)"
+                )
             write_manifest(run_dir, cfg, sch.name, {"algo": None})
             controller = sch.controller(cfg)
             out_dir = run_dir / "eval"
