@@ -1,0 +1,56 @@
+"""Imports point one way (README, Layering): each package imports only from the layers
+below it, physics stays pure numpy, and plotting never simulates or trains."""
+
+from __future__ import annotations
+
+import ast
+from pathlib import Path
+
+import pytest
+
+PKG = Path(__file__).resolve().parents[1] / "uavsim"
+
+# Layer rank of each part of uavsim; a module may import parts of equal or lower rank.
+RANK = {
+    "errors": 0, "config": 0, "result_files": 0,
+    "physics": 1, "sim": 2, "envs": 3, "schemes": 4, "runner": 5, "cli": 6,
+    "plotting": 3,  # reads result files; may draw a sim Layout for `scenario show`
+}  # fmt: skip
+FORBIDDEN = {
+    "physics": {"gymnasium", "stable_baselines3", "matplotlib", "torch", "pandas"},
+    "sim": {"gymnasium", "stable_baselines3", "matplotlib", "torch"},
+    "plotting": {"gymnasium", "stable_baselines3", "torch", "uavsim.envs", "uavsim.runner"},
+}
+
+
+def imports(path: Path) -> set[str]:
+    out = set()
+    for node in ast.walk(ast.parse(path.read_text())):
+        if isinstance(node, ast.Import):
+            out |= {a.name for a in node.names}
+        elif isinstance(node, ast.ImportFrom) and node.module and node.level == 0:
+            out.add(node.module)
+    return out
+
+
+def part_of(module: str) -> str | None:
+    parts = module.split(".")
+    return parts[1] if parts[0] == "uavsim" and len(parts) > 1 else None
+
+
+MODULES = sorted(p for p in PKG.rglob("*.py"))
+
+
+@pytest.mark.parametrize("path", MODULES, ids=[str(p.relative_to(PKG)) for p in MODULES])
+def test_imports_point_downwards(path: Path) -> None:
+    rel = path.relative_to(PKG)
+    here = rel.parts[0].removesuffix(".py")
+    if here not in RANK:
+        return  # uavsim/__init__.py
+    for mod in imports(path):
+        top = mod.split(".")[0]
+        assert not any(mod == f or mod.startswith(f + ".") for f in FORBIDDEN.get(here, ())), (
+            f"{rel} imports {mod}"
+        )
+        if top == "uavsim" and (there := part_of(mod)) is not None and there != here:
+            assert RANK[there] <= RANK[here], f"{rel} ({here}) imports {mod} ({there}): upwards"
