@@ -120,6 +120,7 @@ def test_kill_9_during_plot_never_leaves_a_broken_figure(tmp_path: Path) -> None
     cmd = uavsim("plot", "fig5", "--results", str(tmp_path / "res"), "--out", str(out))
     subprocess.run(cmd, check=True, capture_output=True, timeout=120)
     good = (out / "fig5.png").read_bytes()
+    good_pdf = (out / "fig5.pdf").read_bytes()
     killed_mid_write = 0
     for _ in range(4):
         proc = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
@@ -134,3 +135,4 @@ def test_kill_9_during_plot_never_leaves_a_broken_figure(tmp_path: Path) -> None
     assert killed_mid_write >= 1
     subprocess.run(cmd, check=True, capture_output=True, timeout=120)
     assert (out / "fig5.png").read_bytes() == good
+    assert (out / "fig5.pdf").read_bytes() == good_pdf  # no creation date: same bytes
