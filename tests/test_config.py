@@ -218,3 +218,12 @@ def test_file_errors(tmp_path):
 def test_malformed_override(item):
     with pytest.raises(ConfigError, match=r"KEY\.PATH=VALUE"):
         load_config(overrides=[item])
+
+
+def test_first_difference_names_the_key():
+    from uavsim.config.loader import first_difference
+
+    a = load_config()
+    assert first_difference(a, load_config()) is None
+    b = load_config(overrides=["training.ppo.n_epochs=3"])
+    assert first_difference(a, b) == "training.ppo.n_epochs (10 vs 3)"

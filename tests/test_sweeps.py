@@ -199,3 +199,14 @@ def test_same_sweep_twice_gives_byte_identical_csvs(tmp_path) -> None:
         csvs.append((tmp_path / name / "sweeps" / "uav-count.csv").read_bytes())
     assert csvs[0] == csvs[1]
     assert b"uav-count/proposed/x1-s0" in csvs[0]
+
+
+def test_rerun_with_another_config_is_refused_before_anything_runs(tmp_path) -> None:
+    args = tiny_sweep_args(tmp_path)
+    assert runner.invoke(app, args).exit_code == 0
+    res_dir = tmp_path / "res"
+    before = {p: p.read_bytes() for p in res_dir.rglob("*") if p.is_file()}
+    res = runner.invoke(app, [*args, "--set", "channel.p_max_dbm=40"])
+    assert res.exit_code == 2 and "Traceback" not in res.output
+    assert "holds a finished run of another config (differs at channel.p_max_dbm" in res.output
+    assert {p: p.read_bytes() for p in res_dir.rglob("*") if p.is_file()} == before

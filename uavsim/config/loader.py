@@ -176,6 +176,20 @@ def config_to_dict(cfg: Config) -> dict[str, Any]:
     return cfg.model_dump(mode="json")
 
 
+def first_difference(a: Config, b: Config) -> str | None:
+    """The dotted key path of the first value where ``a`` and ``b`` differ (None: equal)."""
+
+    def walk(x: Any, y: Any, path: str) -> str | None:
+        if isinstance(x, dict) and isinstance(y, dict):
+            for key in sorted(set(x) | set(y)):
+                if (found := walk(x.get(key), y.get(key), f"{path}.{key}".lstrip("."))) is not None:
+                    return found
+            return None
+        return None if x == y else f"{path} ({x!r} vs {y!r})"
+
+    return walk(config_to_dict(a), config_to_dict(b), "")
+
+
 def config_hash(cfg: Config) -> str:
     """Short stable hash of the resolved config (identifies a sweep point)."""
     blob = json.dumps(config_to_dict(cfg), sort_keys=True).encode()

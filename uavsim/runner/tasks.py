@@ -34,7 +34,24 @@ class RunSpec:
 
 
 def is_done(spec: RunSpec) -> bool:
-    return (spec.run_dir / "eval" / "summary.json").is_file()
+    """The run folder holds a finished evaluation of exactly this spec's config.
+
+    A finished folder of another config (say the same sweep rerun with another ``--set``)
+    is a UserError, raised before anything runs: its numbers must not be reported under
+    the new config, and it is never overwritten."""
+    if not (spec.run_dir / "eval" / "summary.json").is_file():
+        return False
+    from uavsim.config.loader import build_config, first_difference
+    from uavsim.errors import UserError
+    from uavsim.runner.run_folder import read_run_config
+
+    diff = first_difference(read_run_config(spec.run_dir), build_config(spec.config))
+    if diff is not None:
+        raise UserError(
+            f"{spec.run_dir} holds a finished run of another config (differs at {diff}); "
+            "pass another --results folder or move that one away"
+        )
+    return True
 
 
 def execute(spec: RunSpec) -> dict[str, Any]:
@@ -48,7 +65,7 @@ def execute(spec: RunSpec) -> dict[str, Any]:
     from uavsim.schemes import get_scheme
 
     summary_path = spec.run_dir / "eval" / "summary.json"
-    if summary_path.is_file():
+    if is_done(spec):
         return json.loads(summary_path.read_text())
     cfg = build_config(spec.config)
     scheme = get_scheme(spec.scheme)
