@@ -221,3 +221,26 @@ def test_extreme_parameters_with_a_ud_under_a_uav(extreme: str, method: str) -> 
 @pytest.mark.parametrize("extreme", list(EXTREMES), ids=list(EXTREMES))
 def test_extreme_parameters_full_episode(extreme: str) -> None:
     assert_finite_episode(load_config(overrides=[*EXTREMES[extreme], "scene.duration=20"]), 0)
+
+
+@pytest.mark.parametrize("scheme", ["proposed", "pure-ppo", "ddpg"])
+@pytest.mark.parametrize("extreme", ["p_max 1e-6 W", "p_max 1e3 W", "N_r = 1", "100 UDs"], ids=str)
+def test_learners_train_and_evaluate_finite_at_the_extremes(extreme, scheme, tmp_path) -> None:
+    """A few PPO/DDPG updates at each extreme: the learning curve and the evaluation CSVs
+    stay finite (rewards of O(100) penalties or 1e-12 rates must not poison training)."""
+    from _helpers import TINY_TRAINING, set_args
+    from typer.testing import CliRunner
+
+    from uavsim.cli.main import app
+
+    sets = [a for ov in EXTREMES[extreme] for a in ("--set", ov)]
+    run = tmp_path / "run"
+    res = CliRunner().invoke(
+        app,
+        ["train", "--scheme", scheme, "--preset", "smoke", "--steps", "40",
+         *set_args({**TINY_TRAINING, "training.eval_episodes": 2}), *sets, "--out", str(run)],
+    )  # fmt: skip
+    assert res.exit_code == 0, res.output
+    curve = pd.read_csv(run / "curve.csv")
+    assert np.isfinite(curve.drop(columns=["wall_time_s"]).to_numpy(float)).all()
+    assert_finite_csvs(run / "eval")
