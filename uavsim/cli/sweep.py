@@ -32,7 +32,8 @@ def run_sweep(
     index = {s.run_dir: i for i, s in enumerate(specs)}
     summaries: dict[int, dict] = {}
     n_done = sum(is_done(s) for s in specs)
-    echo(f"sweep {stem} ({sweep.figure}, {preset}): {len(specs)} runs, {n_done} already done")
+    what = sweep.figure or "CSV only"
+    echo(f"sweep {stem} ({what}, {preset}): {len(specs)} runs, {n_done} already done")
     t0 = time.perf_counter()
 
     def done(spec, summary) -> None:

@@ -71,7 +71,7 @@ class PresetReduction(_Strict):
 
 
 class SweepFile(_Strict):
-    figure: str
+    figure: str | None = None  # None: a study reported as a CSV only (no paper figure)
     label: str
     key: str | None = None
     values: list[float] | None = Field(default=None, min_length=1)
@@ -83,8 +83,8 @@ class SweepFile(_Strict):
 
     @model_validator(mode="after")
     def _shape(self) -> SweepFile:
-        if self.figure not in FIGURES:
-            raise ValueError(f"figure must be one of {', '.join(FIGURES)}")
+        if self.figure is not None and self.figure not in FIGURES:
+            raise ValueError(f"figure must be one of {', '.join(FIGURES)} (or omitted)")
         if (self.key is None) == (self.points is None):
             raise ValueError("give either key + values or points")
         if self.key is not None and not self.values:
