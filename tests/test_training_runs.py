@@ -7,6 +7,7 @@ from pathlib import Path
 
 import pandas as pd
 import pytest
+import yaml
 from _helpers import TINY_TRAINING, set_args
 from typer.testing import CliRunner
 
@@ -94,6 +95,22 @@ def test_resume_continues_the_step_count(tmp_path) -> None:
     assert curve["episode"].tolist() == [1, 2, 3, 4]
 
 
+def test_resume_of_a_finished_run_changes_nothing(tmp_path) -> None:
+    run = tmp_path / "run"
+    args = ("train", "--scheme", "proposed", *TINY, "--out", str(run), "--no-evaluate")
+    assert invoke(*args, "--steps", "40").exit_code == 0
+    assert json.loads((run / "model.json").read_text()) == {"steps": 40}
+    before = {p: p.read_bytes() for p in run.rglob("*") if p.is_file()}
+    res = invoke(*args, "--steps", "40", "--resume")
+    assert res.exit_code == 0 and "already trained (40 steps); nothing to do" in res.output
+    assert {p: p.read_bytes() for p in run.rglob("*") if p.is_file()} == before
+    # a larger budget continues from the final state (its checkpoint), not an earlier one
+    assert (run / "checkpoints" / "step_000000040.zip").is_file()
+    assert invoke(*args, "--steps", "80", "--resume").exit_code == 0
+    assert pd.read_csv(run / "curve.csv")["env_steps"].tolist() == [20, 40, 60, 80]
+    assert json.loads((run / "model.json").read_text()) == {"steps": 80}
+
+
 def test_evaluating_fixed_twice_gives_identical_csvs(tmp_path) -> None:
     a, b = tmp_path / "a", tmp_path / "b"
     for out in (a, b):
@@ -136,3 +153,26 @@ def test_training_twice_gives_identical_curves_and_evaluations(tmp_path) -> None
     pd.testing.assert_frame_equal(a, b)
     for name in ("metrics.csv", "trajectory.csv"):
         assert (runs[0] / "eval" / name).read_bytes() == (runs[1] / "eval" / name).read_bytes()
+
+
+def test_evaluate_a_trained_policy_under_a_changed_config(trained, tmp_path) -> None:
+    run = trained["proposed"]
+    own = (run / "eval" / "metrics.csv").read_bytes()
+    res = runner.invoke(app, ["evaluate", str(run), "--set", "channel.p_max_dbm=35"])
+    assert res.exit_code == 2 and "needs --out" in res.output
+    out = tmp_path / "p35"
+    res = runner.invoke(
+        app, ["evaluate", str(run), "--set", "channel.p_max_dbm=35", "--out", str(out)]
+    )
+    assert res.exit_code == 0, res.output
+    assert yaml.safe_load((out / "config.yaml").read_text())["channel"]["p_max_dbm"] == 35
+    assert json.loads((out / "manifest.json").read_text())["policy"] == str(run)
+    assert (run / "eval" / "metrics.csv").read_bytes() == own  # the run's own eval is kept
+    res = runner.invoke(
+        app, ["evaluate", str(run), "--set", "users.n_users=9", "--out", str(tmp_path / "k9")]
+    )
+    assert res.exit_code == 2 and "trained policy takes observations" in res.output
+    res = runner.invoke(app, ["evaluate", str(tmp_path / "missing")])
+    assert res.exit_code == 2 and "no run folder at" in res.output
+    res = runner.invoke(app, ["evaluate", str(run), "--episodes", "0"])
+    assert res.exit_code == 2 and "--episodes must be at least 1" in res.output

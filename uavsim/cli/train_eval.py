@@ -46,7 +46,7 @@ def train_command(
     """
     with user_errors():
         from uavsim.runner.evaluation import evaluate_controller, write_evaluation
-        from uavsim.runner.training import scheme_controller, train
+        from uavsim.runner.training import scheme_controller, train, trained_steps
         from uavsim.schemes import get_scheme
 
         sch = get_scheme(scheme)
@@ -58,8 +58,12 @@ def train_command(
         cfg = sch.configure(resolve_config(config, extra, preset))
         run_dir = out or Path("runs") / f"{sch.name}-s{cfg.seed}"
         with training_progress(cfg.training.total_steps, f"train {sch.name}") as progress:
+            before = trained_steps(run_dir) if resume else None
             train(sch, cfg, run_dir, resume=resume, tensorboard=tensorboard, progress=progress)
-        typer.echo(f"trained {sch.name} → {run_dir}")
+        if before is not None and before >= cfg.training.total_steps:
+            typer.echo(f"{run_dir} is already trained ({before} steps); nothing to do")
+        else:
+            typer.echo(f"trained {sch.name} → {run_dir}")
         if evaluate:
             controller = scheme_controller(sch, cfg, run_dir)
             res = evaluate_controller(cfg, controller, cfg.training.eval_episodes)
@@ -79,30 +83,51 @@ def evaluate_command(
     config: ConfigOpt = None,
     sets: SetOpt = None,
     preset: PresetOpt = None,
-    out: Annotated[Path | None, typer.Option(help="Output folder (schemes only).")] = None,
+    out: Annotated[
+        Path | None,
+        typer.Option(help="Output folder; default runs/SCHEME-sSEED, or the run folder itself."),
+    ] = None,
 ) -> None:
     """Evaluate the deterministic policy over seeds disjoint from training.
 
+    A run folder is evaluated with its own config into RUN/eval; with --set/--config it
+    is evaluated under the changed config into --out (the trained policy must still fit:
+    same N, K and action layout).
+
     Examples: uavsim evaluate runs/proposed-s0 --episodes 20;
-    uavsim evaluate heuristic --preset quick --out runs/heuristic
+    uavsim evaluate heuristic --preset quick --out runs/heuristic;
+    uavsim evaluate runs/proposed-s0 --set channel.p_max_dbm=35 --out runs/proposed-s0-p35
     """
     with user_errors():
+        from uavsim.config.loader import config_to_dict, load_config
         from uavsim.errors import UserError
         from uavsim.runner.evaluation import evaluate_controller, write_evaluation
         from uavsim.runner.run_folder import read_manifest, read_run_config, write_manifest
-        from uavsim.runner.training import scheme_controller
-        from uavsim.schemes import get_scheme
+        from uavsim.runner.training import check_policy_fits, scheme_controller
+        from uavsim.schemes import get_scheme, scheme_names
 
+        if episodes is not None and episodes < 1:
+            raise UserError(f"--episodes must be at least 1 (got {episodes})")
         path = Path(target)
         if path.is_dir():
-            if config or sets or preset:
-                raise UserError("a run folder carries its own config; drop --config/--set/--preset")
             manifest = read_manifest(path)
             sch = get_scheme(manifest["scheme"])
             cfg = read_run_config(path)
+            changed = bool(config or sets or preset)
+            if changed:
+                if out is None:
+                    raise UserError(
+                        "evaluating a run folder under a changed config needs --out DIR, "
+                        f"so {path}/eval (its own evaluation) is kept"
+                    )
+                cfg = load_config(config or [], sets or [], preset=preset, base=config_to_dict(cfg))
             controller = scheme_controller(sch, cfg, path)
-            out_dir = path / "eval"
-        else:
+            check_policy_fits(controller, cfg)
+            run_dir = out or path
+            if out is not None:
+                _refuse_other_config(run_dir, cfg)
+                write_manifest(run_dir, cfg, sch.name, {"algo": sch.algo, "policy": str(path)})
+        elif target in scheme_names():
             sch = get_scheme(target)
             if sch.learns:
                 raise UserError(
@@ -111,19 +136,30 @@ def evaluate_command(
                 )
             cfg = sch.configure(resolve_config(config, sets, preset))
             run_dir = out or Path("runs") / f"{sch.name}-s{cfg.seed}"
-            if (run_dir / "config.yaml").is_file() and read_run_config(run_dir) != cfg:
-                raise UserError(
-                    f"{run_dir} holds an evaluation of another config; "
-                    "pass another --out (the folder is left as it is)"
-                )
+            _refuse_other_config(run_dir, cfg)
             write_manifest(run_dir, cfg, sch.name, {"algo": None})
             controller = sch.controller(cfg)
-            out_dir = run_dir / "eval"
+        elif "/" in target or path.suffix or path.exists():
+            raise UserError(f"no run folder at {target}; train one with `uavsim train --out`")
+        else:
+            get_scheme(target)  # raises: unknown scheme, listing the known ones
+        out_dir = run_dir / "eval"
         n = episodes or cfg.training.eval_episodes
         res = evaluate_controller(cfg, controller, n)
         write_evaluation(res, cfg, out_dir, sch.name)
         _print_summary(sch.name, res.summary())
         typer.echo(f"wrote {out_dir}/metrics.csv and trajectory.csv")
+
+
+def _refuse_other_config(run_dir: Path, cfg) -> None:
+    from uavsim.errors import UserError
+    from uavsim.runner.run_folder import read_run_config
+
+    if (run_dir / "config.yaml").is_file() and read_run_config(run_dir) != cfg:
+        raise UserError(
+            f"{run_dir} holds an evaluation of another config; "
+            "pass another --out (the folder is left as it is)"
+        )
 
 
 def _print_summary(name: str, s: dict[str, float]) -> None:

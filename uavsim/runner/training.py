@@ -218,6 +218,19 @@ def load_model(algo: str, path: Path, venv: UAVNetworkVecEnv | None = None) -> B
         raise UserError(f"cannot load model {path} ({type(exc).__name__}); retrain it") from None
 
 
+def trained_steps(run_dir: Path) -> int | None:
+    """Env steps behind ``run_dir/model.zip`` (None: no final model yet)."""
+    run_dir = Path(run_dir)
+    if not (run_dir / "model.zip").is_file():
+        return None
+    meta = run_dir / "model.json"
+    if meta.is_file():
+        return int(json.loads(meta.read_text())["steps"])
+    from uavsim.runner.run_folder import read_run_config  # folders from before model.json
+
+    return read_run_config(run_dir).training.total_steps
+
+
 def train(
     scheme: Scheme,
     cfg: Config,
@@ -262,6 +275,9 @@ def train(
                 "or train into another --out"
             )
     found = load_checkpoint(scheme.algo, run_dir, base) if resume else None
+    done_steps = trained_steps(run_dir) if resume else None
+    if done_steps is not None and total <= done_steps:
+        return run_dir  # finished: the model, curve and checkpoints stay as they are
     if found:
         model, steps = found
         model.num_timesteps = steps
@@ -269,8 +285,6 @@ def train(
         if curve.is_file():
             rows = [r for r in pd.read_csv(curve).to_dict("records") if r["env_steps"] <= steps]
     else:
-        if resume and (run_dir / "model.zip").exists():
-            return run_dir  # already finished
         run_dir.mkdir(parents=True, exist_ok=True)
         write_manifest(run_dir, cfg, scheme.name, {"algo": scheme.algo, **(extra_manifest or {})})
         tb = run_dir / "tb" if tensorboard else None
@@ -280,10 +294,32 @@ def train(
     remaining = max(0, total - model.num_timesteps)
     if remaining:
         model.learn(remaining, callback=logger, reset_num_timesteps=not found, tb_log_name="tb")
+    if remaining:  # the final state as a checkpoint too: a later --steps N continues it
+        save_checkpoint(model, run_dir, model.num_timesteps)
     tmp = run_dir / ".model.tmp.zip"
     model.save(tmp)
     tmp.replace(run_dir / "model.zip")
+    atomic_write_text(run_dir / "model.json", json.dumps({"steps": int(model.num_timesteps)}))
     return run_dir
+
+
+def check_policy_fits(controller, cfg: Config) -> None:
+    """A trained policy evaluated under ``cfg`` must see the observation and produce the
+    action it was trained with (N, K, the association and beam parts fix both)."""
+    if not isinstance(controller, PolicyController):
+        return
+    from uavsim.sim.simulator import Simulator, make_streams
+
+    sim = Simulator(cfg, make_streams(0, 1))
+    want_obs = controller.model.observation_space.shape
+    want_act = controller.model.action_space.shape
+    if want_obs != (sim.obs_size,) or want_act != (sim.action_layout.size,):
+        raise UserError(
+            f"the trained policy takes observations of shape {want_obs} and actions of "
+            f"shape {want_act}, this config needs ({sim.obs_size},) and "
+            f"({sim.action_layout.size},): N, K, the antennas of pure-ppo or the action "
+            "parts changed; evaluate under a config of the same shape"
+        )
 
 
 class PolicyController:
