@@ -182,9 +182,16 @@ def test_ray_backend_matches_local_backend(tmp_path) -> None:
             ],
         )
         assert res.exit_code == 0, res.output
-        df = pd.read_csv(tmp_path / backend / "sweeps" / "uav-count.csv")
-        tables[backend] = df.drop(columns=["run_dir"])
-    pd.testing.assert_frame_equal(tables["local"], tables["ray"])
+        tables[backend] = (tmp_path / backend / "sweeps" / "uav-count.csv").read_bytes()
+    assert tables["local"] == tables["ray"]
+
+
+def test_ray_without_a_cluster_is_a_one_line_error(tmp_path) -> None:
+    pytest.importorskip("ray")
+    args = tiny_sweep_args(tmp_path)
+    res = runner.invoke(app, [*args, "--backend", "ray", "--ray-address", "auto"])
+    assert res.exit_code == 2 and "Traceback" not in res.output
+    assert "cannot reach a Ray cluster at auto" in res.output
 
 
 def test_same_sweep_twice_gives_byte_identical_csvs(tmp_path) -> None:

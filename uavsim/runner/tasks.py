@@ -167,14 +167,24 @@ def run_all_ray(
         from uavsim.errors import UserError
 
         raise UserError("the ray backend needs Ray: pip install -e '.[ray]'") from None
+    from uavsim.errors import UserError
+
     started = not ray.is_initialized()
     if started:
-        ray.init(
-            address=address,
-            include_dashboard=False,
-            log_to_driver=False,
-            runtime_env={"env_vars": {v: "1" for v in THREAD_VARS}},
-        )
+        try:
+            ray.init(
+                address=address,
+                include_dashboard=False,
+                log_to_driver=False,
+                runtime_env={"env_vars": {v: "1" for v in THREAD_VARS}},
+            )
+        except (ConnectionError, RuntimeError, ValueError) as exc:
+            first = str(exc).strip().splitlines()[0] if str(exc).strip() else type(exc).__name__
+            raise UserError(
+                f"cannot reach a Ray cluster at {address or 'local'} ({first}); start one with "
+                "`ray start --head`, or drop --ray-address to run Ray locally"
+            ) from None
+    failures: list[str] = []
     try:
         task = ray.remote(num_cpus=1, max_retries=retries)(execute)
         results: dict[int, dict[str, Any]] = {}
@@ -189,9 +199,15 @@ def run_all_ray(
         while refs:
             ready, _ = ray.wait(list(refs), num_returns=1)
             i = refs.pop(ready[0])
-            results[i] = ray.get(ready[0])
+            try:
+                results[i] = ray.get(ready[0])
+            except Exception as exc:  # one failed run must not lose the others
+                cause = getattr(exc, "cause", None) or exc
+                failures.append(f"{specs[i].run_dir} ({type(cause).__name__}: {cause})")
+                continue
             if on_done:
                 on_done(specs[i], results[i])
+        _raise_failures(failures)
         return [results[i] for i in range(len(specs))]
     finally:
         if started:
