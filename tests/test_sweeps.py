@@ -6,6 +6,7 @@ from pathlib import Path
 
 import pandas as pd
 import pytest
+import yaml
 from _helpers import TINY_TRAINING, set_args
 from typer.testing import CliRunner
 
@@ -217,3 +218,17 @@ def test_rerun_with_another_config_is_refused_before_anything_runs(tmp_path) -> 
     assert res.exit_code == 2 and "Traceback" not in res.output
     assert "holds a finished run of another config (differs at channel.p_max_dbm" in res.output
     assert {p: p.read_bytes() for p in res_dir.rglob("*") if p.is_file()} == before
+
+
+def test_sweep_takes_config_files_and_refuses_to_override_its_own_key(tmp_path) -> None:
+    mine = tmp_path / "mine.yaml"
+    mine.write_text("channel: {p_max_dbm: 35}\n")
+    args = tiny_sweep_args(tmp_path)
+    res = runner.invoke(app, [*args, "--config", str(mine)])
+    assert res.exit_code == 0, res.output
+    run_cfg = yaml.safe_load(
+        (tmp_path / "res" / "sweeps" / "uav-count" / "fixed" / "x2-s0" / "config.yaml").read_text()
+    )
+    assert run_cfg["channel"]["p_max_dbm"] == 35 and run_cfg["scene"]["n_uavs"] == 2
+    res = runner.invoke(app, [*args, "--set", "scene.n_uavs=3"])
+    assert res.exit_code == 2 and "would override the values sweep uav-count varies" in res.output

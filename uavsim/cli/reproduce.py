@@ -8,7 +8,7 @@ from typing import Annotated
 
 import typer
 
-from uavsim.cli.common import SetOpt, complete_preset, user_errors
+from uavsim.cli.common import ConfigOpt, SetOpt, complete_preset, user_errors
 
 STEPS_PER_CPU_SECOND = 700.0  # measured training throughput of one worker, roughly
 
@@ -36,6 +36,7 @@ def reproduce_command(
     workers: Annotated[int, typer.Option(help="Parallel worker processes.")] = 2,
     results: Annotated[Path | None, typer.Option(help="Default results/PRESET.")] = None,
     figures: Annotated[Path | None, typer.Option(help="Default figures/PRESET.")] = None,
+    config: ConfigOpt = None,
     sets: SetOpt = None,
     dry_run: Annotated[
         bool, typer.Option(help="Only print the number of runs and CPU time.")
@@ -87,12 +88,12 @@ def reproduce_command(
         preset_path(preset)  # unknown presets stop here, with the known ones listed
         root = results or Path("results") / preset
         fig_dir = figures or Path("figures") / preset
-        specs = default_specs(preset, root, sets or []) if part != "sweeps" else []
+        specs = default_specs(preset, root, sets or [], config or []) if part != "sweeps" else []
         n_default = len(specs)
         sweeps: dict[str, list] = {}
         for name in sweep_names() if part != "default" else []:
             stem, sw = load_sweep(name)
-            sweeps[stem] = sweep_specs(stem, sw, preset, root, sets or [])
+            sweeps[stem] = sweep_specs(stem, sw, preset, root, sets or [], config or [])
         # Seed-major order: every point of every sweep gets one seed before any gets two.
         swept = sorted((s for v in sweeps.values() for s in v), key=lambda s: s.config["seed"])
         specs = specs + swept

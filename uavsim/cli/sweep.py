@@ -8,7 +8,7 @@ from typing import Annotated, Literal
 
 import typer
 
-from uavsim.cli.common import SetOpt, complete_preset, complete_sweep, user_errors
+from uavsim.cli.common import ConfigOpt, SetOpt, complete_preset, complete_sweep, user_errors
 
 
 def run_sweep(
@@ -20,6 +20,7 @@ def run_sweep(
     ray_address: str | None,
     sets: list[str],
     echo=typer.echo,
+    files: list[Path] = (),
 ) -> Path:
     from uavsim.config.loader import preset_path
     from uavsim.runner.sweep import load_sweep, sweep_specs, sweep_table, write_sweep_csv
@@ -27,7 +28,7 @@ def run_sweep(
 
     preset_path(preset)
     stem, sweep = load_sweep(name)
-    specs = sweep_specs(stem, sweep, preset, results, sets)
+    specs = sweep_specs(stem, sweep, preset, results, sets, files)
     csv = results / "sweeps" / f"{stem}.csv"
     index = {s.run_dir: i for i, s in enumerate(specs)}
     summaries: dict[int, dict] = {}
@@ -64,13 +65,17 @@ def sweep_command(
     preset: Annotated[
         str,
         typer.Option(
-            "--preset", "-p", help="smoke, quick or paper.", autocompletion=complete_preset
+            "--preset",
+            "-p",
+            help="smoke, quick or paper (results/PRESET).",
+            autocompletion=complete_preset,
         ),
-    ] = "quick",
+    ] = "smoke",
     workers: Annotated[int, typer.Option(help="Local worker processes.")] = 2,
     backend: Annotated[Literal["local", "ray"], typer.Option(help="local pool or Ray.")] = "local",
     ray_address: Annotated[str | None, typer.Option(help="Ray cluster, e.g. auto.")] = None,
     results: Annotated[Path | None, typer.Option(help="Default results/PRESET.")] = None,
+    config: ConfigOpt = None,
     sets: SetOpt = None,
 ) -> None:
     """Run every point × scheme × seed of a sweep; finished runs are skipped.
@@ -90,4 +95,5 @@ def sweep_command(
             backend,
             ray_address,
             sets or [],
+            files=config or [],
         )

@@ -58,7 +58,9 @@ def load_plan(path: Path = PLAN_FILE) -> Plan:
     return plan
 
 
-def default_specs(preset: str, results: Path, sets: list[str] = ()) -> list[RunSpec]:
+def default_specs(
+    preset: str, results: Path, sets: list[str] = (), files: list[Path] = ()
+) -> list[RunSpec]:
     plan = load_plan()
     if preset not in plan.presets:
         raise UserError(f"{PLAN_FILE} has no plan for preset {preset!r}")
@@ -66,7 +68,7 @@ def default_specs(preset: str, results: Path, sets: list[str] = ()) -> list[RunS
     for name in plan.schemes:
         scheme = get_scheme(name)
         for seed in plan.presets[preset].seeds_of(name):
-            cfg = scheme.configure(load_config([], [*sets, f"seed={seed}"], preset=preset))
+            cfg = scheme.configure(load_config(files, [*sets, f"seed={seed}"], preset=preset))
             specs.append(RunSpec(name, results / "runs" / f"{name}-s{seed}", config_to_dict(cfg)))
     return specs
 

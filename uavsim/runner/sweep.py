@@ -149,9 +149,24 @@ def _overrides(d: dict[str, Any]) -> list[str]:
 
 
 def sweep_specs(
-    name: str, sweep: SweepFile, preset: str, results: Path, sets: list[str] = ()
+    name: str,
+    sweep: SweepFile,
+    preset: str,
+    results: Path,
+    sets: list[str] = (),
+    files: list[Path] = (),
 ) -> list[RunSpec]:
+    """One RunSpec per point × scheme × seed. Config layers, later ones winning: default,
+    preset, ``files``, the sweep's ``set``, its preset ``set``, the point, ``sets``."""
     points, schemes, seeds = sweep.resolved(preset)
+    swept = {k for p in points for k in p.set}
+    for item in sets:
+        key = item.split("=", 1)[0].strip()
+        if key in swept:
+            raise UserError(
+                f"--set {key} would override the values sweep {name} varies; "
+                "drop it or sweep another key"
+            )
     base_dir = results / "sweeps" / name
     specs = []
     for p in points:
@@ -162,7 +177,7 @@ def sweep_specs(
                 extra = _overrides(red.set) if red else []
                 over = [*_overrides(sweep.set), *extra, *_overrides(p.set), *sets, f"seed={seed}"]
                 try:
-                    cfg = scheme.configure(load_config([], over, preset=preset))
+                    cfg = scheme.configure(load_config(files, over, preset=preset))
                 except ConfigError as exc:
                     raise UserError(f"sweep {name}, point x={p.x:g}: {exc}") from None
                 run_dir = base_dir / scheme_name / f"x{_num(p.x)}-s{seed}"
