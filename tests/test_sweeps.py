@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import json
 from pathlib import Path
 
 import pandas as pd
@@ -232,3 +233,23 @@ def test_sweep_takes_config_files_and_refuses_to_override_its_own_key(tmp_path) 
     assert run_cfg["channel"]["p_max_dbm"] == 35 and run_cfg["scene"]["n_uavs"] == 2
     res = runner.invoke(app, [*args, "--set", "scene.n_uavs=3"])
     assert res.exit_code == 2 and "would override the values sweep uav-count varies" in res.output
+
+
+def test_own_sweep_file_plots_by_name_with_its_label(tmp_path) -> None:
+    sweep = write_sweep(
+        tmp_path / "my-height.yaml",
+        GOOD.replace("figure: fig5\n", "").replace("number of UAVs N", "my label"),
+    )
+    res = runner.invoke(
+        app,
+        ["sweep", str(sweep), "--preset", "smoke", "--workers", "1",
+         "--results", str(tmp_path / "res"), *TINY_SETS],
+    )  # fmt: skip
+    assert res.exit_code == 0, res.output
+    meta = json.loads((tmp_path / "res" / "sweeps" / "my-height.json").read_text())
+    assert meta["label"] == "my label" and meta["figure"] is None
+    res = runner.invoke(
+        app, ["plot", "my-height", "--results", str(tmp_path / "res"), "--out", str(tmp_path)]
+    )
+    assert res.exit_code == 0, res.output
+    assert (tmp_path / "my-height.png").is_file()

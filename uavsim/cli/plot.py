@@ -40,7 +40,9 @@ def plot_command(
     figure: Annotated[
         str,
         typer.Argument(
-            help="fig4a, fig4b, fig5 … fig11, spectrum, or all.", autocompletion=complete_figure
+            help="fig4a, fig4b, fig5 … fig11, spectrum, all, or any sweep's name "
+            "(draws RESULTS/sweeps/NAME.csv, e.g. of your own sweep file).",
+            autocompletion=complete_figure,
         ),
     ],
     preset: Annotated[
@@ -61,15 +63,19 @@ def plot_command(
     with user_errors():
         from uavsim.errors import UserError
         from uavsim.plotting.style import save_figure
+        from uavsim.plotting.sweep_figures import any_sweep
 
         registry = figure_registry()
+        root = results or Path("results") / preset
         names = list(registry) if figure == "all" else [figure]
         for name in names:
-            if name not in registry:
-                raise UserError(f"unknown figure {name!r}; known: {', '.join(registry)}, all")
-        root = results or Path("results") / preset
+            if name not in registry and not (root / "sweeps" / f"{name}.csv").is_file():
+                raise UserError(
+                    f"unknown figure {name!r}; known: {', '.join(registry)}, all, "
+                    f"or the name of a sweep CSV in {root / 'sweeps'}"
+                )
         dest = out or Path("figures") / preset
         for name in names:
-            draw, _ = registry[name]
+            draw = registry[name][0] if name in registry else (lambda r, n=name: any_sweep(r, n))
             paths = save_figure(draw(root), dest / f"{name}.png")
             typer.echo("wrote " + ", ".join(str(p) for p in paths))

@@ -72,6 +72,7 @@ def reproduce_command(
             sweep_specs,
             sweep_table,
             write_sweep_csv,
+            write_sweep_meta,
         )
         from uavsim.runner.tasks import is_done, run_all
 
@@ -105,6 +106,8 @@ def reproduce_command(
         )
         if dry_run:
             return
+        for stem in sweeps:
+            write_sweep_meta(root / "sweeps" / f"{stem}.json", stem, load_sweep(stem)[1])
         t0, done = time.perf_counter(), [0]
         sweep_of = {s.run_dir: stem for stem, v in sweeps.items() for s in v}
         finished: dict[Path, dict] = {}

@@ -23,13 +23,20 @@ def run_sweep(
     files: list[Path] = (),
 ) -> Path:
     from uavsim.config.loader import preset_path
-    from uavsim.runner.sweep import load_sweep, sweep_specs, sweep_table, write_sweep_csv
+    from uavsim.runner.sweep import (
+        load_sweep,
+        sweep_specs,
+        sweep_table,
+        write_sweep_csv,
+        write_sweep_meta,
+    )
     from uavsim.runner.tasks import is_done, run_all, run_all_ray
 
     preset_path(preset)
     stem, sweep = load_sweep(name)
     specs = sweep_specs(stem, sweep, preset, results, sets, files)
     csv = results / "sweeps" / f"{stem}.csv"
+    write_sweep_meta(csv.with_suffix(".json"), stem, sweep)
     index = {s.run_dir: i for i, s in enumerate(specs)}
     summaries: dict[int, dict] = {}
     n_done = sum(is_done(s) for s in specs)

@@ -12,7 +12,7 @@ from scipy import stats
 
 from uavsim.errors import UserError
 from uavsim.plotting.style import COLUMN_WIDTH_IN, SCHEME_COLORS, apply_style
-from uavsim.result_files import read_result_csv
+from uavsim.result_files import read_result_csv, read_result_json
 
 MARKERS = "osD^v<>ph*"
 
@@ -33,10 +33,21 @@ def aggregate(df: pd.DataFrame, metric: str = "mean_satisfaction") -> pd.DataFra
     return out
 
 
+def sweep_command_hint(csv: Path) -> str:
+    """The command that writes ``csv`` = RESULTS/sweeps/NAME.csv."""
+    results = csv.parent.parent
+    where = (
+        f"--preset {results.name}"
+        if results.parent.name == "results"
+        else f"--preset P --results {results}"
+    )
+    return f"run `uavsim sweep {csv.stem} {where}`"
+
+
 def sweep_figure(csv: Path, xlabel: str, title: str) -> plt.Figure:
-    df = read_result_csv(csv, ["x", "scheme", "seed", "mean_satisfaction"])
+    df = read_result_csv(csv, ["x", "scheme", "seed", "mean_satisfaction"], sweep_command_hint(csv))
     if df.empty:
-        raise UserError(f"{csv} has no finished runs yet; run the sweep first")
+        raise UserError(f"{csv} has no finished runs yet; {sweep_command_hint(csv)}")
     agg = aggregate(df)
     apply_style()
     fig, ax = plt.subplots(figsize=(COLUMN_WIDTH_IN, 2.6))
@@ -94,14 +105,21 @@ def fig10(root: Path) -> plt.Figure:
     return sweep_figure(root / "sweeps" / "rect-count.csv", "rectangular obstacles J", "Fig. 10")
 
 
+def any_sweep(root: Path, name: str) -> plt.Figure:
+    """Any sweep's CSV (say of your own sweep file), labelled from its ``NAME.json``."""
+    csv = root / "sweeps" / f"{name}.csv"
+    meta = root / "sweeps" / f"{name}.json"
+    label = read_result_json(meta).get("label", "x") if meta.is_file() else "x"
+    return sweep_figure(csv, label, name)
+
+
 def spectrum_study(root: Path) -> plt.Figure:
     """Beyond the paper: each scheme's satisfaction with orthogonal vs shared spectrum
     (default point), mean ± 95 % CI over seeds."""
-    df = read_result_csv(
-        root / "sweeps" / "spectrum.csv", ["x", "scheme", "seed", "mean_satisfaction"]
-    )
+    csv = root / "sweeps" / "spectrum.csv"
+    df = read_result_csv(csv, ["x", "scheme", "seed", "mean_satisfaction"], sweep_command_hint(csv))
     if df.empty:
-        raise UserError("the spectrum study has no finished runs; run `uavsim sweep spectrum`")
+        raise UserError(f"the spectrum study has no finished runs; {sweep_command_hint(csv)}")
     agg = aggregate(df)
     schemes = list(dict.fromkeys(agg["scheme"]))
     apply_style()

@@ -10,6 +10,7 @@ loses nothing and a rerun skips what is done.
 
 from __future__ import annotations
 
+import json
 from pathlib import Path
 from typing import Any
 
@@ -26,7 +27,7 @@ from uavsim.config.loader import (
     yaml_load,
 )
 from uavsim.errors import UserError
-from uavsim.runner.run_folder import atomic_write_csv
+from uavsim.runner.run_folder import atomic_write_csv, atomic_write_text
 from uavsim.runner.tasks import RunSpec
 from uavsim.schemes import get_scheme
 
@@ -214,3 +215,10 @@ def sweep_table(name: str, specs: list[RunSpec], summaries: dict[int, dict]) -> 
 
 def write_sweep_csv(path: Path, table: pd.DataFrame) -> None:
     atomic_write_csv(table.sort_values(["x", "scheme", "seed"]), path)
+
+
+def write_sweep_meta(path: Path, name: str, sweep: SweepFile) -> None:
+    """``NAME.json`` next to ``NAME.csv``: what the x column is, for figures drawn from
+    the result files alone (``uavsim plot NAME`` of any sweep)."""
+    meta = {"sweep": name, "figure": sweep.figure, "label": sweep.label, "key": sweep.key}
+    atomic_write_text(path, json.dumps(meta, indent=2, sort_keys=True) + "\n")
