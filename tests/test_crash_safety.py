@@ -136,3 +136,15 @@ def test_kill_9_during_plot_never_leaves_a_broken_figure(tmp_path: Path) -> None
     subprocess.run(cmd, check=True, capture_output=True, timeout=120)
     assert (out / "fig5.png").read_bytes() == good
     assert (out / "fig5.pdf").read_bytes() == good_pdf  # no creation date: same bytes
+
+
+def test_atomic_files_get_the_mode_of_a_plain_open(tmp_path: Path) -> None:
+    """Temporary files are 0600; renamed results must be readable like any other file
+    (shared storage for Ray clusters)."""
+    from uavsim.result_files import atomic_write_text
+
+    (tmp_path / "plain.txt").write_text("x")
+    atomic_write_text(tmp_path / "atomic.txt", "x")
+    mode = (tmp_path / "plain.txt").stat().st_mode & 0o777
+    assert (tmp_path / "atomic.txt").stat().st_mode & 0o777 == mode
+    assert not list(tmp_path.glob(".*.tmp"))

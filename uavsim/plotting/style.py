@@ -2,14 +2,14 @@
 
 from __future__ import annotations
 
-import os
-import tempfile
 from pathlib import Path
 
 import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
+
+from uavsim.result_files import atomic_write
 
 COLUMN_WIDTH_IN = 3.5  # IEEE single column
 
@@ -59,15 +59,8 @@ def save_figure(fig: plt.Figure, out: Path) -> list[Path]:
 
 
 def _atomic_savefig(fig: plt.Figure, path: Path) -> None:
-    """Draw into a temporary file next to ``path`` and rename it: a killed ``plot`` never
-    leaves a truncated figure in place of a good one."""
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    os.close(fd)
-    try:
-        fmt = path.suffix.lstrip(".").lower()
-        # no creation date in PDFs: the same result files redraw byte-identical figures
-        fig.savefig(tmp, format=fmt, metadata={"CreationDate": None} if fmt == "pdf" else None)
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
+    """A killed ``plot`` never leaves a truncated figure in place of a good one."""
+    fmt = path.suffix.lstrip(".").lower()
+    # no creation date in PDFs: the same result files redraw byte-identical figures
+    meta = {"CreationDate": None} if fmt == "pdf" else None
+    atomic_write(path, lambda tmp: fig.savefig(tmp, format=fmt, metadata=meta))

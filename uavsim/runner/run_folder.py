@@ -8,11 +8,9 @@ git commit, package versions), ``curve.csv`` (learning curve), ``checkpoints/`` 
 from __future__ import annotations
 
 import json
-import os
 import platform
 import subprocess
 import sys
-import tempfile
 from importlib import metadata
 from pathlib import Path
 from typing import Any
@@ -23,25 +21,10 @@ import yaml
 from uavsim.config.loader import build_config, config_hash, config_to_dict, yaml_load
 from uavsim.config.models import Config
 from uavsim.errors import UserError
-from uavsim.result_files import read_result_json
+from uavsim.result_files import atomic_write_text, read_result_json
 
 PACKAGES = ("uavsim", "numpy", "scipy", "torch", "stable-baselines3", "gymnasium", "pydantic")
 REPO_ROOT = Path(__file__).resolve().parents[2]
-
-
-def atomic_write_text(path: Path, text: str) -> None:
-    """Write via a temporary file in the same folder and rename: never a partial file."""
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    try:
-        with os.fdopen(fd, "w") as fh:
-            fh.write(text)
-            fh.flush()
-            os.fsync(fh.fileno())
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
 
 
 def atomic_write_csv(df: pd.DataFrame, path: Path) -> None:
