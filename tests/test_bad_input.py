@@ -28,8 +28,8 @@ def assert_one_line_error(res, needle: str) -> None:
 
 
 CONFIG_CASES = [
-    ("chanel.p_max_dbm=30", "chanel"),
-    ("channel.p_max=30", "channel.p_max"),
+    ("chanel.p_max_dbm=30", "chanel: unknown key (did you mean 'channel'?)"),
+    ("channel.p_max=30", "channel.p_max: unknown key (did you mean 'p_max_dbm'?)"),
     ("scene.n_uavs=three", "scene.n_uavs"),
     ("scene.n_uavs=0", "scene.n_uavs"),
     ("users.n_users=0", "users.n_users"),

@@ -7,9 +7,11 @@ so the CLI can print it and exit with code 2 instead of a traceback.
 from __future__ import annotations
 
 import copy
+import difflib
 import hashlib
 import json
 import re
+import typing
 from collections.abc import Iterable, Mapping
 from pathlib import Path
 from typing import Any
@@ -111,6 +113,21 @@ DERIVED_KEYS = {
 }
 
 
+def _known_keys(loc: tuple) -> list[str]:
+    """The keys the config model accepts at ``loc`` (list indices step into the items)."""
+    model: Any = Config
+    for part in loc:
+        if isinstance(part, int):
+            continue
+        field = model.model_fields.get(part) if hasattr(model, "model_fields") else None
+        if field is None:
+            return []
+        model = field.annotation
+        args = [a for a in typing.get_args(model) if hasattr(a, "model_fields")]
+        model = args[0] if args else model
+    return list(getattr(model, "model_fields", {}))
+
+
 def _format_validation_error(exc: ValidationError) -> str:
     err = exc.errors()[0]
     loc = ".".join(str(p) for p in err["loc"])
@@ -118,7 +135,9 @@ def _format_validation_error(exc: ValidationError) -> str:
     if err["type"] == "extra_forbidden" and loc in DERIVED_KEYS:
         msg = f"derived by the code, not set; set {DERIVED_KEYS[loc]} instead"
     elif err["type"] == "extra_forbidden":
-        msg = "unknown key (check the spelling against experiments/default.yaml)"
+        close = difflib.get_close_matches(str(err["loc"][-1]), _known_keys(err["loc"][:-1]), 1)
+        hint = f"did you mean {close[0]!r}?" if close else "check experiments/default.yaml"
+        msg = f"unknown key ({hint})"
     elif msg.startswith("Value error, "):
         msg = msg.removeprefix("Value error, ")
     more = len(exc.errors()) - 1

@@ -44,7 +44,12 @@ def fig4a(runs_root: Path, window: int = 10) -> plt.Figure:
             continue
         grid, ys = _on_grid(curves)
         color = SCHEME_COLORS.get(scheme)
-        ax.plot(grid / 1e3, ys.mean(0), color=color, label=f"{scheme} ({len(curves)} seeds)")
+        ax.plot(
+            grid / 1e3,
+            ys.mean(0),
+            color=color,
+            label=f"{scheme} ({len(curves)} seed{'s' * (len(curves) > 1)})",
+        )
         if len(curves) > 1:
             ax.fill_between(grid / 1e3, ys.min(0), ys.max(0), color=color, alpha=0.2, lw=0)
     ax.set_xlabel("training steps (×10³)")
