@@ -25,3 +25,20 @@ def test_adding_a_scheme_snippet_works() -> None:
     env = UAVNetworkEnv(cfg)
     env.reset(seed=0)
     env.step(env.action_space.sample())
+
+
+def test_schemes_from_installed_plugins_are_registered(tmp_path, monkeypatch) -> None:
+    """A package of your own declares `[project.entry-points."uavsim.schemes"]
+    mine = "my_pkg.schemes"`; importing uavsim.schemes loads it."""
+    from importlib.metadata import EntryPoint
+
+    from uavsim.schemes import load_plugins
+
+    (tmp_path / "my_plugin_mod.py").write_text(
+        "from uavsim.schemes.base import Scheme, register\n"
+        "register(Scheme('plugin-scheme', 'a plugin', patch={}, algo='ppo'))\n"
+    )
+    monkeypatch.syspath_prepend(str(tmp_path))
+    ep = EntryPoint("mine", "my_plugin_mod", "uavsim.schemes")
+    assert load_plugins([ep]) == ["mine"]
+    assert get_scheme("plugin-scheme").learns

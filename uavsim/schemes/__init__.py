@@ -1,7 +1,24 @@
-"""Scheme registry. Importing this package registers every built-in scheme."""
+"""Scheme registry. Importing this package registers every built-in scheme, then the
+schemes of installed plugins: any package that declares an entry point in the group
+``uavsim.schemes`` (its module calls :func:`register` on import)."""
+
+from importlib.metadata import entry_points
 
 # importing these modules registers their schemes
 from uavsim.schemes import baselines, heuristic, satisfaction_aware  # noqa: F401
 from uavsim.schemes.base import Controller, Scheme, get_scheme, register, scheme_names
 
-__all__ = ["Controller", "Scheme", "get_scheme", "register", "scheme_names"]
+PLUGIN_GROUP = "uavsim.schemes"
+
+
+def load_plugins(found=None) -> list[str]:
+    """Import every plugin module of :data:`PLUGIN_GROUP`; returns their names."""
+    found = entry_points(group=PLUGIN_GROUP) if found is None else found
+    for ep in found:
+        ep.load()
+    return [ep.name for ep in found]
+
+
+load_plugins()
+
+__all__ = ["Controller", "Scheme", "get_scheme", "load_plugins", "register", "scheme_names"]
