@@ -19,14 +19,12 @@ def draw_scenario(cfg: Config, layout: Layout, uav_starts: np.ndarray) -> plt.Fi
     h = cfg.obstacles.h_obs
     for cx, cy, r in layout.cylinders:
         ax.add_patch(Circle((cx, cy), r, fc="#b0b0b0", ec="#404040", lw=0.8, alpha=0.8))
-        ax.text(cx, cy, f"{h:g} m", ha="center", va="center", fontsize=6)
     for cx, cy, w, hh in layout.rects:
         ax.add_patch(
             Rectangle(
                 (cx - w, cy - hh), 2 * w, 2 * hh, fc="#c8b89a", ec="#5a4a30", lw=0.8, alpha=0.8
             )
         )
-        ax.text(cx, cy, f"{h:g} m", ha="center", va="center", fontsize=6)
     for c, cls in enumerate(cfg.users.classes):
         sel = layout.urgency == c
         out = sel & ~layout.indoor
@@ -39,7 +37,13 @@ def draw_scenario(cfg: Config, layout: Layout, uav_starts: np.ndarray) -> plt.Fi
     ax.scatter(*uav_starts[:, :2].T, s=60, marker="^", c="k", label="UAV start", zorder=4)
     for n, (x, y, z) in enumerate(uav_starts):
         ax.annotate(
-            f"U{n} {z:.0f} m", (x, y), xytext=(4, 4), textcoords="offset points", fontsize=6
+            f"U{n} {z:.0f} m",
+            (x, y),
+            xytext=(4, 4),
+            textcoords="offset points",
+            fontsize=6,
+            zorder=5,
+            bbox={"boxstyle": "round,pad=0.15", "fc": "white", "ec": "none", "alpha": 0.8},
         )
     ax.set_xlim(0, cfg.scene.x_max)
     ax.set_ylim(0, cfg.scene.y_max)
@@ -48,7 +52,7 @@ def draw_scenario(cfg: Config, layout: Layout, uav_starts: np.ndarray) -> plt.Fi
     ax.set_ylabel("y (m)")
     ax.set_title(
         f"N={cfg.scene.n_uavs} UAVs, K={cfg.users.n_users} UDs, "
-        f"layout seed {cfg.users.layout_seed}, H_obs={h:g} m"
+        f"layout seed {cfg.users.layout_seed}, every obstacle {h:g} m tall"
     )
     ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.12), ncol=2, frameon=False)
     return fig
