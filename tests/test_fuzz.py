@@ -244,3 +244,43 @@ def test_learners_train_and_evaluate_finite_at_the_extremes(extreme, scheme, tmp
     curve = pd.read_csv(run / "curve.csv")
     assert np.isfinite(curve.drop(columns=["wall_time_s"]).to_numpy(float)).all()
     assert_finite_csvs(run / "eval")
+
+
+# ------------------------------------------------------------ input fuzz: only clean errors
+KEYS = ["scene.n_uavs", "channel.p_max_dbm", "users.classes", "obstacles.cylinder_radius",
+        "training.ppo.net_arch", "beamforming.capacity", "seed", "scene", "nope.deeper",
+        "users.classes.0.lam", "channel", ""]  # fmt: skip
+VALUES = st.one_of(
+    st.text(max_size=12),
+    st.integers(-(2**70), 2**70).map(str),
+    st.floats(allow_nan=True, allow_infinity=True).map(repr),
+    st.sampled_from(["[", "{a: 1", "[1, 2, 3]", "{}", "null", "~", ".nan", "-.inf", "1e999",
+                     "true", "!!python/object:os.system ls", "&a [*a]", "'", "0x1F", "1_000"]),
+)  # fmt: skip
+
+
+@settings(max_examples=EXAMPLES * 5)
+@given(items=st.lists(st.tuples(st.sampled_from(KEYS), VALUES), max_size=3))
+def test_fuzz_overrides_give_a_config_or_a_config_error(items) -> None:
+    try:
+        load_config(overrides=[f"{k}={v}" for k, v in items])
+    except ConfigError as exc:
+        assert str(exc) and "\n" not in str(exc).strip()
+
+
+@settings(max_examples=EXAMPLES * 2, suppress_health_check=[HealthCheck.function_scoped_fixture])
+@given(body=st.one_of(st.binary(max_size=200), st.text(max_size=200).map(str.encode)))
+def test_fuzz_config_and_sweep_files_give_clean_errors(body: bytes, tmp_path) -> None:
+    from uavsim.errors import UserError
+    from uavsim.runner.sweep import load_sweep
+
+    path = tmp_path / "fuzz.yaml"
+    path.write_bytes(body)
+    try:
+        load_config([path])
+    except ConfigError as exc:
+        assert "\n" not in str(exc).strip()
+    try:
+        load_sweep(str(path))
+    except (UserError, ConfigError) as exc:
+        assert "\n" not in str(exc).strip()

@@ -253,3 +253,18 @@ def test_own_sweep_file_plots_by_name_with_its_label(tmp_path) -> None:
     )
     assert res.exit_code == 0, res.output
     assert (tmp_path / "my-height.png").is_file()
+
+
+def test_a_cut_summary_is_redone_not_a_crash(tmp_path) -> None:
+    args = tiny_sweep_args(tmp_path)
+    assert runner.invoke(app, args).exit_code == 0
+    csv = tmp_path / "res" / "sweeps" / "uav-count.csv"
+    good = csv.read_bytes()
+    summary = (
+        tmp_path / "res" / "sweeps" / "uav-count" / "fixed" / "x1-s0" / "eval" / "summary.json"
+    )
+    summary.write_text(summary.read_text()[:30])
+    res = runner.invoke(app, args)
+    assert res.exit_code == 0, res.output
+    assert "3 already done" in res.output
+    assert csv.read_bytes() == good  # the redone evaluation gives the same numbers

@@ -82,6 +82,6 @@ def read_run_config(run_dir: Path) -> Config:
         raise UserError(f"{run_dir} has no config.yaml; it is not a complete run folder")
     try:
         data = yaml_load(path.read_text())
-    except yaml.YAMLError:
-        raise UserError(f"{path} is corrupted (not YAML)") from None
+    except (yaml.YAMLError, UnicodeDecodeError):
+        raise UserError(f"{path} is corrupted (not YAML); retrain or restore it") from None
     return build_config(data or {})

@@ -124,6 +124,8 @@ def load_sweep(name_or_path: str) -> tuple[str, SweepFile]:
         raise UserError(f"unknown sweep {name_or_path!r}; known sweeps: {', '.join(sweep_names())}")
     try:
         data = yaml_load(path.read_text())
+    except UnicodeDecodeError:
+        raise UserError(f"{path}: not a text (UTF-8) YAML file") from None
     except yaml.YAMLError:
         raise UserError(f"{path}: malformed YAML") from None
     try:

@@ -39,7 +39,7 @@ def is_done(spec: RunSpec) -> bool:
     A finished folder of another config (say the same sweep rerun with another ``--set``)
     is a UserError, raised before anything runs: its numbers must not be reported under
     the new config, and it is never overwritten."""
-    if not (spec.run_dir / "eval" / "summary.json").is_file():
+    if read_summary(spec) is None:
         return False
     from uavsim.config.loader import build_config, first_difference
     from uavsim.errors import UserError
@@ -54,19 +54,27 @@ def is_done(spec: RunSpec) -> bool:
     return True
 
 
-def execute(spec: RunSpec) -> dict[str, Any]:
-    """Train (if the scheme learns and no model exists) and evaluate one run."""
+def read_summary(spec: RunSpec) -> dict[str, Any] | None:
+    """The run's ``eval/summary.json``, or None if it is missing or unreadable (a cut
+    file is redone: evaluation is deterministic, so redoing it loses nothing)."""
     import json
 
+    try:
+        return json.loads((spec.run_dir / "eval" / "summary.json").read_text())
+    except (OSError, UnicodeDecodeError, json.JSONDecodeError):
+        return None
+
+
+def execute(spec: RunSpec) -> dict[str, Any]:
+    """Train (if the scheme learns and no model exists) and evaluate one run."""
     from uavsim.config.loader import build_config
     from uavsim.runner.evaluation import evaluate_controller, write_evaluation
     from uavsim.runner.run_folder import write_manifest
     from uavsim.runner.training import scheme_controller, train
     from uavsim.schemes import get_scheme
 
-    summary_path = spec.run_dir / "eval" / "summary.json"
     if is_done(spec):
-        return json.loads(summary_path.read_text())
+        return read_summary(spec)
     cfg = build_config(spec.config)
     scheme = get_scheme(spec.scheme)
     extra = {k: v for k, v in spec.tags}
@@ -77,7 +85,7 @@ def execute(spec: RunSpec) -> dict[str, Any]:
     controller = scheme_controller(scheme, cfg, spec.run_dir)
     res = evaluate_controller(cfg, controller, cfg.training.eval_episodes)
     write_evaluation(res, cfg, spec.run_dir / "eval", scheme.name)
-    return json.loads(summary_path.read_text())
+    return read_summary(spec)
 
 
 def _init_worker() -> None:

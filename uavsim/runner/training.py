@@ -225,7 +225,12 @@ def trained_steps(run_dir: Path) -> int | None:
         return None
     meta = run_dir / "model.json"
     if meta.is_file():
-        return int(json.loads(meta.read_text())["steps"])
+        from uavsim.result_files import read_result_json
+
+        info = read_result_json(meta, "retrain the run or restore the file")
+        if not isinstance(info, dict) or not isinstance(info.get("steps"), int):
+            raise UserError(f"{meta} is corrupted; retrain the run or restore the file")
+        return info["steps"]
     from uavsim.runner.run_folder import read_run_config  # folders from before model.json
 
     return read_run_config(run_dir).training.total_steps
