@@ -92,8 +92,10 @@ def reproduce_command(
         specs = default_specs(preset, root, sets or [], config or []) if part != "sweeps" else []
         n_default = len(specs)
         sweeps: dict[str, list] = {}
+        sweep_files = {}
         for name in sweep_names() if part != "default" else []:
             stem, sw = load_sweep(name)
+            sweep_files[stem] = sw
             sweeps[stem] = sweep_specs(stem, sw, preset, root, sets or [], config or [])
         # Seed-major order: every point of every sweep gets one seed before any gets two.
         swept = sorted((s for v in sweeps.values() for s in v), key=lambda s: s.config["seed"])
@@ -106,8 +108,8 @@ def reproduce_command(
         )
         if dry_run:
             return
-        for stem in sweeps:
-            write_sweep_meta(root / "sweeps" / f"{stem}.json", stem, load_sweep(stem)[1])
+        for stem, sw in sweep_files.items():
+            write_sweep_meta(root / "sweeps" / f"{stem}.json", stem, sw)
         t0, done = time.perf_counter(), [0]
         sweep_of = {s.run_dir: stem for stem, v in sweeps.items() for s in v}
         finished: dict[Path, dict] = {}

@@ -169,13 +169,12 @@ def run_all_ray(
     """Execute every spec as a Ray task (``retries`` retries on worker failure). With
     ``address=None`` a local Ray runtime is started; ``"auto"`` joins a running cluster
     (``ray start --head``). Run folders must be on storage every node sees."""
+    from uavsim.errors import UserError
+
     try:
         import ray
     except ImportError:
-        from uavsim.errors import UserError
-
         raise UserError("the ray backend needs Ray: pip install -e '.[ray]'") from None
-    from uavsim.errors import UserError
 
     started = not ray.is_initialized()
     if started:

@@ -279,10 +279,10 @@ def train(
                 f"{run_dir} was trained with another config; resume it with that config "
                 "or train into another --out"
             )
-    found = load_checkpoint(scheme.algo, run_dir, base) if resume else None
     done_steps = trained_steps(run_dir) if resume else None
     if done_steps is not None and total <= done_steps:
         return run_dir  # finished: the model, curve and checkpoints stay as they are
+    found = load_checkpoint(scheme.algo, run_dir, base) if resume else None
     if found:
         model, steps = found
         model.num_timesteps = steps
@@ -299,7 +299,7 @@ def train(
     remaining = max(0, total - model.num_timesteps)
     if remaining:
         model.learn(remaining, callback=logger, reset_num_timesteps=not found, tb_log_name="tb")
-    if remaining:  # the final state as a checkpoint too: a later --steps N continues it
+        # the final state as a checkpoint too: a later, larger --steps continues from it
         save_checkpoint(model, run_dir, model.num_timesteps)
     tmp = run_dir / ".model.tmp.zip"
     model.save(tmp)
