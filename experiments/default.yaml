@@ -106,6 +106,7 @@ training:
     log_std_init_association: null  # initial log std of the association adjustments (null: same)
     use_sde: false         # generalised state-dependent exploration (gSDE) instead of white noise
     net_arch: [256, 128]
+    policy: mlp            # mlp (the paper) | per-uav (one actor shared by every UAV)
   ddpg:
     learning_rate: 0.0005
     gamma: 0.99

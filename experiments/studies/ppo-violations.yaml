@@ -10,5 +10,6 @@ points:
   - {x: 3, set: {training.ppo.log_std_init: -2.0}}             # exploration std 0.14 instead of 0.37
   - {x: 4, set: {scene.n_uavs: 1}}                             # one UAV (no cross-UAV credit)
   - {x: 5, set: {reward.shaping: 0.0}}                         # without the boundary shaping
+  - {x: 6, set: {training.ppo.policy: per-uav}}                # one actor shared by every UAV
 schemes: [proposed]
 seeds: [0]

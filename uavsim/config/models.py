@@ -202,6 +202,9 @@ class PPOConfig(_Strict):
     log_std_init_association: float | None = None  # for the association part; None: same
     use_sde: bool = False  # generalised state-dependent exploration (gSDE)
     net_arch: list[Annotated[int, Field(ge=1)]] = Field(default_factory=lambda: [256, 128])
+    # mlp: one MLP on the flat observation (the paper); per-uav: one actor shared by every
+    # UAV, on its own state, pooled UD and UAV context (beyond the paper)
+    policy: Literal["mlp", "per-uav"] = "mlp"
 
 
 class DDPGConfig(_Strict):
@@ -280,6 +283,11 @@ class Config(_Strict):
                 "obstacles.n_cylinders / obstacles.n_rectangles: obstacles cannot fit, their "
                 "mean footprints cover over half of the area "
                 "(fewer or smaller obstacles, or a larger area)"
+            )
+        if self.training.ppo.policy == "per-uav" and self.beamforming.method == "free":
+            raise ValueError(
+                "training.ppo.policy: per-uav has no head for free beams "
+                "(beamforming.method=free); use policy mlp"
             )
         per_uav = (s.x_max * s.y_max) / s.n_uavs
         if s.n_uavs > 1 and per_uav < (4 * self.kinematics.d_min) ** 2:

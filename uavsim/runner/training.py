@@ -46,8 +46,30 @@ def build_model(algo: str, cfg: Config, venv: UAVNetworkVecEnv, tensorboard: Pat
     tb = str(tensorboard) if tensorboard else None
     if algo == "ppo":
         p = t.ppo
-        model = PPO(
+        policy, policy_kwargs = (
             "MlpPolicy",
+            {
+                "net_arch": {"pi": list(p.net_arch), "vf": list(p.net_arch)},
+                "log_std_init": p.log_std_init,
+            },
+        )
+        if p.policy == "per-uav":
+            from uavsim.runner.policies import PerUAVPolicy
+
+            sim = venv.get_attr("sim")[0]
+            lay = sim.action_layout
+            policy, policy_kwargs = (
+                PerUAVPolicy,
+                {
+                    "obs_layout": sim.obs_layout,
+                    "motion": lay.motion.stop > lay.motion.start,
+                    "association": lay.association.stop > lay.association.start,
+                    "vf_arch": list(p.net_arch),
+                    "log_std_init": p.log_std_init,
+                },
+            )
+        model = PPO(
+            policy,
             venv,
             learning_rate=p.learning_rate,
             n_steps=p.n_steps,
@@ -59,10 +81,7 @@ def build_model(algo: str, cfg: Config, venv: UAVNetworkVecEnv, tensorboard: Pat
             target_kl=p.target_kl,
             ent_coef=p.ent_coef,
             use_sde=p.use_sde,
-            policy_kwargs={
-                "net_arch": {"pi": list(p.net_arch), "vf": list(p.net_arch)},
-                "log_std_init": p.log_std_init,
-            },
+            policy_kwargs=policy_kwargs,
             seed=cfg.seed,
             device="cpu",
             tensorboard_log=tb,

@@ -72,6 +72,25 @@ class ActionLayout:
     size: int
 
 
+# Per-UAV observation features: position (3, box-normalised), velocity (3, /v_max),
+# residual energy (1, /battery), alive (1).
+UAV_FEATURES = 8
+
+
+class ObsLayout(NamedTuple):
+    """The flat observation: [t/T, N × UAV_FEATURES, K × ud_features]. Per UD: position
+    (2), urgency one-hot (C), rate (1), satisfaction (1), indoor (1)."""
+
+    n_uavs: int
+    n_uds: int
+    uav_features: int
+    ud_features: int
+
+    @property
+    def size(self) -> int:
+        return 1 + self.n_uavs * self.uav_features + self.n_uds * self.ud_features
+
+
 class SlotNoise(NamedTuple):
     """Every random draw of one slot (SPEC §4, §6), drawn before the slot is simulated."""
 
@@ -136,8 +155,13 @@ class Simulator:
         return ActionLayout(m, s, b, n_motion + n_assoc + n_beams)
 
     @property
+    def obs_layout(self) -> ObsLayout:
+        """Where each part sits in the flat observation (see :meth:`observe`)."""
+        return ObsLayout(self.N, self.K, UAV_FEATURES, 5 + len(self.lam))
+
+    @property
     def obs_size(self) -> int:
-        return 1 + 8 * self.N + (5 + len(self.lam)) * self.K
+        return self.obs_layout.size
 
     # ------------------------------------------------------------------ reset
     def reset(self) -> np.ndarray:

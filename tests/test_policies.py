@@ -1,0 +1,77 @@
+"""The per-UAV actor (training.ppo.policy: per-uav): equivariance, layout, SB3 round trip."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+import torch
+from _helpers import TINY_TRAINING, set_args
+from typer.testing import CliRunner
+
+from uavsim.cli.main import app
+from uavsim.config import ConfigError, load_config
+from uavsim.runner.policies import PerUAVActor
+from uavsim.sim.simulator import Simulator, make_streams
+
+
+def _obs_and_actor(overrides=()):
+    cfg = load_config(overrides=["scene.n_uavs=3", "users.n_users=7", *overrides])
+    sim = Simulator(cfg, make_streams(4, 2))
+    sim.reset()
+    rng = np.random.default_rng(0)
+    for _ in range(3):  # move off the start so rates, velocities and energies vary
+        obs, *_ = sim.step(rng.uniform(-1, 1, (2, sim.action_layout.size)))
+    lay = sim.action_layout
+    torch.manual_seed(0)
+    actor = PerUAVActor(
+        sim.obs_layout, lay.motion.stop > 0, lay.association.stop > lay.association.start
+    )
+    for p in actor.parameters():  # non-trivial weights (the heads start near zero)
+        torch.nn.init.normal_(p, std=0.5)
+    return sim, torch.as_tensor(obs), actor
+
+
+def _permute(obs: torch.Tensor, lay, uav_perm, ud_perm) -> torch.Tensor:
+    n_u = lay.n_uavs * lay.uav_features
+    uavs = obs[:, 1 : 1 + n_u].reshape(-1, lay.n_uavs, lay.uav_features)[:, uav_perm]
+    uds = obs[:, 1 + n_u :].reshape(-1, lay.n_uds, lay.ud_features)[:, ud_perm]
+    return torch.cat([obs[:, :1], uavs.flatten(1), uds.flatten(1)], dim=1)
+
+
+def test_actor_is_equivariant_to_permuting_uavs_and_uds():
+    sim, obs, actor = _obs_and_actor()
+    lay = sim.obs_layout
+    N, K = lay.n_uavs, lay.n_uds
+    uav_perm, ud_perm = [2, 0, 1], [3, 6, 0, 1, 5, 2, 4]
+    out = actor(obs)
+    out_p = actor(_permute(obs, lay, uav_perm, ud_perm))
+    assert out.shape == (2, sim.action_layout.size)
+    motion, motion_p = out[:, : 3 * N].reshape(2, N, 3), out_p[:, : 3 * N].reshape(2, N, 3)
+    torch.testing.assert_close(motion[:, uav_perm], motion_p)
+    assoc, assoc_p = out[:, 3 * N :].reshape(2, N, K), out_p[:, 3 * N :].reshape(2, N, K)
+    torch.testing.assert_close(assoc[:, uav_perm][:, :, ud_perm], assoc_p)
+    # and it is not trivially constant: different UAVs get different motion
+    assert not torch.allclose(motion[:, 0], motion[:, 1])
+
+
+def test_actor_without_association_outputs_motion_only():
+    sim, obs, actor = _obs_and_actor(["action.association=gain"])
+    assert actor(obs).shape == (2, 3 * 3) == (2, sim.action_layout.size)
+
+
+def test_per_uav_policy_has_no_head_for_free_beams():
+    with pytest.raises(ConfigError, match=r"training\.ppo\.policy"):
+        load_config(overrides=["training.ppo.policy=per-uav", "beamforming.method=free"])
+
+
+def test_per_uav_policy_trains_saves_loads_and_evaluates(tmp_path):
+    run = tmp_path / "run"
+    res = CliRunner().invoke(
+        app,
+        ["train", "--scheme", "proposed", "--preset", "smoke", "--steps", "40",
+         *set_args({**TINY_TRAINING, "training.ppo.policy": "per-uav",
+                    "training.eval_episodes": 2}), "--out", str(run)],
+    )  # fmt: skip
+    assert res.exit_code == 0, res.output
+    res = CliRunner().invoke(app, ["evaluate", str(run), "--episodes", "2"])
+    assert res.exit_code == 0, res.output  # model.zip loads back into PerUAVPolicy
