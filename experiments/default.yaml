@@ -107,6 +107,7 @@ training:
     use_sde: false         # generalised state-dependent exploration (gSDE) instead of white noise
     net_arch: [256, 128]
     policy: mlp            # mlp (the paper) | per-uav (one actor shared by every UAV)
+    per_uav_ids: true      # per-uav: the UAV index is an input (breaks UAV symmetry)
   ddpg:
     learning_rate: 0.0005
     gamma: 0.99

@@ -80,7 +80,7 @@ def test_figure_names_match_the_registry():
     [
         ("uavsim pl", {"plot"}),
         ("uavsim plot fig1", {"fig10", "fig11"}),
-        ("uavsim train --scheme pro", {"proposed", "proposed-sat"}),
+        ("uavsim train --scheme pro", {"proposed", "proposed-sat", "proposed-shared"}),
         ("uavsim evaluate he", {"heuristic"}),
         ("uavsim sweep uav", {"uav-count"}),
         ("uavsim reproduce --preset q", {"quick"}),

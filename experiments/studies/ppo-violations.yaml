@@ -10,6 +10,7 @@ points:
   - {x: 3, set: {training.ppo.log_std_init: -2.0}}             # exploration std 0.14 instead of 0.37
   - {x: 4, set: {scene.n_uavs: 1}}                             # one UAV (no cross-UAV credit)
   - {x: 5, set: {reward.shaping: 0.0}}                         # without the boundary shaping
-  - {x: 6, set: {training.ppo.policy: per-uav}}                # one actor shared by every UAV
+  - {x: 6, set: {training.ppo.policy: per-uav, training.ppo.per_uav_ids: false}}  # one actor shared by every UAV
+  - {x: 7, set: {training.ppo.policy: per-uav}}                # the same, UAV index as an input
 schemes: [proposed]
 seeds: [0]

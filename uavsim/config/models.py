@@ -205,6 +205,7 @@ class PPOConfig(_Strict):
     # mlp: one MLP on the flat observation (the paper); per-uav: one actor shared by every
     # UAV, on its own state, pooled UD and UAV context (beyond the paper)
     policy: Literal["mlp", "per-uav"] = "mlp"
+    per_uav_ids: bool = True  # per-uav: the UAV index is an input (breaks UAV symmetry)
 
 
 class DDPGConfig(_Strict):

@@ -22,6 +22,7 @@ SCHEME_COLORS = {
     "equal-bf": "#9467bd",
     "heuristic": "#ff7f0e",
     "proposed-sat": "#17becf",
+    "proposed-shared": "#8c564b",
     "random": "#bcbd22",
 }
 

@@ -40,13 +40,23 @@ def _mlp(sizes: list[int]) -> nn.Sequential:
 class PerUAVActor(nn.Module):
     """obs (B, obs_size) → action means (B, action_size)."""
 
-    def __init__(self, layout: ObsLayout, motion: bool, association: bool, hidden: int = 64):
+    def __init__(
+        self,
+        layout: ObsLayout,
+        motion: bool,
+        association: bool,
+        hidden: int = 64,
+        uav_ids: bool = True,
+    ):
         super().__init__()
         self.layout, self.motion, self.association = layout, motion, association
+        # a one-hot UAV index breaks the symmetry between UAVs in the same situation, which
+        # a purely equivariant deterministic policy would steer to the same place
+        self.n_ids = layout.n_uavs if uav_ids else 0
         f_u, f_d = layout.uav_features, layout.ud_features
         self.pair = _mlp([f_u + 1 + f_d, hidden, hidden])  # + distance
         self.neighbour = _mlp([2 * 3 + 1, hidden])  # relative position, velocity; alive
-        self.uav = _mlp([1 + f_u + 2 * hidden + hidden, hidden, hidden])
+        self.uav = _mlp([1 + f_u + 2 * hidden + hidden + self.n_ids, hidden, hidden])
         self.motion_head = nn.Linear(hidden, 3)
         self.assoc_head = nn.Linear(2 * hidden, 1)
         self.init_heads()
@@ -93,8 +103,9 @@ class PerUAVActor(nn.Module):
         )
         others = 1.0 - torch.eye(N, device=obs.device)[None, :, :, None]
         nb = (self.neighbour(nb_in) * others).sum(2) / max(N - 1, 1)  # (B, N, h)
+        ids = torch.eye(N, device=obs.device)[None].expand(B, N, N)[..., : self.n_ids]
         u = self.uav(
-            torch.cat([t[:, None, :].expand(B, N, 1), uavs, e.mean(2), e.amax(2), nb], dim=-1)
+            torch.cat([t[:, None, :].expand(B, N, 1), uavs, e.mean(2), e.amax(2), nb, ids], dim=-1)
         )  # (B, N, h)
         parts = []
         if self.motion:
@@ -129,7 +140,7 @@ class PerUAVPolicy(ActorCriticPolicy):
     """SB3 ActorCriticPolicy whose actor is :class:`PerUAVActor`.
 
     policy_kwargs: ``obs_layout`` (ObsLayout), ``motion`` and ``association`` (which
-    action parts exist), ``vf_arch`` (critic MLP sizes)."""
+    action parts exist), ``vf_arch`` (critic MLP sizes), ``uav_ids`` (index input)."""
 
     def __init__(
         self,
@@ -141,15 +152,17 @@ class PerUAVPolicy(ActorCriticPolicy):
         motion: bool,
         association: bool,
         vf_arch: list[int],
+        uav_ids: bool = True,
         **kwargs: Any,
     ):
         # saved models keep policy_kwargs as JSON, which turns the NamedTuple into a list
         self._actor_args = (ObsLayout(*obs_layout), motion, association)
+        self._uav_ids = uav_ids
         self._vf_arch = list(vf_arch)
         super().__init__(observation_space, action_space, lr_schedule, **kwargs)
 
     def _build_mlp_extractor(self) -> None:
-        actor = PerUAVActor(*self._actor_args)
+        actor = PerUAVActor(*self._actor_args, uav_ids=self._uav_ids)
         self.mlp_extractor = PerUAVExtractor(
             actor, self.features_dim, self._vf_arch, self.action_space.shape[0]
         )

@@ -65,6 +65,7 @@ def build_model(algo: str, cfg: Config, venv: UAVNetworkVecEnv, tensorboard: Pat
                     "motion": lay.motion.stop > lay.motion.start,
                     "association": lay.association.stop > lay.association.start,
                     "vf_arch": list(p.net_arch),
+                    "uav_ids": p.per_uav_ids,
                     "log_std_init": p.log_std_init,
                 },
             )
