@@ -7,7 +7,7 @@ points:
   - {x: 16, set: {channel.antennas_x: 4, channel.antennas_y: 4}}
   - {x: 25, set: {channel.antennas_x: 5, channel.antennas_y: 5}}
   - {x: 36, set: {channel.antennas_x: 6, channel.antennas_y: 6}}
-schemes: [proposed, pure-ppo, ddpg, equal-bf, fixed, heuristic, proposed-sat]
+schemes: [proposed, pure-ppo, ddpg, equal-bf, fixed, heuristic, proposed-sat, proposed-shared]
 seeds: [0, 1, 2]
 presets:
   smoke: {points: [4, 9], seeds: [0], schemes: [proposed, fixed, heuristic]}

@@ -3,7 +3,7 @@ figure: fig9
 label: obstacle height H_obs (m)
 key: obstacles.h_obs
 values: [105, 115, 125, 135, 145]
-schemes: [proposed, pure-ppo, ddpg, equal-bf, fixed, heuristic, proposed-sat]
+schemes: [proposed, pure-ppo, ddpg, equal-bf, fixed, heuristic, proposed-sat, proposed-shared]
 seeds: [0, 1, 2]
 presets:
   smoke: {values: [105, 145], seeds: [0], schemes: [proposed, fixed, heuristic]}

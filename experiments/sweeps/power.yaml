@@ -3,7 +3,7 @@ figure: fig8
 label: P_max per UAV (dBm)
 key: channel.p_max_dbm
 values: [20, 25, 30, 35, 40]
-schemes: [proposed, pure-ppo, ddpg, equal-bf, fixed, heuristic, proposed-sat]
+schemes: [proposed, pure-ppo, ddpg, equal-bf, fixed, heuristic, proposed-sat, proposed-shared]
 seeds: [0, 1, 2]
 presets:
   smoke: {values: [25, 35], seeds: [0], schemes: [proposed, fixed, heuristic]}

@@ -3,7 +3,7 @@ figure: fig5
 label: number of UAVs N
 key: scene.n_uavs
 values: [1, 2, 3, 4, 5, 6]
-schemes: [proposed, pure-ppo, ddpg, equal-bf, fixed, heuristic, proposed-sat]
+schemes: [proposed, pure-ppo, ddpg, equal-bf, fixed, heuristic, proposed-sat, proposed-shared]
 seeds: [0, 1, 2]
 presets:
   smoke: {values: [2, 3], seeds: [0], schemes: [proposed, fixed, heuristic]}

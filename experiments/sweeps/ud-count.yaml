@@ -3,7 +3,7 @@ figure: fig6
 label: number of UDs K
 key: users.n_users
 values: [10, 20, 30, 40, 50]
-schemes: [proposed, pure-ppo, ddpg, equal-bf, fixed, heuristic, proposed-sat]
+schemes: [proposed, pure-ppo, ddpg, equal-bf, fixed, heuristic, proposed-sat, proposed-shared]
 seeds: [0, 1, 2]
 presets:
   smoke: {values: [10, 20], seeds: [0], schemes: [proposed, fixed, heuristic]}

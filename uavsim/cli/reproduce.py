@@ -10,7 +10,25 @@ import typer
 
 from uavsim.cli.common import ConfigOpt, SetOpt, complete_preset, user_errors
 
-STEPS_PER_CPU_SECOND = 700.0  # measured training throughput of one worker, roughly
+# Training env steps per CPU second of one worker at the default scenario, measured from
+# the wall_time_s of the committed quick runs (results/quick/runs/*/curve.csv).
+STEPS_PER_CPU_SECOND = {"ppo": 1500.0, "per-uav": 475.0, "ddpg": 275.0}
+DDPG_MEASURED_UTD = 0.25  # the update-to-data ratio of that DDPG measurement
+
+
+def training_seconds(scheme: str, config: dict) -> float:
+    """Rough CPU seconds to train ``scheme`` under ``config`` (a resolved config dict)."""
+    from uavsim.schemes import get_scheme
+
+    algo = get_scheme(scheme).algo
+    t = config["training"]
+    if algo == "ddpg":  # gradient updates dominate: the time scales with the UTD ratio
+        rate = STEPS_PER_CPU_SECOND["ddpg"] * DDPG_MEASURED_UTD / max(t["ddpg"]["utd_ratio"], 0.05)
+    elif t["ppo"]["policy"] == "per-uav":
+        rate = STEPS_PER_CPU_SECOND["per-uav"]
+    else:
+        rate = STEPS_PER_CPU_SECOND["ppo"]
+    return t["total_steps"] / rate + 3.0
 
 
 def estimate_cpu_seconds(specs) -> float:
@@ -22,7 +40,7 @@ def estimate_cpu_seconds(specs) -> float:
         slots = t["eval_episodes"] * s.config["scene"]["duration"] / s.config["scene"]["dt"]
         total += slots / 2000.0 + 2.0
         if get_scheme(s.scheme).learns:
-            total += t["total_steps"] / STEPS_PER_CPU_SECOND + 3.0
+            total += training_seconds(s.scheme, s.config)
     return total
 
 

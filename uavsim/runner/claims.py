@@ -190,7 +190,9 @@ def c9_dominance(sweeps: dict[str, pd.DataFrame], table: pd.DataFrame | None) ->
     if table is not None:
         t = table.set_index("scheme")["mean_satisfaction"]
         beyond = [
-            s for s in ("heuristic", "proposed-sat") if s in t.index and "proposed" in t.index
+            s
+            for s in ("heuristic", "proposed-sat", "proposed-shared")
+            if s in t.index and "proposed" in t.index
         ]
         extra = "; default scenario, beyond the paper: " + ", ".join(
             f"{s} {t[s]:.3f} vs proposed {t['proposed']:.3f}" for s in beyond
@@ -239,15 +241,23 @@ def c10_obstacles(table: pd.DataFrame | None, runs_root: Path) -> Claim:
     text = "trained UAVs avoid obstacles and approach obstacles that hold UDs"
     if table is None or "proposed" not in set(table["scheme"]):
         return Claim("C10", text, INCONCLUSIVE, "no evaluated proposed run")
-    row = table.set_index("scheme").loc["proposed"]
-    runs = sorted(runs_root.glob("proposed-s*"))
-    ratio = float(np.nanmean([approach_ratio(r) for r in runs])) if runs else float("nan")
-    ev = (
-        f"obstacle violations {row['viol_obstacle']:.2f} per episode (boundary "
-        f"{row['viol_boundary']:.2f}, collision {row['viol_collision']:.2f}); approach ratio "
-        f"{ratio:.2f} (late / initial distance to UD-holding obstacles)"
-    )
-    ok = row["viol_obstacle"] < 1.0 and ratio < 1.0
+    rows = table.set_index("scheme")
+
+    def evidence(scheme: str) -> tuple[float, float, str]:
+        row = rows.loc[scheme]
+        runs = [r.path for r in find_runs(runs_root, (scheme,))] if runs_root.is_dir() else []
+        ratio = float(np.nanmean([approach_ratio(r) for r in runs])) if runs else float("nan")
+        ev = (
+            f"obstacle violations {row['viol_obstacle']:.2f} per episode (boundary "
+            f"{row['viol_boundary']:.2f}, collision {row['viol_collision']:.2f}); approach "
+            f"ratio {ratio:.2f} (late / initial distance to UD-holding obstacles)"
+        )
+        return float(row["viol_obstacle"]), ratio, ev
+
+    viol, ratio, ev = evidence("proposed")
+    if "proposed-shared" in rows.index:
+        ev += "; beyond the paper, proposed-shared: " + evidence("proposed-shared")[2]
+    ok = viol < 1.0 and ratio < 1.0
     return Claim("C10", text, HOLDS if ok else FAILS, ev)
 
 
