@@ -8,10 +8,12 @@ every UAV's penalties. Here every UAV n runs the same networks on its own view:
   its distance, urgency, rate, satisfaction and indoor flag → e_nk;
 * neighbour encoder χ over (UAV n, UAV m ≠ n): m's position and velocity relative to n,
   m alive → pooled by the mean;
-* UAV encoder ψ on [t/T, n's features, mean_k e_nk, max_k e_nk, neighbours] → u_n;
+* UAV encoder ψ on [t/T, n's features, mean_k e_nk, max_k e_nk, neighbours, one-hot n]
+  → u_n (the one-hot only with ``training.ppo.per_uav_ids``, the default);
 * heads: motion_n = W_m u_n (3 values), association_nk = w_a·[u_n, e_nk] (1 value).
 
-So the actor is equivariant to permuting UAVs and UDs, and its output is laid out like
+So the actor is equivariant to permuting UDs, and to permuting UAVs without the one-hot
+(which is what lets twin UAVs collide, docs/model.md §6); its output is laid out like
 the env's action (all motion, n-major, then all association, n-major). The critic is the
 usual MLP on the flat observation. The Gaussian's log std stays one parameter per action
 dimension, as in SB3's MlpPolicy.
