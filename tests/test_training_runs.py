@@ -176,3 +176,23 @@ def test_evaluate_a_trained_policy_under_a_changed_config(trained, tmp_path) -> 
     assert res.exit_code == 2 and "no run folder at" in res.output
     res = runner.invoke(app, ["evaluate", str(run), "--episodes", "0"])
     assert res.exit_code == 2 and "--episodes must be at least 1" in res.output
+
+
+def test_training_figures_skip_evaluation_only_folders(trained, tmp_path) -> None:
+    """`evaluate RUN --set … --out DIR` inside a results folder adds a run folder without
+    a curve; Fig. 4 and the claims must not trip over it."""
+    root = trained["proposed"].parent.parent
+    extra = root / "runs" / "proposed-p35"
+    res = runner.invoke(
+        app, ["evaluate", str(trained["proposed"]), "--set", "channel.p_max_dbm=35",
+              "--episodes", "1", "--out", str(extra)],
+    )  # fmt: skip
+    assert res.exit_code == 0, res.output
+    try:
+        for fig in ("fig4a", "fig4b"):
+            res = runner.invoke(app, ["plot", fig, "--results", str(root), "--out", str(tmp_path)])
+            assert res.exit_code == 0, res.output
+    finally:
+        import shutil
+
+        shutil.rmtree(extra)  # the fixture is shared by the other tests of this module

@@ -107,8 +107,15 @@ def find_runs(root: Path, schemes: tuple[str, ...] | None = None) -> list[RunRec
     return sorted(runs, key=lambda r: (r.scheme, r.seed, str(r.path)))
 
 
+def find_training_runs(root: Path, schemes: tuple[str, ...] | None = None) -> list[RunRecord]:
+    """The run folders below ``root`` that were trained here (they hold a ``curve.csv``);
+    evaluation-only folders (``evaluate RUN --out DIR``, schemes without training) are
+    left out."""
+    return [r for r in find_runs(root, schemes) if (r.path / "curve.csv").is_file()]
+
+
 def read_curve(run: RunRecord) -> pd.DataFrame:
-    fix = f"rerun `uavsim train --resume --out {run.path}`"
+    fix = f"rerun `uavsim train --scheme {run.scheme} --resume --out {run.path}`"
     return read_result_csv(run.path / "curve.csv", ["env_steps", "mean_satisfaction"], fix)
 
 

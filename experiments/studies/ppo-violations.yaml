@@ -14,3 +14,5 @@ points:
   - {x: 7, set: {training.ppo.policy: per-uav}}                # the same, UAV index as an input
 schemes: [proposed]
 seeds: [0]
+presets:
+  smoke: {points: [0, 7]}

@@ -21,7 +21,9 @@ def run_sweep(
     sets: list[str],
     echo=typer.echo,
     files: list[Path] = (),
+    dry_run: bool = False,
 ) -> Path:
+    from uavsim.cli.reproduce import estimate_cpu_seconds
     from uavsim.config.loader import preset_path
     from uavsim.runner.sweep import (
         load_sweep,
@@ -36,12 +38,18 @@ def run_sweep(
     stem, sweep = load_sweep(name)
     specs = sweep_specs(stem, sweep, preset, results, sets, files)
     csv = results / "sweeps" / f"{stem}.csv"
-    write_sweep_meta(csv.with_suffix(".json"), stem, sweep)
     index = {s.run_dir: i for i, s in enumerate(specs)}
     summaries: dict[int, dict] = {}
-    n_done = sum(is_done(s) for s in specs)
+    todo = [s for s in specs if not is_done(s)]
     what = sweep.figure or "CSV only"
-    echo(f"sweep {stem} ({what}, {preset}): {len(specs)} runs, {n_done} already done")
+    echo(
+        f"sweep {stem} ({what}, {preset}): {len(specs)} runs, "
+        f"{len(specs) - len(todo)} already done, "
+        f"about {estimate_cpu_seconds(todo) / 60:.1f} CPU-minutes left"
+    )
+    if dry_run:
+        return csv
+    write_sweep_meta(csv.with_suffix(".json"), stem, sweep)
     t0 = time.perf_counter()
 
     def done(spec, summary) -> None:
@@ -84,6 +92,9 @@ def sweep_command(
     results: Annotated[Path | None, typer.Option(help="Default results/PRESET.")] = None,
     config: ConfigOpt = None,
     sets: SetOpt = None,
+    dry_run: Annotated[
+        bool, typer.Option(help="Only print the number of runs and CPU time.")
+    ] = False,
 ) -> None:
     """Run every point × scheme × seed of a sweep; finished runs are skipped.
 
@@ -103,4 +114,5 @@ def sweep_command(
             ray_address,
             sets or [],
             files=config or [],
+            dry_run=dry_run,
         )

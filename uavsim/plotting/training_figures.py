@@ -11,7 +11,12 @@ from mpl_toolkits.mplot3d.art3d import Poly3DCollection
 
 from uavsim.errors import UserError
 from uavsim.plotting.style import COLUMN_WIDTH_IN, SCHEME_COLORS, URGENCY_COLORS, apply_style
-from uavsim.result_files import find_runs, read_curve, read_layout, read_result_csv
+from uavsim.result_files import (
+    find_training_runs,
+    read_curve,
+    read_layout,
+    read_result_csv,
+)
 
 FIG4A_SCHEMES = ("proposed", "pure-ppo", "ddpg")
 
@@ -33,7 +38,7 @@ def _on_grid(curves: list[pd.DataFrame]) -> tuple[np.ndarray, np.ndarray]:
 def fig4a(runs_root: Path, window: int = 10) -> plt.Figure:
     """Mean episode satisfaction vs training steps for proposed, pure-ppo and ddpg:
     smoothed per seed, mean line and min–max band over seeds."""
-    runs = find_runs(runs_root, FIG4A_SCHEMES)
+    runs = find_training_runs(runs_root, FIG4A_SCHEMES)
     if not runs:
         raise UserError(f"no proposed/pure-ppo/ddpg runs under {runs_root}; train them first")
     apply_style()
@@ -61,7 +66,7 @@ def fig4a(runs_root: Path, window: int = 10) -> plt.Figure:
 
 def fig4b(runs_root: Path, scheme: str = "proposed", window: int = 10) -> plt.Figure:
     """One smoothed learning curve per training seed of ``scheme``."""
-    runs = [r for r in find_runs(runs_root, (scheme,))]
+    runs = find_training_runs(runs_root, (scheme,))
     if not runs:
         raise UserError(f"no {scheme} runs under {runs_root}; train some seeds first")
     apply_style()
@@ -122,10 +127,13 @@ def _draw_obstacles_2d(ax, layout: dict) -> None:
 def fig11(
     runs_root: Path, schemes: tuple[str, str] = ("proposed", "pure-ppo"), episode: int = 0
 ) -> plt.Figure:
-    """3-D trajectories (top) and top views (bottom) of one evaluation episode for each
-    scheme: obstacles as solids, UDs coloured by urgency (squares indoors), start ○ and
-    end × marks."""
-    runs = {r.scheme: r for r in find_runs(runs_root, schemes)}
+    """3-D trajectories (top) and top views (bottom) of one evaluation episode of each
+    scheme's first training seed: obstacles as solids, UDs coloured by urgency (squares
+    indoors), start ○ and end × marks."""
+    # the first training seed of each scheme (not an evaluation under another config)
+    runs: dict = {}
+    for r in find_training_runs(runs_root, schemes):
+        runs.setdefault(r.scheme, r)
     missing = [s for s in schemes if s not in runs]
     if missing:
         raise UserError(

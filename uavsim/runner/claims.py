@@ -14,7 +14,13 @@ import numpy as np
 import pandas as pd
 from scipy import stats
 
-from uavsim.result_files import find_runs, read_curve, read_result_csv, read_result_json
+from uavsim.result_files import (
+    find_runs,
+    find_training_runs,
+    read_curve,
+    read_result_csv,
+    read_result_json,
+)
 
 PAPER_BASELINES = ("pure-ppo", "ddpg", "fixed", "equal-bf")
 HOLDS, FAILS, INCONCLUSIVE = "holds", "fails", "inconclusive"
@@ -267,9 +273,8 @@ def judge_all(results: Path) -> list[Claim]:
     curves: dict[str, list[pd.DataFrame]] = {}
     runs_root = results / "runs"
     if runs_root.is_dir():
-        for r in find_runs(runs_root):
-            if (r.path / "curve.csv").is_file():
-                curves.setdefault(r.scheme, []).append(read_curve(r))
+        for r in find_training_runs(runs_root):
+            curves.setdefault(r.scheme, []).append(read_curve(r))
     evaluation = results / "evaluation.csv"
     table = read_result_csv(evaluation, ["scheme"]) if evaluation.is_file() else None
     sweeps = {}
