@@ -143,7 +143,7 @@ def test_bad_names(args, needle) -> None:
 
 
 def test_plot_before_any_results(tmp_path) -> None:
-    for fig in ("fig4a", "fig5", "fig11"):
+    for fig in ("fig4a", "fig5", "fig11", "all"):
         assert_one_line_error(run("plot", fig, "--results", str(tmp_path / "none")), "")
 
 

@@ -61,6 +61,11 @@ def test_sweep_end_to_end_and_plot(tmp_path) -> None:
     )
     assert res.exit_code == 0, res.output
     assert (tmp_path / "fig" / "fig5.png").is_file()
+    res = runner.invoke(
+        app, ["plot", "all", "--results", str(tmp_path / "res"), "--out", str(tmp_path / "all")]
+    )  # only the sweep exists: `all` draws fig5 and says what it skipped
+    assert res.exit_code == 0, res.output
+    assert (tmp_path / "all" / "fig5.png").is_file() and "skipped fig6: missing" in res.output
 
 
 def tiny_sweep_args(tmp_path: Path) -> list[str]:

@@ -75,7 +75,18 @@ def plot_command(
                     f"or the name of a sweep CSV in {root / 'sweeps'}"
                 )
         dest = out or Path("figures") / preset
+        skipped = []
         for name in names:
             draw = registry[name][0] if name in registry else (lambda r, n=name: any_sweep(r, n))
-            paths = save_figure(draw(root), dest / f"{name}.png")
+            try:
+                paths = save_figure(draw(root), dest / f"{name}.png")
+            except UserError as exc:
+                if figure != "all":
+                    raise
+                skipped.append(f"skipped {name}: {exc}")  # `all` draws what results allow
+                continue
             typer.echo("wrote " + ", ".join(str(p) for p in paths))
+        if skipped and len(skipped) == len(names):
+            raise UserError(f"no figure could be drawn from {root}; run a sweep or train first")
+        for line in skipped:
+            typer.secho(line, err=True, fg=typer.colors.YELLOW)
