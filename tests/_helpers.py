@@ -26,6 +26,17 @@ TINY_TRAINING = {
 }
 
 
+# A tiny sweep file: N ∈ {1, 2}, a controller and a learner, one seed (4 runs).
+TINY_SWEEP = """
+figure: fig5
+label: number of UAVs N
+key: scene.n_uavs
+values: [1, 2]
+schemes: [fixed, proposed]
+seeds: [0]
+"""
+
+
 def set_args(overrides: dict) -> list[str]:
     """``{"a.b": 1}`` → ``["--set", "a.b=1"]`` for the CLI."""
     return [arg for key, val in overrides.items() for arg in ("--set", f"{key}={val}")]

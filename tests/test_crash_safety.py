@@ -11,7 +11,7 @@ import time
 from pathlib import Path
 
 import pandas as pd
-from _helpers import TINY_TRAINING, set_args
+from _helpers import TINY_SWEEP, TINY_TRAINING, set_args
 
 ARGS = [
     "train",
@@ -60,19 +60,9 @@ def test_kill_9_during_training_then_resume(tmp_path: Path) -> None:
     assert (run / "model.zip").is_file()
 
 
-SWEEP = """
-figure: fig5
-label: number of UAVs N
-key: scene.n_uavs
-values: [1, 2]
-schemes: [fixed, proposed]
-seeds: [0]
-"""
-
-
 def sweep_cmd(tmp_path: Path, results: str) -> list[str]:
     sweep = tmp_path / "uav-count.yaml"
-    sweep.write_text(SWEEP)
+    sweep.write_text(TINY_SWEEP)
     return uavsim(
         "sweep", str(sweep), "--preset", "smoke", "--workers", "1", "--results",
         str(tmp_path / results), *set_args({**TINY_TRAINING, "training.total_steps": 400}),

@@ -8,7 +8,7 @@ from pathlib import Path
 import pandas as pd
 import pytest
 import yaml
-from _helpers import TINY_TRAINING, set_args
+from _helpers import TINY_SWEEP, TINY_TRAINING, set_args
 from typer.testing import CliRunner
 
 from uavsim.cli.main import app
@@ -23,14 +23,7 @@ def write_sweep(path: Path, body: str) -> Path:
     return path
 
 
-GOOD = """
-figure: fig5
-label: number of UAVs N
-key: scene.n_uavs
-values: [1, 2]
-schemes: [fixed, proposed]
-seeds: [0]
-"""
+GOOD = TINY_SWEEP
 
 
 def test_sweep_end_to_end_and_plot(tmp_path) -> None:

@@ -116,7 +116,7 @@ def run_all(
             except (KeyboardInterrupt, SystemExit):
                 raise
             except Exception as exc:  # one failed run must not lose the others
-                failures.append(f"{specs[i].run_dir} ({type(exc).__name__}: {exc})")
+                failures.append(_failure(specs[i], exc))
                 continue
             if on_done:
                 on_done(specs[i], results[i])
@@ -134,7 +134,7 @@ def run_all(
                     try:
                         results[i] = fut.result()
                     except Exception as exc:  # one failed run must not lose the others
-                        failures.append(f"{specs[i].run_dir} ({type(exc).__name__}: {exc})")
+                        failures.append(_failure(specs[i], exc))
                         continue
                     if on_done:
                         on_done(specs[i], results[i])
@@ -146,6 +146,11 @@ def run_all(
                 os.environ[v] = old
     _raise_failures(failures)
     return [results[i] for i in range(len(specs))]
+
+
+def _failure(spec: RunSpec, exc: BaseException) -> str:
+    """One failed run, as the failure report lists it."""
+    return f"{spec.run_dir} ({type(exc).__name__}: {exc})"
 
 
 def _raise_failures(failures: list[str]) -> None:
@@ -209,8 +214,7 @@ def run_all_ray(
             try:
                 results[i] = ray.get(ready[0])
             except Exception as exc:  # one failed run must not lose the others
-                cause = getattr(exc, "cause", None) or exc
-                failures.append(f"{specs[i].run_dir} ({type(cause).__name__}: {cause})")
+                failures.append(_failure(specs[i], getattr(exc, "cause", None) or exc))
                 continue
             if on_done:
                 on_done(specs[i], results[i])
