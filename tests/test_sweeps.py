@@ -27,21 +27,7 @@ GOOD = TINY_SWEEP
 
 
 def test_sweep_end_to_end_and_plot(tmp_path) -> None:
-    sweep = write_sweep(tmp_path / "uav-count.yaml", GOOD)
-    res = runner.invoke(
-        app,
-        [
-            "sweep",
-            str(sweep),
-            "--preset",
-            "smoke",
-            "--workers",
-            "1",
-            "--results",
-            str(tmp_path / "res"),
-            *TINY_SETS,
-        ],
-    )
+    res = runner.invoke(app, tiny_sweep_args(tmp_path))
     assert res.exit_code == 0, res.output
     csv = tmp_path / "res" / "sweeps" / "uav-count.csv"
     df = pd.read_csv(csv)

@@ -46,6 +46,7 @@ def build_model(algo: str, cfg: Config, venv: UAVNetworkVecEnv, tensorboard: Pat
     tb = str(tensorboard) if tensorboard else None
     if algo == "ppo":
         p = t.ppo
+        sim = venv.get_attr("sim")[0]  # the action and observation layouts
         policy, policy_kwargs = (
             "MlpPolicy",
             {
@@ -56,7 +57,6 @@ def build_model(algo: str, cfg: Config, venv: UAVNetworkVecEnv, tensorboard: Pat
         if p.policy == "per-uav":
             from uavsim.runner.policies import PerUAVPolicy
 
-            sim = venv.get_attr("sim")[0]
             lay = sim.action_layout
             policy, policy_kwargs = (
                 PerUAVPolicy,
@@ -89,7 +89,7 @@ def build_model(algo: str, cfg: Config, venv: UAVNetworkVecEnv, tensorboard: Pat
             verbose=0,
         )
         if p.log_std_init_association is not None:
-            part = venv.get_attr("sim")[0].action_layout.association
+            part = sim.action_layout.association
             with torch.no_grad():
                 model.policy.log_std[part] = p.log_std_init_association
         return model
