@@ -10,42 +10,45 @@ import pytest
 from uavsim.config import load_config
 from uavsim.config.models import RewardConfig
 from uavsim.envs import UAVNetworkEnv
+from uavsim.sim.phases import Violations
 from uavsim.sim.reward import compute_reward
 
 
 def test_compute_reward_hand_case():
     """Defaults κ0 = 0.5, κ1 = κ2 = κ3 = 0.2, κ4 = 1, κ5 = κ6 = 0.02, unit 10 m:
     satisfaction mean(1, 0)            = 0.5
-    flat       0.5·1 violating UAV     = 0.5
+    flat       0.5·2 violating UAVs    = 1.0  (both: UAV 1 is inside the rectangle)
     boundary   0.2·(10 m/10)²          = 0.2
     cylinder   0.2·(20 m/10)²          = 0.8
     rectangle  0.2·(5 m/10)²           = 0.05
     collision  1·e^(−1.5/3) (one pair) = 0.60653
     bonus      0.02·0.5 + 0.02·0.25    = 0.015
-    total = 0.5 − 0.5 − 0.2 − 0.8 − 0.05 − 0.60653 + 0.015 = −1.64153."""
+    total = 0.5 − 1.0 − 0.2 − 0.8 − 0.05 − 0.60653 + 0.015 = −2.14153."""
     pair_dist = np.array([[[0.0, 1.5], [1.5, 0.0]]])
     pair_close = np.array([[[False, True], [True, False]]])  # both triangles: counted once
-    terms = compute_reward(
-        RewardConfig(),
-        sat=np.array([[1.0, 0.0]]),
-        violating=np.array([[True, False]]),
+    violations = Violations(
         overshoot=np.array([[10.0, 0.0]]),
         cyl_depth=np.array([[[20.0], [0.0]]]),
         rect_depth=np.array([[[0.0], [5.0]]]),
         pair_dist=pair_dist,
         pair_close=pair_close,
         d_min=3.0,
+    )
+    terms = compute_reward(
+        RewardConfig(),
+        sat=np.array([[1.0, 0.0]]),
+        violations=violations,
         bonus_cyl=np.array([[[0.5], [0.0]]]),
         bonus_rect=np.array([[[0.0], [0.25]]]),
     )
     assert terms.satisfaction[0] == pytest.approx(0.5)
-    assert terms.flat[0] == pytest.approx(0.5)
+    assert terms.flat[0] == pytest.approx(1.0)
     assert terms.boundary[0] == pytest.approx(0.2)
     assert terms.cylinder[0] == pytest.approx(0.8)
     assert terms.rectangle[0] == pytest.approx(0.05)
     assert terms.collision[0] == pytest.approx(math.exp(-0.5))
     assert terms.bonus[0] == pytest.approx(0.015)
-    assert terms.total[0] == pytest.approx(-1.64153, abs=1e-5)
+    assert terms.total[0] == pytest.approx(-2.14153, abs=1e-5)
 
 
 def _fixed_env(extra: list[str]) -> UAVNetworkEnv:

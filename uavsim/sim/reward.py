@@ -8,6 +8,7 @@ from typing import NamedTuple
 import numpy as np
 
 from uavsim.config.models import RewardConfig
+from uavsim.sim.phases import Violations
 
 
 class RewardTerms(NamedTuple):
@@ -54,31 +55,26 @@ def boundary_potential(
 def compute_reward(
     cfg: RewardConfig,
     sat: np.ndarray,
-    violating: np.ndarray,
-    overshoot: np.ndarray,
-    cyl_depth: np.ndarray,
-    rect_depth: np.ndarray,
-    pair_dist: np.ndarray,
-    pair_close: np.ndarray,
-    d_min: float,
+    violations: Violations,
     bonus_cyl: np.ndarray,
     bonus_rect: np.ndarray,
     shaping: np.ndarray | None = None,
 ) -> RewardTerms:
-    """sat (B, K) per-UD satisfaction; violating (B, N) bool; overshoot (B, N) m;
-    cyl_depth (B, N, I) m; rect_depth (B, N, J) m; pair_dist, pair_close (B, N, N) m/bool
-    (upper triangle used); bonus_cyl (B, N, I), bonus_rect (B, N, J) exp(−gap/d_safe) of
-    eligible pairs, 0 elsewhere; shaping (B,) the boundary shaping term, already weighted."""
+    """sat (B, K) per-UD satisfaction; ``violations`` of the slot (distances in m);
+    bonus_cyl (B, N, I), bonus_rect (B, N, J) exp(−gap/d_safe) of eligible pairs, 0
+    elsewhere; shaping (B,) the boundary shaping term, already weighted."""
     u = cfg.distance_unit
-    iu = np.triu(np.ones(pair_dist.shape[-2:], dtype=bool), k=1)
-    close = pair_close & iu
+    v = violations
+    iu = np.triu(np.ones(v.pair_dist.shape[-2:], dtype=bool), k=1)
+    close = v.pair_close & iu
+    proximity = np.where(close, np.exp(-v.pair_dist / v.d_min), 0.0)
     return RewardTerms(
         satisfaction=np.mean(sat, axis=-1),
-        flat=cfg.kappa0 * np.sum(violating, axis=-1),
-        boundary=cfg.kappa1 * np.sum((overshoot / u) ** 2, axis=-1),
-        cylinder=cfg.kappa2 * np.sum((cyl_depth / u) ** 2, axis=(-2, -1)),
-        rectangle=cfg.kappa3 * np.sum((rect_depth / u) ** 2, axis=(-2, -1)),
-        collision=cfg.kappa4 * np.sum(np.where(close, np.exp(-pair_dist / d_min), 0.0), (-2, -1)),
+        flat=cfg.kappa0 * np.sum(v.violating, axis=-1),
+        boundary=cfg.kappa1 * np.sum((v.overshoot / u) ** 2, axis=-1),
+        cylinder=cfg.kappa2 * np.sum((v.cyl_depth / u) ** 2, axis=(-2, -1)),
+        rectangle=cfg.kappa3 * np.sum((v.rect_depth / u) ** 2, axis=(-2, -1)),
+        collision=cfg.kappa4 * np.sum(proximity, axis=(-2, -1)),
         bonus=cfg.kappa5 * np.sum(bonus_cyl, axis=(-2, -1))
         + cfg.kappa6 * np.sum(bonus_rect, axis=(-2, -1)),
         shaping=np.zeros(sat.shape[:-1]) if shaping is None else shaping,

@@ -51,7 +51,8 @@ from uavsim.sim.layout import (
     urgency_from_uniform,
 )
 from uavsim.sim.params import channel_params, propulsion_params
-from uavsim.sim.reward import boundary_potential, compute_reward
+from uavsim.sim.phases import Beams, Energy, Links, Motion, Service, SlotNoise, Violations
+from uavsim.sim.reward import RewardTerms, boundary_potential, compute_reward
 
 
 def make_streams(seed: int, n: int, offset: int = 0) -> list[np.random.Generator]:
@@ -91,14 +92,6 @@ class ObsLayout(NamedTuple):
         return 1 + self.n_uavs * self.uav_features + self.n_uds * self.ud_features
 
 
-class SlotNoise(NamedTuple):
-    """Every random draw of one slot (SPEC §4, §6), drawn before the slot is simulated."""
-
-    fading: np.ndarray  # (B, K, N_r) or, shared spectrum, (B, N, K, N_r) CN(0, 1)
-    switch: np.ndarray  # (B, K) bool, the UD redraws its urgency class this slot
-    redraw: np.ndarray  # (B, K) int, the class it would redraw
-
-
 @dataclass
 class SimState:
     t: int
@@ -114,6 +107,7 @@ class SimState:
     rate: np.ndarray  # (B, K) Mbit/s of the last slot
     sat: np.ndarray  # (B, K) satisfaction of the last slot
     serving: np.ndarray  # (B, K) serving UAV of the last slot, −1
+    phi: np.ndarray  # (B,) boundary shaping potential Φ of the current state
 
 
 class Simulator:
@@ -137,11 +131,18 @@ class Simulator:
         self.class_probs = np.array([k.prob for k in cls])
         self.action_layout = self._action_layout()
         self.fixed_layout = seeded_layout(cfg) if cfg.users.layout == "fixed" else None
-        self.state: SimState | None = None
+        self._state: SimState | None = None
         # index helpers for per-scenario gathers: x[self._b_col, idx (B, K)] → (B, K, ...)
         self._b_col = np.arange(self.B)[:, None]
         self._b_3d = np.arange(self.B)[:, None, None]
         self._k_row = np.arange(self.K)[None, :]
+
+    @property
+    def state(self) -> SimState:
+        """The batched state of the current slot (set by :meth:`reset`)."""
+        if self._state is None:
+            raise RuntimeError("the simulator has no state yet: call reset() first")
+        return self._state
 
     # ----------------------------------------------------------------- layout
     def _action_layout(self) -> ActionLayout:
@@ -173,7 +174,8 @@ class Simulator:
             [sample_uav_starts(self.cfg, lay, r) for lay, r in zip(layouts, self.rngs, strict=True)]
         )
         B, N, K = self.B, self.N, self.K
-        self.state = SimState(
+        live = np.ones((B, N), dtype=bool)
+        self._state = SimState(
             t=0,
             q=starts,
             v=np.zeros((B, N, 3)),
@@ -187,10 +189,7 @@ class Simulator:
             rate=np.zeros((B, K)),
             sat=np.zeros((B, K)),
             serving=-np.ones((B, K), dtype=int),
-        )
-        live = np.ones((B, N), dtype=bool)
-        self._phi = boundary_potential(
-            starts, self.lo, self.hi, self.cfg.reward.shaping_margin, live
+            phi=boundary_potential(starts, self.lo, self.hi, self.cfg.reward.shaping_margin, live),
         )
         return self.observe()
 
@@ -198,7 +197,6 @@ class Simulator:
     def observe(self) -> np.ndarray:
         """Normalised observation (B, obs_size), every entry in [−1, 1] (SPEC §7)."""
         st, s = self.state, self.cfg.scene
-        assert st is not None, "call reset() first"
         B = self.B
         span = self.hi - self.lo
         uav = np.concatenate(
@@ -242,118 +240,149 @@ class Simulator:
 
         Returns (obs (B, obs_size), reward (B,), done, info) where info holds batched
         arrays (leading axis B) of every reward term, per-UD rate and satisfaction,
-        violations by kind, residual energy and failures.
+        violations by kind, residual energy and failures. The slot runs in named phases
+        (each a method returning a small NamedTuple, timed by benchmarks/step_profile.py).
         """
-        st, cfg = self.state, self.cfg
-        assert st is not None, "call reset() first"
-        B, N = self.B, self.N
-        act = np.clip(np.asarray(action, dtype=float).reshape(B, -1), -1.0, 1.0)
-        kin = cfg.kinematics
+        st = self.state
+        act = np.clip(np.asarray(action, dtype=float).reshape(self.B, -1), -1.0, 1.0)
         noise = self._draw_slot_noise()
+        motion = self._move(act)
+        energy = self._spend_energy(motion)
+        links = self._links(motion.q)
+        serving = self._associate(links, act, energy.alive)
+        beams = self._beams(serving, links, noise.fading, energy.alive, act)
+        service = self._rates(serving, beams)
+        violations = self._violations(motion, energy)
+        terms, phi = self._reward(motion, energy, service, violations)
+        info = self._info(motion, energy, links, service, violations, terms)
+        urgency = np.where(noise.switch, noise.redraw, st.urgency)
+        st.t += 1
+        st.q, st.v, st.energy, st.failed = motion.q, motion.v, energy.energy, energy.failed
+        st.rate, st.sat, st.serving, st.urgency = service.rate, service.sat, serving, urgency
+        st.phi = phi
+        done = st.t >= self.n_slots
+        return self.observe(), terms.total, done, info
 
-        # 1. motion and energy
-        if cfg.action.motion:
-            u = act[:, self.action_layout.motion].reshape(B, N, 3)
-            if cfg.action.motion_mode == "velocity":  # a = (v_cmd − v)/δt, ‖a‖ ≤ a_max below
-                accel = (kin.v_max * u - st.v) / cfg.scene.dt
-            else:
-                accel = kin.a_max * u
-            ks = step_kinematics(
-                st.q, st.v, accel, cfg.scene.dt, kin.a_max, kin.v_max, self.lo, self.hi, st.failed
-            )
-            q, v, overshoot, mean_speed = ks.q, ks.v, ks.overshoot, ks.mean_speed
+    def _move(self, act: np.ndarray) -> Motion:
+        """Kinematics of the slot (SPEC §2); failed UAVs stay frozen."""
+        st, cfg, kin = self.state, self.cfg, self.cfg.kinematics
+        if not cfg.action.motion:
+            zero = np.zeros((self.B, self.N))
+            return Motion(st.q, st.q, np.zeros_like(st.v), zero, zero)
+        u = act[:, self.action_layout.motion].reshape(self.B, self.N, 3)
+        if cfg.action.motion_mode == "velocity":  # a = (v_cmd − v)/δt, ‖a‖ ≤ a_max below
+            accel = (kin.v_max * u - st.v) / cfg.scene.dt
         else:
-            q, v = st.q, np.zeros_like(st.v)
-            overshoot, mean_speed = np.zeros((B, N)), np.zeros((B, N))
-        power = propulsion_power(mean_speed, self.prop)
-        spent = np.where(st.failed, 0.0, power * cfg.scene.dt)
+            accel = kin.a_max * u
+        ks = step_kinematics(
+            st.q, st.v, accel, cfg.scene.dt, kin.a_max, kin.v_max, self.lo, self.hi, st.failed
+        )
+        return Motion(st.q, ks.q, ks.v, ks.overshoot, ks.mean_speed)
+
+    def _spend_energy(self, motion: Motion) -> Energy:
+        """E −= P(V̄)·δt; a UAV whose battery empties fails in this slot (SPEC §3)."""
+        st = self.state
+        power = propulsion_power(motion.mean_speed, self.prop)
+        spent = np.where(st.failed, 0.0, power * self.cfg.scene.dt)
         energy = np.maximum(st.energy - spent, 0.0)
         newly_failed = (~st.failed) & (energy <= 0.0)
-        failed = st.failed | newly_failed
-        alive = ~failed
+        return Energy(energy, st.failed | newly_failed, newly_failed, ~st.failed)
 
-        # 2. geometry and association
-        h_obs = cfg.obstacles.h_obs
+    def _links(self, q: np.ndarray) -> Links:
+        """Distances, directions, blockage and large-scale gain from positions q."""
+        st = self.state
         dist, direction = link_geometry(q, st.ud)
-        blocked = los_blocked(q, st.ud, st.cylinders, st.rects, h_obs)
-        gain_db = large_scale_gain_db(dist, blocked, self.chan)
-        scores = self.association_scores(gain_db, act)
-        serving = greedy_association(scores, self.cap, alive)
+        blocked = los_blocked(q, st.ud, st.cylinders, st.rects, self.cfg.obstacles.h_obs)
+        return Links(dist, direction, blocked, large_scale_gain_db(dist, blocked, self.chan))
 
-        # 3. channel, beams, rates
-        H_srv, H_all = self._channels(serving, dist, direction, blocked, noise.fading)
-        ud_idx, valid = slot_layout(serving, N, self.cap)
+    def _associate(self, links: Links, act: np.ndarray, alive: np.ndarray) -> np.ndarray:
+        """Serving UAV of each UD (B, K), −1 unserved: greedy by score under capacity."""
+        return greedy_association(self.association_scores(links.gain_db, act), self.cap, alive)
+
+    def _beams(
+        self,
+        serving: np.ndarray,
+        links: Links,
+        fading: np.ndarray,
+        alive: np.ndarray,
+        act: np.ndarray,
+    ) -> Beams:
+        """Channel rows with this slot's fading, beam slots and every UAV's precoder."""
+        H_srv, H_all = self._channels(serving, links, fading)
+        ud_idx, valid = slot_layout(serving, self.N, self.cap)
         H_slots = H_srv[self._b_3d, ud_idx]  # (B, N, cap, Nr): row s = UAV n's s-th UD
-        p_max = np.where(alive, cfg.channel.p_max_w, 0.0)
-        W = self.beams(H_slots, valid, p_max, act, ud_idx)  # (B, N, Nr, cap)
-        sinr = self._sinr(serving, ud_idx, valid, H_slots, W, H_all)
-        rate = shannon_rate_mbps(sinr, cfg.channel.bandwidth_hz)
-        sat = np.where(
-            serving >= 0,
-            satisfaction(rate, self.lam[st.urgency], self.target[st.urgency], cfg.users.shaping_c),
-            0.0,
-        )
+        p_max = np.where(alive, self.cfg.channel.p_max_w, 0.0)
+        W = self.beams(H_slots, valid, p_max, act, ud_idx)
+        return Beams(ud_idx, valid, H_slots, W, H_all)
 
-        # 4. constraints and reward
-        cyl_depth, rect_depth = obstacle_depths(q, st.cylinders, st.rects, h_obs)
-        flew = ~st.failed  # UAVs that moved this slot (including one that just failed)
+    def _rates(self, serving: np.ndarray, beams: Beams) -> Service:
+        """SINR → rate → satisfaction of each UD, at its class from the slot's start."""
+        urgency = self.state.urgency
+        sinr = self._sinr(serving, beams)
+        rate = shannon_rate_mbps(sinr, self.cfg.channel.bandwidth_hz)
+        f = satisfaction(rate, self.lam[urgency], self.target[urgency], self.cfg.users.shaping_c)
+        return Service(serving, rate, np.where(serving >= 0, f, 0.0))
+
+    def _violations(self, motion: Motion, energy: Energy) -> Violations:
+        """Boundary, obstacle and collision violations of the UAVs that flew this slot."""
+        st, q, flew = self.state, motion.q, energy.flew
+        cyl_depth, rect_depth = obstacle_depths(q, st.cylinders, st.rects, self.cfg.obstacles.h_obs)
         cyl_depth = np.where(flew[..., None], cyl_depth, 0.0)
         rect_depth = np.where(flew[..., None], rect_depth, 0.0)
         diff = q[:, :, None, :] - q[:, None, :, :]
         pair_dist = np.linalg.norm(diff, axis=-1)
-        live_pair = flew[:, :, None] & flew[:, None, :] & ~np.eye(N, dtype=bool)
-        pair_close = live_pair & (pair_dist < kin.d_min)
-        v_boundary = overshoot > 0
-        v_obstacle = np.any(cyl_depth > 0, axis=-1) | np.any(rect_depth > 0, axis=-1)
-        v_collision = np.any(pair_close, axis=-1)
-        violating = v_boundary | v_obstacle | v_collision
-        bonus_cyl, bonus_rect = self._approach_bonus(q, serving, st, alive)
-        terms = compute_reward(
-            cfg.reward,
-            sat,
-            violating,
-            overshoot,
-            cyl_depth,
-            rect_depth,
-            pair_dist,
-            pair_close,
-            kin.d_min,
-            bonus_cyl,
-            bonus_rect,
-            self._shaping(q, alive, st.t + 1 >= self.n_slots),
-        )
+        live_pair = flew[:, :, None] & flew[:, None, :] & ~np.eye(self.N, dtype=bool)
+        d_min = self.cfg.kinematics.d_min
+        close = live_pair & (pair_dist < d_min)
+        return Violations(motion.overshoot, cyl_depth, rect_depth, pair_dist, close, d_min)
 
-        # 5. bookkeeping, urgency dynamics
-        reassoc = np.sum((st.serving >= 0) & (serving >= 0) & (serving != st.serving), axis=-1)
-        info = {
+    def _reward(
+        self, motion: Motion, energy: Energy, service: Service, violations: Violations
+    ) -> tuple[RewardTerms, np.ndarray]:
+        """The reward terms (SPEC §6) and the new shaping potential Φ(s′) (B,)."""
+        st, r = self.state, self.cfg.reward
+        bonus_cyl, bonus_rect = self._approach_bonus(motion.q, service.serving, energy.alive)
+        terminal = st.t + 1 >= self.n_slots
+        if r.shaping == 0 or terminal:  # Φ(terminal) = 0, so shaping never moves the optimum
+            phi = np.zeros(self.B)
+        else:
+            phi = boundary_potential(motion.q, self.lo, self.hi, r.shaping_margin, energy.alive)
+        shaping = r.shaping * (r.shaping_gamma * phi - st.phi) if r.shaping else None
+        terms = compute_reward(r, service.sat, violations, bonus_cyl, bonus_rect, shaping)
+        return terms, phi
+
+    def _info(
+        self,
+        motion: Motion,
+        energy: Energy,
+        links: Links,
+        service: Service,
+        violations: Violations,
+        terms: RewardTerms,
+    ) -> dict:
+        """The batched info dict of :meth:`step` (leading axis B everywhere)."""
+        st, serving, v = self.state, service.serving, violations
+        served = serving >= 0
+        srv_blocked = links.blocked[self._b_col, np.maximum(serving, 0), self._k_row]
+        return {
             "reward_terms": terms._asdict(),
-            "rate_mbps": rate,
-            "satisfaction": sat,
+            "rate_mbps": service.rate,
+            "satisfaction": service.sat,
             "serving": serving,
             "urgency": st.urgency.copy(),
-            "blocked_served": np.sum(
-                blocked[self._b_col, np.maximum(serving, 0), self._k_row] & (serving >= 0),
-                axis=-1,
-            ),
+            "blocked_served": np.sum(srv_blocked & served, axis=-1),
             "violations": {
-                "boundary": np.sum(v_boundary, -1),
-                "obstacle": np.sum(v_obstacle, -1),
-                "collision": np.sum(v_collision, -1),
+                "boundary": np.sum(v.boundary, -1),
+                "obstacle": np.sum(v.obstacle, -1),
+                "collision": np.sum(v.collision, -1),
             },
-            "violating_uavs": np.sum(violating, -1),
-            "energy_j": energy,
-            "failed": failed,
-            "new_failures": np.sum(newly_failed, -1),
-            "reassociations": reassoc,
-            "speed": np.linalg.norm(v, axis=-1),
+            "violating_uavs": np.sum(v.violating, -1),
+            "energy_j": energy.energy,
+            "failed": energy.failed,
+            "new_failures": np.sum(energy.newly_failed, -1),
+            "reassociations": np.sum((st.serving >= 0) & served & (serving != st.serving), -1),
+            "speed": np.linalg.norm(motion.v, axis=-1),
         }
-        urgency = np.where(noise.switch, noise.redraw, st.urgency)
-
-        st.t += 1
-        st.q, st.v, st.energy, st.failed = q, v, energy, failed
-        st.rate, st.sat, st.serving, st.urgency = rate, sat, serving, urgency
-        done = st.t >= self.n_slots
-        return self.observe(), terms.total, done, info
 
     def _draw_slot_noise(self) -> SlotNoise:
         """All random draws of one slot. Scenario b draws from its own stream, in a fixed
@@ -371,27 +400,8 @@ class Simulator:
             redraw=urgency_from_uniform(u[:, 1], self.class_probs),
         )
 
-    def _shaping(self, q: np.ndarray, alive: np.ndarray, terminal: bool) -> np.ndarray:
-        """κ_s(γΦ(s') − Φ(s)) with Φ(terminal) = 0, so shaping never changes the optimum."""
-        r = self.cfg.reward
-        if r.shaping == 0:
-            return np.zeros(self.B)
-        phi = (
-            np.zeros(self.B)
-            if terminal
-            else boundary_potential(q, self.lo, self.hi, r.shaping_margin, alive)
-        )
-        out = r.shaping * (r.shaping_gamma * phi - self._phi)
-        self._phi = phi
-        return out
-
     def _channels(
-        self,
-        serving: np.ndarray,
-        dist: np.ndarray,
-        direction: np.ndarray,
-        blocked: np.ndarray,
-        fading: np.ndarray,
+        self, serving: np.ndarray, links: Links, fading: np.ndarray
     ) -> tuple[np.ndarray, np.ndarray | None]:
         """Channel rows of each UD's serving link (B, K, N_r) and, with shared spectrum,
         of every link (B, N, K, N_r).
@@ -401,6 +411,7 @@ class Simulator:
         link: the same law as drawing every link, at 1/N of the cost, and still
         independent of the actions. Shared spectrum: ``fading`` is (B, N, K, N_r).
         """
+        dist, direction, blocked = links.dist, links.direction, links.blocked
         srv = np.maximum(serving, 0)  # (B, K); unserved UDs read UAV 0 (never used)
         if self.cfg.channel.spectrum == "shared":
             H_all = channel_rows(dist, direction, blocked, fading, self.chan)
@@ -408,31 +419,23 @@ class Simulator:
         own = (self._b_col, srv, self._k_row)
         return channel_rows(dist[own], direction[own], blocked[own], fading, self.chan), None
 
-    def _sinr(
-        self,
-        serving: np.ndarray,
-        ud_idx: np.ndarray,
-        valid: np.ndarray,
-        H_slots: np.ndarray,
-        W: np.ndarray,
-        H_all: np.ndarray | None,
-    ) -> np.ndarray:
+    def _sinr(self, serving: np.ndarray, beams: Beams) -> np.ndarray:
         """SINR (B, K) of each UD at its own beam, 0 for unserved UDs.
 
-        serving (B, K); ud_idx, valid (B, N, K_n) from :func:`slot_layout`; H_slots
-        (B, N, K_n, N_r) the rows of each UAV's UDs; W (B, N, N_r, K_n); H_all
-        (B, N, K, N_r) with shared spectrum, else None. The power UD k gets from each
-        beam of its UAV n is row (n, slot of k) of the per-UAV |H_slots W|² (B, N, K_n,
-        K_n): the same numbers as |h_kᴴ W_n|², without gathering a precoder per UD.
+        The power UD k gets from each beam of its UAV n is row (n, slot of k) of the
+        per-UAV |H_slots W|² (B, N, K_n, K_n): the same numbers as |h_kᴴ W_n|², without
+        gathering a precoder per UD. With shared spectrum every other UAV's beams
+        interfere (rows of ``beams.H_all``).
         """
+        ud_idx, valid, W = beams.ud_idx, beams.valid, beams.W
         srv = np.maximum(serving, 0)
         slot = np.zeros((self.B, self.K), dtype=int)
         b_i, n_i, s_i = np.nonzero(valid)
         slot[b_i, ud_idx[b_i, n_i, s_i]] = s_i
-        rx_own = received_power(H_slots, W)[self._b_col, srv, slot]  # (B, K, cap)
+        rx_own = received_power(beams.H_slots, W)[self._b_col, srv, slot]  # (B, K, cap)
         rx_other: np.ndarray | float = 0.0
-        if H_all is not None:  # shared spectrum: every other UAV's beams interfere
-            rx_all = np.sum(received_power(H_all, W), axis=-1)  # (B, N, K)
+        if beams.H_all is not None:
+            rx_all = np.sum(received_power(beams.H_all, W), axis=-1)  # (B, N, K)
             rx_other = np.sum(rx_all, axis=1) - rx_all[self._b_col, srv, self._k_row]
         sinr = downlink_sinr(rx_own, slot, self.cfg.channel.noise_w, rx_other)
         return np.where(serving >= 0, sinr, 0.0)
@@ -469,11 +472,12 @@ class Simulator:
         )
 
     def _approach_bonus(
-        self, q: np.ndarray, serving: np.ndarray, st: SimState, alive: np.ndarray
+        self, q: np.ndarray, serving: np.ndarray, alive: np.ndarray
     ) -> tuple[np.ndarray, np.ndarray]:
         """exp(−gap/d_safe) for each (UAV, obstacle) where the obstacle holds a UD the UAV
         serves and the UAV is outside its volume within d_safe of its footprint (or above
         it); (B, N, I) and (B, N, J)."""
+        st = self.state
         d_safe, h_obs = self.cfg.reward.d_safe, self.cfg.obstacles.h_obs
         n_cyl = st.cylinders.shape[1]
         n_obs = n_cyl + st.rects.shape[1]
