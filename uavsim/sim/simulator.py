@@ -250,7 +250,8 @@ class Simulator:
         energy = self._spend_energy(motion)
         links = self._links(motion.q)
         serving = self._associate(links, act, energy.alive)
-        beams = self._beams(serving, links, noise.fading, energy.alive, act)
+        H_srv, H_all = self._channels(serving, links, noise.fading)
+        beams = self._beams(serving, H_srv, H_all, energy.alive, act)
         service = self._rates(serving, beams)
         violations = self._violations(motion, energy)
         terms, phi = self._reward(motion, energy, service, violations)
@@ -302,13 +303,13 @@ class Simulator:
     def _beams(
         self,
         serving: np.ndarray,
-        links: Links,
-        fading: np.ndarray,
+        H_srv: np.ndarray,
+        H_all: np.ndarray | None,
         alive: np.ndarray,
         act: np.ndarray,
     ) -> Beams:
-        """Channel rows with this slot's fading, beam slots and every UAV's precoder."""
-        H_srv, H_all = self._channels(serving, links, fading)
+        """Beam slots of every UAV's UDs and its precoder; H_srv (B, K, N_r) the rows of
+        each UD's serving link, H_all (B, N, K, N_r) every link's (shared) or None."""
         ud_idx, valid = slot_layout(serving, self.N, self.cap)
         H_slots = H_srv[self._b_3d, ud_idx]  # (B, N, cap, Nr): row s = UAV n's s-th UD
         p_max = np.where(alive, self.cfg.channel.p_max_w, 0.0)

@@ -1,0 +1,161 @@
+"""Where `Simulator.step` spends its time: the share of each named phase at B = 1, 8, 64.
+
+Every phase of :meth:`uavsim.sim.simulator.Simulator.step` is a method; this script wraps
+each one on the instance with a timer, steps the default configuration with random
+actions (generated before timing, after a warm-up, resets included), and reports ms per
+call and the share of the step per phase. "rest of step" is what the step does between
+phases (action clipping, urgency update, state commit).
+
+    python benchmarks/step_profile.py --label after [--json F] [--md F] [--steps N]
+
+``--json`` merges this run's rows under ``--label`` into F (other labels are kept), and
+``--md`` renders every label of F as one markdown table per batch size.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import platform
+import subprocess
+import time
+from collections.abc import Callable
+from pathlib import Path
+
+import numpy as np
+
+from uavsim.config import Config
+from uavsim.sim.simulator import Simulator, make_streams
+
+# phase label → Simulator method (in the order step() calls them)
+PHASES = {
+    "fading draw": "_draw_slot_noise",
+    "motion": "_move",
+    "energy": "_spend_energy",
+    "geometry and blockage": "_links",
+    "association": "_associate",
+    "channel rows": "_channels",
+    "beams": "_beams",
+    "SINR/rates": "_rates",
+    "violations": "_violations",
+    "reward": "_reward",
+    "info": "_info",
+    "observation": "observe",
+}
+BATCH_SIZES = (1, 8, 64)
+
+
+def _timed(fn: Callable, acc: dict, key: str) -> Callable:
+    def wrapper(*args, **kwargs):
+        t0 = time.perf_counter()
+        out = fn(*args, **kwargs)
+        acc[key] += time.perf_counter() - t0
+        return out
+
+    return wrapper
+
+
+def profile(B: int, n_steps: int, repeats: int, seed: int = 0) -> dict:
+    """Best-of-``repeats`` phase times of ``n_steps`` calls at batch size B (ms per call)."""
+    sim = Simulator(Config(), make_streams(seed, B))
+    acc = dict.fromkeys(PHASES, 0.0)
+    for label, name in PHASES.items():
+        setattr(sim, name, _timed(getattr(sim, name), acc, label))
+    rng = np.random.default_rng(seed)
+    actions = rng.uniform(-1.0, 1.0, (n_steps, B, sim.action_layout.size))
+    best: dict | None = None
+    for _ in range(repeats + 1):  # the first pass is the warm-up
+        sim.reset()
+        for key in acc:
+            acc[key] = 0.0
+        t0 = time.perf_counter()
+        for t, a in enumerate(actions):
+            if t and t % sim.n_slots == 0:
+                sim.reset()
+            sim.step(a)
+        total = time.perf_counter() - t0
+        run = {"total": total, **acc}
+        if best is None or total < best["total"]:
+            best = dict(run)
+    assert best is not None
+    ms = {k: 1e3 * v / n_steps for k, v in best.items()}
+    ms["rest of step"] = ms["total"] - sum(ms[k] for k in PHASES)
+    return {"B": B, "steps": n_steps, "ms_per_call": ms}
+
+
+def _git_commit() -> str:
+    try:
+        out = subprocess.run(
+            ["git", "rev-parse", "--short", "HEAD"], capture_output=True, text=True, check=True
+        )
+        dirty = subprocess.run(
+            ["git", "status", "--porcelain", "uavsim"], capture_output=True, text=True, check=True
+        ).stdout.strip()
+        return out.stdout.strip() + ("+dirty" if dirty else "")
+    except (OSError, subprocess.CalledProcessError):
+        return "unknown"
+
+
+def render_markdown(runs: dict) -> str:
+    """One table per batch size: ms per call and share of the step, per label."""
+    labels = list(runs)
+    lines = [
+        "# `Simulator.step` profile by phase",
+        "",
+        "Written by `python benchmarks/step_profile.py --label LABEL --json "
+        "results/benchmarks/step_profile.json --md results/benchmarks/step_profile.md`; "
+        "default configuration (N = 3, K = 30, N_r = 16, orthogonal spectrum, ZF "
+        "water-filling), random actions, best of the repeats.",
+        "",
+    ]
+    for label in labels:
+        r = runs[label]
+        lines.append(f"- **{label}**: commit {r['commit']}, {r['machine']}")
+    for B in BATCH_SIZES:
+        lines += ["", f"## B = {B}", ""]
+        head = "| phase |" + "".join(f" {lab} ms/call | {lab} share |" for lab in labels)
+        lines += [head, "|---|" + "---|---|" * len(labels)]
+        rows = {lab: next(x for x in runs[lab]["rows"] if x["B"] == B) for lab in labels}
+        for phase in [*PHASES, "rest of step", "total"]:
+            cells = []
+            for lab in labels:
+                ms = rows[lab]["ms_per_call"]
+                cells.append(f" {ms[phase]:.3f} | {100 * ms[phase] / ms['total']:.0f} % |")
+            name = f"**{phase}**" if phase == "total" else phase
+            lines.append(f"| {name} |" + "".join(cells))
+        per_slot = " · ".join(
+            f"{lab}: {1e3 * rows[lab]['ms_per_call']['total'] / B:.1f} µs" for lab in labels
+        )
+        lines += ["", f"Per scenario-slot: {per_slot}."]
+    return "\n".join(lines) + "\n"
+
+
+def main(argv: list[str] | None = None) -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--label", default="now", help="name of this measurement (e.g. before)")
+    ap.add_argument("--steps", type=int, default=400, help="calls per timing and batch size")
+    ap.add_argument("--repeats", type=int, default=3, help="timings per batch size (best kept)")
+    ap.add_argument("--batch-sizes", type=int, nargs="+", default=list(BATCH_SIZES))
+    ap.add_argument("--json", type=Path, default=None, help="merge the rows into this file")
+    ap.add_argument("--md", type=Path, default=None, help="render every label of --json here")
+    args = ap.parse_args(argv)
+    rows = [profile(B, args.steps, args.repeats) for B in args.batch_sizes]
+    for r in rows:
+        ms = r["ms_per_call"]
+        print(f"B = {r['B']}: {ms['total']:.3f} ms/call")
+        for phase in [*PHASES, "rest of step"]:
+            print(f"  {phase:<24}{ms[phase]:8.3f} ms {100 * ms[phase] / ms['total']:5.1f} %")
+    if args.json is not None:
+        runs = json.loads(args.json.read_text()) if args.json.is_file() else {}
+        runs[args.label] = {
+            "commit": _git_commit(),
+            "machine": f"{platform.machine()}, {platform.python_version()}, numpy {np.__version__}",
+            "rows": rows,
+        }
+        args.json.write_text(json.dumps(runs, indent=2) + "\n")
+        if args.md is not None:
+            args.md.write_text(render_markdown(runs))
+
+
+if __name__ == "__main__":
+    main()
