@@ -2,7 +2,8 @@
 
 Both runs use identical observation/action spaces, batch layout and PPO settings, in one
 process, one after the other; the ratio is the share of training time the simulator
-leaves to learning (goal ≥ 0.75). Usage: python benchmarks/training_fps.py [--steps N]
+leaves to learning (goal ≥ 0.75).
+Usage: python benchmarks/training_fps.py [--steps N] [--preset P] [--json FILE]
 """
 
 from __future__ import annotations
@@ -27,6 +28,7 @@ class ZeroCostVecEnv(VecEnv):
     def __init__(self, like: UAVNetworkVecEnv):
         self.render_mode = None
         super().__init__(like.num_envs, like.observation_space, like.action_space)
+        self.sim = like.sim  # build_model reads the action and observation layouts from it
         self.T = like.sim.n_slots
         self.t = 0
         self.obs = np.zeros((self.num_envs, *self.observation_space.shape), np.float32)
@@ -72,13 +74,14 @@ def fps(venv, cfg, steps: int) -> float:
     return steps / (time.perf_counter() - t0)
 
 
-def main() -> None:
+def main(argv: list[str] | None = None) -> dict:
     ap = argparse.ArgumentParser(description=__doc__)
     ap.add_argument("--steps", type=int, default=20_480)
+    ap.add_argument("--preset", default=None, help="config preset (default: default.yaml)")
     ap.add_argument("--json", default=None)
-    args = ap.parse_args()
+    args = ap.parse_args(argv)
     torch.set_num_threads(1)
-    cfg = get_scheme("proposed").configure(load_config())
+    cfg = get_scheme("proposed").configure(load_config(preset=args.preset))
     real = UAVNetworkVecEnv(cfg, n_envs=cfg.training.n_envs, seed=0)
     real_fps = fps(real, cfg, args.steps)
     zero_fps = fps(ZeroCostVecEnv(real), cfg, args.steps)
@@ -96,6 +99,7 @@ def main() -> None:
     if args.json:
         with open(args.json, "w") as fh:
             json.dump(out, fh, indent=2)
+    return out
 
 
 if __name__ == "__main__":
