@@ -22,12 +22,6 @@ def _starting(names: list[str], incomplete: str) -> list[str]:
     return [n for n in names if n.startswith(incomplete)]
 
 
-def complete_scheme(incomplete: str) -> list[str]:
-    from uavsim.schemes import scheme_names
-
-    return _starting(scheme_names(), incomplete)
-
-
 def complete_learning_scheme(incomplete: str) -> list[str]:
     from uavsim.schemes import get_scheme, scheme_names
 

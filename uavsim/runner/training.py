@@ -125,11 +125,9 @@ def build_model(algo: str, cfg: Config, venv: UAVNetworkVecEnv, tensorboard: Pat
 class RunLogger(BaseCallback):
     """Learning-curve rows at every episode end, checkpoints, and a progress bar."""
 
-    def __init__(self, run_dir: Path, cfg: Config, total: int, rows: list[dict], progress):
+    def __init__(self, run_dir: Path, cfg: Config, rows: list[dict], progress):
         super().__init__()
         self.run_dir = run_dir
-        self.cfg = cfg
-        self.total = total
         self.rows = rows
         self.progress = progress
         self.every = cfg.training.checkpoint_every
@@ -315,7 +313,7 @@ def train(
         tb = run_dir / "tb" if tensorboard else None
         venv = reward_normalizer(base, cfg, scheme.algo)
         model = build_model(scheme.algo, cfg, venv, tb)
-    logger = RunLogger(run_dir, cfg, total, rows, progress or (lambda steps, sat: None))
+    logger = RunLogger(run_dir, cfg, rows, progress or (lambda steps, sat: None))
     remaining = max(0, total - model.num_timesteps)
     if remaining:
         model.learn(remaining, callback=logger, reset_num_timesteps=not found, tb_log_name="tb")
