@@ -61,14 +61,27 @@ from uavsim.schemes.base import Scheme, register
 from uavsim.sim.params import propulsion_params
 from uavsim.sim.simulator import Simulator
 
+# Fixed choices of the method (not tuning):
+SPARE_RING_M = 60.0  # m: radius of the ring of spare cluster centres when N > K
+BRAKE_FRACTION = 0.5  # share of a_max a UAV budgets for braking (at walls, near footprints)
+SPEED_GRID = 400  # speeds searched in [v*, v_max] for the max-range speed
+TRANSIT_SPEED_GRID = 40  # speeds searched in [v*, v_range] for the transit speed
+TIE_HEIGHT_M = 0.5  # m: two UAVs closer in height repel up/down by their index instead
+PLAN_CACHE_SIZE = 256  # hover plans kept (per layout and urgency classes)
+
 
 @dataclass(frozen=True)
 class HeuristicParams:
     """Tuning of the heuristic (metres, seconds, m/s unless stated)."""
 
-    seed: int = 2018  # k-means++ initialisation
+    # ``seed`` has two uses, both on the planner's side only (never the simulator's
+    # streams): the k-means++ initialisation of restart i uses seed + i, and the
+    # Monte-Carlo scores draw their fading from default_rng(seed), the same draws for
+    # every candidate (common random numbers).
+    seed: int = 2018
     kmeans_iters: int = 10
-    orbit_radius: float = 20.0  # guidance radius R, raised to ≥ 1.05 v*²/a_max (19.9 m)
+    orbit_radius: float = 20.0  # guidance radius R, raised to ≥ orbit_spare·v*²/a_max (19.9 m)
+    orbit_spare: float = 1.05  # centripetal headroom of the orbit at v*: 5 % below a_max
     grid_half: float = 100.0  # candidate orbit centres within ±grid_half of the cluster centre
     grid_step: float = 10.0
     n_orbit_samples: int = 6  # orbit points averaged when scoring a candidate
@@ -88,6 +101,13 @@ class HeuristicParams:
     vz_max: float = 6.0  # vertical speed limit of the altitude hold
     repulse_range: float = 15.0  # UAV–UAV repulsion starts below this distance
     energy_reserve_j: float = 150.0  # kept back when choosing the transit speed
+    altitude_edge: float = 3.0  # orbit and cruise altitudes keep this far inside (H_min, H_max)
+    altitude_step: float = 1.0  # the "above the obstacles" altitude: clear_altitude + this…
+    ceiling_margin: float = 2.0  # …but at least this far below H_max
+    vertical_separation: float = 6.0  # two orbits this far apart in height never conflict
+    footprint_standoff: float = 6.0  # a climbing UAV slows to stop this far from a footprint
+    repulse_speed: float = 4.0  # m/s: repulsion velocity between two UAVs at zero distance
+    wall_margin: float = 1.5  # commanded velocities let a UAV stop this far short of a face
 
 
 # ----------------------------------------------------------------------------- planning
@@ -117,7 +137,7 @@ def capacity_kmeans(
     if n_clusters > K:
         centroid = xy.mean(axis=0)
         ang = 2 * np.pi * np.arange(n_clusters - K) / max(n_clusters - K, 1)
-        spare = centroid + 60.0 * np.stack([np.cos(ang), np.sin(ang)], -1)
+        spare = centroid + SPARE_RING_M * np.stack([np.cos(ang), np.sin(ang)], -1)
         return np.concatenate([xy, spare]), np.arange(K)
     centres, _ = kmeans2(xy, n_clusters, minit="++", rng=np.random.default_rng(seed))
     labels = -np.ones(K, dtype=int)
@@ -273,8 +293,8 @@ def clear_altitude(cfg: Config, p: HeuristicParams) -> float:
 def candidate_altitudes(cfg: Config, p: HeuristicParams) -> np.ndarray:
     """A few orbit altitudes (m): low, below H_obs, just above the obstacles, and high."""
     s, h = cfg.scene, cfg.obstacles.h_obs
-    lo, hi = s.h_min + 3.0, s.h_max - 3.0
-    above = min(clear_altitude(cfg, p) + 1.0, s.h_max - 2.0)
+    lo, hi = s.h_min + p.altitude_edge, s.h_max - p.altitude_edge
+    above = min(clear_altitude(cfg, p) + p.altitude_step, s.h_max - p.ceiling_margin)
     alts = [lo, 0.5 * (lo + h), above, 0.5 * (above + hi)]
     return np.unique(np.clip(alts, lo, max(hi, above)))
 
@@ -301,7 +321,7 @@ def candidate_grid(
         out.append(np.concatenate([xy[ok], np.full((ok.sum(), 1), z)], -1))
     cand = np.concatenate(out)
     if len(cand) == 0:  # every low orbit blocked and no high altitude: go as high as allowed
-        cand = np.concatenate([xy, np.full((len(xy), 1), s.h_max - 3.0)], -1)
+        cand = np.concatenate([xy, np.full((len(xy), 1), s.h_max - p.altitude_edge)], -1)
     return cand
 
 
@@ -311,7 +331,8 @@ def separated(cand: np.ndarray, others: np.ndarray, p: HeuristicParams) -> np.nd
         return np.ones(len(cand), dtype=bool)
     dxy = np.linalg.norm(cand[:, None, :2] - others[None, :, :2], axis=-1)
     dz = np.abs(cand[:, None, 2] - others[None, :, 2])
-    return np.all((dxy >= 2 * p.orbit_radius + p.uav_separation) | (dz >= 6.0), axis=-1)
+    apart = (dxy >= 2 * p.orbit_radius + p.uav_separation) | (dz >= p.vertical_separation)
+    return np.all(apart, axis=-1)
 
 
 def plan_hover_points(sim: Simulator, b: int, p: HeuristicParams) -> np.ndarray:
@@ -431,10 +452,10 @@ class HeuristicController:
         self.prop = propulsion_params(cfg)
         self.v_star = energy_optimal_speed(self.prop, cfg.kinematics.v_max)
         p = params or HeuristicParams()
-        # the orbit must be flyable at v*: centripetal v*²/R ≤ a_max, with 5 % to spare
-        r_min = 1.05 * self.v_star**2 / cfg.kinematics.a_max
+        # the orbit must be flyable at v*: centripetal v*²/R ≤ a_max, with headroom
+        r_min = p.orbit_spare * self.v_star**2 / cfg.kinematics.a_max
         self.p = replace(p, orbit_radius=max(p.orbit_radius, r_min))
-        grid = np.linspace(self.v_star, cfg.kinematics.v_max, 400)
+        grid = np.linspace(self.v_star, cfg.kinematics.v_max, SPEED_GRID)
         self.v_range = float(grid[np.argmin(propulsion_power(grid, self.prop) / grid)])
         self.hover: np.ndarray | None = None  # (B, N, 3) m, orbit centres
         self.orbiting: np.ndarray | None = None  # (B, N) bool, orbit phase latched
@@ -467,7 +488,7 @@ class HeuristicController:
                 for a in (st.cylinders[b], st.rects[b], st.ud[b], st.urgency[b])
             )
             if key not in self._cache:
-                if len(self._cache) >= 256:
+                if len(self._cache) >= PLAN_CACHE_SIZE:
                     self._cache.clear()
                 self._cache[key] = plan_hover_points(sim, b, self.p)
             hover[b] = match_to_uavs(self._cache[key], st.q[b])
@@ -528,7 +549,7 @@ class HeuristicController:
         better (the time saved is a second or two)."""
         st, cfg, p = sim.state, sim.cfg, self.p
         assert st is not None and self.hover is not None
-        grid = np.linspace(self.v_star, self.v_range, 40)
+        grid = np.linspace(self.v_star, self.v_range, TRANSIT_SPEED_GRID)
         dist = np.maximum(r - p.orbit_radius, 0.0) + np.abs(self.hover[..., 2] - st.q[..., 2])
         t_left = (sim.n_slots - st.t) * cfg.scene.dt
         t_fly = dist[..., None] / grid  # (B, N, G)
@@ -544,9 +565,14 @@ class HeuristicController:
         assert st is not None and self.hover is not None and self.orbiting is not None
         h_obs = cfg.obstacles.h_obs
         z_clear = clear_altitude(cfg, p)
-        hi = max(cfg.scene.h_max - 3.0, min(z_clear + 1.0, cfg.scene.h_max - 2.0))
+        s = cfg.scene
+        hi = max(
+            s.h_max - p.altitude_edge, min(z_clear + p.altitude_step, s.h_max - p.ceiling_margin)
+        )
         z_hover = self.hover[..., 2]
-        z_cruise = np.clip(np.maximum(h_obs + p.cruise_clearance, z_hover), z_clear + 1.0, hi)
+        z_cruise = np.clip(
+            np.maximum(h_obs + p.cruise_clearance, z_hover), z_clear + p.altitude_step, hi
+        )
         inflate = p.orbit_radius + p.obstacle_margin
         cyl = st.cylinders.copy()
         cyl[..., 2] += inflate
@@ -563,7 +589,8 @@ class HeuristicController:
         # below the obstacle tops and not allowed low: hold back horizontally while climbing
         gap = self.footprint_gap(sim)
         climbing = ~low_ok & (st.q[..., 2] < 0.5 * (h_obs + z_clear))
-        allowed = np.sqrt(2 * cfg.kinematics.a_max * 0.5 * np.maximum(gap - 6.0, 0.0))
+        room = np.maximum(gap - p.footprint_standoff, 0.0)
+        allowed = np.sqrt(2 * cfg.kinematics.a_max * BRAKE_FRACTION * room)
         sp = np.linalg.norm(vh, axis=-1)
         scale = np.where(climbing, np.minimum(1.0, allowed / np.maximum(sp, 1e-9)), 1.0)
         return z_cmd, vh * scale[..., None]
@@ -598,20 +625,20 @@ class HeuristicController:
         )
         strength = np.where(near, (p.repulse_range - dist) / p.repulse_range, 0.0)
         order = np.sign(np.arange(N)[:, None] - np.arange(N)[None, :]).astype(float)
-        up = np.where(np.abs(diff[..., 2]) > 0.5, np.sign(diff[..., 2]), order)
+        up = np.where(np.abs(diff[..., 2]) > TIE_HEIGHT_M, np.sign(diff[..., 2]), order)
         unit = diff / np.maximum(dist, 1e-9)[..., None]
-        push = 4.0 * unit
-        push[..., 2] = 4.0 * up
+        push = p.repulse_speed * unit
+        push[..., 2] = p.repulse_speed * up
         return np.sum(strength[..., None] * push, axis=2)
 
-    @staticmethod
-    def limit_at_walls(sim: Simulator, v: np.ndarray) -> np.ndarray:
+    def limit_at_walls(self, sim: Simulator, v: np.ndarray) -> np.ndarray:
         """Cap each commanded velocity component pointing at a box face (B, N, 3) m/s so
-        that, after this slot's move q + (v + v′)δt/2, the UAV can still stop ``margin``
-        short of the face decelerating at a_max/2: v′δt/2 + v′²/a_max ≤ room."""
+        that, after this slot's move q + (v + v′)δt/2, the UAV can still stop
+        ``wall_margin`` short of the face decelerating at a = BRAKE_FRACTION·a_max:
+        v′δt/2 + v′²/(2a) ≤ room."""
         st, cfg = sim.state, sim.cfg
         assert st is not None
-        a, dt, margin = 0.5 * cfg.kinematics.a_max, cfg.scene.dt, 1.5
+        a, dt, margin = BRAKE_FRACTION * cfg.kinematics.a_max, cfg.scene.dt, self.p.wall_margin
         v_now = st.v
 
         def cap(room: np.ndarray) -> np.ndarray:
