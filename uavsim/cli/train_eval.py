@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import shlex
 from pathlib import Path
 from typing import Annotated
 
@@ -46,7 +47,12 @@ def train_command(
     """
     with user_errors():
         from uavsim.runner.evaluation import evaluate_controller, write_evaluation
-        from uavsim.runner.training import scheme_controller, train, trained_steps
+        from uavsim.runner.training import (
+            TrainingInterrupted,
+            scheme_controller,
+            train,
+            trained_steps,
+        )
         from uavsim.schemes import get_scheme
 
         sch = get_scheme(scheme)
@@ -57,18 +63,42 @@ def train_command(
             extra.append(f"seed={seed}")
         cfg = sch.configure(resolve_config(config, extra, preset))
         run_dir = out or Path("runs") / f"{sch.name}-s{cfg.seed}"
-        with training_progress(cfg.training.total_steps, f"train {sch.name}") as progress:
-            before = trained_steps(run_dir) if resume else None
-            train(sch, cfg, run_dir, resume=resume, tensorboard=tensorboard, progress=progress)
-        if before is not None and before >= cfg.training.total_steps:
-            typer.echo(f"{run_dir} is already trained ({before} steps); nothing to do")
-        else:
-            typer.echo(f"trained {sch.name} → {run_dir}")
-        if evaluate:
-            controller = scheme_controller(sch, cfg, run_dir)
-            res = evaluate_controller(cfg, controller, cfg.training.eval_episodes)
-            write_evaluation(res, cfg, run_dir / "eval", sch.name)
-            _print_summary(sch.name, res.summary())
+        again = [
+            "uavsim", "train", "--scheme", scheme,
+            *(["--preset", preset] if preset else []),
+            *(a for c in config or [] for a in ("--config", str(c))),
+            *(a for s in sets or [] for a in ("--set", s)),
+            *(["--steps", str(steps)] if steps is not None else []),
+            *(["--seed", str(seed)] if seed is not None else []),
+            *(["--out", str(out)] if out is not None else []),
+            *(["--tensorboard"] if tensorboard else []),
+            *([] if evaluate else ["--no-evaluate"]),
+            "--resume",
+        ]  # fmt: skip
+        if resume and not (run_dir.is_dir() and any(run_dir.iterdir())):
+            typer.echo(f"nothing to resume in {run_dir} (no checkpoint); training from step 0")
+        try:
+            with training_progress(cfg.training.total_steps, f"train {sch.name}") as progress:
+                before = trained_steps(run_dir) if resume else None
+                train(sch, cfg, run_dir, resume=resume, tensorboard=tensorboard, progress=progress)
+            if before is not None and before >= cfg.training.total_steps:
+                typer.echo(f"{run_dir} is already trained ({before} steps); nothing to do")
+            else:
+                typer.echo(f"trained {sch.name} → {run_dir}")
+            if evaluate:
+                controller = scheme_controller(sch, cfg, run_dir)
+                res = evaluate_controller(cfg, controller, cfg.training.eval_episodes)
+                write_evaluation(res, cfg, run_dir / "eval", sch.name)
+                _print_summary(sch.name, res.summary())
+        except KeyboardInterrupt as exc:
+            stopped = isinstance(exc, TrainingInterrupted)
+            saved = (
+                f" at step {exc.steps}; checkpoint saved in {run_dir / 'checkpoints'}"
+                if stopped
+                else "; finished results are kept"
+            )
+            typer.secho(f"interrupted{saved}; continue with: {shlex.join(again)}", err=True)
+            raise typer.Exit(128 + exc.signum if stopped else 130) from None
 
 
 def evaluate_command(

@@ -6,10 +6,14 @@ per training episode of all envs), periodic checkpoints and the final ``model.zi
 
 from __future__ import annotations
 
+import contextlib
 import json
 import pickle
+import signal
 import sys
+import threading
 import time
+from collections.abc import Iterator
 from pathlib import Path
 from typing import Any
 
@@ -182,6 +186,51 @@ def reward_normalizer(venv: UAVNetworkVecEnv, cfg: Config, algo: str = "ppo") ->
     )
 
 
+class TrainingInterrupted(KeyboardInterrupt):
+    """Training stopped on SIGINT or SIGTERM after saving a checkpoint at ``steps``."""
+
+    def __init__(self, run_dir: Path, steps: int, signum: int):
+        super().__init__(run_dir, steps, signum)  # args: picklable across worker processes
+        self.run_dir, self.steps, self.signum = Path(run_dir), steps, signum
+
+
+class StopOnSignal(BaseCallback):
+    """Ends ``learn`` at the next env step after SIGINT or SIGTERM, so that the caller can
+    save a checkpoint there; a second signal stops at once (KeyboardInterrupt)."""
+
+    def __init__(self) -> None:
+        super().__init__()
+        self.signum: int | None = None
+
+    def _on_step(self) -> bool:
+        return self.signum is None
+
+    def _handle(self, signum: int, frame) -> None:
+        if self.signum is not None:
+            raise KeyboardInterrupt
+        self.signum = signum
+        print(
+            f"\n{signal.Signals(signum).name}: saving a checkpoint after this step "
+            "(Ctrl-C again stops at once)",
+            file=sys.stderr,
+            flush=True,
+        )
+
+    @contextlib.contextmanager
+    def installed(self) -> Iterator[None]:
+        """Catch SIGINT and SIGTERM inside the block (main thread only: signal handlers
+        cannot be set elsewhere, e.g. in a Ray worker thread)."""
+        if threading.current_thread() is not threading.main_thread():
+            yield
+            return
+        old = {s: signal.signal(s, self._handle) for s in (signal.SIGINT, signal.SIGTERM)}
+        try:
+            yield
+        finally:
+            for s, handler in old.items():
+                signal.signal(s, handler)
+
+
 def save_checkpoint(model: BaseAlgorithm, run_dir: Path, steps: int) -> None:
     ckpt = run_dir / "checkpoints"
     ckpt.mkdir(parents=True, exist_ok=True)
@@ -264,7 +313,10 @@ def train(
     progress=None,
     extra_manifest: dict[str, Any] | None = None,
 ) -> Path:
-    """Train ``scheme`` on ``cfg`` (already patched by the scheme) into ``run_dir``."""
+    """Train ``scheme`` on ``cfg`` (already patched by the scheme) into ``run_dir``.
+
+    SIGINT or SIGTERM during training saves a checkpoint at the current step and raises
+    :class:`TrainingInterrupted`; ``resume=True`` continues from the newest checkpoint."""
     if not scheme.learns:
         raise UserError(
             f"scheme {scheme.name!r} does not learn; run `uavsim evaluate {scheme.name}`"
@@ -274,6 +326,11 @@ def train(
     if (run_dir / "model.zip").exists() and not resume:
         raise UserError(f"{run_dir} already holds a trained model; use --resume or another --out")
     if run_dir.exists() and any(run_dir.iterdir()) and not resume:
+        if ckpts := saved_checkpoints(run_dir):
+            raise UserError(
+                f"{run_dir} holds an interrupted run (checkpoint at step {ckpts[0][1]}); "
+                "add --resume to continue it, or use another --out"
+            )
         raise UserError(f"{run_dir} is not empty; use --resume to continue it or another --out")
     if tensorboard:
         try:
@@ -303,11 +360,19 @@ def train(
     found = load_checkpoint(scheme.algo, run_dir, base) if resume else None
     if found:
         model, steps = found
+        print(f"resuming {run_dir} from step {steps}", file=sys.stderr, flush=True)
         model.num_timesteps = steps
         curve = run_dir / "curve.csv"
         if curve.is_file():
             rows = [r for r in pd.read_csv(curve).to_dict("records") if r["env_steps"] <= steps]
     else:
+        if resume and run_dir.is_dir() and any(run_dir.iterdir()):
+            print(
+                f"no checkpoint in {run_dir / 'checkpoints'} to resume from; "
+                "training from step 0",
+                file=sys.stderr,
+                flush=True,
+            )
         run_dir.mkdir(parents=True, exist_ok=True)
         write_manifest(run_dir, cfg, scheme.name, {"algo": scheme.algo, **(extra_manifest or {})})
         tb = run_dir / "tb" if tensorboard else None
@@ -316,9 +381,15 @@ def train(
     logger = RunLogger(run_dir, cfg, rows, progress or (lambda steps, sat: None))
     remaining = max(0, total - model.num_timesteps)
     if remaining:
-        model.learn(remaining, callback=logger, reset_num_timesteps=not found, tb_log_name="tb")
+        stop = StopOnSignal()
+        with stop.installed():
+            model.learn(
+                remaining, callback=[logger, stop], reset_num_timesteps=not found, tb_log_name="tb"
+            )
         # the final state as a checkpoint too: a later, larger --steps continues from it
         save_checkpoint(model, run_dir, model.num_timesteps)
+        if stop.signum is not None:
+            raise TrainingInterrupted(run_dir, int(model.num_timesteps), stop.signum)
     tmp = run_dir / ".model.tmp.zip"
     model.save(tmp)
     tmp.replace(run_dir / "model.zip")
