@@ -15,7 +15,7 @@ FIGURES = ("fig4a", "fig4b", "fig5", "fig6", "fig7", "fig8", "fig9", "fig10", "f
 
 
 def complete_figure(incomplete: str) -> list[str]:
-    return [n for n in (*FIGURES, "all") if n.startswith(incomplete)]
+    return [n for n in (*FIGURES, "all", "diagnostics") if n.startswith(incomplete)]
 
 
 def figure_registry() -> dict:
@@ -41,10 +41,15 @@ def plot_command(
         str,
         typer.Argument(
             help="fig4a, fig4b, fig5 … fig11, spectrum, all, or any sweep's name "
-            "(draws RESULTS/sweeps/NAME.csv, e.g. of your own sweep file).",
+            "(draws RESULTS/sweeps/NAME.csv, e.g. of your own sweep file); "
+            "diagnostics RUN… draws the runs' training metrics (RUN/diagnostics.csv).",
             autocompletion=complete_figure,
         ),
     ],
+    runs: Annotated[
+        list[Path] | None,
+        typer.Argument(help="diagnostics only: run folders.", show_default=False),
+    ] = None,
     preset: Annotated[
         str,
         typer.Option(
@@ -54,16 +59,33 @@ def plot_command(
     results: Annotated[
         Path | None, typer.Option(help="Results folder; default results/PRESET.")
     ] = None,
-    out: Annotated[Path | None, typer.Option(help="Figure folder; default figures/PRESET.")] = None,
+    out: Annotated[
+        Path | None,
+        typer.Option(
+            help="Figure folder; default figures/PRESET. diagnostics: a file or folder, "
+            "default RUN/diagnostics.png."
+        ),
+    ] = None,
 ) -> None:
     """Draw a figure (PNG + PDF) from result files; no training or simulation runs.
 
-    Example: uavsim plot fig4a --preset quick   (reads results/quick, writes figures/quick)
+    Example: uavsim plot fig4a --preset quick   (reads results/quick, writes figures/quick);
+    uavsim plot diagnostics runs/proposed-s0 runs/proposed-s1 --out diag.png
     """
     with user_errors():
         from uavsim.errors import UserError
         from uavsim.plotting.style import save_figure
         from uavsim.plotting.sweep_figures import any_sweep
+
+        if figure == "diagnostics":  # run folders, not a results folder
+            from uavsim.plotting.diagnostics import diagnostics_figure, diagnostics_out
+
+            dest = diagnostics_out(runs or [], out)
+            paths = save_figure(diagnostics_figure(runs or []), dest)
+            typer.echo("wrote " + ", ".join(str(p) for p in paths))
+            return
+        if runs:
+            raise UserError(f"only `plot diagnostics` takes run folders, not {figure!r}")
 
         registry = figure_registry()
         root = results or Path("results") / preset

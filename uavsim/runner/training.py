@@ -24,11 +24,13 @@ from stable_baselines3 import DDPG, PPO
 from stable_baselines3.common.base_class import BaseAlgorithm
 from stable_baselines3.common.callbacks import BaseCallback
 from stable_baselines3.common.noise import OrnsteinUhlenbeckActionNoise, VectorizedActionNoise
+from stable_baselines3.common.on_policy_algorithm import OnPolicyAlgorithm
 from stable_baselines3.common.vec_env import VecNormalize
 
 from uavsim.config.models import Config
 from uavsim.envs.vec_env import UAVNetworkVecEnv
 from uavsim.errors import UserError
+from uavsim.runner.diagnostics import TrainingDiagnostics
 from uavsim.runner.run_folder import atomic_write_csv, atomic_write_text, write_manifest
 from uavsim.schemes.base import Scheme
 
@@ -127,7 +129,8 @@ def build_model(algo: str, cfg: Config, venv: UAVNetworkVecEnv, tensorboard: Pat
 
 
 class RunLogger(BaseCallback):
-    """Learning-curve rows at every episode end, checkpoints, and a progress bar."""
+    """Learning-curve rows at every episode end, SB3's training metrics after every update
+    (:mod:`uavsim.runner.diagnostics`), checkpoints, and a progress bar."""
 
     def __init__(self, run_dir: Path, cfg: Config, rows: list[dict], progress):
         super().__init__()
@@ -140,12 +143,26 @@ class RunLogger(BaseCallback):
         self.violations: np.ndarray | None = None
         self.t0 = time.perf_counter()
         self.wall_offset = rows[-1]["wall_time_s"] if rows else 0.0
+        self.diagnostics = TrainingDiagnostics(run_dir)
+        self.row_per_update = True  # on-policy; off-policy: one diagnostics row per episode
 
     def _on_training_start(self) -> None:
         n = self.training_env.num_envs
         self.returns = np.zeros(n)
         self.violations = np.zeros(n)
         self.next_ckpt = (self.num_timesteps // self.every + 1) * self.every
+        self.diagnostics.start(self.model._n_updates)
+        self.row_per_update = isinstance(self.model, OnPolicyAlgorithm)
+
+    def _on_rollout_start(self) -> None:
+        # after the previous train() call, before SB3's next log dump clears its values
+        self.diagnostics.collect(self.model.logger.name_to_value)
+        if self.row_per_update:
+            self.diagnostics.write(self.num_timesteps)
+
+    def _on_training_end(self) -> None:
+        self.diagnostics.collect(self.model.logger.name_to_value)
+        self.diagnostics.write(self.num_timesteps)
 
     def _on_step(self) -> bool:
         infos = self.locals["infos"]
@@ -169,6 +186,8 @@ class RunLogger(BaseCallback):
             atomic_write_csv(
                 pd.DataFrame(self.rows, columns=CURVE_COLUMNS), self.run_dir / "curve.csv"
             )
+            if not self.row_per_update:
+                self.diagnostics.write(self.num_timesteps)
             if self.num_timesteps >= self.next_ckpt:
                 save_checkpoint(self.model, self.run_dir, self.num_timesteps)
                 self.next_ckpt += self.every
