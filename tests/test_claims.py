@@ -1,47 +1,167 @@
-"""Claim rules on synthetic result tables with known answers."""
+"""Claim rules on synthetic per-episode data: each rule gives each of its three verdicts."""
 
 from __future__ import annotations
 
+from pathlib import Path
+from types import SimpleNamespace
+
+import numpy as np
 import pandas as pd
+import pytest
 
 from uavsim.runner.claims import (
     FAILS,
     HOLDS,
     INCONCLUSIVE,
+    c1_convergence,
     c2_seed_consistency,
+    c4_small_k,
+    c6_power_gain,
     c9_dominance,
+    c10_obstacles,
+    claims_markdown,
+    judge_all,
     steps_to_converge,
     trend_claim,
 )
+from uavsim.runner.evaluation import holder_gap
+
+REPO = Path(__file__).resolve().parents[1]
 
 
-def sweep(values: dict[str, list[float]], xs=(1, 2, 3), seeds=(0, 1)) -> pd.DataFrame:
+def episodes(
+    means: dict[str, list[float]],
+    xs=(1, 2, 3, 4, 5),
+    seeds=(0, 1, 2),
+    n_episodes=10,
+    noise=0.005,
+    metric="mean_satisfaction",
+    tag="",
+) -> pd.DataFrame:
+    """Per-episode rows: scheme at x has mean ``means[scheme][i]`` plus normal noise, the
+    same episode effect for every scheme (common random numbers)."""
+    rng = np.random.default_rng(0)
+    ep_effect = 0.02 * rng.standard_normal(n_episodes)
     rows = []
-    for scheme, ys in values.items():
+    for scheme, ys in means.items():
         for x, y in zip(xs, ys, strict=True):
             for s in seeds:
-                rows.append(
-                    {"x": x, "scheme": scheme, "seed": s, "mean_satisfaction": y + 0.001 * s}
-                )
+                seed_effect = noise * rng.standard_normal()
+                for j in range(n_episodes):
+                    value = y + ep_effect[j] + seed_effect + noise * rng.standard_normal()
+                    rows.append(
+                        {
+                            "x": x,
+                            "scheme": scheme,
+                            "seed": s,
+                            "config_hash": f"{tag}{scheme}-{x}-{s}",
+                            "episode": j,
+                            metric: value,
+                        }
+                    )
     return pd.DataFrame(rows)
 
 
-def test_trend_claim_verdicts() -> None:
-    rising = sweep({"proposed": [0.3, 0.5, 0.7], "fixed": [0.2, 0.2, 0.2]})
+def line(start: float, step: float, n: int = 5) -> list[float]:
+    return [start + step * i for i in range(n)]
+
+
+def test_trend_rule_gives_each_verdict() -> None:
+    rising = episodes({"proposed": line(0.3, 0.05), "fixed": [0.2] * 5})
     assert trend_claim("C3", "rises", rising, +1).verdict == HOLDS
     assert trend_claim("C7", "falls", rising, -1).verdict == FAILS
-    flat = sweep({"proposed": [0.5, 0.5, 0.5]})
-    assert trend_claim("C3", "rises", flat, +1).verdict == INCONCLUSIVE
+    flat = episodes({"proposed": [0.5] * 5}, noise=0.001)
+    assert trend_claim("C3", "rises", flat, +1).verdict == FAILS  # surely short of 0.02
+    at_threshold = episodes({"proposed": line(0.5, 0.005)}, noise=0.03)  # change 0.02
+    claim = trend_claim("C3", "rises", at_threshold, +1)
+    assert claim.verdict == INCONCLUSIVE and "fitted change" in claim.evidence
+    # the data cannot decide: 3 points, 1 seed of a learned scheme, no sweep
+    three = episodes({"proposed": [0.3, 0.5, 0.7]}, xs=(1, 3, 5))
+    assert trend_claim("C3", "rises", three, +1).verdict == INCONCLUSIVE
+    one_seed = episodes({"proposed": line(0.3, 0.05)}, seeds=(0,))
+    claim = trend_claim("C3", "rises", one_seed, +1)
+    assert claim.verdict == INCONCLUSIVE and "too few seeds: proposed 1" in claim.evidence
     assert trend_claim("C3", "rises", None, +1).verdict == INCONCLUSIVE
 
 
-def test_dominance_counts_every_point_and_baseline() -> None:
-    df = sweep({"proposed": [0.5, 0.5, 0.5], "fixed": [0.4, 0.6, 0.4], "ddpg": [0.1, 0.1, 0.1]})
-    claim = c9_dominance({"uav-count": df}, None)
-    assert claim.verdict == FAILS
-    assert "5/6" in claim.evidence and "x=2 vs fixed" in claim.evidence
-    df = sweep({"proposed": [0.5, 0.5, 0.5], "fixed": [0.4, 0.4, 0.4]})
-    assert c9_dominance({"uav-count": df}, None).verdict == HOLDS
+def test_small_k_rule_gives_each_verdict() -> None:
+    paper = ("proposed", "pure-ppo", "ddpg", "fixed", "equal-bf")
+    xs = (10, 30)
+
+    def sweep(at_small_k: dict[str, float], **kw) -> pd.DataFrame:
+        return episodes({s: [at_small_k.get(s, 0.9), 0.4] for s in paper}, xs=xs, **kw)
+
+    assert c4_small_k(sweep({})).verdict == HOLDS
+    claim = c4_small_k(sweep({"fixed": 0.5}))
+    assert claim.verdict == FAILS and "fixed 0.5" in claim.evidence
+    assert c4_small_k(sweep({"ddpg": 0.8}, noise=0.03)).verdict == INCONCLUSIVE
+    # a learned scheme below 0.8 with one seed cannot fail the claim; a controller can
+    assert c4_small_k(sweep({"ddpg": 0.5}, seeds=(0,))).verdict == INCONCLUSIVE
+
+
+def test_power_gain_rule_gives_each_verdict() -> None:
+    xs = (20, 25, 30, 35, 40)
+    growing = episodes({"proposed": line(0.3, 0.1), "fixed": line(0.2, 0.05)}, xs=xs)
+    assert c6_power_gain(growing).verdict == HOLDS  # gain 0.1 → 0.3
+    constant = episodes({"proposed": line(0.3, 0.1), "fixed": line(0.2, 0.1)}, xs=xs)
+    assert c6_power_gain(constant).verdict == FAILS
+    small = episodes({"proposed": line(0.3, 0.105), "fixed": line(0.2, 0.1)}, xs=xs, noise=0.03)
+    assert c6_power_gain(small).verdict == INCONCLUSIVE
+    assert c6_power_gain(episodes({"proposed": line(0.3, 0.1)}, xs=xs)).verdict == INCONCLUSIVE
+
+
+def test_dominance_counts_unique_pairs_and_the_default_scenario() -> None:
+    xs = (1, 2, 3)
+    ahead = episodes({"proposed": [0.5] * 3, "fixed": [0.4] * 3, "ddpg": [0.1] * 3}, xs=xs)
+    claim = c9_dominance({"uav-count": ahead}, None)
+    assert claim.verdict == HOLDS and "of 6 unique" in claim.evidence
+    behind = episodes({"proposed": [0.5] * 3, "fixed": [0.4, 0.6, 0.4]}, xs=xs)
+    claim = c9_dominance({"uav-count": behind}, None)
+    assert claim.verdict == FAILS and "uav-count x=2 vs fixed" in claim.evidence
+    tie = episodes({"proposed": [0.5] * 3, "fixed": [0.4, 0.5, 0.4]}, xs=xs)
+    assert c9_dominance({"uav-count": tie}, None).verdict == INCONCLUSIVE
+    # the same runs (config hashes) in two sweeps count once; the default scenario counts
+    default = (
+        ahead[ahead["x"] == 1]
+        .drop(columns="x")
+        .assign(config_hash=lambda d: "d" + d.seed.astype(str))
+    )
+    claim = c9_dominance({"uav-count": ahead, "ud-count": ahead}, default)
+    assert "of 8 unique" in claim.evidence and "(6 repeated runs left out)" in claim.evidence
+    one_seed = episodes({"proposed": [0.5] * 3, "fixed": [0.4] * 3}, xs=xs, seeds=(0,))
+    assert c9_dominance({"uav-count": one_seed}, None).verdict == INCONCLUSIVE
+
+
+def default_runs(viol: float, ratio: float, noise: float = 0.01, seeds=(0, 1, 2)) -> pd.DataFrame:
+    v = episodes({"proposed": [viol]}, xs=(0,), seeds=seeds, noise=noise, metric="viol_obstacle")
+    r = episodes({"proposed": [ratio]}, xs=(0,), seeds=seeds, noise=noise, metric="approach_ratio")
+    d = v.assign(approach_ratio=r["approach_ratio"], viol_boundary=0.0, viol_collision=0.0)
+    return d.drop(columns="x").assign(mean_satisfaction=0.5)
+
+
+def test_obstacle_rule_gives_each_verdict() -> None:
+    assert c10_obstacles(default_runs(0.0, 0.5)).verdict == HOLDS
+    assert c10_obstacles(default_runs(5.0, 0.5)).verdict == FAILS
+    assert c10_obstacles(default_runs(0.0, 1.5)).verdict == FAILS
+    assert c10_obstacles(default_runs(0.0, 1.0, noise=0.1)).verdict == INCONCLUSIVE
+    assert c10_obstacles(default_runs(0.0, 0.5, seeds=(0,))).verdict == INCONCLUSIVE
+    old = default_runs(0.0, 0.5).drop(columns="approach_ratio")  # written before the column
+    claim = c10_obstacles(old)
+    assert claim.verdict == INCONCLUSIVE and "rerun the evaluation" in claim.evidence
+
+
+def test_seed_consistency_rule_gives_each_verdict() -> None:
+    def seeds(means: list[float], noise: float = 0.005) -> pd.DataFrame:
+        frames = [
+            episodes({"proposed": [m]}, xs=(0,), seeds=(s,), noise=noise).assign(seed=s)
+            for s, m in enumerate(means)
+        ]
+        return pd.concat(frames).drop(columns="x")
+
+    assert c2_seed_consistency(seeds([0.50, 0.51, 0.52])).verdict == HOLDS
+    assert c2_seed_consistency(seeds([0.40, 0.50, 0.60])).verdict == FAILS
+    assert c2_seed_consistency(seeds([0.50, 0.52, 0.55], noise=0.05)).verdict == INCONCLUSIVE
+    assert c2_seed_consistency(seeds([0.50, 0.51])).verdict == INCONCLUSIVE
 
 
 def curve(values: list[float]) -> pd.DataFrame:
@@ -50,11 +170,46 @@ def curve(values: list[float]) -> pd.DataFrame:
     )
 
 
-def test_convergence_step_and_seed_spread() -> None:
+def test_convergence_step_and_rule() -> None:
     step, rise = steps_to_converge(curve([0.1] * 20 + [0.5] * 80))
     assert 20_000 <= step <= 30_000 and abs(rise - 0.4) < 1e-9
-    same = {"proposed": [curve([0.5] * 50), curve([0.51] * 50), curve([0.52] * 50)]}
-    assert c2_seed_consistency(same).verdict == HOLDS
-    apart = {"proposed": [curve([0.3] * 50), curve([0.5] * 50), curve([0.7] * 50)]}
-    assert c2_seed_consistency(apart).verdict == FAILS
-    assert c2_seed_consistency({"proposed": same["proposed"][:2]}).verdict == INCONCLUSIVE
+    rng = np.random.default_rng(0)
+
+    def runs(switch: int, wobble: float) -> list[pd.DataFrame]:
+        return [
+            curve(list(np.r_[[0.1] * (switch + s), [0.5] * (100 - switch - s)]
+                       + wobble * rng.standard_normal(100)))
+            for s in range(3)
+        ]  # fmt: skip
+
+    fast, slow, shaky = runs(10, 0.001), runs(50, 0.001), runs(10, 0.2)
+    assert c1_convergence({"proposed": fast, "pure-ppo": slow, "ddpg": shaky}).verdict == HOLDS
+    assert c1_convergence({"proposed": slow, "pure-ppo": fast, "ddpg": shaky}).verdict == FAILS
+    flat = [curve([0.1] * 100)] * 3
+    assert c1_convergence({"proposed": fast, "pure-ppo": flat, "ddpg": shaky}).verdict == (
+        INCONCLUSIVE
+    )
+
+
+def test_holder_gap_is_the_nearest_live_uav_distance_to_ud_holding_obstacles() -> None:
+    st = SimpleNamespace(
+        q=np.array([[[130.0, 100.0, 120.0], [100.0, 200.0, 120.0], [105.0, 100.0, 120.0]]]),
+        failed=np.array([[False, False, True]]),  # the UAV inside the cylinder has failed
+        cylinders=np.array([[[100.0, 100.0, 10.0]]]),
+        rects=np.array([[[300.0, 300.0, 10.0, 10.0]]]),  # holds no UD
+        ud_obstacle=np.array([[0, -1, 0]]),
+    )
+    assert holder_gap(st) == pytest.approx([20.0])
+    st.failed[:] = False
+    assert holder_gap(st) == pytest.approx([0.0])  # inside the footprint counts as 0
+    st.ud_obstacle[:] = -1
+    assert np.isnan(holder_gap(st)).all()
+
+
+def test_claims_run_on_the_committed_quick_results() -> None:
+    """One seed and three points per sweep: the trends cannot be decided."""
+    claims = judge_all(REPO / "results" / "quick")
+    verdicts = {c.cid: c.verdict for c in claims}
+    assert [verdicts[c] for c in ("C3", "C5", "C7", "C8")] == [INCONCLUSIVE] * 4
+    text = claims_markdown(claims, "quick")
+    assert text.count("\n| **C") == 10 and "Welch–Satterthwaite" in text

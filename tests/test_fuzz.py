@@ -23,8 +23,9 @@ from uavsim.sim.layout import LayoutError
 from uavsim.sim.simulator import Simulator, make_streams
 
 # Columns that are legitimately empty in metrics.csv: the mean satisfaction of an urgency
-# class no UD belonged to in that episode, and the first failure of an episode without one.
-MAY_BE_EMPTY = ("sat_", "first_failure")
+# class no UD belonged to in that episode, the first failure of an episode without one, and
+# the approach statistics of an episode without a UD inside an obstacle.
+MAY_BE_EMPTY = ("sat_", "first_failure", "approach_")
 # CI runs a modest number of examples; for a long fuzz:
 #   UAVSIM_FUZZ_EXAMPLES=2000 python -m pytest tests/test_fuzz.py
 EXAMPLES = int(os.environ.get("UAVSIM_FUZZ_EXAMPLES", "40"))

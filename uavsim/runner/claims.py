@@ -1,8 +1,15 @@
 """The paper's claims C1–C10 (SPEC §10), judged from result files only.
 
-Each check returns a verdict — holds, fails or inconclusive (missing data, or effects
-smaller than the seed-to-seed spread) — and the numbers behind it. The rules are fixed
-here, before looking at any result, and documented in each function.
+Each rule compares a statistic's 95 % interval (:mod:`uavsim.runner.stats`) with a fixed
+threshold: the claim **holds** when the interval lies on the claimed side, **fails** when
+it lies on the other side, and is **inconclusive** when it spans the threshold, or when
+the data cannot decide (a learned scheme with fewer than ``MIN_SEEDS`` seeds, a trend
+over fewer than ``MIN_POINTS`` points, missing runs). Every rule is fixed here, before
+looking at any result, and stated in one sentence (``Claim.rule``) in claims.md.
+
+The per-episode data comes from each run's ``eval/metrics.csv``
+(:mod:`uavsim.runner.episodes`): episode j is the same scenario for every scheme and seed,
+so differences between schemes are paired.
 """
 
 from __future__ import annotations
@@ -12,18 +19,32 @@ from pathlib import Path
 
 import numpy as np
 import pandas as pd
-from scipy import stats
 
-from uavsim.result_files import (
-    find_runs,
-    find_training_runs,
-    read_curve,
-    read_result_csv,
-    read_result_json,
+from uavsim.result_files import find_training_runs, read_curve
+from uavsim.runner.episodes import (
+    cells,
+    common_episodes,
+    default_episodes,
+    sweep_episodes,
+    too_few_seeds,
+)
+from uavsim.runner.stats import (
+    METHOD,
+    MIN_SEEDS,
+    Estimate,
+    estimate,
+    fitted_change,
+    mean_interval,
+    paired_difference,
 )
 
 PAPER_BASELINES = ("pure-ppo", "ddpg", "fixed", "equal-bf")
+BEYOND_PAPER = ("heuristic", "proposed-sat", "proposed-shared")
+PAPER_SWEEPS = ("uav-count", "ud-count", "antennas", "power", "obstacle-height", "rect-count")
 HOLDS, FAILS, INCONCLUSIVE = "holds", "fails", "inconclusive"
+MIN_POINTS = 5  # points of a sweep before a trend is judged
+TREND = 0.02  # smallest change of satisfaction over a sweep's range that counts as a trend
+SAT = "mean_satisfaction"
 
 
 @dataclass
@@ -32,8 +53,32 @@ class Claim:
     text: str
     verdict: str
     evidence: str
+    rule: str = ""
 
 
+def _verdict(side: int) -> str:
+    """+1 (interval on the claimed side of the threshold), −1 (other side), 0 (spans)."""
+    return {1: HOLDS, -1: FAILS}.get(side, INCONCLUSIVE)
+
+
+def _all_of(sides: list[int]) -> int:
+    """Every part holds → +1; any part fails → −1; else 0."""
+    return -1 if -1 in sides else (1 if sides and all(s == 1 for s in sides) else 0)
+
+
+def _seeds(df: pd.DataFrame, schemes: tuple[str, ...] | list[str]) -> str:
+    """'' if every learned scheme among ``schemes`` has MIN_SEEDS seeds at every point of
+    ``df``, else the reason a verdict must be inconclusive."""
+    d = df[df["scheme"].isin(schemes)]
+    keys = [k for k in ("x",) if k in d.columns]
+    n = d.groupby([*keys, "scheme"])["seed"].nunique().groupby("scheme").min()
+    few = too_few_seeds(n.items())
+    if not few:
+        return ""
+    return "too few seeds: " + ", ".join(f"{s} {n[s]}" for s in few) + f" (need ≥ {MIN_SEEDS})"
+
+
+# ---------------------------------------------------------------- C1, C2: training
 def _smooth(curve: pd.DataFrame, window: int = 10) -> pd.DataFrame:
     c = curve[["env_steps"]].copy()
     c["sat"] = curve["mean_satisfaction"].rolling(window, min_periods=1).mean()
@@ -58,243 +103,300 @@ def late_instability(curve: pd.DataFrame) -> float:
     return float(c["sat"].iloc[-max(2, int(0.3 * len(c))) :].std(ddof=0))
 
 
+def _per_seed(values: list[float]) -> np.ndarray:
+    """Per-seed values as a (seeds × 1) cell: intervals over seeds only."""
+    return np.asarray(values, dtype=float)[:, None]
+
+
 def c1_convergence(curves: dict[str, list[pd.DataFrame]]) -> Claim:
-    """Holds if proposed's median convergence step < pure-ppo's and ddpg's late-training
-    std is > 1.5× proposed's; inconclusive if a scheme is missing or if proposed or
-    pure-ppo rose < 0.02 (a flat curve has no convergence step to compare)."""
-    text = "proposed converges in fewer steps than pure-ppo; ddpg does not converge stably"
-    if not all(curves.get(s) for s in ("proposed", "pure-ppo", "ddpg")):
-        return Claim("C1", text, INCONCLUSIVE, "needs runs of proposed, pure-ppo and ddpg")
-    conv = {s: [steps_to_converge(c) for c in curves[s]] for s in ("proposed", "pure-ppo")}
-    med = {s: float(np.nanmedian([x for x, _ in v])) for s, v in conv.items()}
-    rise = float(np.mean([r for _, r in conv["proposed"]]))
-    rise_pp = float(np.mean([r for _, r in conv["pure-ppo"]]))
-    inst = {
-        s: float(np.mean([late_instability(c) for c in curves[s]])) for s in ("proposed", "ddpg")
-    }
-    ev = (
-        f"steps to 90 % of the rise: proposed {med['proposed']:.0f}, pure-ppo "
-        f"{med['pure-ppo']:.0f}; rise proposed {rise:+.3f}, pure-ppo {rise_pp:+.3f}; "
-        f"late std ddpg {inst['ddpg']:.4f} vs proposed {inst['proposed']:.4f}"
+    rule = (
+        "Holds if the interval over seeds of (pure-ppo's − proposed's steps to 90 % of the "
+        "rise of the smoothed curve) lies above 0 and that of (ddpg's late-training std − "
+        "1.5 × proposed's) lies above 0; fails if either lies below 0; inconclusive "
+        f"otherwise, with < {MIN_SEEDS} seeds of a scheme, or if proposed or pure-ppo "
+        "rises by < 0.02."
     )
-    if rise < 0.02 or rise_pp < 0.02:
-        flat = "proposed" if rise < 0.02 else "pure-ppo"
-        return Claim("C1", text, INCONCLUSIVE, ev + f" ({flat} barely learns: no step to compare)")
-    ok = med["proposed"] < med["pure-ppo"] and inst["ddpg"] > 1.5 * inst["proposed"]
-    return Claim("C1", text, HOLDS if ok else FAILS, ev)
+    text = "proposed converges in fewer steps than pure-ppo; ddpg does not converge stably"
+    schemes = ("proposed", "pure-ppo", "ddpg")
+    if not all(curves.get(s) for s in schemes):
+        return Claim("C1", text, INCONCLUSIVE, "needs runs of proposed, pure-ppo and ddpg", rule)
+    conv = {s: [steps_to_converge(c) for c in curves[s]] for s in ("proposed", "pure-ppo")}
+    rise = {s: float(np.mean([r for _, r in v])) for s, v in conv.items()}
+    steps = {s: _per_seed([x for x, _ in v]) for s, v in conv.items()}
+    inst = {s: _per_seed([late_instability(c) for c in curves[s]]) for s in ("proposed", "ddpg")}
+    ev = (
+        f"rise proposed {rise['proposed']:+.3f}, pure-ppo {rise['pure-ppo']:+.3f}; "
+        f"late std ddpg {inst['ddpg'].mean():.4f} vs proposed {inst['proposed'].mean():.4f}"
+    )
+    flat = [s for s, r in rise.items() if r < 0.02]
+    if flat:
+        return Claim("C1", text, INCONCLUSIVE, ev + f" ({flat[0]} barely learns)", rule)
+    faster = paired_difference(steps["pure-ppo"], steps["proposed"])
+    unstable = estimate([inst["ddpg"], inst["proposed"]], lambda m: m[..., 0] - 1.5 * m[..., 1])
+    ev = (
+        f"steps to 90 % of the rise, pure-ppo − proposed {faster:+.0f}; late std ddpg − "
+        f"1.5 × proposed {unstable:+.4f}; " + ev
+    )
+    few = too_few_seeds((s, len(curves[s])) for s in schemes)
+    if few:
+        return Claim("C1", text, INCONCLUSIVE, ev + f"; too few seeds of {', '.join(few)}", rule)
+    side = _all_of([faster.side(0.0), unstable.side(0.0)])
+    return Claim("C1", text, _verdict(side), ev, rule)
 
 
-def c2_seed_consistency(curves: dict[str, list[pd.DataFrame]]) -> Claim:
-    """Holds if the final satisfaction of ≥ 3 proposed seeds spans ≤ 0.05."""
+def c2_seed_consistency(default: pd.DataFrame | None, span: float = 0.05) -> Claim:
+    rule = (
+        f"On the default scenario, holds if the interval of the largest paired difference "
+        f"between two proposed seeds (over the evaluation episodes) lies below {span}; fails "
+        f"if it lies above {span}; inconclusive otherwise or with < {MIN_SEEDS} seeds."
+    )
     text = "training seeds converge to a similar range"
-    finals = [
-        _smooth(c)["sat"].iloc[-max(1, len(c) // 10) :].mean() for c in curves.get("proposed", [])
-    ]
-    if len(finals) < 3:
-        return Claim("C2", text, INCONCLUSIVE, f"{len(finals)} proposed seeds (need ≥ 3)")
-    span = max(finals) - min(finals)
-    ev = "final satisfaction per seed " + ", ".join(f"{f:.3f}" for f in finals)
-    return Claim("C2", text, HOLDS if span <= 0.05 else FAILS, ev + f"; span {span:.3f}")
+    d = None if default is None else default[default["scheme"] == "proposed"]
+    if d is None or d.empty:
+        return Claim("C2", text, INCONCLUSIVE, "no evaluated proposed runs", rule)
+    per_seed = cells(common_episodes(d), SAT, ["seed"])
+    if len(per_seed) < MIN_SEEDS:
+        return Claim("C2", text, INCONCLUSIVE, f"{len(per_seed)} proposed seeds", rule)
+    means = {k[0]: m.mean() for k, m in per_seed.items()}
+    hi = max(means, key=means.get)
+    lo = min(means, key=means.get)
+    diff = paired_difference(per_seed[(hi,)], per_seed[(lo,)])
+    ev = (
+        "mean satisfaction per seed "
+        + ", ".join(f"s{s} {v:.3f}" for s, v in means.items())
+        + f"; largest difference s{hi} − s{lo} {diff.signed()}"
+    )
+    return Claim("C2", text, _verdict(-diff.side(span)), ev, rule)
 
 
-def _trend(df: pd.DataFrame, scheme: str) -> tuple[float, float, float, str]:
-    """Spearman ρ of per-seed satisfaction vs x, first and last means, a summary string."""
-    d = df[df["scheme"] == scheme]
-    rho = float(stats.spearmanr(d["x"], d["mean_satisfaction"]).statistic) if len(d) > 2 else np.nan
-    m = d.groupby("x")["mean_satisfaction"].mean()
-    summary = ", ".join(f"{x:g}: {v:.3f}" for x, v in m.items())
-    return rho, float(m.iloc[0]), float(m.iloc[-1]), summary
+# ------------------------------------------------------------------ sweeps
+def _points(df: pd.DataFrame, scheme: str) -> tuple[list[float], list[np.ndarray]]:
+    by_x = cells(df[df["scheme"] == scheme], SAT, ["x"])
+    return [k[0] for k in by_x], list(by_x.values())
+
+
+def _trend_rule(what: str, sign: int) -> str:
+    way = "a rise" if sign > 0 else "a fall"
+    return (
+        f"Holds if the interval of the change in {what} over the sweep's range (least-"
+        f"squares line through the point means) lies beyond {way} of {TREND}; fails if it "
+        f"lies short of it; inconclusive otherwise, with < {MIN_POINTS} points or < "
+        f"{MIN_SEEDS} seeds of a learned scheme."
+    )
+
+
+def _signed(e: Estimate, sign: int) -> Estimate:
+    """``e`` turned so that the claimed direction is positive."""
+    if sign > 0:
+        return e
+    return Estimate(-e.value, -e.high, -e.low, e.n_seeds, e.n_episodes)
 
 
 def trend_claim(cid: str, text: str, df: pd.DataFrame | None, sign: int) -> Claim:
-    """Holds if proposed's Spearman ρ (satisfaction vs x, over every seed) has the claimed
-    sign with |ρ| ≥ 0.5 and the end points differ by more than 0.02 in that direction."""
+    """Proposed's satisfaction rises (sign +1) or falls (−1) with the swept x."""
+    rule = _trend_rule("proposed's satisfaction", sign)
     if df is None or "proposed" not in set(df["scheme"]):
-        return Claim(cid, text, INCONCLUSIVE, "sweep not run for proposed")
-    rho, first, last, summary = _trend(df, "proposed")
+        return Claim(cid, text, INCONCLUSIVE, "sweep not run for proposed", rule)
+    df = common_episodes(df)
+    xs, pts = _points(df, "proposed")
+    means = ", ".join(f"{x:g}: {m.mean():.3f}" for x, m in zip(xs, pts, strict=True))
+    if len(xs) < 2:
+        return Claim(cid, text, INCONCLUSIVE, f"proposed at {means} only", rule)
+    change = fitted_change(xs, pts)
     others = []
     for s in sorted(set(df["scheme"]) - {"proposed"}):
-        r, *_ = _trend(df, s)
-        others.append(f"{s} ρ={r:+.2f}")
-    ev = f"proposed ρ={rho:+.2f} ({summary}); " + "; ".join(others)
-    if np.isnan(rho):
-        return Claim(cid, text, INCONCLUSIVE, ev)
-    ok = sign * rho >= 0.5 and sign * (last - first) > 0.02
-    weak = abs(rho) < 0.5 and abs(last - first) <= 0.02
-    return Claim(cid, text, HOLDS if ok else (INCONCLUSIVE if weak else FAILS), ev)
+        sx, sp = _points(df, s)
+        if len(sx) >= 2:
+            others.append(f"{s} {fitted_change(sx, sp).value:+.3f}")
+    ev = (
+        f"proposed ({means}): fitted change {change.signed()} over x = {min(xs):g}…{max(xs):g}"
+        f" (n = {change.n_seeds} seed{'s' * (change.n_seeds != 1)}); others: " + ", ".join(others)
+    )
+    if len(xs) < MIN_POINTS:
+        return Claim(cid, text, INCONCLUSIVE, ev + f"; {len(xs)} points", rule)
+    if why := _seeds(df, ["proposed"]):
+        return Claim(cid, text, INCONCLUSIVE, ev + f"; {why}", rule)
+    return Claim(cid, text, _verdict(_signed(change, sign).side(TREND)), ev, rule)
 
 
-def c4_small_k(df: pd.DataFrame | None) -> Claim:
-    """Holds if at the smallest K every scheme of the paper (proposed and its four
-    baselines) reaches ≥ 0.8 and the spread between them is smaller there than at the
-    largest K. Schemes beyond the paper are listed but not judged."""
+def c4_small_k(df: pd.DataFrame | None, level: float = 0.8) -> Claim:
+    rule = (
+        f"At the smallest K, holds if the interval of every paper scheme (proposed and its "
+        f"four baselines) lies above {level}; fails if one lies below {level} (a learned "
+        f"scheme counts with ≥ {MIN_SEEDS} seeds); inconclusive otherwise."
+    )
     text = "at small K all schemes are near-optimal"
     if df is None:
-        return Claim("C4", text, INCONCLUSIVE, "ud-count sweep not run")
-    m = df.groupby(["x", "scheme"])["mean_satisfaction"].mean().unstack()
-    lo, hi = m.index.min(), m.index.max()
-    paper = [s for s in ("proposed", *PAPER_BASELINES) if s in m.columns]
-    row_lo, row_hi = m.loc[lo, paper], m.loc[hi, paper]
-    spread_lo = float(row_lo.max() - row_lo.min())
-    spread_hi = float(row_hi.max() - row_hi.min())
-    ev = (
-        f"K={lo:g}: "
-        + ", ".join(f"{s} {v:.3f}" for s, v in row_lo.items())
-        + f" (spread {spread_lo:.3f}); K={hi:g} spread {spread_hi:.3f}"
-    )
-    ok = float(row_lo.min()) >= 0.8 and spread_lo < spread_hi
-    return Claim("C4", text, HOLDS if ok else FAILS, ev)
+        return Claim("C4", text, INCONCLUSIVE, "ud-count sweep not run", rule)
+    k_min = df["x"].min()
+    d = common_episodes(df[(df["x"] == k_min) & df["scheme"].isin(("proposed", *PAPER_BASELINES))])
+    sides, parts = [], []
+    for (scheme,), m in cells(d, SAT, ["scheme"]).items():
+        e = mean_interval(m)
+        counted = not too_few_seeds([(scheme, e.n_seeds)])
+        side = e.side(level)
+        sides.append(side if counted or side == 1 else 0)
+        parts.append(f"{scheme} {e} (n={e.n_seeds}{'' if counted else ', too few seeds'})")
+    ev = f"K={k_min:g}: " + "; ".join(parts)
+    return Claim("C4", text, _verdict(_all_of(sides) if sides else 0), ev, rule)
 
 
 def c6_power_gain(df: pd.DataFrame | None) -> Claim:
-    """Holds if proposed − mean(paper baselines) has Spearman ρ ≥ 0.5 against P_max."""
+    rule = _trend_rule("proposed's gain over the mean of the paper baselines", +1)
     text = "the proposed scheme's gain over the baselines grows with P_max"
     if df is None or "proposed" not in set(df["scheme"]):
-        return Claim("C6", text, INCONCLUSIVE, "power sweep not run for proposed")
-    m = df.groupby(["x", "scheme"])["mean_satisfaction"].mean().unstack()
-    base = [s for s in PAPER_BASELINES if s in m.columns]
+        return Claim("C6", text, INCONCLUSIVE, "power sweep not run for proposed", rule)
+    df = common_episodes(df)
+    xs, pts = _points(df, "proposed")
+    have = set(df[["x", "scheme"]].itertuples(index=False, name=None))
+    base = [b for b in PAPER_BASELINES if all((x, b) in have for x in xs)]
     if not base:
-        return Claim("C6", text, INCONCLUSIVE, "no paper baseline in the power sweep")
-    gain = m["proposed"] - m[base].mean(axis=1)
-    rho = float(stats.spearmanr(gain.index, gain.to_numpy()).statistic) if len(gain) > 2 else np.nan
+        return Claim("C6", text, INCONCLUSIVE, "no paper baseline at every power", rule)
+    by = cells(df, SAT, ["x", "scheme"])
+    gains = [by[(x, "proposed")].mean() - np.mean([by[(x, b)].mean() for b in base]) for x in xs]
+    change = fitted_change(xs, pts, [[by[(x, b)] for b in base] for x in xs])
     ev = (
-        "gain vs "
+        "gain vs mean of "
         + "/".join(base)
         + ": "
-        + ", ".join(f"{x:g} dBm {g:+.3f}" for x, g in gain.items())
+        + ", ".join(f"{x:g} dBm {g:+.3f}" for x, g in zip(xs, gains, strict=True))
+        + f"; fitted change {change.signed()}"
     )
-    if np.isnan(rho):
-        return Claim("C6", text, INCONCLUSIVE, ev)
-    return Claim("C6", text, HOLDS if rho >= 0.5 else FAILS, ev + f"; ρ={rho:+.2f}")
+    if len(xs) < MIN_POINTS:
+        return Claim("C6", text, INCONCLUSIVE, ev + f"; {len(xs)} points", rule)
+    if why := _seeds(df, ["proposed", *base]):
+        return Claim("C6", text, INCONCLUSIVE, ev + f"; {why}", rule)
+    return Claim("C6", text, _verdict(change.side(TREND)), ev, rule)
 
 
-def c9_dominance(sweeps: dict[str, pd.DataFrame], table: pd.DataFrame | None) -> Claim:
-    """Counts sweep points (and the default scenario) where proposed's mean is ≥ each paper
-    baseline's mean minus the 95 % CI of the difference; holds only if it is at all."""
+def c9_dominance(sweeps: dict[str, pd.DataFrame], default: pd.DataFrame | None) -> Claim:
+    rule = (
+        "Over the unique (point, baseline) pairs of the six paper sweeps and the default "
+        "scenario (runs of identical configs counted once), holds if the interval of the "
+        "paired difference proposed − baseline lies above 0 at every pair; fails if it lies "
+        f"below 0 at a pair (a learned scheme counts with ≥ {MIN_SEEDS} seeds); inconclusive "
+        "otherwise."
+    )
     text = "proposed ≥ every baseline at every sweep point"
-    wins = total = 0
-    losses: list[str] = []
-    for name, df in sweeps.items():
-        for x, g in df.groupby("x"):
-            p = g[g["scheme"] == "proposed"]["mean_satisfaction"].to_numpy()
-            if not len(p):
+    points = [(f"{n} x={x:g}", g) for n, df in sweeps.items() for x, g in df.groupby("x")]
+    if default is not None and not default.empty:
+        points.append(("default scenario", default))
+    seen: set[tuple] = set()
+    better, worse, open_, dup = [], [], [], 0
+    for where, g in points:
+        g = common_episodes(g)
+        if "proposed" not in set(g["scheme"]):
+            continue
+        for b in PAPER_BASELINES:
+            if b not in set(g["scheme"]):
                 continue
-            for b in PAPER_BASELINES:
-                v = g[g["scheme"] == b]["mean_satisfaction"].to_numpy()
-                if not len(v):
-                    continue
-                total += 1
-                diff = p.mean() - v.mean()
-                se = np.sqrt(p.var(ddof=1) / len(p) if len(p) > 1 else 0.0) + (
-                    np.sqrt(v.var(ddof=1) / len(v)) if len(v) > 1 else 0.0
-                )
-                if diff >= -1.96 * se:
-                    wins += 1
-                else:
-                    losses.append(f"{name} x={x:g} vs {b} ({diff:+.3f})")
-    extra = ""
-    if table is not None:
-        t = table.set_index("scheme")["mean_satisfaction"]
-        beyond = [
-            s
-            for s in ("heuristic", "proposed-sat", "proposed-shared")
-            if s in t.index and "proposed" in t.index
-        ]
-        extra = "; default scenario, beyond the paper: " + ", ".join(
-            f"{s} {t[s]:.3f} vs proposed {t['proposed']:.3f}" for s in beyond
-        )
+            key = tuple(sorted(set(g[g["scheme"].isin(("proposed", b))]["config_hash"])))
+            if (key, b) in seen:
+                dup += 1
+                continue
+            seen.add((key, b))
+            by = cells(g[g["scheme"].isin(("proposed", b))], SAT, ["scheme"])
+            d = paired_difference(by[("proposed",)], by[(b,)])
+            few = too_few_seeds([("proposed", by[("proposed",)].shape[0]), (b, by[(b,)].shape[0])])
+            side = d.side(0.0)
+            item = f"{where} vs {b} {d.signed()}"
+            if side == -1 and not few:
+                worse.append(item)
+            elif side == 1 and not few:
+                better.append(item)
+            else:
+                open_.append(item + (" (too few seeds)" if few else ""))
+    total = len(better) + len(worse) + len(open_)
     if total == 0:
-        return Claim("C9", text, INCONCLUSIVE, "no sweep points with proposed and a baseline")
-    ev = f"proposed not worse at {wins}/{total} (point, baseline) pairs"
-    if losses:
-        ev += "; worse at " + "; ".join(losses[:8]) + (" …" if len(losses) > 8 else "")
-    return Claim("C9", text, HOLDS if wins == total else FAILS, ev + extra)
+        return Claim("C9", text, INCONCLUSIVE, "no point with proposed and a baseline", rule)
+    ev = (
+        f"of {total} unique (point, baseline) pairs ({dup} repeated runs left out), proposed "
+        f"is better at {len(better)}, worse at {len(worse)}, undecided at {len(open_)}"
+    )
+    if worse:
+        ev += "; worse: " + "; ".join(worse[:6]) + (" …" if len(worse) > 6 else "")
+    elif open_:
+        ev += "; undecided, e.g. " + "; ".join(open_[:3])
+    if default is not None and not default.empty:
+        g = common_episodes(default)
+        by = cells(g, SAT, ["scheme"])
+        beyond = [s for s in BEYOND_PAPER if (s,) in by and ("proposed",) in by]
+        if beyond:
+            ev += "; default scenario, beyond the paper: " + ", ".join(
+                f"{s} − proposed {paired_difference(by[(s,)], by[('proposed',)]).signed()}"
+                for s in beyond
+            )
+    side = -1 if worse else (1 if len(better) == total else 0)
+    return Claim("C9", text, _verdict(side), ev, rule)
 
 
-def approach_ratio(run_dir: Path) -> float:
-    """Mean over recorded episodes of (distance from the nearest live UAV to each
-    UD-holding obstacle in the last half of the episode) / (that distance at slot 1)."""
-    fix = f"rerun `uavsim evaluate {run_dir}`"
-    traj = read_result_csv(run_dir / "eval" / "trajectory.csv", ["episode", "x", "y"], fix)
-    lay = read_result_json(run_dir / "eval" / "layout.json", fix)
-    holders = sorted({o for o in lay["ud_obstacle"] if o >= 0})
-    shapes = [("c", c) for c in lay["cylinders"]] + [("r", r) for r in lay["rects"]]
-    ratios = []
-    for _, ep in traj.groupby("episode"):
-
-        def dist(frame: pd.DataFrame) -> float:
-            out = []
-            for o in holders:
-                kind, s = shapes[o]
-                dx, dy = frame["x"] - s[0], frame["y"] - s[1]
-                if kind == "c":
-                    d = np.maximum(np.hypot(dx, dy) - s[2], 0)
-                else:
-                    d = np.hypot(np.maximum(abs(dx) - s[2], 0), np.maximum(abs(dy) - s[3], 0))
-                out.append(float(np.min(d)))
-            return float(np.mean(out)) if out else np.nan
-
-        first = ep[ep["slot"] == ep["slot"].min()]
-        late = ep[ep["slot"] > ep["slot"].max() / 2]
-        late_d = np.mean([dist(f) for _, f in late[~late["failed"]].groupby("slot")])
-        ratios.append(late_d / max(dist(first), 1.0))
-    return float(np.mean(ratios)) if ratios else float("nan")
-
-
-def c10_obstacles(table: pd.DataFrame | None, runs_root: Path) -> Claim:
-    """Holds if proposed has < 1 obstacle violation per episode in evaluation and its UAVs
-    end closer to UD-holding obstacles than they start (approach ratio < 1)."""
+def c10_obstacles(default: pd.DataFrame | None, limit: float = 1.0) -> Claim:
+    rule = (
+        f"On the default scenario, over every evaluation episode: holds if the interval of "
+        f"proposed's obstacle violations per episode lies below {limit:g} and that of its "
+        "approach ratio (UD-holding obstacles' distance to the nearest UAV, mean of the last "
+        "half / first slot) lies below 1; fails if either lies above; inconclusive "
+        f"otherwise or with < {MIN_SEEDS} seeds."
+    )
     text = "trained UAVs avoid obstacles and approach obstacles that hold UDs"
-    if table is None or "proposed" not in set(table["scheme"]):
-        return Claim("C10", text, INCONCLUSIVE, "no evaluated proposed run")
-    rows = table.set_index("scheme")
+    if default is None or "proposed" not in set(default["scheme"]):
+        return Claim("C10", text, INCONCLUSIVE, "no evaluated proposed run", rule)
 
-    def evidence(scheme: str) -> tuple[float, float, str]:
-        row = rows.loc[scheme]
-        runs = [r.path for r in find_runs(runs_root, (scheme,))] if runs_root.is_dir() else []
-        ratio = float(np.nanmean([approach_ratio(r) for r in runs])) if runs else float("nan")
+    def evidence(scheme: str) -> tuple[list[int], str]:
+        d = common_episodes(default[default["scheme"] == scheme])
+        viol = mean_interval(cells(d, "viol_obstacle", ["scheme"])[(scheme,)])
         ev = (
-            f"obstacle violations {row['viol_obstacle']:.2f} per episode (boundary "
-            f"{row['viol_boundary']:.2f}, collision {row['viol_collision']:.2f}); approach "
-            f"ratio {ratio:.2f} (late / initial distance to UD-holding obstacles)"
+            f"{scheme} ({viol.n_seeds} seeds): obstacle violations {viol:.2f} per episode "
+            f"(boundary {d['viol_boundary'].mean():.1f}, collision "
+            f"{d['viol_collision'].mean():.2f})"
         )
-        return float(row["viol_obstacle"]), ratio, ev
+        sides = [-viol.side(limit)]
+        if "approach_ratio" in d.columns:
+            ratio = mean_interval(cells(d, "approach_ratio", ["scheme"])[(scheme,)])
+            ev += f", approach ratio {ratio:.2f}"
+            sides.append(-ratio.side(1.0))
+        else:
+            ev += ", no approach_ratio in eval/metrics.csv (rerun the evaluation)"
+            sides.append(0)
+        return sides, ev
 
-    viol, ratio, ev = evidence("proposed")
-    if "proposed-shared" in rows.index:
-        ev += "; beyond the paper, proposed-shared: " + evidence("proposed-shared")[2]
-    ok = viol < 1.0 and ratio < 1.0
-    return Claim("C10", text, HOLDS if ok else FAILS, ev)
+    sides, ev = evidence("proposed")
+    if "proposed-shared" in set(default["scheme"]):
+        ev += "; beyond the paper, " + evidence("proposed-shared")[1]
+    side = _all_of(sides)
+    if why := _seeds(default, ["proposed"]):
+        return Claim("C10", text, INCONCLUSIVE if side != -1 else FAILS, ev + f"; {why}", rule)
+    return Claim("C10", text, _verdict(side), ev, rule)
 
 
+# ------------------------------------------------------------------ all
 def judge_all(results: Path) -> list[Claim]:
-    """Every claim from ``results`` (runs/, evaluation.csv, sweeps/*.csv)."""
-
+    """Every claim from ``results`` (runs/ and sweeps/*.csv with their run folders)."""
     curves: dict[str, list[pd.DataFrame]] = {}
     runs_root = results / "runs"
     if runs_root.is_dir():
         for r in find_training_runs(runs_root):
             curves.setdefault(r.scheme, []).append(read_curve(r))
-    evaluation = results / "evaluation.csv"
-    table = read_result_csv(evaluation, ["scheme"]) if evaluation.is_file() else None
+    default = default_episodes(runs_root)
+    default = None if default.empty else default
     sweeps = {}
-    for name in ("uav-count", "ud-count", "antennas", "power", "obstacle-height", "rect-count"):
+    for name in PAPER_SWEEPS:
         p = results / "sweeps" / f"{name}.csv"
         if p.is_file():
-            df = read_result_csv(p, ["x", "scheme", "seed", "mean_satisfaction"])
+            df = sweep_episodes(p)
             if not df.empty:
                 sweeps[name] = df
     return [
         c1_convergence(curves),
-        c2_seed_consistency(curves),
+        c2_seed_consistency(default),
         trend_claim("C3", "satisfaction rises with N", sweeps.get("uav-count"), +1),
         c4_small_k(sweeps.get("ud-count")),
         trend_claim("C5", "satisfaction rises with N_r", sweeps.get("antennas"), +1),
         c6_power_gain(sweeps.get("power")),
         trend_claim("C7", "satisfaction falls with H_obs", sweeps.get("obstacle-height"), -1),
         trend_claim("C8", "satisfaction falls with J", sweeps.get("rect-count"), -1),
-        c9_dominance(sweeps, table),
-        c10_obstacles(table, runs_root),
+        c9_dominance(sweeps, default),
+        c10_obstacles(default),
     ]
 
 
@@ -302,13 +404,17 @@ def claims_markdown(claims: list[Claim], preset: str) -> str:
     lines = [
         f"# The paper's claims, tested ({preset} preset)",
         "",
-        "Generated by `uavsim reproduce --preset " + preset + "` from the result files in this "
-        "folder; rules in `uavsim/runner/claims.py`. *inconclusive* means missing data or "
-        "an effect within the seed-to-seed spread.",
+        f"Generated by `uavsim reproduce --preset {preset}` (or `uavsim claims`) from the "
+        "result files in this folder; rules in `uavsim/runner/claims.py`. Numbers are "
+        "means over seeds and evaluation episodes with their 95 % interval in brackets: "
+        f"{METHOD}. A claim *holds* or *fails* when the interval lies on one side of its "
+        "rule's threshold and is *inconclusive* when it spans it, or when the data cannot "
+        f"decide (fewer than {MIN_SEEDS} seeds of a learned scheme, a trend over fewer than "
+        f"{MIN_POINTS} points).",
         "",
-        "| claim | verdict | evidence |",
-        "|---|---|---|",
+        "| claim | verdict | numbers [95 % interval] | rule |",
+        "|---|---|---|---|",
     ]
     for c in claims:
-        lines.append(f"| **{c.cid}** {c.text} | {c.verdict} | {c.evidence} |")
+        lines.append(f"| **{c.cid}** {c.text} | {c.verdict} | {c.evidence} | {c.rule} |")
     return "\n".join(lines) + "\n"

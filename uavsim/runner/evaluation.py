@@ -8,6 +8,7 @@ fading and urgency changes (common random numbers).
 from __future__ import annotations
 
 import json
+import warnings
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -15,6 +16,7 @@ import numpy as np
 import pandas as pd
 
 from uavsim.config.models import Config
+from uavsim.physics.geometry import cylinder_signed_distance, rect_signed_distance
 from uavsim.schemes.base import Controller
 from uavsim.sim.layout import seeded_layout
 from uavsim.sim.simulator import Simulator
@@ -63,6 +65,7 @@ def evaluate_controller(
     viol = {k: np.zeros(B) for k in ("boundary", "obstacle", "collision")}
     reassoc = np.zeros(B)
     first_fail = np.full(B, np.nan)
+    gap_start, gap_late = np.full(B, np.nan), []
     traj: list[dict] = []
     n_traj = min(trajectory_episodes, B)
     for t in range(T):
@@ -82,6 +85,10 @@ def evaluate_controller(
         any_fail = info["failed"].any(-1)
         first_fail = np.where(np.isnan(first_fail) & any_fail, t + 1, first_fail)
         st = sim.state
+        if t == 0:
+            gap_start = holder_gap(st)
+        elif t + 1 > T / 2:
+            gap_late.append(holder_gap(st))
         for b in range(n_traj):
             for n in range(sim.N):
                 traj.append(
@@ -116,8 +123,42 @@ def evaluate_controller(
         "uav_failures": st.failed.sum(-1),
         "first_failure_slot": first_fail,
         "reassociations": reassoc,
+        **approach_columns(gap_start, np.array(gap_late).reshape(-1, B).T),
     }
     return EvalResult(pd.DataFrame(rows), pd.DataFrame(traj))
+
+
+def holder_gap(st) -> np.ndarray:
+    """(B,) mean over the obstacles that hold a UD of the horizontal distance (m) from the
+    nearest live UAV to the obstacle's footprint (0 inside it); NaN without such an
+    obstacle or without a live UAV."""
+    q = st.q[..., :2]
+    gap = np.concatenate(
+        [cylinder_signed_distance(q, st.cylinders), rect_signed_distance(q, st.rects)], -1
+    )  # (B, N, obstacles)
+    gap = np.where(st.failed[..., None], np.inf, np.maximum(gap, 0.0)).min(1)
+    B, n_obs = gap.shape
+    holds = np.zeros((B, n_obs), dtype=bool)
+    b_i, k_i = np.nonzero(st.ud_obstacle >= 0)
+    holds[b_i, st.ud_obstacle[b_i, k_i]] = True
+    gap = np.where(holds & np.isfinite(gap), gap, np.nan)
+    with np.errstate(invalid="ignore"), warnings.catch_warnings():
+        warnings.simplefilter("ignore", RuntimeWarning)  # all-NaN rows are NaN
+        return np.nanmean(gap, axis=1) if n_obs else np.full(B, np.nan)
+
+
+def approach_columns(start: np.ndarray, late: np.ndarray) -> dict[str, np.ndarray]:
+    """Per episode (claim C10): the UD-holding obstacles' distance to the nearest live UAV
+    after the first slot and its mean over the last half, and their ratio (late /
+    max(start, 1 m)): below 1, the UAVs approached the obstacles that hold UDs."""
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", RuntimeWarning)  # an episode without holders: NaN
+        late_mean = np.nanmean(late, axis=1) if late.shape[1] else np.full(len(start), np.nan)
+    return {
+        "approach_start_m": start,
+        "approach_late_m": late_mean,
+        "approach_ratio": late_mean / np.maximum(start, 1.0),
+    }
 
 
 def layout_record(cfg: Config) -> dict:

@@ -64,11 +64,16 @@ class Estimate:
             return -1
         return 0
 
+    def __format__(self, spec: str) -> str:
+        """``f"{e:+.3f}"`` → "+0.123 [+0.100, +0.146]" (default spec .3f)."""
+        spec = spec or ".3f"
+        return f"{self.value:{spec}} [{self.low:{spec}}, {self.high:{spec}}]"
+
     def __str__(self) -> str:
-        return f"{self.value:.3f} [{self.low:.3f}, {self.high:.3f}]"
+        return format(self)
 
     def signed(self) -> str:
-        return f"{self.value:+.3f} [{self.low:+.3f}, {self.high:+.3f}]"
+        return format(self, "+.3f")
 
 
 def iqm(scores: np.ndarray, axis: int | tuple[int, ...] | None = None) -> np.ndarray:

@@ -1,0 +1,101 @@
+"""Per-episode tables from result files, and their seed-level summaries.
+
+Every finished run folder holds ``eval/metrics.csv`` (one row per evaluation episode) and
+``manifest.json`` (its config hash). The claims, the evaluation table and the sweep
+summaries read those episodes, not the per-run means, so that their intervals see both
+the training seeds and the evaluation episodes (:mod:`uavsim.runner.stats`).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable, Sequence
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from uavsim.result_files import find_runs, read_result_csv, read_result_json
+from uavsim.runner.stats import MIN_SEEDS, mean_interval, score_matrix
+
+SUMMARY_COLUMNS = ["n_seeds", "episodes", "mean", "ci_low", "ci_high"]
+
+
+def run_episodes(run_dir: Path) -> pd.DataFrame:
+    """``run_dir/eval/metrics.csv`` with the run's seed and manifest config hash."""
+    fix = f"rerun `uavsim evaluate {run_dir}`"
+    m = read_result_csv(Path(run_dir) / "eval" / "metrics.csv", ["episode"], fix)
+    manifest = read_result_json(Path(run_dir) / "manifest.json", fix)
+    m.insert(1, "seed", int(manifest.get("seed", 0)))
+    m.insert(2, "config_hash", manifest.get("config_hash"))
+    return m
+
+
+def sweep_episodes(csv: Path) -> pd.DataFrame:
+    """Every evaluation episode of the runs listed in a sweep CSV (columns x, scheme,
+    seed, config_hash, episode and every metric of ``metrics.csv``)."""
+    csv = Path(csv)
+    table = read_result_csv(csv, ["x", "scheme", "seed", "run_dir"])
+    frames = []
+    for row in table.itertuples(index=False):
+        ep = run_episodes(csv.parent / row.run_dir).drop(columns=["scheme", "seed"])
+        frames.append(ep.assign(x=row.x, scheme=row.scheme, seed=row.seed))
+    return _concat(frames, ["x", "scheme", "seed"])
+
+
+def default_episodes(runs_root: Path) -> pd.DataFrame:
+    """Every evaluation episode of the evaluated runs below ``runs_root`` (the default
+    scenario of ``reproduce``). Left out: runs without an evaluation yet, and folders of
+    a policy evaluated under another config (``evaluate RUN --out DIR``)."""
+    frames = []
+    if Path(runs_root).is_dir():
+        for run in find_runs(runs_root):
+            manifest = read_result_json(run.path / "manifest.json")
+            if "policy" in manifest or not (run.path / "eval" / "metrics.csv").is_file():
+                continue
+            frames.append(run_episodes(run.path))
+    return _concat(frames, [])
+
+
+def _concat(frames: list[pd.DataFrame], front: list[str]) -> pd.DataFrame:
+    if not frames:
+        return pd.DataFrame(columns=[*front, "scheme", "seed", "config_hash", "episode"])
+    df = pd.concat(frames, ignore_index=True)
+    return df[[*front, *[c for c in df.columns if c not in front]]]
+
+
+def common_episodes(df: pd.DataFrame) -> pd.DataFrame:
+    """Only the episodes that every run in ``df`` played (paired comparisons need them)."""
+    per_run = df.groupby(["scheme", "seed", "config_hash"], dropna=False)["episode"]
+    shared = set.intersection(*(set(v) for _, v in per_run)) if len(df) else set()
+    return df[df["episode"].isin(shared)]
+
+
+def cells(df: pd.DataFrame, metric: str, by: Sequence[str]) -> dict[tuple, np.ndarray]:
+    """(seeds × episodes) matrices of ``metric`` per group of ``by`` columns."""
+    return {
+        (key if isinstance(key, tuple) else (key,)): score_matrix(g, metric)
+        for key, g in df.groupby(list(by), sort=True)
+    }
+
+
+def summarize(df: pd.DataFrame, by: Sequence[str], metric: str = "mean_satisfaction"):
+    """Per group: seeds, episodes per seed, mean over seeds and its 95 % interval."""
+    rows = []
+    for key, m in cells(df, metric, by).items():
+        e = mean_interval(m)
+        rows.append([*key, e.n_seeds, e.n_episodes, e.value, e.low, e.high])
+    return pd.DataFrame(rows, columns=[*by, *SUMMARY_COLUMNS])
+
+
+def too_few_seeds(counts: Iterable[tuple[str, int]]) -> list[str]:
+    """The learned schemes among (scheme, seeds) with fewer than MIN_SEEDS seeds (an
+    unknown scheme, say of an uninstalled plugin, counts as learned)."""
+    from uavsim.schemes import get_scheme, scheme_names
+
+    known = set(scheme_names())
+    out = []
+    for scheme, n in counts:
+        learns = get_scheme(scheme).learns if scheme in known else True
+        if learns and n < MIN_SEEDS and scheme not in out:
+            out.append(scheme)
+    return out
