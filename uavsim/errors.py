@@ -1,5 +1,16 @@
 """User-facing errors: the CLI prints their message as one line and exits with code 2."""
 
+from __future__ import annotations
+
+import difflib
+from collections.abc import Iterable
+
 
 class UserError(ValueError):
     """Something the user asked for cannot be done; the message says what to do."""
+
+
+def did_you_mean(word: object, known: Iterable[str]) -> str | None:
+    """``"did you mean 'x'?"`` for the known name closest to ``word``, or None."""
+    close = difflib.get_close_matches(str(word), list(known), 1)
+    return f"did you mean {close[0]!r}?" if close else None

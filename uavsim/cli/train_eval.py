@@ -46,6 +46,7 @@ def train_command(
     Example: uavsim train --scheme proposed --preset quick --seed 1 --out runs/proposed-s1
     """
     with user_errors():
+        from uavsim.errors import UserError
         from uavsim.runner.evaluation import evaluate_controller, write_evaluation
         from uavsim.runner.training import (
             TrainingInterrupted,
@@ -55,6 +56,8 @@ def train_command(
         )
         from uavsim.schemes import get_scheme
 
+        if steps is not None and steps < 1:
+            raise UserError(f"--steps must be at least 1 (got {steps})")
         sch = get_scheme(scheme)
         extra = [*(sets or [])]
         if steps is not None:
@@ -129,7 +132,7 @@ def evaluate_command(
     uavsim evaluate runs/proposed-s0 --set channel.p_max_dbm=35 --out runs/proposed-s0-p35
     """
     with user_errors():
-        from uavsim.config.loader import config_to_dict, load_config
+        from uavsim.config.loader import config_to_dict, first_difference, load_config
         from uavsim.errors import UserError
         from uavsim.runner.evaluation import evaluate_controller, write_evaluation
         from uavsim.runner.run_folder import read_manifest, read_run_config, write_manifest
@@ -139,18 +142,22 @@ def evaluate_command(
         if episodes is not None and episodes < 1:
             raise UserError(f"--episodes must be at least 1 (got {episodes})")
         path = Path(target)
+        if not path.is_dir() and target in scheme_names() and get_scheme(target).learns:
+            path = _trained_run(target, resolve_config(config, sets, preset).seed)
+            typer.echo(f"evaluating the run folder {path}")
         if path.is_dir():
             manifest = read_manifest(path)
             sch = get_scheme(manifest["scheme"])
             cfg = read_run_config(path)
-            changed = bool(config or sets or preset)
-            if changed:
-                if out is None:
+            if config or sets or preset:
+                new = load_config(config or [], sets or [], preset=preset, base=config_to_dict(cfg))
+                if new != cfg and out is None:
                     raise UserError(
-                        "evaluating a run folder under a changed config needs --out DIR, "
+                        "evaluating a run folder under a changed config "
+                        f"({first_difference(cfg, new)}) needs --out DIR, "
                         f"so {path}/eval (its own evaluation) is kept"
                     )
-                cfg = load_config(config or [], sets or [], preset=preset, base=config_to_dict(cfg))
+                cfg = new
             controller = scheme_controller(sch, cfg, path)
             check_policy_fits(controller, cfg)
             run_dir = out or path
@@ -159,11 +166,6 @@ def evaluate_command(
                 write_manifest(run_dir, cfg, sch.name, {"algo": sch.algo, "policy": str(path)})
         elif target in scheme_names():
             sch = get_scheme(target)
-            if sch.learns:
-                raise UserError(
-                    f"{target!r} must be trained first: uavsim train --scheme {target}, "
-                    "then evaluate its run folder"
-                )
             cfg = sch.configure(resolve_config(config, sets, preset))
             run_dir = out or Path("runs") / f"{sch.name}-s{cfg.seed}"
             _refuse_other_config(run_dir, cfg)
@@ -181,14 +183,33 @@ def evaluate_command(
         typer.echo(f"wrote {out_dir}/metrics.csv and trajectory.csv")
 
 
+def _trained_run(scheme: str, seed: int) -> Path:
+    """The run folder ``uavsim train --scheme SCHEME`` writes by default, or an error
+    saying where it looked."""
+    from uavsim.errors import UserError
+
+    path = Path("runs") / f"{scheme}-s{seed}"
+    if path.is_dir():
+        return path
+    others = sorted(
+        str(p) for p in Path("runs").glob(f"{scheme}-s*") if p.name[len(scheme) + 2 :].isdigit()
+    )
+    found = f" (there is {', '.join(others)}: evaluate it by path)" if others else ""
+    raise UserError(
+        f"{scheme!r} must be trained first: no run folder {path}{found}; train it with "
+        f"`uavsim train --scheme {scheme} --seed {seed}`, or evaluate a run folder by path"
+    )
+
+
 def _refuse_other_config(run_dir: Path, cfg) -> None:
+    from uavsim.config.loader import first_difference
     from uavsim.errors import UserError
     from uavsim.runner.run_folder import read_run_config
 
-    if (run_dir / "config.yaml").is_file() and read_run_config(run_dir) != cfg:
+    if (run_dir / "config.yaml").is_file() and (old := read_run_config(run_dir)) != cfg:
         raise UserError(
-            f"{run_dir} holds an evaluation of another config; "
-            "pass another --out (the folder is left as it is)"
+            f"{run_dir} holds an evaluation of another config (differs at "
+            f"{first_difference(old, cfg)}); pass another --out (the folder is left as it is)"
         )
 
 

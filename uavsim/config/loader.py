@@ -7,7 +7,6 @@ so the CLI can print it and exit with code 2 instead of a traceback.
 from __future__ import annotations
 
 import copy
-import difflib
 import hashlib
 import json
 import re
@@ -20,6 +19,7 @@ import yaml
 from pydantic import ValidationError
 
 from uavsim.config.models import Config
+from uavsim.errors import did_you_mean
 
 EXPERIMENTS = Path(__file__).resolve().parents[2] / "experiments"
 DEFAULT_CONFIG = EXPERIMENTS / "default.yaml"
@@ -115,19 +115,34 @@ DERIVED_KEYS = {
 }
 
 
-def _known_keys(loc: tuple) -> list[str]:
-    """The keys the config model accepts at ``loc`` (list indices step into the items)."""
-    model: Any = Config
+def _inner_model(annotation: Any) -> tuple[Any, bool]:
+    """The pydantic model inside a field annotation (itself, or inside Optional, list or
+    dict values), and whether a dict key comes before it in an error location."""
+    if hasattr(annotation, "model_fields"):
+        return annotation, False
+    for arg in typing.get_args(annotation):
+        model, keyed = _inner_model(arg)
+        if model is not None:
+            return model, keyed or typing.get_origin(annotation) is dict
+    return None, False
+
+
+def known_keys(loc: tuple, root: Any = Config) -> list[str]:
+    """The keys the pydantic model ``root`` accepts at ``loc`` (list indices and the keys
+    of ``dict[str, Model]`` fields step into the items)."""
+    model: Any = root
+    keyed = False  # the next part is a dict key
     for part in loc:
-        if isinstance(part, int):
+        if isinstance(part, int) or keyed:
+            keyed = False
             continue
         field = model.model_fields.get(part) if hasattr(model, "model_fields") else None
         if field is None:
             return []
-        model = field.annotation
-        args = [a for a in typing.get_args(model) if hasattr(a, "model_fields")]
-        model = args[0] if args else model
-    return list(getattr(model, "model_fields", {}))
+        model, keyed = _inner_model(field.annotation)
+        if model is None:
+            return []
+    return list(model.model_fields)
 
 
 def _format_validation_error(exc: ValidationError) -> str:
@@ -137,8 +152,8 @@ def _format_validation_error(exc: ValidationError) -> str:
     if err["type"] == "extra_forbidden" and loc in DERIVED_KEYS:
         msg = f"derived by the code, not set; set {DERIVED_KEYS[loc]} instead"
     elif err["type"] == "extra_forbidden":
-        close = difflib.get_close_matches(str(err["loc"][-1]), _known_keys(err["loc"][:-1]), 1)
-        hint = f"did you mean {close[0]!r}?" if close else "check experiments/default.yaml"
+        hint = did_you_mean(err["loc"][-1], known_keys(err["loc"][:-1]))
+        hint = hint or "check experiments/default.yaml"
         msg = f"unknown key ({hint})"
     elif msg.startswith("Value error, "):
         msg = msg.removeprefix("Value error, ")
@@ -169,7 +184,10 @@ def preset_path(name: str) -> Path:
     path = PRESETS / f"{name}.yaml"
     if not path.is_file():
         known = ", ".join(preset_names()) or "none found"
-        raise ConfigError(f"unknown preset {name!r}; known presets: {known}")
+        hint = did_you_mean(name, preset_names())
+        raise ConfigError(
+            f"unknown preset {name!r}{f' ({hint})' if hint else ''}; known presets: {known}"
+        )
     return path
 
 

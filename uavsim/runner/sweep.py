@@ -23,10 +23,11 @@ from uavsim.config.loader import (
     ConfigError,
     config_hash,
     config_to_dict,
+    known_keys,
     load_config,
     yaml_load,
 )
-from uavsim.errors import UserError
+from uavsim.errors import UserError, did_you_mean
 from uavsim.runner.run_folder import atomic_write_csv, atomic_write_text
 from uavsim.runner.tasks import RunSpec
 from uavsim.schemes import get_scheme
@@ -121,7 +122,11 @@ def load_sweep(name_or_path: str) -> tuple[str, SweepFile]:
     if not path.suffix:
         path = SWEEPS / f"{name_or_path}.yaml"
     if not path.is_file():
-        raise UserError(f"unknown sweep {name_or_path!r}; known sweeps: {', '.join(sweep_names())}")
+        hint = did_you_mean(name_or_path, sweep_names())
+        raise UserError(
+            f"unknown sweep {name_or_path!r}{f' ({hint})' if hint else ''}; "
+            f"known sweeps: {', '.join(sweep_names())}"
+        )
     try:
         data = yaml_load(path.read_text())
     except UnicodeDecodeError:
@@ -131,10 +136,14 @@ def load_sweep(name_or_path: str) -> tuple[str, SweepFile]:
     try:
         sweep = SweepFile.model_validate(data or {})
     except ValidationError as exc:
-        err = exc.errors()[0]
+        errs = exc.errors()  # a misspelt key first: it also makes the right key "missing"
+        err = next((e for e in errs if e["type"] == "extra_forbidden"), errs[0])
         loc = ".".join(str(p) for p in err["loc"])
-        msg = "unknown key" if err["type"] == "extra_forbidden" else err["msg"]
-        msg = msg.removeprefix("Value error, ")
+        msg = err["msg"].removeprefix("Value error, ")
+        if err["type"] == "extra_forbidden":
+            known = known_keys(err["loc"][:-1], SweepFile)
+            hint = did_you_mean(err["loc"][-1], known) or f"known keys: {', '.join(known)}"
+            msg = f"unknown key ({hint})"
         raise UserError(f"{path}: {loc + ': ' if loc else ''}{msg}") from None
     for s in sweep.schemes:
         get_scheme(s)

@@ -369,8 +369,11 @@ def train(
             update={"training": old.training.model_copy(update={"total_steps": total})}
         )
         if same_budget != cfg:  # only the step budget may change on resume
+            from uavsim.config.loader import first_difference
+
             raise UserError(
-                f"{run_dir} was trained with another config; resume it with that config "
+                f"{run_dir} was trained with another config (differs at "
+                f"{first_difference(same_budget, cfg)}); resume it with that config "
                 "or train into another --out"
             )
     done_steps = trained_steps(run_dir) if resume else None

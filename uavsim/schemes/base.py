@@ -12,7 +12,7 @@ import numpy as np
 
 from uavsim.config.loader import build_config, config_to_dict, deep_merge
 from uavsim.config.models import Config
-from uavsim.errors import UserError
+from uavsim.errors import UserError, did_you_mean
 from uavsim.sim.simulator import Simulator
 
 
@@ -60,7 +60,10 @@ def get_scheme(name: str) -> Scheme:
         return _REGISTRY[name]
     except KeyError:
         known = ", ".join(sorted(_REGISTRY))
-        raise UserError(f"unknown scheme {name!r}; known schemes: {known}") from None
+        hint = did_you_mean(name, _REGISTRY)
+        raise UserError(
+            f"unknown scheme {name!r}{f' ({hint})' if hint else ''}; known schemes: {known}"
+        ) from None
 
 
 def scheme_names() -> list[str]:

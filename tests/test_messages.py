@@ -1,0 +1,80 @@
+"""Misspelt names get a suggestion, each error blames what the user typed, and a scheme
+name finds the run folder that ``train`` wrote by default."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+from _helpers import TINY_SWEEP, TINY_TRAINING, set_args
+from typer.testing import CliRunner
+
+from uavsim.cli.main import app
+
+runner = CliRunner()
+TINY = ["--preset", "smoke", *set_args(TINY_TRAINING)]
+
+
+def one_line_error(args: list[str]) -> str:
+    res = runner.invoke(app, args)
+    text = res.output.strip()
+    assert res.exit_code == 2 and len(text.splitlines()) == 1 and "Traceback" not in text, text
+    return text
+
+
+@pytest.mark.parametrize(
+    ("args", "needle"),
+    [
+        (["train", "--scheme", "propsed"], "unknown scheme 'propsed' (did you mean 'proposed'?)"),
+        (["evaluate", "heuristc"], "unknown scheme 'heuristc' (did you mean 'heuristic'?)"),
+        (["sweep", "uav-cont", "--dry-run"], "(did you mean 'uav-count'?)"),
+        (["train", "--scheme", "proposed", "--preset", "smok"], "(did you mean 'smoke'?)"),
+        (["train", "--scheme", "proposed", "--steps", "-5"], "--steps must be at least 1 (got -5)"),
+    ],
+)
+def test_names_and_options(args: list[str], needle: str) -> None:
+    assert needle in one_line_error(args)
+
+
+@pytest.mark.parametrize(
+    ("old", "new", "needle"),
+    [
+        ("label:", "lable:", "lable: unknown key (did you mean 'label'?)"),
+        ("seeds: [0]", "seeds: [0]\npresets: {smoke: {valuse: [1]}}",
+         "presets.smoke.valuse: unknown key (did you mean 'values'?)"),
+        ("key: scene.n_uavs\nvalues: [1, 2]", "points: [{x: 1, sett: {scene.n_uavs: 1}}]",
+         "points.0.sett: unknown key (did you mean 'set'?)"),
+        ("seeds: [0]", "seeds: [0]\nzzz: 1", "zzz: unknown key (known keys: figure, label"),
+    ],
+)  # fmt: skip
+def test_unknown_sweep_file_keys_get_suggestions(tmp_path: Path, old, new, needle) -> None:
+    assert old in TINY_SWEEP
+    sweep = tmp_path / "s.yaml"
+    sweep.write_text(TINY_SWEEP.replace(old, new))
+    assert needle in one_line_error(["sweep", str(sweep), "--dry-run"])
+
+
+def test_evaluate_a_scheme_name_finds_its_run_folder_and_configs_name_the_key(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    monkeypatch.chdir(tmp_path)
+    msg = one_line_error(["evaluate", "proposed"])
+    assert "no run folder runs/proposed-s0" in msg and "uavsim train --scheme proposed" in msg
+    train = ["train", "--scheme", "proposed", *TINY, "--steps", "40", "--no-evaluate"]
+    assert runner.invoke(app, train).exit_code == 0  # → runs/proposed-s0
+    res = runner.invoke(app, ["evaluate", "proposed", "--episodes", "1"])
+    assert res.exit_code == 0, res.output
+    assert "evaluating the run folder runs/proposed-s0" in res.output
+    assert (tmp_path / "runs" / "proposed-s0" / "eval" / "metrics.csv").is_file()
+    msg = one_line_error(["evaluate", "proposed", "--set", "seed=3"])
+    assert "no run folder runs/proposed-s3 (there is runs/proposed-s0" in msg
+    # another config names the first differing key
+    p35 = ["--set", "channel.p_max_dbm=35"]
+    msg = one_line_error([*train, "--resume", *p35])
+    assert "trained with another config (differs at channel.p_max_dbm (30.0 vs 35.0))" in msg
+    msg = one_line_error(["evaluate", "runs/proposed-s0", *p35])
+    assert "changed config (channel.p_max_dbm (30.0 vs 35.0)) needs --out" in msg
+    fixed = ["evaluate", "fixed", "--episodes", "1", "--set", "scene.duration=5"]
+    assert runner.invoke(app, [*fixed, "--out", "f"]).exit_code == 0
+    msg = one_line_error([*fixed, "--out", "f", *p35])
+    assert "another config (differs at channel.p_max_dbm (30.0 vs 35.0))" in msg
