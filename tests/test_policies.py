@@ -10,7 +10,7 @@ from typer.testing import CliRunner
 
 from uavsim.cli.main import app
 from uavsim.config import ConfigError, load_config
-from uavsim.runner.policies import PerUAVActor
+from uavsim.schemes.policies import PerUAVActor
 from uavsim.sim.simulator import Simulator, make_streams
 
 

@@ -27,6 +27,27 @@ def test_adding_a_scheme_snippet_works() -> None:
     env.step(env.action_space.sample())
 
 
+def test_a_scheme_with_its_own_network_snippet_works() -> None:
+    """The second snippet of 'Adding a scheme': PPO built on the scheme's network."""
+    from uavsim.envs import UAVNetworkVecEnv
+    from uavsim.runner.training import build_model, reward_normalizer
+
+    text = README.read_text()
+    start = text.index("### Adding a scheme")
+    section = text[start : text.index("\n## ", start)]
+    snippet = re.findall(r"```python\n(.*?)```", section, re.S)[1]
+    exec(compile(snippet, "README.md", "exec"), {"__name__": "readme_network"})
+    scheme = get_scheme("uav-only")
+    cfg = scheme.configure(Config(**{"users": {"n_users": 5}}))
+    venv = reward_normalizer(UAVNetworkVecEnv(cfg, n_envs=2, seed=0), cfg)
+    model = build_model(scheme.algo, cfg, venv, None, scheme.network)
+    extractor = model.policy.features_extractor
+    assert type(extractor).__name__ == "TimeAndUAVs"
+    assert extractor.n == 1 + 3 * 8 < venv.observation_space.shape[0]  # N = 3 UAVs
+    assert model.policy.mlp_extractor.policy_net[0].in_features == extractor.n
+    model.learn(2 * cfg.training.ppo.n_steps)  # it trains
+
+
 def test_schemes_from_installed_plugins_are_registered(tmp_path, monkeypatch) -> None:
     """A package of your own declares `[project.entry-points."uavsim.schemes"]
     mine = "my_pkg.schemes"`; importing uavsim.schemes loads it."""

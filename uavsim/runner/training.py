@@ -13,7 +13,8 @@ import signal
 import sys
 import threading
 import time
-from collections.abc import Iterator
+from collections.abc import Callable, Iterator
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
@@ -25,14 +26,16 @@ from stable_baselines3.common.base_class import BaseAlgorithm
 from stable_baselines3.common.callbacks import BaseCallback
 from stable_baselines3.common.noise import OrnsteinUhlenbeckActionNoise, VectorizedActionNoise
 from stable_baselines3.common.on_policy_algorithm import OnPolicyAlgorithm
-from stable_baselines3.common.vec_env import VecNormalize
+from stable_baselines3.common.vec_env import VecEnv, VecNormalize
 
 from uavsim.config.models import Config
 from uavsim.envs.vec_env import UAVNetworkVecEnv
 from uavsim.errors import UserError
 from uavsim.runner.diagnostics import TrainingDiagnostics
 from uavsim.runner.run_folder import atomic_write_csv, atomic_write_text, write_manifest
-from uavsim.schemes.base import Scheme
+from uavsim.schemes.base import NetworkFactory, PolicySpec, Scheme
+from uavsim.schemes.shared_actor import shared_actor_network
+from uavsim.sim.simulator import Simulator
 
 CURVE_COLUMNS = [
     "env_steps",
@@ -44,62 +47,64 @@ CURVE_COLUMNS = [
     "uav_failures",
     "wall_time_s",  # timing column: differs between identical runs
 ]
-ALGOS: dict[str, type[BaseAlgorithm]] = {"ppo": PPO, "ddpg": DDPG}
 
 
-def build_model(algo: str, cfg: Config, venv: UAVNetworkVecEnv, tensorboard: Path | None):
-    t = cfg.training
-    tb = str(tensorboard) if tensorboard else None
-    if algo == "ppo":
-        p = t.ppo
-        sim = venv.get_attr("sim")[0]  # the action and observation layouts
-        policy, policy_kwargs = (
-            "MlpPolicy",
-            {
-                "net_arch": {"pi": list(p.net_arch), "vf": list(p.net_arch)},
-                "log_std_init": p.log_std_init,
-            },
-        )
-        if p.policy == "per-uav":
-            from uavsim.runner.policies import PerUAVPolicy
+def mlp_network(sim: Simulator, cfg: Config) -> PolicySpec:
+    """SPEC §7's PPO policy: separate π and V MLPs (``training.ppo.net_arch``) on the flat
+    observation, a diagonal Gaussian with one log std per action dimension."""
+    p = cfg.training.ppo
+    net = {"pi": list(p.net_arch), "vf": list(p.net_arch)}
+    return "MlpPolicy", {"net_arch": net, "log_std_init": p.log_std_init}
 
-            lay = sim.action_layout
-            policy, policy_kwargs = (
-                PerUAVPolicy,
-                {
-                    "obs_layout": sim.obs_layout,
-                    "motion": lay.motion.stop > lay.motion.start,
-                    "association": lay.association.stop > lay.association.start,
-                    "vf_arch": list(p.net_arch),
-                    "uav_ids": p.per_uav_ids,
-                    "log_std_init": p.log_std_init,
-                },
+
+# ``training.ppo.policy`` names the network of a PPO scheme without one of its own
+PPO_NETWORKS: dict[str, NetworkFactory] = {"mlp": mlp_network, "per-uav": shared_actor_network}
+
+
+def ppo_network(sim: Simulator, cfg: Config) -> PolicySpec:
+    return PPO_NETWORKS[cfg.training.ppo.policy](sim, cfg)
+
+
+def ddpg_network(sim: Simulator, cfg: Config) -> PolicySpec:
+    return "MlpPolicy", {"net_arch": list(cfg.training.ddpg.net_arch)}
+
+
+def make_ppo(cfg: Config, venv, sim: Simulator, spec: PolicySpec, tb: str | None) -> PPO:
+    p = cfg.training.ppo
+    policy, policy_kwargs = spec
+    model = PPO(
+        policy,
+        venv,
+        learning_rate=p.learning_rate,
+        n_steps=p.n_steps,
+        batch_size=p.batch_size,
+        n_epochs=p.n_epochs,
+        gamma=p.gamma,
+        gae_lambda=p.gae_lambda,
+        clip_range=p.clip_range,
+        target_kl=p.target_kl,
+        ent_coef=p.ent_coef,
+        use_sde=p.use_sde,
+        policy_kwargs=policy_kwargs,
+        seed=cfg.seed,
+        device="cpu",
+        tensorboard_log=tb,
+        verbose=0,
+    )
+    if p.log_std_init_association is not None:
+        if not isinstance(getattr(model.policy, "log_std", None), torch.nn.Parameter):
+            raise UserError(
+                "training.ppo.log_std_init_association needs a policy with a log_std "
+                f"parameter; {type(model.policy).__name__} has none (leave the key unset)"
             )
-        model = PPO(
-            policy,
-            venv,
-            learning_rate=p.learning_rate,
-            n_steps=p.n_steps,
-            batch_size=p.batch_size,
-            n_epochs=p.n_epochs,
-            gamma=p.gamma,
-            gae_lambda=p.gae_lambda,
-            clip_range=p.clip_range,
-            target_kl=p.target_kl,
-            ent_coef=p.ent_coef,
-            use_sde=p.use_sde,
-            policy_kwargs=policy_kwargs,
-            seed=cfg.seed,
-            device="cpu",
-            tensorboard_log=tb,
-            verbose=0,
-        )
-        if p.log_std_init_association is not None:
-            part = sim.action_layout.association
-            with torch.no_grad():
-                model.policy.log_std[part] = p.log_std_init_association
-        return model
-    d = t.ddpg
+        with torch.no_grad():
+            model.policy.log_std[sim.action_layout.association] = p.log_std_init_association
+    return model
+
+
+def make_ddpg(cfg: Config, venv, sim: Simulator, spec: PolicySpec, tb: str | None) -> DDPG:
+    d = cfg.training.ddpg
+    policy, policy_kwargs = spec
     n_act = venv.action_space.shape[0]
     noise = VectorizedActionNoise(
         OrnsteinUhlenbeckActionNoise(
@@ -109,7 +114,7 @@ def build_model(algo: str, cfg: Config, venv: UAVNetworkVecEnv, tensorboard: Pat
     )
     grad_steps = max(1, round(d.utd_ratio * d.train_freq * venv.num_envs))
     return DDPG(
-        "MlpPolicy",
+        policy,
         venv,
         learning_rate=d.learning_rate,
         buffer_size=d.buffer_size,
@@ -120,12 +125,52 @@ def build_model(algo: str, cfg: Config, venv: UAVNetworkVecEnv, tensorboard: Pat
         train_freq=(d.train_freq, "step"),
         gradient_steps=grad_steps,
         action_noise=noise,
-        policy_kwargs={"net_arch": list(d.net_arch)},
+        policy_kwargs=policy_kwargs,
         seed=cfg.seed,
         device="cpu",
         tensorboard_log=tb,
         verbose=0,
     )
+
+
+@dataclass(frozen=True)
+class Learner:
+    """A scheme's ``algo``: the SB3 class, its network when the scheme brings none, and
+    how the config sets it up: ``make(cfg, venv, sim, (policy, policy_kwargs), tb_dir)``."""
+
+    cls: type[BaseAlgorithm]
+    network: NetworkFactory
+    make: Callable[[Config, Any, Simulator, PolicySpec, str | None], BaseAlgorithm]
+
+
+LEARNERS: dict[str, Learner] = {
+    "ppo": Learner(PPO, ppo_network, make_ppo),
+    "ddpg": Learner(DDPG, ddpg_network, make_ddpg),
+}
+
+
+def learner(algo: str) -> Learner:
+    try:
+        return LEARNERS[algo]
+    except KeyError:
+        raise UserError(
+            f"unknown learning algorithm {algo!r} (a scheme's algo); known: {', '.join(LEARNERS)}"
+        ) from None
+
+
+def build_model(
+    algo: str,
+    cfg: Config,
+    venv: VecEnv,
+    tensorboard: Path | None = None,
+    network: NetworkFactory | None = None,
+) -> BaseAlgorithm:
+    """An untrained SB3 ``algo`` model on ``venv`` (whose ``sim`` attribute gives the
+    layouts) with the scheme's ``network``, or the algorithm's own if None."""
+    spec = learner(algo)
+    sim = venv.get_attr("sim")[0]
+    policy = (network or spec.network)(sim, cfg)
+    return spec.make(cfg, venv, sim, policy, str(tensorboard) if tensorboard else None)
 
 
 class RunLogger(BaseCallback):
@@ -298,8 +343,9 @@ def load_checkpoint(algo: str, run_dir: Path, base: UAVNetworkVecEnv):
 
 
 def load_model(algo: str, path: Path, venv: UAVNetworkVecEnv | None = None) -> BaseAlgorithm:
+    cls = learner(algo).cls
     try:
-        return ALGOS[algo].load(path, env=venv, device="cpu")
+        return cls.load(path, env=venv, device="cpu")
     except Exception as exc:  # corrupt zips raise many different errors inside SB3/torch
         raise UserError(f"cannot load model {path} ({type(exc).__name__}); retrain it") from None
 
@@ -390,8 +436,7 @@ def train(
     else:
         if resume and run_dir.is_dir() and any(run_dir.iterdir()):
             print(
-                f"no checkpoint in {run_dir / 'checkpoints'} to resume from; "
-                "training from step 0",
+                f"no checkpoint in {run_dir / 'checkpoints'} to resume from; training from step 0",
                 file=sys.stderr,
                 flush=True,
             )
@@ -399,7 +444,7 @@ def train(
         write_manifest(run_dir, cfg, scheme.name, {"algo": scheme.algo, **(extra_manifest or {})})
         tb = run_dir / "tb" if tensorboard else None
         venv = reward_normalizer(base, cfg, scheme.algo)
-        model = build_model(scheme.algo, cfg, venv, tb)
+        model = build_model(scheme.algo, cfg, venv, tb, scheme.network)
     logger = RunLogger(run_dir, cfg, rows, progress or (lambda steps, sat: None))
     remaining = max(0, total - model.num_timesteps)
     if remaining:

@@ -1,6 +1,7 @@
 """Schemes: how actions are chosen. A scheme is a config patch (what the env simulates,
-e.g. the beamformer) plus either a learner (PPO/DDPG, trained by ``uavsim train``) or a
-controller that needs no training. Register new schemes with :func:`register`."""
+e.g. the beamformer) plus either a learner (PPO/DDPG, trained by ``uavsim train``, with
+the algorithm's default network or the scheme's own) or a controller that needs no
+training. Register new schemes with :func:`register`."""
 
 from __future__ import annotations
 
@@ -14,6 +15,13 @@ from uavsim.config.loader import build_config, config_to_dict, deep_merge
 from uavsim.config.models import Config
 from uavsim.errors import UserError, did_you_mean
 from uavsim.sim.simulator import Simulator
+
+# (SB3 policy class or its registered name such as "MlpPolicy", policy_kwargs), exactly
+# what SB3's PPO(policy, env, policy_kwargs=...) / DDPG(...) take
+PolicySpec = tuple[Any, dict[str, Any]]
+# A scheme's network: (simulator, the scheme's config) → PolicySpec. The simulator gives
+# the observation and action layouts (``sim.obs_layout``, ``sim.action_layout``).
+NetworkFactory = Callable[[Simulator, Config], PolicySpec]
 
 
 class Controller(Protocol):
@@ -33,6 +41,7 @@ class Scheme:
     patch: Mapping[str, Any] = field(default_factory=dict)  # merged over the user's config
     algo: Literal["ppo", "ddpg"] | None = None  # learner; None = no training
     controller: Callable[[Config], Controller] | None = None  # for schemes without a learner
+    network: NetworkFactory | None = None  # the learner's policy; None: the algorithm's default
 
     @property
     def learns(self) -> bool:
@@ -51,6 +60,8 @@ def register(scheme: Scheme) -> Scheme:
         raise ValueError(f"scheme {scheme.name!r} is registered twice")
     if (scheme.algo is None) == (scheme.controller is None):
         raise ValueError(f"scheme {scheme.name!r} needs exactly one of algo and controller")
+    if scheme.network is not None and scheme.algo is None:
+        raise ValueError(f"scheme {scheme.name!r} has a network but no algo to train it")
     _REGISTRY[scheme.name] = scheme
     return scheme
 
