@@ -78,3 +78,31 @@ def test_evaluate_a_scheme_name_finds_its_run_folder_and_configs_name_the_key(
     assert runner.invoke(app, [*fixed, "--out", "f"]).exit_code == 0
     msg = one_line_error([*fixed, "--out", "f", *p35])
     assert "another config (differs at channel.p_max_dbm (30.0 vs 35.0))" in msg
+
+
+def _help(*cmd: str) -> str:
+    res = runner.invoke(app, [*cmd, "--help"], env={"COLUMNS": "300"}, terminal_width=300)
+    assert res.exit_code == 0, res.output
+    return " ".join(res.output.split())  # rich's wrapping and box padding removed
+
+
+def test_help_lists_schemes_from_the_registry_and_shows_defaults() -> None:
+    from uavsim.config import load_config
+    from uavsim.schemes import get_scheme, scheme_names
+
+    train, evaluate = _help("train"), _help("evaluate")
+    learning = [n for n in scheme_names() if get_scheme(n).learns]
+    assert "proposed-shared" in learning
+    assert f"A learning scheme: {', '.join(learning)}." in train
+    untrained = ", ".join(n for n in scheme_names() if not get_scheme(n).learns)
+    assert f"needs no training ({untrained})" in evaluate
+    for text in (train, evaluate):
+        assert "<bool>" not in text and "<list" not in text
+    cfg, smoke = load_config(), load_config(preset="smoke")
+    assert f"(sets the config's seed). [default: ({cfg.seed})]" in train
+    assert f"{cfg.training.total_steps} without a preset" in train
+    want = (
+        f"[default: (the config's training.eval_episodes: {cfg.training.eval_episodes}; "
+        f"{smoke.training.eval_episodes} with --preset smoke)]"
+    )
+    assert want in evaluate

@@ -9,6 +9,7 @@ from pathlib import Path
 from typing import Annotated
 
 import typer
+from typer.core import TyperCommand
 
 from uavsim.config import Config, ConfigError, load_config
 from uavsim.errors import UserError
@@ -49,13 +50,50 @@ def complete_sweep(incomplete: str) -> list[str]:
     return _starting(sweep_names(), incomplete)
 
 
+def _registry_names() -> dict[str, str]:
+    from uavsim.schemes import get_scheme, scheme_names
+
+    names = scheme_names()
+    return {
+        "learning_schemes": ", ".join(n for n in names if get_scheme(n).learns),
+        "untrained_schemes": ", ".join(n for n in names if not get_scheme(n).learns),
+    }
+
+
+class Command(TyperCommand):
+    """A subcommand whose help shows no type label on flags (a flag takes no value, so
+    ``<bool>`` only confuses) and may name the registered schemes: ``{learning_schemes}``
+    and ``{untrained_schemes}`` in a help text are filled in from the registry when the
+    command is used, so ``uavsim --help`` and other commands never import the schemes."""
+
+    def get_params(self, ctx):  # typer's own (vendored) click types
+        params = super().get_params(ctx)
+        for p in params:
+            if getattr(p, "is_flag", False) and p.metavar is None:
+                p.metavar = ""
+            text = getattr(p, "help", None)
+            if text and "_schemes}" in text:
+                p.help = text.format_map(_registry_names())
+        return params
+
+
 ConfigOpt = Annotated[
     list[Path] | None,
-    typer.Option("--config", "-c", help="YAML file(s) merged over experiments/default.yaml."),
+    typer.Option(
+        "--config",
+        "-c",
+        metavar="FILE",
+        help="YAML file merged over experiments/default.yaml (repeatable).",
+    ),
 ]
 SetOpt = Annotated[
     list[str] | None,
-    typer.Option("--set", "-s", help="Override one key, e.g. --set channel.p_max_dbm=35."),
+    typer.Option(
+        "--set",
+        "-s",
+        metavar="KEY=VALUE",
+        help="Override one key, e.g. --set channel.p_max_dbm=35 (repeatable).",
+    ),
 ]
 
 EXIT_USAGE = 2
@@ -84,6 +122,7 @@ PresetOpt = Annotated[
     typer.Option(
         "--preset",
         "-p",
+        metavar="NAME",
         help="Budget preset (experiments/presets): smoke, quick, paper.",
         autocompletion=complete_preset,
     ),

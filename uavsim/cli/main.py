@@ -5,6 +5,7 @@ from __future__ import annotations
 import typer
 
 from uavsim.cli import plot, reproduce, scenario, sweep, train_eval
+from uavsim.cli.common import Command
 
 app = typer.Typer(
     name="uavsim",
@@ -18,12 +19,12 @@ app = typer.Typer(
     pretty_exceptions_enable=False,
 )
 app.add_typer(scenario.app, name="scenario")
-app.command("train")(train_eval.train_command)
-app.command("evaluate")(train_eval.evaluate_command)
-app.command("plot")(plot.plot_command)
-app.command("reproduce")(reproduce.reproduce_command)
-app.command("claims")(reproduce.claims_command)
-app.command("sweep")(sweep.sweep_command)
+app.command("train", cls=Command)(train_eval.train_command)
+app.command("evaluate", cls=Command)(train_eval.evaluate_command)
+app.command("plot", cls=Command)(plot.plot_command)
+app.command("reproduce", cls=Command)(reproduce.reproduce_command)
+app.command("claims", cls=Command)(reproduce.claims_command)
+app.command("sweep", cls=Command)(sweep.sweep_command)
 
 
 def main() -> None:

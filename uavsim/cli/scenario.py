@@ -7,7 +7,7 @@ from typing import Annotated
 
 import typer
 
-from uavsim.cli.common import ConfigOpt, SetOpt, resolve_config, user_errors
+from uavsim.cli.common import Command, ConfigOpt, SetOpt, resolve_config, user_errors
 
 app = typer.Typer(
     help="Inspect scenarios.\n\nExample: uavsim scenario show --out map.png",
@@ -15,7 +15,7 @@ app = typer.Typer(
 )
 
 
-@app.command("show")
+@app.command("show", cls=Command)
 def show(
     config: ConfigOpt = None,
     sets: SetOpt = None,

@@ -25,7 +25,8 @@ def train_command(
         str,
         typer.Option(
             "--scheme",
-            help="A learning scheme: proposed, pure-ppo, ddpg, equal-bf, proposed-sat.",
+            metavar="NAME",
+            help="A learning scheme: {learning_schemes}.",
             autocompletion=complete_learning_scheme,
         ),
     ],
@@ -33,10 +34,23 @@ def train_command(
     sets: SetOpt = None,
     preset: PresetOpt = None,
     steps: Annotated[
-        int | None, typer.Option(help="Total env steps (overrides the preset).")
+        int | None,
+        typer.Option(
+            metavar="N",
+            help="Total env steps, all envs together (overrides the preset).",
+            show_default="the preset's training.total_steps; 200000 without a preset",
+        ),
     ] = None,
-    seed: Annotated[int | None, typer.Option(help="Training seed.")] = None,
-    out: Annotated[Path | None, typer.Option(help="Run folder; default runs/SCHEME-sSEED.")] = None,
+    seed: Annotated[
+        int | None,
+        typer.Option(
+            metavar="N", help="Training seed (sets the config's seed).", show_default="0"
+        ),
+    ] = None,
+    out: Annotated[
+        Path | None,
+        typer.Option(metavar="DIR", help="Run folder.", show_default="runs/SCHEME-sSEED"),
+    ] = None,
     resume: Annotated[bool, typer.Option(help="Continue from the last checkpoint.")] = False,
     tensorboard: Annotated[bool, typer.Option(help="Also log to OUT/tb.")] = False,
     evaluate: Annotated[bool, typer.Option(help="Evaluate the final policy.")] = True,
@@ -108,17 +122,30 @@ def evaluate_command(
     target: Annotated[
         str,
         typer.Argument(
-            help="A run folder, or a scheme that needs no training (fixed, heuristic, random).",
+            metavar="RUN_OR_SCHEME",
+            help="A run folder; a scheme that needs no training ({untrained_schemes}); or a "
+            "learning scheme, whose run folder runs/SCHEME-sSEED is evaluated.",
             autocompletion=complete_eval_target,
         ),
     ],
-    episodes: Annotated[int | None, typer.Option(help="Evaluation episodes.")] = None,
+    episodes: Annotated[
+        int | None,
+        typer.Option(
+            metavar="M",
+            help="Evaluation episodes.",
+            show_default="the config's training.eval_episodes: 20; 2 with --preset smoke",
+        ),
+    ] = None,
     config: ConfigOpt = None,
     sets: SetOpt = None,
     preset: PresetOpt = None,
     out: Annotated[
         Path | None,
-        typer.Option(help="Output folder; default runs/SCHEME-sSEED, or the run folder itself."),
+        typer.Option(
+            metavar="DIR",
+            help="Output folder.",
+            show_default="the run folder itself, or runs/SCHEME-sSEED for a scheme",
+        ),
     ] = None,
 ) -> None:
     """Evaluate the deterministic policy over seeds disjoint from training.
