@@ -119,3 +119,12 @@ def test_an_entry_point_plugin_ships_a_network(tmp_path, monkeypatch) -> None:
     assert policy.mlp_extractor.policy_net[0].out_features == 12
     res = CliRunner().invoke(app, ["evaluate", str(run), "--episodes", "1"])
     assert res.exit_code == 0, res.output
+
+
+def test_the_shared_actor_network_refuses_free_beams() -> None:
+    from uavsim.schemes.shared_actor import shared_actor_network
+
+    cfg = load_config(overrides=["users.n_users=4", "beamforming.method=free"])
+    env = reward_normalizer(UAVNetworkVecEnv(cfg, n_envs=1, seed=0), cfg)
+    with pytest.raises(UserError, match=r"no head for free beams"):
+        build_model("ppo", cfg, env, None, shared_actor_network)
