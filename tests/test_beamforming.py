@@ -166,13 +166,13 @@ def test_zf_hand_case_2x2():
     gains are 1/1 = 1 and 1/2 = 0.5; W̃ = Hᴴ G⁻¹ = [[1, −1], [0, 1]] → unit columns
     (1, 0) and (−1, 1)/√2."""
     H = np.array([[1.0, 1.0], [0.0, 1.0]], dtype=complex)
-    W_dir, gain = zf_precoder(H)
+    W_dir, gain = zf_precoder(H, regularization=0.0)
     np.testing.assert_allclose(gain, [1.0, 0.5], rtol=1e-12)
     np.testing.assert_allclose(
         W_dir, np.array([[1, -1], [0, 1]]) / np.array([1, np.sqrt(2)]), atol=1e-12
     )
     # With σ² = 1 and P = 3: n/g = [1, 2] → p = [2, 1]; received |H W|² diag = g·p.
-    W = zf_water_filling(H, 3.0, 1.0)
+    W = zf_water_filling(H, 3.0, 1.0, regularization=0.0)
     np.testing.assert_allclose(np.sum(np.abs(W) ** 2, axis=0), [2.0, 1.0], rtol=1e-12)
     rx = np.abs(H @ W) ** 2
     np.testing.assert_allclose(np.diag(rx), [2.0, 0.5], rtol=1e-12)
@@ -182,7 +182,7 @@ def test_zf_hand_case_2x2():
 def test_zf_orthogonal_rows():
     # Orthogonal rows: ZF is matched filtering, gains are the row powers 1 and 4.
     H = np.array([[1.0, 0.0, 0.0], [0.0, 2.0j, 0.0]])
-    W_dir, gain = zf_precoder(H)
+    W_dir, gain = zf_precoder(H, regularization=0.0)
     np.testing.assert_allclose(gain, [1.0, 4.0], rtol=1e-12)
     np.testing.assert_allclose(np.abs(W_dir), [[1, 0], [0, 1], [0, 0]], atol=1e-12)
 

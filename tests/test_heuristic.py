@@ -41,10 +41,10 @@ def _rollout(
     sat = np.zeros(sim.B)
     untouched = True
     for _ in range(sim.n_slots):
-        before = [r.bit_generator.state for r in sim.rngs]
+        before = [repr(r.bit_generator.state) for r in sim.rngs]
         action = ctrl.act(obs, sim)
         # honest: the controller never draws from the simulator's streams (the fading)
-        untouched &= before == [r.bit_generator.state for r in sim.rngs]
+        untouched &= before == [repr(r.bit_generator.state) for r in sim.rngs]
         finite &= bool(np.all(np.isfinite(action)) and np.all(np.abs(action) <= 1.0))
         orbiting = ctrl.orbiting.copy() & ~sim.state.failed
         obs, reward, _, info = sim.step(action)

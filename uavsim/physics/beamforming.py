@@ -90,30 +90,69 @@ def water_filling(
     return water_filling_exact(noise_over_gain, p_max)
 
 
+# δ relative to the mean Gram diagonal: the simulator's default (beamforming.regularization),
+# so the public functions never raise or return NaN on co-located UDs (identical rows).
+DEFAULT_REGULARIZATION = 1e-10
+
+
 def zf_precoder(
-    H: np.ndarray, mask: np.ndarray | None = None, regularization: float = 0.0
+    H: np.ndarray, mask: np.ndarray | None = None, regularization: float = DEFAULT_REGULARIZATION
 ) -> tuple[np.ndarray, np.ndarray]:
     """Column-normalised zero-forcing directions and their effective gains.
 
-    W̃ = Hᴴ(H Hᴴ + δI)^−1 with δ = ``regularization``·mean(diag H Hᴴ) (δ = 0 is pure ZF;
-    a small δ keeps co-located UDs from producing NaN). Returns ``(W_dir, gain)``: W_dir
-    (..., N_r, K) with unit-norm active columns and gain (..., K) = |H_k w_k|², which is
-    1/[(H Hᴴ)^−1]_kk for pure ZF (SPEC §5 erratum: the water level uses σ²/g_k).
+    W̃ = Hᴴ(H Hᴴ + δI)^−1 over the active rows only, with δ = ``regularization``·mean(diag
+    H Hᴴ) (δ = 0 is pure ZF and raises ``LinAlgError`` on linearly dependent rows; the
+    default keeps co-located UDs finite). Returns ``(W_dir, gain)``: W_dir (..., N_r, K)
+    with unit-norm active columns (inactive columns 0) and gain (..., K) = |H_k w_k|²,
+    which is 1/[(H Hᴴ)^−1]_kk for pure ZF (SPEC §5 erratum: the water level uses σ²/g_k).
+
+    Each matrix is inverted at its own size (its number of active rows), so the result
+    for one matrix never depends on the others of the batch, and padding costs nothing.
     """
-    if mask is None:
-        mask = np.ones(H.shape[:-1], dtype=bool)
-    Hm = np.where(mask[..., None], H, 0.0)  # inactive rows are exactly 0 ...
-    Hm_h = np.conj(np.swapaxes(Hm, -1, -2))  # Hmᴴ (..., N_r, K)
-    G = Hm @ Hm_h  # ... so are the inactive rows and columns of the Gram matrix
-    n_act = np.maximum(np.sum(mask, axis=-1), 1)
+    K, Nr = H.shape[-2:]
+    lead = H.shape[:-2]
+    mask = np.ones((*lead, K), dtype=bool) if mask is None else np.broadcast_to(mask, (*lead, K))
+    counts = np.sum(mask, axis=-1)
+    prefix = np.arange(K) < counts[..., None]
+    order = None
+    if not np.array_equal(mask, prefix):  # move the active rows first (stable)
+        order = np.argsort(~mask, axis=-1, kind="stable")
+        H = np.take_along_axis(H, order[..., None], axis=-2)
+    Hm = np.where(prefix[..., None], H, 0.0).reshape(-1, K, Nr)
+    Hm_h = np.ascontiguousarray(np.conj(np.swapaxes(Hm, -1, -2)))  # (M, N_r, K)
+    G = Hm @ Hm_h  # zero outside each matrix's leading active block
+    n_act = np.maximum(counts.reshape(-1), 1)
     delta = regularization * np.sum(np.real(np.diagonal(G, axis1=-2, axis2=-1)), -1) / n_act
-    _add_to_diagonal(G, np.where(mask, delta[..., None], 1.0))  # δ if active, 1 if inactive
-    W = Hm_h @ np.linalg.inv(G)
-    norms = _column_norms(W)
-    keep = mask & (norms > _TINY)
-    W_dir = W / np.where(keep, norms, np.inf)[..., None, :]  # unit columns; x / inf zeroes
-    gain = np.abs(np.einsum("...kr,...rk->...k", Hm, W_dir)) ** 2  # |h_k w_k|²
-    return W_dir, np.where(mask, gain, 0.0)
+    _add_to_diagonal(G, np.where(prefix.reshape(-1, K), delta[:, None], 0.0))
+    # the columns of W = Hᴴ G⁻¹ as rows: Wᵀ = conj(G⁻¹ H), since G⁻¹ is Hermitian
+    Wt = np.conj(_inverse_of_leading_blocks(G, counts.reshape(-1)) @ Hm)  # (M, K, N_r)
+    norms = np.sqrt(np.sum(Wt.real**2 + Wt.imag**2, axis=-1))
+    keep = prefix.reshape(-1, K) & (norms > _TINY)
+    Wt /= np.where(keep, norms, np.inf)[..., None]  # unit rows; x / inf zeroes
+    proj = np.sum(Hm * Wt, axis=-1)  # h_k w_k
+    gain = np.where(keep, proj.real**2 + proj.imag**2, 0.0)
+    W_dir = np.ascontiguousarray(np.swapaxes(Wt, -1, -2))
+    W_dir, gain = W_dir.reshape(*lead, Nr, K), gain.reshape(*lead, K)
+    if order is not None:  # back to the caller's row order
+        back = np.argsort(order, axis=-1)
+        W_dir = np.take_along_axis(W_dir, back[..., None, :], axis=-1)
+        gain = np.take_along_axis(gain, back, axis=-1)
+    return W_dir, gain
+
+
+def _inverse_of_leading_blocks(G: np.ndarray, counts: np.ndarray) -> np.ndarray:
+    """Inverse of each G[m, :c, :c] (c = counts[m]) in the same place, identity elsewhere.
+
+    G: (M, K, K); counts: (M,) int. Matrices are inverted in groups of equal size, one
+    ``np.linalg.inv`` per size: the cost follows Σ c³ instead of M·K³.
+    """
+    K = G.shape[-1]
+    out = np.zeros_like(G)
+    out[:, np.arange(K), np.arange(K)] = 1.0
+    for c in np.unique(counts[counts > 0]):
+        sel = np.flatnonzero(counts == c)
+        out[sel, :c, :c] = np.linalg.inv(G[sel, :c, :c])
+    return out
 
 
 def _column_norms(W: np.ndarray) -> np.ndarray:
@@ -136,7 +175,7 @@ def zf_water_filling(
     mask: np.ndarray | None = None,
     solver: Literal["exact", "bisection"] = "exact",
     tol: float = 1e-9,
-    regularization: float = 0.0,
+    regularization: float = DEFAULT_REGULARIZATION,
 ) -> np.ndarray:
     """The proposed beamformer: ZF directions with water-filled powers (eq. zf_beamforming).
 
@@ -216,7 +255,7 @@ def zf_satisfaction(
     noise_power: float,
     mask: np.ndarray,
     snr_needed: np.ndarray,
-    regularization: float = 0.0,
+    regularization: float = DEFAULT_REGULARIZATION,
 ) -> np.ndarray:
     """ZF with satisfaction-aware power, in two passes: choose the UDs that can reach
     their target (:func:`satisfaction_power`), then zero-force only among those that get

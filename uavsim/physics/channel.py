@@ -32,12 +32,20 @@ def upa_steering(direction: np.ndarray, antennas_x: int, antennas_y: int) -> np.
     Element (a_x, a_y) has phase −π(u_x a_x + u_y a_y), u the unit vector from the UAV to
     the UD (its direction cosines; SPEC §4 erratum: b f_c / c = ½ with c the speed of
     light). Element index = a_x·A_y + a_y (x ⊗ y). direction: (..., 3) → (..., A_x·A_y).
+    The per-axis factors e^(−iπ u a) are powers of one complex exponential per axis.
     """
-    ax = np.arange(antennas_x)
-    ay = np.arange(antennas_y)
-    ex = np.exp(-1j * np.pi * direction[..., 0:1] * ax)  # (..., A_x)
-    ey = np.exp(-1j * np.pi * direction[..., 1:2] * ay)  # (..., A_y)
+    ex = _powers(np.exp(-1j * np.pi * direction[..., 0]), antennas_x)  # (..., A_x)
+    ey = _powers(np.exp(-1j * np.pi * direction[..., 1]), antennas_y)  # (..., A_y)
     return (ex[..., :, None] * ey[..., None, :]).reshape(*direction.shape[:-1], -1)
+
+
+def _powers(z: np.ndarray, n: int) -> np.ndarray:
+    """z⁰ … z^(n−1) on a new last axis, by repeated multiplication. z: (...) complex."""
+    out = np.empty((*z.shape, n), dtype=complex)
+    out[..., 0] = 1.0
+    for i in range(1, n):
+        np.multiply(out[..., i - 1], z, out=out[..., i])
+    return out
 
 
 def link_geometry(uav: np.ndarray, ud: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -57,25 +65,30 @@ def large_scale_gain_db(dist: np.ndarray, blocked: np.ndarray, p: ChannelParams)
     return 10 * np.log10(p.rho) - 10 * p.path_loss_exp * np.log10(dist) - p.block_loss_db * blocked
 
 
-def _complex_normal(g: np.ndarray) -> np.ndarray:
-    """CN(0, 1) from standard normals g (..., 2) holding (real, imaginary) pairs: the
-    pairs are reinterpreted as complex128 (the same numbers as g[..., 0] + 1j·g[..., 1])
-    and scaled by √½. Returns (...)."""
-    return np.sqrt(0.5) * np.ascontiguousarray(g).view(np.complex128)[..., 0]
-
-
 def draw_fading(rng: np.random.Generator, shape: tuple[int, ...]) -> np.ndarray:
-    """i.i.d. CN(0, 1) samples of ``shape`` (complex128)."""
-    return _complex_normal(rng.standard_normal((*shape, 2)))
+    """i.i.d. CN(0, 1) samples of ``shape`` (complex128) from float32 standard normals
+    (real, imaginary) — the same numbers as one row of :func:`draw_fading_streams`."""
+    g = rng.standard_normal((*shape, 2), dtype=np.float32)
+    return _complex_normal(g)
 
 
 def draw_fading_streams(rngs: Sequence[np.random.Generator], shape: tuple[int, ...]) -> np.ndarray:
     """CN(0, 1) samples (len(rngs), *shape): row b is ``draw_fading(rngs[b], shape)``
-    (the same draws from the same stream), filled in place without per-row temporaries."""
-    g = np.empty((len(rngs), *shape, 2))
+    (the same draws from the same stream), filled in place without per-row temporaries.
+    float32 normals halve the drawing cost; the channel is built in float64."""
+    g = np.empty((len(rngs), *shape, 2), dtype=np.float32)
     for row, rng in zip(g, rngs, strict=True):
-        rng.standard_normal(out=row)
+        rng.standard_normal(out=row, dtype=np.float32)
     return _complex_normal(g)
+
+
+def _complex_normal(g: np.ndarray) -> np.ndarray:
+    """CN(0, 1) from float32 standard normals g (..., 2) holding (real, imaginary) pairs:
+    reinterpreted as complex64, scaled by √½ into complex128. Returns (...)."""
+    z = np.ascontiguousarray(g).view(np.complex64)[..., 0]
+    out = np.empty(z.shape, dtype=np.complex128)
+    np.multiply(z, np.sqrt(0.5), out=out)
+    return out
 
 
 def channel_rows(
@@ -91,10 +104,11 @@ def channel_rows(
     blocked links. dist: (..., N, K) m; direction: (..., N, K, 3); blocked: (..., N, K)
     bool; fading: (..., N, K, N_r) CN(0, 1). Returns complex (..., N, K, N_r).
     """
-    amp = np.sqrt(10 ** (large_scale_gain_db(dist, blocked, p) / 10))
-    k = np.where(blocked, 0.0, p.rician_k)
-    los_w = amp * np.sqrt(k / (1.0 + k))  # real per-link weights, (..., N, K)
-    nlos_w = amp * np.sqrt(1.0 / (1.0 + k))
-    a = upa_steering(direction, p.antennas_x, p.antennas_y)
-    h = los_w[..., None] * a + nlos_w[..., None] * fading
+    amp = np.sqrt(p.rho) * dist ** (-0.5 * p.path_loss_exp)  # √(ρ d^−β)
+    k = p.rician_k
+    block_amp = 10 ** (-p.block_loss_db / 20)
+    los_w = np.where(blocked, 0.0, amp * np.sqrt(k / (1.0 + k)))  # (..., N, K)
+    nlos_w = amp * np.where(blocked, block_amp, np.sqrt(1.0 / (1.0 + k)))
+    h = los_w[..., None] * upa_steering(direction, p.antennas_x, p.antennas_y)
+    h = h + nlos_w[..., None] * fading  # fading may broadcast over more leading axes
     return np.conj(h, out=h)

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import json
 import warnings
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
@@ -19,22 +19,22 @@ from uavsim.config.models import Config
 from uavsim.physics.geometry import cylinder_signed_distance, rect_signed_distance
 from uavsim.schemes.base import Controller
 from uavsim.sim.layout import seeded_layout
-from uavsim.sim.simulator import Simulator
+from uavsim.sim.simulator import Simulator, new_stream
 
 EVAL_ENTROPY = 2**40
+# uds.csv, one row per (recorded episode, slot, UD): what `uavsim animate` draws
+UD_COLUMNS = ["episode", "slot", "ud", "x", "y", "indoor", "urgency", "serving", "satisfaction"]
 
 
 def eval_streams(n: int, first: int = 0) -> list[np.random.Generator]:
-    return [
-        np.random.Generator(np.random.PCG64(np.random.SeedSequence(EVAL_ENTROPY + first + j)))
-        for j in range(n)
-    ]
+    return [new_stream(np.random.SeedSequence(EVAL_ENTROPY + first + j)) for j in range(n)]
 
 
 @dataclass
 class EvalResult:
     metrics: pd.DataFrame  # one row per episode
     trajectory: pd.DataFrame  # one row per (episode, slot, UAV) for the recorded episodes
+    uds: pd.DataFrame = field(default_factory=lambda: pd.DataFrame(columns=UD_COLUMNS))
 
     def summary(self) -> dict[str, float]:
         num = self.metrics.select_dtypes("number").drop(columns=["episode"], errors="ignore")
@@ -67,6 +67,7 @@ def evaluate_controller(
     first_fail = np.full(B, np.nan)
     gap_start, gap_late = np.full(B, np.nan), []
     traj: list[dict] = []
+    ud_rows: list[dict[str, np.ndarray]] = []
     n_traj = min(trajectory_episodes, B)
     for t in range(T):
         obs, reward, _, info = sim.step(controller.act(obs, sim))
@@ -105,6 +106,19 @@ def evaluate_controller(
                         "served_uds": int((info["serving"][b] == n).sum()),
                     }
                 )
+            ud_rows.append(
+                {
+                    "episode": np.full(K, first_episode + b),
+                    "slot": np.full(K, t + 1),
+                    "ud": np.arange(K),
+                    "x": st.ud[b, :, 0].round(2),
+                    "y": st.ud[b, :, 1].round(2),
+                    "indoor": st.ud_obstacle[b] >= 0,
+                    "urgency": info["urgency"][b],
+                    "serving": info["serving"][b],  # −1: not served
+                    "satisfaction": sat[b].round(4),
+                }
+            )
     st = sim.state
     with np.errstate(invalid="ignore", divide="ignore"):
         per_class = np.where(cls_cnt > 0, cls_sum / np.maximum(cls_cnt, 1), np.nan)
@@ -125,7 +139,10 @@ def evaluate_controller(
         "reassociations": reassoc,
         **approach_columns(gap_start, np.array(gap_late).reshape(-1, B).T),
     }
-    return EvalResult(pd.DataFrame(rows), pd.DataFrame(traj))
+    uds = pd.DataFrame(
+        {c: np.concatenate([r[c] for r in ud_rows]) if ud_rows else [] for c in UD_COLUMNS}
+    )
+    return EvalResult(pd.DataFrame(rows), pd.DataFrame(traj), uds)
 
 
 def holder_gap(st) -> np.ndarray:
@@ -179,7 +196,8 @@ def layout_record(cfg: Config) -> dict:
 
 
 def write_evaluation(result: EvalResult, cfg: Config, out_dir: Path, scheme: str) -> Path:
-    """``out_dir``/metrics.csv, trajectory.csv, layout.json and summary.json (atomic)."""
+    """``out_dir``/metrics.csv, trajectory.csv, uds.csv, layout.json and summary.json
+    (atomic)."""
     from uavsim.runner.run_folder import atomic_write_csv, atomic_write_text
 
     out_dir.mkdir(parents=True, exist_ok=True)
@@ -187,6 +205,7 @@ def write_evaluation(result: EvalResult, cfg: Config, out_dir: Path, scheme: str
     metrics.insert(0, "scheme", scheme)
     atomic_write_csv(metrics, out_dir / "metrics.csv")
     atomic_write_csv(result.trajectory, out_dir / "trajectory.csv")
+    atomic_write_csv(result.uds, out_dir / "uds.csv")
     atomic_write_text(out_dir / "layout.json", json.dumps(layout_record(cfg)))
     summary = {"scheme": scheme, "episodes": len(metrics), **result.summary()}
     atomic_write_text(out_dir / "summary.json", json.dumps(summary, indent=2, sort_keys=True))

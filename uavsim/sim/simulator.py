@@ -43,6 +43,7 @@ from uavsim.physics.geometry import (
 from uavsim.physics.kinematics import step_kinematics
 from uavsim.physics.rates import downlink_sinr, received_power, shannon_rate_mbps
 from uavsim.physics.satisfaction import satisfaction
+from uavsim.sim.allocator import keep_freed_memory
 from uavsim.sim.layout import (
     Layout,
     sample_layout,
@@ -55,12 +56,17 @@ from uavsim.sim.phases import Beams, Energy, Links, Motion, Service, SlotNoise, 
 from uavsim.sim.reward import RewardTerms, boundary_potential, compute_reward
 
 
+def new_stream(seq: np.random.SeedSequence) -> np.random.Generator:
+    """The generator of one scenario stream. SFC64 (a small fast chaotic generator that
+    passes BigCrush and PractRand) draws the per-slot fading about twice as fast as
+    numpy's default PCG64; every stream of the simulator, in training and evaluation,
+    is built here."""
+    return np.random.Generator(np.random.SFC64(seq))
+
+
 def make_streams(seed: int, n: int, offset: int = 0) -> list[np.random.Generator]:
     """Independent generators for scenarios ``offset … offset+n−1`` of episode seed ``seed``."""
-    return [
-        np.random.Generator(np.random.PCG64(np.random.SeedSequence(seed, spawn_key=(offset + i,))))
-        for i in range(n)
-    ]
+    return [new_stream(np.random.SeedSequence(seed, spawn_key=(offset + i,))) for i in range(n)]
 
 
 @dataclass(frozen=True)
@@ -114,6 +120,7 @@ class Simulator:
     """B scenarios of one configuration. ``streams`` gives one generator per scenario."""
 
     def __init__(self, cfg: Config, streams: Sequence[np.random.Generator]):
+        keep_freed_memory()  # the step's temporaries reuse freed memory (no page faults)
         self.cfg = cfg
         self.rngs = list(streams)
         self.B = len(self.rngs)
@@ -423,23 +430,24 @@ class Simulator:
     def _sinr(self, serving: np.ndarray, beams: Beams) -> np.ndarray:
         """SINR (B, K) of each UD at its own beam, 0 for unserved UDs.
 
-        The power UD k gets from each beam of its UAV n is row (n, slot of k) of the
-        per-UAV |H_slots W|² (B, N, K_n, K_n): the same numbers as |h_kᴴ W_n|², without
-        gathering a precoder per UD. With shared spectrum every other UAV's beams
-        interfere (rows of ``beams.H_all``).
+        Computed per beam slot: the UD in slot s of UAV n receives row s of that UAV's
+        |H_slots W|² (B, N, K_n, K_n), its own beam on the diagonal. With shared spectrum
+        every other UAV's beams interfere (rows of ``beams.H_all``).
         """
         ud_idx, valid, W = beams.ud_idx, beams.valid, beams.W
-        srv = np.maximum(serving, 0)
-        slot = np.zeros((self.B, self.K), dtype=int)
-        b_i, n_i, s_i = np.nonzero(valid)
-        slot[b_i, ud_idx[b_i, n_i, s_i]] = s_i
-        rx_own = received_power(beams.H_slots, W)[self._b_col, srv, slot]  # (B, K, cap)
         rx_other: np.ndarray | float = 0.0
         if beams.H_all is not None:
+            srv = np.maximum(serving, 0)
             rx_all = np.sum(received_power(beams.H_all, W), axis=-1)  # (B, N, K)
-            rx_other = np.sum(rx_all, axis=1) - rx_all[self._b_col, srv, self._k_row]
-        sinr = downlink_sinr(rx_own, slot, self.cfg.channel.noise_w, rx_other)
-        return np.where(serving >= 0, sinr, 0.0)
+            other_ud = np.sum(rx_all, axis=1) - rx_all[self._b_col, srv, self._k_row]
+            rx_other = other_ud[self._b_3d, ud_idx]  # (B, N, K_n)
+        rx = received_power(beams.H_slots, W)  # (B, N, K_n, K_n)
+        own_beam = np.broadcast_to(np.arange(self.cap), valid.shape)
+        sinr_slot = downlink_sinr(rx, own_beam, self.cfg.channel.noise_w, rx_other)
+        sinr = np.zeros((self.B, self.K))
+        b_i, n_i, s_i = np.nonzero(valid)
+        sinr[b_i, ud_idx[b_i, n_i, s_i]] = sinr_slot[b_i, n_i, s_i]
+        return sinr
 
     def beams(
         self,
