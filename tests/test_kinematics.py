@@ -95,16 +95,30 @@ def test_boundary_clamp_corner_and_altitude():
 
 
 def test_boundary_clamp_keeps_inward_end_velocity():
-    # 499 + (4 + (−1))/2 = 500.5: overshoot 0.5, but the end velocity −1 points inward.
+    # x(τ) = 499 + 4τ − 2.5τ² ends at 500.5 (clamped to 500; the end velocity −1 points
+    # inward) after peaking at τ = 0.8 at 500.6: the slot's overshoot is 0.6 m.
     out = step([[499.0, 250.0, 125.0]], [[4.0, 0.0, 0.0]], [[-5.0, 0.0, 0.0]])
     np.testing.assert_allclose(out.q, [[500.0, 250.0, 125.0]])
     np.testing.assert_allclose(out.v, [[-1.0, 0.0, 0.0]])
-    np.testing.assert_allclose(out.overshoot, [0.5])
+    np.testing.assert_allclose(out.overshoot, [0.6])
+
+
+def test_a_path_that_leaves_the_box_and_returns_within_the_slot_is_counted():
+    # z(τ) = 149 + 4τ − 2.5τ² peaks at 150.6 (τ = 0.8) and ends at 150.5; from 148 the
+    # same motion peaks at 149.6 and stays inside.
+    out = step([[250.0, 250.0, 149.0]], [[0.0, 0.0, 4.0]], [[0.0, 0.0, -5.0]])
+    np.testing.assert_allclose(out.overshoot, [0.6])
+    out = step([[250.0, 250.0, 148.0]], [[0.0, 0.0, 4.0]], [[0.0, 0.0, -5.0]])
+    np.testing.assert_allclose(out.overshoot, [0.0])
+    # out and back: x(τ) = 0.5 − 3τ + 2.5τ² dips to −0.4 at τ = 0.6 and ends at 0 (inside)
+    out = step([[0.5, 250.0, 125.0]], [[-3.0, 0.0, 0.0]], [[5.0, 0.0, 0.0]])
+    np.testing.assert_allclose(out.overshoot, [0.4])
+    np.testing.assert_allclose(out.q[0, 0], 0.0, atol=1e-12)
 
 
 @settings(max_examples=100)
 @given(seed=st.integers(0, 2**32 - 1))
-def test_positions_always_inside_box_and_overshoot_is_distance(seed):
+def test_positions_always_inside_box_and_overshoot_is_the_paths_excursion(seed):
     rng = np.random.default_rng(seed)
     q = rng.uniform(LO, HI, (6, 3))
     # Feasible without projection: ‖a‖ ≤ 5 and ‖v + a‖ ≤ 15 + 5 = 20.
@@ -113,9 +127,12 @@ def test_positions_always_inside_box_and_overshoot_is_distance(seed):
     out = step(q, v, a)
     assert np.all(out.q >= LO) and np.all(out.q <= HI)
     free = q + v + 0.5 * a
-    excess = np.maximum(LO - free, 0) + np.maximum(free - HI, 0)
-    np.testing.assert_allclose(out.overshoot, np.linalg.norm(excess, axis=-1), atol=1e-9)
     np.testing.assert_allclose(out.q, np.clip(free, LO, HI), atol=1e-9)
+    # oracle: the per-axis farthest excess over a dense sampling of the slot's path
+    tau = np.linspace(0.0, 1.0, 4001)[:, None, None]
+    path = q + v * tau + 0.5 * a * tau**2  # (T, 6, 3)
+    excess = np.max(np.maximum(LO - path, 0) + np.maximum(path - HI, 0), axis=0)
+    np.testing.assert_allclose(out.overshoot, np.linalg.norm(excess, axis=-1), atol=1e-5)
 
 
 def test_frozen_uavs_do_not_move():

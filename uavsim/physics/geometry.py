@@ -52,6 +52,95 @@ def obstacle_depths(
     return dc, dr
 
 
+def _below_interval(z0: np.ndarray, z1: np.ndarray, h_obs: float) -> tuple[np.ndarray, np.ndarray]:
+    """Parameter interval [t_lo, t_hi] ⊂ [0, 1] where the segment's altitude
+    z0 + t(z1 − z0) is at most h_obs; empty (t_lo > t_hi) if it never is."""
+    dz = z1 - z0
+    with np.errstate(divide="ignore", invalid="ignore"):
+        tc = np.where(np.abs(dz) > _EPS, (h_obs - z0) / dz, np.nan)
+    both_low = (z0 <= h_obs) & (z1 <= h_obs)
+    both_high = (z0 > h_obs) & (z1 > h_obs)
+    t_lo = np.where(both_low, 0.0, np.where(z0 <= h_obs, 0.0, tc))
+    t_hi = np.where(both_low, 1.0, np.where(z0 <= h_obs, tc, 1.0))
+    t_lo = np.where(both_high, 1.0, t_lo)
+    t_hi = np.where(both_high, 0.0, t_hi)
+    return t_lo, t_hi
+
+
+def segment_obstacle_depths(
+    p0: np.ndarray, p1: np.ndarray, cylinders: np.ndarray, rects: np.ndarray, h_obs: float
+) -> tuple[np.ndarray, np.ndarray]:
+    """Deepest intrusion of straight 3-D segments into obstacle volumes (0 if none).
+
+    The segment p0 → p1 (a UAV's chord over one slot) violates an obstacle when its part
+    at altitude ≤ h_obs passes through the open footprint; the depth is the largest
+    horizontal distance to the footprint's edge along that part (the paper's D^c, D^r,
+    maximised over the path). A segment that only grazes a footprint has depth 0; a
+    zero-length segment gives :func:`obstacle_depths` of its point.
+    p0, p1: (..., N, 3) m. Returns (cyl_depth (..., N, I), rect_depth (..., N, J)) m.
+    """
+    t_lo, t_hi = _below_interval(p0[..., 2], p1[..., 2], h_obs)  # (..., N)
+    ax, ay = p0[..., 0], p0[..., 1]
+    ex, ey = p1[..., 0] - ax, p1[..., 1] - ay
+    lo, hi = t_lo[..., None], t_hi[..., None]  # (..., N, 1) against obstacles
+    return (
+        _segment_circle_depth(ax, ay, ex, ey, lo, hi, cylinders),
+        _segment_rect_depth(ax, ay, ex, ey, lo, hi, rects),
+    )
+
+
+def _segment_circle_depth(ax, ay, ex, ey, lo, hi, circ: np.ndarray) -> np.ndarray:
+    """R − (distance from the centre to the segment part t ∈ [lo, hi]), floored at 0.
+    Points and extents (..., N); lo, hi (..., N, 1); circ (..., I, 3) → (..., N, I)."""
+    cx, cy, r = (circ[..., None, :, i] for i in range(3))  # (..., 1, I)
+    sx, sy, dx, dy = (c[..., None] for c in (ax, ay, ex, ey))  # (..., N, 1)
+    L2 = dx * dx + dy * dy
+    t = np.clip(((cx - sx) * dx + (cy - sy) * dy) / np.maximum(L2, _EPS), lo, np.maximum(hi, lo))
+    off_x, off_y = sx + t * dx - cx, sy + t * dy - cy
+    depth = np.maximum(r - np.sqrt(off_x * off_x + off_y * off_y), 0.0)
+    return np.where(hi >= lo, depth, 0.0)
+
+
+def _segment_rect_depth(ax, ay, ex, ey, lo, hi, rect: np.ndarray) -> np.ndarray:
+    """Largest min(w − |x|, h − |y|) along the segment part t ∈ [lo, hi] inside the open
+    rectangle. The depth is concave along the segment, so its maximum is at a break
+    point (x = 0, y = 0 or w − |x| = h − |y|) or an end of the inside interval.
+    Points and extents (..., N); lo, hi (..., N, 1); rect (..., J, 4) → (..., N, J)."""
+    x0 = ax[..., None] - rect[..., None, :, 0]  # start relative to the centre, (..., N, J)
+    y0 = ay[..., None] - rect[..., None, :, 1]
+    w, h = rect[..., None, :, 2], rect[..., None, :, 3]
+    dx, dy = ex[..., None], ey[..., None]
+    lo_x, hi_x = _slab(x0, dx, w)
+    lo_y, hi_y = _slab(y0, dy, h)
+    t_in = np.maximum(np.maximum(lo_x, lo_y), lo)
+    t_out = np.minimum(np.minimum(hi_x, hi_y), hi)
+    inside = t_in <= t_out
+    with np.errstate(divide="ignore", invalid="ignore"):
+        cands = [-x0 / dx, -y0 / dy]
+        for s1 in (1.0, -1.0):
+            for s2 in (1.0, -1.0):  # w − s1·x = h − s2·y
+                cands.append((w - h - s1 * x0 + s2 * y0) / (s1 * dx - s2 * dy))
+    best = np.zeros_like(x0)
+    lo_c, hi_c = np.where(inside, t_in, 0.0), np.where(inside, t_out, 0.0)
+    for t in (lo_c, hi_c, *cands):
+        t = np.clip(np.nan_to_num(t, nan=0.0, posinf=0.0, neginf=0.0), lo_c, hi_c)
+        d = np.minimum(w - np.abs(x0 + t * dx), h - np.abs(y0 + t * dy))
+        best = np.maximum(best, d)
+    return np.where(inside, np.maximum(best, 0.0), 0.0)
+
+
+def min_pair_distance(p0: np.ndarray, p1: np.ndarray) -> np.ndarray:
+    """Closest approach of every pair of UAVs over a slot in which each moves along its
+    chord p0 → p1 at constant speed (the same parameter τ ∈ [0, 1] for both).
+    p0, p1: (..., N, 3) m. Returns (..., N, N) m (0 on the diagonal)."""
+    r0 = p0[..., :, None, :] - p0[..., None, :, :]
+    dr = (p1[..., :, None, :] - p1[..., None, :, :]) - r0
+    dd = np.sum(dr * dr, axis=-1)
+    tau = np.clip(-np.sum(r0 * dr, axis=-1) / np.maximum(dd, _EPS), 0.0, 1.0)
+    closest = r0 + tau[..., None] * dr
+    return np.sqrt(np.sum(closest * closest, axis=-1))
+
+
 def box_overshoot(q: np.ndarray, lo: np.ndarray, hi: np.ndarray) -> np.ndarray:
     """Euclidean distance d(q, B) from points to the box B = [lo, hi] (0 inside).
 

@@ -7,13 +7,12 @@ from typing import NamedTuple
 import numpy as np
 
 from uavsim.physics.energy import slot_mean_speed
-from uavsim.physics.geometry import box_overshoot
 
 
 class KinematicStep(NamedTuple):
     q: np.ndarray  # (..., N, 3) m, new positions (clamped to the box)
     v: np.ndarray  # (..., N, 3) m/s, new velocities
-    overshoot: np.ndarray  # (..., N) m, distance outside the box before clamping
+    overshoot: np.ndarray  # (..., N) m, farthest excursion outside the box during the slot
     mean_speed: np.ndarray  # (..., N) m/s, the slot's mean speed (for energy)
 
 
@@ -21,6 +20,26 @@ def project_to_ball(x: np.ndarray, radius: float) -> np.ndarray:
     """Scale vectors on the last axis whose norm exceeds ``radius`` back onto the ball."""
     norm = np.linalg.norm(x, axis=-1, keepdims=True)
     return x * np.minimum(1.0, radius / np.maximum(norm, 1e-12))
+
+
+def slot_box_excursion(
+    q: np.ndarray, v: np.ndarray, v_end: np.ndarray, dt: float, lo: np.ndarray, hi: np.ndarray
+) -> np.ndarray:
+    """How far outside the box [lo, hi] the path q(τ) = q + vτδt + ½(v_end − v)τ²δt,
+    τ ∈ [0, 1], gets during the slot (m, (..., N)): per axis the largest excess over
+    the slot's end and the vertex of the parabola, combined as a Euclidean norm. It is
+    :func:`~uavsim.physics.geometry.box_overshoot` of the end point when the path is
+    monotone in every axis. q, v, v_end: (..., N, 3)."""
+    q_end = q + 0.5 * (v + v_end) * dt
+    dv = v_end - v
+    with np.errstate(divide="ignore", invalid="ignore"):
+        tau = np.where(np.abs(dv) > 1e-12, -v / dv, 0.0)
+    tau = np.clip(tau, 0.0, 1.0)
+    q_vertex = q + v * tau * dt + 0.5 * dv * tau * tau * dt
+    high = np.maximum(q_end, q_vertex) - hi
+    low = lo - np.minimum(q_end, q_vertex)
+    excess = np.maximum(np.maximum(high, low), 0.0)
+    return np.sqrt(np.sum(excess * excess, axis=-1))
 
 
 def step_kinematics(
@@ -41,13 +60,15 @@ def step_kinematics(
     non-expansive) is the same as using a feasible effective acceleration
     a' = (v' − v)/δt with ‖a'‖ ≤ a_max. Then q' = q + vδt + ½a'δt² = q + (v + v')δt/2.
     Positions are clamped to the box [lo, hi]; velocity components pointing out of a
-    face the UAV touches are zeroed. ``frozen`` (..., N) bool UAVs (failed) do not move
-    and have zero velocity.
+    face the UAV touches are zeroed. ``overshoot`` is the farthest the unclamped path
+    gets outside the box during the slot (:func:`slot_box_excursion`), so a path that
+    leaves the box and comes back within the slot is counted too. ``frozen`` (..., N) bool
+    UAVs (failed) do not move and have zero velocity.
     """
     a = project_to_ball(accel, a_max)
     v_end = project_to_ball(v + a * dt, v_max)
     q_free = q + 0.5 * (v + v_end) * dt
-    overshoot = box_overshoot(q_free, lo, hi)
+    overshoot = slot_box_excursion(q, v, v_end, dt, lo, hi)
     q_new = np.clip(q_free, lo, hi)
     at_lo = q_free <= lo
     at_hi = q_free >= hi

@@ -37,8 +37,9 @@ from uavsim.physics.energy import propulsion_power
 from uavsim.physics.geometry import (
     cylinder_signed_distance,
     los_blocked,
-    obstacle_depths,
+    min_pair_distance,
     rect_signed_distance,
+    segment_obstacle_depths,
 )
 from uavsim.physics.kinematics import step_kinematics
 from uavsim.physics.rates import downlink_sinr, received_power, shannon_rate_mbps
@@ -143,6 +144,7 @@ class Simulator:
         self._b_col = np.arange(self.B)[:, None]
         self._b_3d = np.arange(self.B)[:, None, None]
         self._k_row = np.arange(self.K)[None, :]
+        self._not_self = ~np.eye(self.N, dtype=bool)
 
     @property
     def state(self) -> SimState:
@@ -332,14 +334,19 @@ class Simulator:
         return Service(serving, rate, np.where(serving >= 0, f, 0.0))
 
     def _violations(self, motion: Motion, energy: Energy) -> Violations:
-        """Boundary, obstacle and collision violations of the UAVs that flew this slot."""
-        st, q, flew = self.state, motion.q, energy.flew
-        cyl_depth, rect_depth = obstacle_depths(q, st.cylinders, st.rects, self.cfg.obstacles.h_obs)
+        """Boundary, obstacle and collision violations of the UAVs that flew this slot,
+        checked along the slot's path, not only at its end: the farthest excursion out
+        of the box (in the kinematics), the deepest intrusion of the chord start → end
+        into each obstacle below H_obs, and each pair's closest approach along the chords
+        (the chord is within a δt²a_max/8 = 0.6 m of the constant-acceleration path)."""
+        st, flew = self.state, energy.flew
+        cyl_depth, rect_depth = segment_obstacle_depths(
+            motion.q_start, motion.q, st.cylinders, st.rects, self.cfg.obstacles.h_obs
+        )
         cyl_depth = np.where(flew[..., None], cyl_depth, 0.0)
         rect_depth = np.where(flew[..., None], rect_depth, 0.0)
-        diff = q[:, :, None, :] - q[:, None, :, :]
-        pair_dist = np.linalg.norm(diff, axis=-1)
-        live_pair = flew[:, :, None] & flew[:, None, :] & ~np.eye(self.N, dtype=bool)
+        pair_dist = min_pair_distance(motion.q_start, motion.q)
+        live_pair = flew[:, :, None] & flew[:, None, :] & self._not_self
         d_min = self.cfg.kinematics.d_min
         close = live_pair & (pair_dist < d_min)
         return Violations(motion.overshoot, cyl_depth, rect_depth, pair_dist, close, d_min)
