@@ -240,11 +240,13 @@ def test_truncated_learning_curve_is_a_one_line_error(tmp_path) -> None:
     assert not (tmp_path / "f").exists()
 
 
-def test_truncated_evaluation_table_stops_claims(tmp_path) -> None:
+def test_truncated_evaluation_stops_claims(tmp_path) -> None:
     res_dir = tmp_path / "res"
-    res_dir.mkdir()
-    (res_dir / "evaluation.csv").write_bytes(b"scheme,seeds,mean_satisfaction\nfixed,1,0.4")
-    assert_one_line_error(run("claims", "--results", str(res_dir)), "evaluation.csv is truncated")
+    run_dir = res_dir / "runs" / "fixed-s0"
+    (run_dir / "eval").mkdir(parents=True)
+    (run_dir / "manifest.json").write_text('{"scheme": "fixed", "seed": 0}')
+    (run_dir / "eval" / "metrics.csv").write_bytes(b"scheme,episode,mean_satisfaction\nfixed,0,0.4")
+    assert_one_line_error(run("claims", "--results", str(res_dir)), "metrics.csv is truncated")
     assert not (res_dir / "claims.md").exists()
 
 

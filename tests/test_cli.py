@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import importlib
 import os
 import shutil
 import subprocess
@@ -69,10 +70,29 @@ def test_every_subcommand_help_has_an_example(cmd):
     assert res.exit_code == 0 and "Example" in res.output, res.output
 
 
-def test_figure_names_match_the_registry():
-    from uavsim.cli.plot import FIGURES, figure_registry
+def test_one_figure_registry_draws_every_figure_and_names_the_sweep_figures():
+    """plotting/registry.py is the only list of figures: each entry's drawing function
+    exists, and the sweep files may name exactly its sweep figures."""
+    from uavsim.plotting.registry import FIGURES, SWEEP_FIGURE_NAMES
+    from uavsim.runner.sweep import load_sweep, sweep_names
 
-    assert tuple(figure_registry()) == FIGURES
+    for spec in FIGURES:
+        module, func = spec.draw_with.split(":")
+        assert callable(getattr(importlib.import_module(module), func)), spec.name
+    assert len({f.name for f in FIGURES}) == len(FIGURES)
+    named = {load_sweep(n)[1].figure for n in sweep_names()} - {None}
+    assert named == set(SWEEP_FIGURE_NAMES)
+    assert {f.sweep for f in FIGURES if f.sweep} <= set(sweep_names())
+
+
+def test_the_cli_imports_no_matplotlib_for_completion_and_help():
+    code = (
+        "import sys; from uavsim.cli.main import app; from uavsim.cli.plot import "
+        "complete_figure; complete_figure('fig'); from uavsim.runner.sweep import sweep_names; "
+        "sweep_names(); assert 'matplotlib' not in sys.modules, 'matplotlib imported'"
+    )
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
+    assert out.returncode == 0, out.stderr
 
 
 @pytest.mark.parametrize(

@@ -252,3 +252,77 @@ def test_a_cut_summary_is_redone_not_a_crash(tmp_path) -> None:
     assert res.exit_code == 0, res.output
     assert "3 already done" in res.output
     assert csv.read_bytes() == good  # the redone evaluation gives the same numbers
+
+
+def test_sweep_csv_carries_each_runs_manifest_hash_and_a_summary(tmp_path) -> None:
+    res = runner.invoke(app, tiny_sweep_args(tmp_path))
+    assert res.exit_code == 0, res.output
+    assert "[1/4] uav-count fixed s0 x=1: mean satisfaction" in res.output  # names the sweep
+    sweeps = tmp_path / "res" / "sweeps"
+    df = pd.read_csv(sweeps / "uav-count.csv")
+    for row in df.itertuples():
+        manifest = json.loads((sweeps / row.run_dir / "manifest.json").read_text())
+        assert row.config_hash == manifest["config_hash"]
+    summary = pd.read_csv(sweeps / "uav-count.summary.csv")
+    assert len(summary) == 4 and (summary["n_seeds"] == 1).all()
+    means = df.groupby(["x", "scheme"])["mean_satisfaction"].mean().to_numpy()
+    assert summary["mean"].to_numpy() == pytest.approx(means)
+    assert (summary["ci_low"] <= summary["mean"]).all() and (
+        summary["mean"] <= summary["ci_high"]
+    ).all()
+    assert "Welch" in json.loads((sweeps / "uav-count.json").read_text())["interval"]
+
+
+def committed_results(tmp_path: Path) -> Path:
+    """A results folder tracked by git, like results/quick."""
+    import subprocess
+
+    repo = tmp_path / "repo"
+    (repo / "res").mkdir(parents=True)
+    (repo / "res" / "claims.md").write_text("committed\n")
+    for cmd in (
+        ["init", "-q"],
+        ["add", "."],
+        ["-c", "user.name=t", "-c", "user.email=t@t", "commit", "-qm", "results"],
+    ):
+        subprocess.run(["git", "-C", str(repo), *cmd], check=True, capture_output=True)
+    return repo / "res"
+
+
+def test_a_committed_results_folder_takes_no_runs_from_a_dirty_tree(tmp_path, monkeypatch) -> None:
+    import uavsim.runner.sweep_run as sweep_run
+
+    res = committed_results(tmp_path)
+    sweep = write_sweep(tmp_path / "uav-count.yaml", GOOD.replace("[fixed, proposed]", "[fixed]"))
+    args = ["sweep", str(sweep), "--preset", "smoke", "--workers", "1", "--results", str(res),
+            *TINY_SETS]  # fmt: skip
+    monkeypatch.setattr(sweep_run, "git_commit", lambda: {"commit": "abc", "dirty": True})
+    out = runner.invoke(app, args)
+    assert out.exit_code == 2 and "is a committed results folder" in out.output
+    assert "--allow-dirty" in out.output and not (res / "sweeps").exists()
+    reproduce = ["reproduce", "--preset", "smoke", "--part", "sweeps", "--results", str(res)]
+    out = runner.invoke(app, reproduce)
+    assert out.exit_code == 2 and "--allow-dirty" in out.output
+    assert runner.invoke(app, [*args, "--allow-dirty"]).exit_code == 0
+    monkeypatch.setattr(sweep_run, "git_commit", lambda: {"commit": "abc", "dirty": False})
+    assert runner.invoke(app, args).exit_code == 0  # a clean tree may write
+    assert sweep_run.committed_folder(res) and not sweep_run.committed_folder(tmp_path / "new")
+
+
+def test_reproduce_dry_run_breaks_the_cpu_time_down(tmp_path) -> None:
+    res = runner.invoke(app, ["reproduce", "--preset", "quick", "--dry-run", "--results",
+                              str(tmp_path / "q")])  # fmt: skip
+    assert res.exit_code == 0, res.output
+    assert "CPU-hours" in res.output and "h on 2 worker(s)" in res.output
+    for part in ("default", "uav-count", "antennas", "proposed", "random"):
+        assert f"\n  {part} " in res.output, part
+    assert not (tmp_path / "q").exists()
+
+
+def test_plot_without_results_gives_the_sweeps_cost_and_the_smoke_preset(tmp_path) -> None:
+    res = runner.invoke(app, ["plot", "fig5", "--results", str(tmp_path / "none")])
+    assert res.exit_code == 2
+    line = res.output.strip()
+    assert len(line.splitlines()) == 1 and "Traceback" not in line
+    assert f"uavsim sweep uav-count --preset quick --results {tmp_path / 'none'}" in line
+    assert "CPU-" in line and "by --dry-run" in line and "--preset smoke" in line

@@ -9,31 +9,44 @@ import typer
 
 from uavsim.cli.common import complete_preset, user_errors
 
-# The figure names, without importing matplotlib (shell completion, help); a test checks
-# that they match figure_registry().
-FIGURES = ("fig4a", "fig4b", "fig5", "fig6", "fig7", "fig8", "fig9", "fig10", "fig11", "spectrum")
-
 
 def complete_figure(incomplete: str) -> list[str]:
-    return [n for n in (*FIGURES, "all", "diagnostics") if n.startswith(incomplete)]
+    from uavsim.plotting.registry import FIGURE_NAMES  # names only: no matplotlib
+
+    return [n for n in (*FIGURE_NAMES, "all", "diagnostics") if n.startswith(incomplete)]
 
 
-def figure_registry() -> dict:
-    from uavsim.plotting import sweep_figures as sf
-    from uavsim.plotting import training_figures as tf
+def _cpu(seconds: float) -> str:
+    if seconds >= 3600:
+        return f"{seconds / 3600:.1f} CPU-hours"
+    return f"{seconds / 60:.0f} CPU-minutes" if seconds >= 120 else f"{seconds:.0f} CPU-seconds"
 
-    return {
-        "fig4a": (lambda root: tf.fig4a(root / "runs"), "satisfaction vs training steps"),
-        "fig4b": (lambda root: tf.fig4b(root / "runs"), "proposed over several seeds"),
-        "fig5": (sf.fig5, "satisfaction vs number of UAVs"),
-        "fig6": (sf.fig6, "satisfaction vs number of UDs"),
-        "fig7": (sf.fig7, "satisfaction vs antennas"),
-        "fig8": (sf.fig8, "satisfaction vs P_max"),
-        "fig9": (sf.fig9, "satisfaction vs obstacle height"),
-        "fig10": (sf.fig10, "satisfaction vs rectangular obstacles"),
-        "fig11": (lambda root: tf.fig11(root / "runs"), "3-D trajectories, proposed vs pure-ppo"),
-        "spectrum": (sf.spectrum_study, "study: orthogonal vs shared spectrum"),
-    }
+
+def missing_sweep_hint(figure: str, sweep: str, root: Path, preset: str) -> str:
+    """What to run for a sweep figure whose CSV is missing, with its CPU time from the
+    same estimate as ``--dry-run``, and the smoke preset for a first look."""
+    from uavsim.errors import UserError
+    from uavsim.runner.sweep_run import SweepRun
+
+    def cost(p: str, r: Path) -> str:
+        try:
+            return _cpu(SweepRun.of_sweep(sweep, p, r).cost().seconds)
+        except UserError:  # e.g. an unknown preset: the hint still names the command
+            return "unknown CPU time"
+
+    default = root == Path("results") / preset
+    where = f"--preset {preset}" + ("" if default else f" --results {root}")
+    hint = (
+        f"missing {root / 'sweeps' / (sweep + '.csv')}; run `uavsim sweep {sweep} {where}` "
+        f"(about {cost(preset, root)} by --dry-run)"
+    )
+    if preset != "smoke":
+        hint += (
+            f", or for a first look `uavsim sweep {sweep} --preset smoke && uavsim plot "
+            f"{figure} --preset smoke` (about {cost('smoke', Path('results/smoke'))}; its "
+            "numbers mean nothing)"
+        )
+    return hint
 
 
 def plot_command(
@@ -74,6 +87,7 @@ def plot_command(
     """
     with user_errors():
         from uavsim.errors import UserError
+        from uavsim.plotting.registry import FIGURE_NAMES, get_figure
         from uavsim.plotting.style import save_figure
         from uavsim.plotting.sweep_figures import any_sweep
 
@@ -87,19 +101,22 @@ def plot_command(
         if runs:
             raise UserError(f"only `plot diagnostics` takes run folders, not {figure!r}")
 
-        registry = figure_registry()
         root = results or Path("results") / preset
-        names = list(registry) if figure == "all" else [figure]
+        names = list(FIGURE_NAMES) if figure == "all" else [figure]
         for name in names:
-            if name not in registry and not (root / "sweeps" / f"{name}.csv").is_file():
+            if get_figure(name) is None and not (root / "sweeps" / f"{name}.csv").is_file():
                 raise UserError(
-                    f"unknown figure {name!r}; known: {', '.join(registry)}, all, "
+                    f"unknown figure {name!r}; known: {', '.join(FIGURE_NAMES)}, all, "
                     f"or the name of a sweep CSV in {root / 'sweeps'}"
                 )
+        spec = get_figure(figure)
+        if spec and spec.sweep and not (root / "sweeps" / f"{spec.sweep}.csv").is_file():
+            raise UserError(missing_sweep_hint(figure, spec.sweep, root, preset))
         dest = out or Path("figures") / preset
         skipped = []
         for name in names:
-            draw = registry[name][0] if name in registry else (lambda r, n=name: any_sweep(r, n))
+            spec = get_figure(name)
+            draw = spec.draw if spec else (lambda r, n=name: any_sweep(r, n))
             try:
                 paths = save_figure(draw(root), dest / f"{name}.png")
             except UserError as exc:

@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import time
 from pathlib import Path
 from typing import Annotated, Literal
 
@@ -22,49 +21,26 @@ def run_sweep(
     echo=typer.echo,
     files: list[Path] = (),
     dry_run: bool = False,
+    allow_dirty: bool = False,
 ) -> Path:
-    from uavsim.cli.reproduce import estimate_cpu_seconds
-    from uavsim.config.loader import preset_path
-    from uavsim.runner.sweep import (
-        load_sweep,
-        sweep_specs,
-        sweep_table,
-        write_sweep_csv,
-        write_sweep_meta,
-    )
-    from uavsim.runner.tasks import is_done, run_all, run_all_ray
+    from uavsim.runner.sweep_run import SweepRun
 
-    preset_path(preset)
-    stem, sweep = load_sweep(name)
-    specs = sweep_specs(stem, sweep, preset, results, sets, files)
-    csv = results / "sweeps" / f"{stem}.csv"
-    index = {s.run_dir: i for i, s in enumerate(specs)}
-    summaries: dict[int, dict] = {}
-    todo = [s for s in specs if not is_done(s)]
-    what = sweep.figure or "CSV only"
+    batch = SweepRun.of_sweep(name, preset, results, sets, files)
+    ((stem, (sweep, specs)),) = batch.sweeps.items()
+    todo = batch.todo()
+    cost = batch.cost(todo)
     echo(
-        f"sweep {stem} ({what}, {preset}): {len(specs)} runs, "
+        f"sweep {stem} ({sweep.figure or 'CSV only'}, {preset}): {len(specs)} runs, "
         f"{len(specs) - len(todo)} already done, "
-        f"about {estimate_cpu_seconds(todo) / 60:.1f} CPU-minutes left"
+        f"about {cost.seconds / 60:.1f} CPU-minutes left"
     )
+    csv = results / "sweeps" / f"{stem}.csv"
     if dry_run:
+        for line in cost.lines(workers)[1:]:
+            echo(line)
         return csv
-    write_sweep_meta(csv.with_suffix(".json"), stem, sweep)
-    t0 = time.perf_counter()
-
-    def done(spec, summary) -> None:
-        summaries[index[spec.run_dir]] = summary
-        write_sweep_csv(csv, sweep_table(stem, specs, summaries))
-        echo(
-            f"  [{len(summaries)}/{len(specs)}] {spec.label}: "
-            f"{summary['mean_satisfaction']:.3f} ({time.perf_counter() - t0:.0f} s)"
-        )
-
-    if backend == "ray":
-        run_all_ray(specs, ray_address, done)
-    else:
-        run_all(specs, workers, done)
-    echo(f"wrote {csv}")
+    batch.check_provenance(allow_dirty)
+    batch.run(workers, backend, ray_address, echo=lambda line: echo("  " + line))
     return csv
 
 
@@ -95,6 +71,10 @@ def sweep_command(
     dry_run: Annotated[
         bool, typer.Option(help="Only print the number of runs and CPU time.")
     ] = False,
+    allow_dirty: Annotated[
+        bool,
+        typer.Option(help="Write into a committed results folder from uncommitted code."),
+    ] = False,
 ) -> None:
     """Run every point × scheme × seed of a sweep; finished runs are skipped.
 
@@ -115,4 +95,5 @@ def sweep_command(
             sets or [],
             files=config or [],
             dry_run=dry_run,
+            allow_dirty=allow_dirty,
         )

@@ -1,5 +1,9 @@
-"""Figs. 5–10: mean satisfaction vs a swept parameter for every scheme, mean ± 95 % CI
-over seeds, drawn from the sweep CSVs only."""
+"""Figs. 5–10 and the spectrum study: mean satisfaction over seeds vs a swept parameter,
+drawn from the sweep CSVs only.
+
+The 95 % intervals come from ``sweeps/NAME.summary.csv``, which the sweep writes next to
+``NAME.csv`` (method in ``NAME.json``); a point with one training seed gets no bar.
+"""
 
 from __future__ import annotations
 
@@ -8,29 +12,14 @@ from pathlib import Path
 import matplotlib.pyplot as plt
 import numpy as np
 import pandas as pd
-from scipy import stats
 
 from uavsim.errors import UserError
+from uavsim.plotting.registry import FigureSpec, any_sweep_figure
 from uavsim.plotting.style import COLUMN_WIDTH_IN, SCHEME_COLORS, apply_style
 from uavsim.result_files import read_result_csv, read_result_json
 
 MARKERS = "osD^v<>ph*"
-
-
-def ci95(values: np.ndarray) -> float:
-    """Half-width of the 95 % t-interval of the mean (0 for a single seed)."""
-    n = len(values)
-    if n < 2:
-        return 0.0
-    return float(stats.t.ppf(0.975, n - 1) * np.std(values, ddof=1) / np.sqrt(n))
-
-
-def aggregate(df: pd.DataFrame, metric: str = "mean_satisfaction") -> pd.DataFrame:
-    """Per (scheme, x): mean over seeds, 95 % CI half-width, number of seeds."""
-    g = df.groupby(["scheme", "x"])[metric]
-    out = g.agg(mean="mean", n="count").reset_index()
-    out["ci"] = g.apply(lambda s: ci95(s.to_numpy())).to_numpy()
-    return out
+SUMMARY_REQUIRED = ["x", "scheme", "n_seeds", "mean", "ci_low", "ci_high"]
 
 
 def sweep_command_hint(csv: Path) -> str:
@@ -44,101 +33,116 @@ def sweep_command_hint(csv: Path) -> str:
     return f"run `uavsim sweep {csv.stem} {where}`"
 
 
-def sweep_figure(csv: Path, xlabel: str, title: str) -> plt.Figure:
+def summary_path(csv: Path) -> Path:
+    return csv.with_suffix(".summary.csv")
+
+
+def point_means(csv: Path) -> pd.DataFrame:
+    """Per (scheme, x): seeds ``n``, ``mean`` over seeds, ``low``/``high`` of its 95 %
+    interval (NaN when the summary file is missing or older than the CSV)."""
     df = read_result_csv(csv, ["x", "scheme", "seed", "mean_satisfaction"], sweep_command_hint(csv))
     if df.empty:
         raise UserError(f"{csv} has no finished runs yet; {sweep_command_hint(csv)}")
-    agg = aggregate(df)
+    g = df.groupby(["scheme", "x"])["mean_satisfaction"]
+    out = g.agg(mean="mean", n="count").reset_index()
+    out["low"] = out["high"] = np.nan
+    path = summary_path(csv)
+    if path.is_file():
+        s = read_result_csv(path, SUMMARY_REQUIRED, sweep_command_hint(csv))
+        s = s.rename(columns={"n_seeds": "n", "ci_low": "low", "ci_high": "high"})
+        merged = out[["scheme", "x", "n"]].merge(s, on=["scheme", "x", "n"], how="left")
+        if merged["mean"].notna().all():  # the summary describes exactly these runs
+            out = merged[["scheme", "x", "mean", "n", "low", "high"]]
+    order = {s: i for i, s in enumerate(SCHEME_COLORS)}
+    return out.sort_values(["scheme", "x"], key=lambda c: c.map(order) if c.name == "scheme" else c)
+
+
+def _seeds_label(n: pd.Series) -> str:
+    lo, hi = int(n.min()), int(n.max())
+    return f"n={lo}" if lo == hi else f"n={lo}–{hi}"
+
+
+def sweep_figure(root: Path, spec: FigureSpec) -> plt.Figure:
+    """Mean satisfaction vs x for every scheme; error bars: the 95 % interval over seeds
+    and evaluation episodes, where a point has ≥ 2 seeds."""
+    csv = root / "sweeps" / f"{spec.sweep}.csv"
+    agg = point_means(csv)
     apply_style()
-    fig, ax = plt.subplots(figsize=(COLUMN_WIDTH_IN, 2.6))
+    fig, ax = plt.subplots(figsize=(COLUMN_WIDTH_IN, 2.4))
+    bars_drawn = False
     for i, (scheme, g) in enumerate(agg.groupby("scheme", sort=False)):
-        g = g.sort_values("x")
-        ax.errorbar(
-            g["x"],
-            g["mean"],
-            yerr=g["ci"],
-            color=SCHEME_COLORS.get(scheme),
-            marker=MARKERS[i % len(MARKERS)],
-            ms=3.5,
-            capsize=2,
-            lw=1.0,
-            label=f"{scheme} (n={int(g['n'].min())})",
-        )
-    ax.set_xlabel(xlabel)
+        style = {
+            "color": SCHEME_COLORS.get(scheme),
+            "marker": MARKERS[i % len(MARKERS)],
+            "ms": 3.5,
+            "lw": 1.0,
+            "label": f"{scheme} ({_seeds_label(g['n'])})",
+        }
+        has_bar = (g["n"] >= 2) & g["low"].notna()
+        if has_bar.any():
+            yerr = np.where(has_bar, [g["mean"] - g["low"], g["high"] - g["mean"]], 0.0)
+            ax.errorbar(g["x"], g["mean"], yerr=yerr, capsize=2, **style)
+            bars_drawn = True
+        else:
+            ax.plot(g["x"], g["mean"], **style)
+    xs = np.sort(agg["x"].unique())
+    if len(xs) <= 8:
+        ax.set_xticks(xs, [f"{x:g}" for x in xs])
+    elif spec.integer_x:
+        ax.xaxis.get_major_locator().set_params(integer=True)
+    ax.set_xlabel(spec.xlabel or "x")
     ax.set_ylabel("mean user satisfaction")
-    ax.set_title(title)
+    ax.set_title(spec.title)
     ax.set_ylim(bottom=0)
     ax.grid(alpha=0.3)
-    ax.legend(fontsize=6, ncol=2)
-    return fig
-
-
-def fig5(root: Path) -> plt.Figure:
-    """Satisfaction vs the number of UAVs N (K = 30)."""
-    return sweep_figure(root / "sweeps" / "uav-count.csv", "number of UAVs N", "Fig. 5")
-
-
-def fig6(root: Path) -> plt.Figure:
-    """Satisfaction vs the number of UDs K."""
-    return sweep_figure(root / "sweeps" / "ud-count.csv", "number of UDs K", "Fig. 6")
-
-
-def fig7(root: Path) -> plt.Figure:
-    """Satisfaction vs the number of antennas N_r (K = 30, N = 3)."""
-    return sweep_figure(root / "sweeps" / "antennas.csv", "antennas per UAV N_r", "Fig. 7")
-
-
-def fig8(root: Path) -> plt.Figure:
-    """Satisfaction vs P_max."""
-    return sweep_figure(root / "sweeps" / "power.csv", "P_max per UAV (dBm)", "Fig. 8")
-
-
-def fig9(root: Path) -> plt.Figure:
-    """Satisfaction vs the obstacle height H_obs."""
-    return sweep_figure(
-        root / "sweeps" / "obstacle-height.csv", "obstacle height H_obs (m)", "Fig. 9"
+    note = "n: training seeds per point" + (
+        "; bars: 95 % interval over seeds and episodes" if bars_drawn else ""
     )
-
-
-def fig10(root: Path) -> plt.Figure:
-    """Satisfaction vs the number of rectangular obstacles J."""
-    return sweep_figure(root / "sweeps" / "rect-count.csv", "rectangular obstacles J", "Fig. 10")
+    ax.legend(
+        loc="upper center",
+        bbox_to_anchor=(0.5, -0.2),
+        ncol=3,
+        fontsize=6,
+        frameon=False,
+        title=note,
+        title_fontsize=6,
+    )
+    return fig
 
 
 def any_sweep(root: Path, name: str) -> plt.Figure:
     """Any sweep's CSV (say of your own sweep file), labelled from its ``NAME.json``."""
-    csv = root / "sweeps" / f"{name}.csv"
     meta = root / "sweeps" / f"{name}.json"
     label = read_result_json(meta).get("label", "x") if meta.is_file() else "x"
-    return sweep_figure(csv, label, name)
+    return sweep_figure(root, any_sweep_figure(name, label))
 
 
-def spectrum_study(root: Path) -> plt.Figure:
+def spectrum_study(root: Path, spec: FigureSpec) -> plt.Figure:
     """Beyond the paper: each scheme's satisfaction with orthogonal vs shared spectrum
-    (default point), mean ± 95 % CI over seeds."""
-    csv = root / "sweeps" / "spectrum.csv"
-    df = read_result_csv(csv, ["x", "scheme", "seed", "mean_satisfaction"], sweep_command_hint(csv))
-    if df.empty:
-        raise UserError(f"the spectrum study has no finished runs; {sweep_command_hint(csv)}")
-    agg = aggregate(df)
+    (default point), mean over seeds with its 95 % interval."""
+    csv = root / "sweeps" / f"{spec.sweep}.csv"
+    agg = point_means(csv)
     schemes = list(dict.fromkeys(agg["scheme"]))
     apply_style()
     fig, ax = plt.subplots(figsize=(COLUMN_WIDTH_IN, 2.4))
     width = 0.38
     for j, (x, label) in enumerate(((0, "orthogonal"), (1, "shared"))):
         g = agg[agg["x"] == x].set_index("scheme").reindex(schemes)
+        has_bar = (g["n"] >= 2) & g["low"].notna()
+        yerr = np.where(has_bar, [g["mean"] - g["low"], g["high"] - g["mean"]], 0.0)
         ax.bar(
             np.arange(len(schemes)) + (j - 0.5) * width,
             g["mean"],
             width,
-            yerr=g["ci"],
+            yerr=yerr if has_bar.any() else None,
             capsize=2,
-            label=label,
+            label=f"{label} ({_seeds_label(g['n'].dropna())})",
             color=("#4c72b0", "#dd8452")[j],
         )
     ax.set_xticks(np.arange(len(schemes)), schemes, rotation=20)
+    ax.set_xlabel("scheme")
     ax.set_ylabel("mean user satisfaction")
-    ax.set_title("Spectrum: orthogonal bands vs shared")
+    ax.set_title(spec.title)
     ax.grid(alpha=0.3, axis="y")
-    ax.legend()
+    ax.legend(title="n: training seeds; bars: 95 % interval", title_fontsize=6, fontsize=6)
     return fig

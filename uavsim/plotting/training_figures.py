@@ -10,6 +10,7 @@ import pandas as pd
 from mpl_toolkits.mplot3d.art3d import Poly3DCollection
 
 from uavsim.errors import UserError
+from uavsim.plotting.registry import FigureSpec
 from uavsim.plotting.style import COLUMN_WIDTH_IN, SCHEME_COLORS, URGENCY_COLORS, apply_style
 from uavsim.result_files import (
     find_training_runs,
@@ -35,56 +36,76 @@ def _on_grid(curves: list[pd.DataFrame]) -> tuple[np.ndarray, np.ndarray]:
     return grid, np.stack([np.interp(grid, c["env_steps"], c["sat"]) for c in curves])
 
 
-def fig4a(runs_root: Path, window: int = 10) -> plt.Figure:
+def _steps_axis(ax, max_steps: float) -> None:
+    """Training steps in plain numbers, with k / M suffixes where they are large."""
+    from matplotlib.ticker import EngFormatter
+
+    ax.xaxis.set_major_formatter(EngFormatter(sep=""))
+    ax.set_xlabel("training env steps")
+    ax.set_xlim(0, max_steps)
+
+
+def fig4a(root: Path, spec: FigureSpec, window: int = 10) -> plt.Figure:
     """Mean episode satisfaction vs training steps for proposed, pure-ppo and ddpg:
     smoothed per seed, mean line and min–max band over seeds."""
+    runs_root = root / "runs"
     runs = find_training_runs(runs_root, FIG4A_SCHEMES)
     if not runs:
         raise UserError(f"no proposed/pure-ppo/ddpg runs under {runs_root}; train them first")
     apply_style()
-    fig, ax = plt.subplots(figsize=(COLUMN_WIDTH_IN, 2.5))
+    fig, ax = plt.subplots(figsize=(COLUMN_WIDTH_IN, 2.6))
+    end = 0.0
     for scheme in FIG4A_SCHEMES:
         curves = [_smoothed(read_curve(r), window) for r in runs if r.scheme == scheme]
         if not curves:
             continue
         grid, ys = _on_grid(curves)
+        end = max(end, float(grid[-1]))
         color = SCHEME_COLORS.get(scheme)
         ax.plot(
-            grid / 1e3,
+            grid,
             ys.mean(0),
             color=color,
             label=f"{scheme} ({len(curves)} seed{'s' * (len(curves) > 1)})",
         )
         if len(curves) > 1:
-            ax.fill_between(grid / 1e3, ys.min(0), ys.max(0), color=color, alpha=0.2, lw=0)
-    ax.set_xlabel("training steps (×10³)")
+            ax.fill_between(grid, ys.min(0), ys.max(0), color=color, alpha=0.2, lw=0)
+    _steps_axis(ax, end)
     ax.set_ylabel("mean user satisfaction")
+    ax.set_title(
+        f"{spec.title}\nline: mean over seeds, band: min–max over seeds; "
+        f"{window}-episode moving mean",
+        fontsize=7,
+    )
     ax.grid(alpha=0.3)
-    ax.legend()
+    ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.22), ncol=3, frameon=False)
     return fig
 
 
-def fig4b(runs_root: Path, scheme: str = "proposed", window: int = 10) -> plt.Figure:
+def fig4b(root: Path, spec: FigureSpec, scheme: str = "proposed", window: int = 10) -> plt.Figure:
     """One smoothed learning curve per training seed of ``scheme``."""
+    runs_root = root / "runs"
     runs = find_training_runs(runs_root, (scheme,))
     if not runs:
         raise UserError(f"no {scheme} runs under {runs_root}; train some seeds first")
     apply_style()
-    fig, ax = plt.subplots(figsize=(COLUMN_WIDTH_IN, 2.5))
+    fig, ax = plt.subplots(figsize=(COLUMN_WIDTH_IN, 2.6))
     cmap = plt.get_cmap("viridis")
+    end = 0.0
     for i, r in enumerate(runs):
         c = _smoothed(read_curve(r), window)
+        end = max(end, float(c["env_steps"].iloc[-1]))
         ax.plot(
-            c["env_steps"] / 1e3,
+            c["env_steps"],
             c["sat"],
             color=cmap(i / max(len(runs) - 1, 1)),
             label=f"seed {r.seed}",
         )
-    ax.set_xlabel("training steps (×10³)")
+    _steps_axis(ax, end)
     ax.set_ylabel("mean user satisfaction")
-    ax.set_title(f"{scheme}: training seeds")
+    ax.set_title(f"{spec.title}\n{window}-episode moving mean", fontsize=7)
     ax.grid(alpha=0.3)
-    ax.legend(ncol=2)
+    ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.22), ncol=4, frameon=False)
     return fig
 
 
@@ -124,12 +145,30 @@ def _draw_obstacles_2d(ax, layout: dict) -> None:
         )
 
 
+def _urgency_names(run_dir: Path, n: int) -> list[str]:
+    """The urgency class names of a run's config (``class i`` if it cannot be read)."""
+    import yaml
+
+    try:
+        classes = yaml.safe_load((run_dir / "config.yaml").read_text())["users"]["classes"]
+        return [str(c["name"]) for c in classes]
+    except (OSError, KeyError, TypeError, yaml.YAMLError):
+        return [f"class {i}" for i in range(n)]
+
+
 def fig11(
-    runs_root: Path, schemes: tuple[str, str] = ("proposed", "pure-ppo"), episode: int = 0
+    root: Path,
+    spec: FigureSpec,
+    schemes: tuple[str, str] = ("proposed", "pure-ppo"),
+    episode: int = 0,
 ) -> plt.Figure:
     """3-D trajectories (top) and top views (bottom) of one evaluation episode of each
     scheme's first training seed: obstacles as solids, UDs coloured by urgency (squares
     indoors), start ○ and end × marks."""
+    from matplotlib.lines import Line2D
+    from matplotlib.patches import Rectangle
+
+    runs_root = root / "runs"
     # the first training seed of each scheme (not an evaluation under another config)
     runs: dict = {}
     for r in find_training_runs(runs_root, schemes):
@@ -140,7 +179,8 @@ def fig11(
             f"no evaluated run of {missing} under {runs_root}; train and evaluate first"
         )
     apply_style()
-    fig = plt.figure(figsize=(2 * COLUMN_WIDTH_IN, 2 * COLUMN_WIDTH_IN * 0.95))
+    fig = plt.figure(figsize=(2 * COLUMN_WIDTH_IN, 2 * COLUMN_WIDTH_IN * 1.0))
+    names: list[str] = []
     for col, scheme in enumerate(schemes):
         run = runs[scheme]
         layout = read_layout(run)
@@ -152,50 +192,60 @@ def fig11(
             raise UserError(f"{run.path}/eval/trajectory.csv has no episode {episode}")
         ud = np.array(layout["ud_xy"])
         indoor = np.array(layout["ud_obstacle"]) >= 0
-        colors = [URGENCY_COLORS[u % len(URGENCY_COLORS)] for u in layout["urgency"]]
+        urgency = np.array(layout["urgency"])
+        names = names or _urgency_names(run.path, int(urgency.max()) + 1)
+        colors = np.array([URGENCY_COLORS[u % len(URGENCY_COLORS)] for u in urgency])
+        xmax, ymax = layout["area"]
+        pad = 0.04 * max(xmax, ymax)  # trajectories and end marks on the box stay visible
         ax3 = fig.add_subplot(2, 2, col + 1, projection="3d")
         _draw_obstacles_3d(ax3, layout)
         ax3.scatter(ud[:, 0], ud[:, 1], 0, c=colors, s=6, depthshade=False)
         ax2 = fig.add_subplot(2, 2, col + 3)
         _draw_obstacles_2d(ax2, layout)
-        ax2.scatter(ud[~indoor, 0], ud[~indoor, 1], c=np.array(colors)[~indoor], s=8, zorder=3)
+        ax2.add_patch(Rectangle((0, 0), xmax, ymax, fill=False, ec="k", lw=0.6, ls="--"))
+        ax2.scatter(ud[~indoor, 0], ud[~indoor, 1], c=colors[~indoor], s=8, zorder=3)
         ax2.scatter(
-            ud[indoor, 0],
-            ud[indoor, 1],
-            c=np.array(colors)[indoor],
-            s=12,
-            marker="s",
-            ec="k",
-            lw=0.4,
+            ud[indoor, 0], ud[indoor, 1], c=colors[indoor], s=12, marker="s", ec="k", lw=0.4,
             zorder=3,
-        )
+        )  # fmt: skip
         for n, g in traj.groupby("uav"):
             g = g.sort_values("slot")
             color = plt.get_cmap("tab10")(int(n))
-            ax3.plot(g["x"], g["y"], g["z"], color=color, lw=1.0, label=f"UAV {n}")
-            ax3.scatter(
-                g["x"].iloc[0], g["y"].iloc[0], g["z"].iloc[0], color=color, marker="o", s=14
-            )
-            ax3.scatter(
-                g["x"].iloc[-1], g["y"].iloc[-1], g["z"].iloc[-1], color=color, marker="x", s=18
-            )
-            ax2.plot(g["x"], g["y"], color=color, lw=1.0)
-            ax2.scatter(g["x"].iloc[0], g["y"].iloc[0], color=color, marker="o", s=14, zorder=4)
-            ax2.scatter(g["x"].iloc[-1], g["y"].iloc[-1], color=color, marker="x", s=18, zorder=4)
-        xmax, ymax = layout["area"]
-        ax3.set_xlim(0, xmax)
-        ax3.set_ylim(0, ymax)
-        ax3.set_zlim(0, layout["altitude"][1])
+            x, y, z = g["x"].to_numpy(), g["y"].to_numpy(), g["z"].to_numpy()
+            ax3.plot(x, y, z, color=color, lw=1.0, label=f"UAV {n}")
+            ax3.scatter(x[0], y[0], z[0], color=color, marker="o", s=14)
+            ax3.scatter(x[-1], y[-1], z[-1], color=color, marker="x", s=18)
+            ax2.plot(x, y, color=color, lw=1.0, clip_on=False)
+            ax2.scatter(x[0], y[0], color=color, marker="o", s=14, zorder=4, clip_on=False)
+            ax2.scatter(x[-1], y[-1], color=color, marker="x", s=18, zorder=4, clip_on=False)
+        ax3.set_xlim(-pad, xmax + pad)
+        ax3.set_ylim(-pad, ymax + pad)
+        ax3.set_zlim(0, layout["altitude"][1] * 1.05)
         ax3.set_xlabel("x (m)", labelpad=-6)
         ax3.set_ylabel("y (m)", labelpad=-6)
         ax3.set_zlabel("z (m)", labelpad=-6)
         ax3.tick_params(pad=-3)
         ax3.set_title(f"{scheme}: 3-D trajectories")
         ax3.legend(loc="upper left", fontsize=6)
-        ax2.set_xlim(0, xmax)
-        ax2.set_ylim(0, ymax)
+        ax2.set_xlim(-pad, xmax + pad)
+        ax2.set_ylim(-pad, ymax + pad)
         ax2.set_aspect("equal")
         ax2.set_xlabel("x (m)")
         ax2.set_ylabel("y (m)")
-        ax2.set_title(f"{scheme}: top view (○ start, × end)")
+        ax2.set_title(f"{scheme}: top view (dashed: the flight area)")
+    keys = [
+        Line2D([], [], ls="", marker="o", ms=4, color=URGENCY_COLORS[i % len(URGENCY_COLORS)],
+               label=f"UD, {name} urgency (at the start)")
+        for i, name in enumerate(names)
+    ] + [
+        Line2D([], [], ls="", marker="s", ms=4, mfc="w", mec="k", label="indoor UD (square)"),
+        Line2D([], [], ls="", marker="o", ms=4, color="k", label="UAV start ○"),
+        Line2D([], [], ls="", marker="x", ms=4, color="k", label="UAV end ×"),
+    ]  # fmt: skip
+    fig.legend(handles=keys, loc="lower center", ncol=3, frameon=False, fontsize=6)
+    fig.suptitle(
+        f"{spec.title} (episode {episode}; the UAV starts are drawn anew for each episode)",
+        fontsize=8,
+    )
+    fig.subplots_adjust(bottom=0.1, top=0.93)
     return fig

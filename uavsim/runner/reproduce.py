@@ -14,7 +14,9 @@ from pydantic import BaseModel, ConfigDict, Field, ValidationError
 
 from uavsim.config.loader import EXPERIMENTS, config_to_dict, load_config, yaml_load
 from uavsim.errors import UserError
+from uavsim.runner.episodes import common_episodes, run_episodes, summarize
 from uavsim.runner.run_folder import atomic_write_csv, atomic_write_text
+from uavsim.runner.stats import METHOD
 from uavsim.runner.tasks import RunSpec
 from uavsim.schemes import get_scheme
 
@@ -73,18 +75,17 @@ def default_specs(
     return specs
 
 
-def write_table(summaries: list[dict], specs: list[RunSpec], results: Path) -> pd.DataFrame:
-    """Per scheme: mean over seeds of each run's mean over evaluation episodes, and the
+def write_table(specs: list[RunSpec], results: Path) -> pd.DataFrame:
+    """Per scheme: the mean over seeds of each run's mean over the evaluation episodes,
+    with its 95 % interval over seeds and episodes (:mod:`uavsim.runner.stats`), and the
     std over all evaluation episodes of all seeds."""
-    frames = []
-    for spec in specs:
-        m = pd.read_csv(spec.run_dir / "eval" / "metrics.csv")
-        m["seed"] = spec.config.get("seed", 0)
-        frames.append(m)
-    allm = pd.concat(frames, ignore_index=True)
+    allm = pd.concat([run_episodes(s.run_dir) for s in specs], ignore_index=True)
     g = allm.groupby("scheme", sort=False)
     table = g[TABLE_COLUMNS].mean()
-    table.insert(1, "std_satisfaction", g["mean_satisfaction"].std(ddof=0))
+    ci = summarize(common_episodes(allm), ["scheme"]).set_index("scheme")
+    table.insert(1, "ci_low", ci["ci_low"])
+    table.insert(2, "ci_high", ci["ci_high"])
+    table.insert(3, "std_satisfaction", g["mean_satisfaction"].std(ddof=0))
     table.insert(0, "episodes", g.size())
     table.insert(0, "seeds", g["seed"].nunique())
     table = table.sort_values("mean_satisfaction", ascending=False).reset_index()
@@ -95,8 +96,8 @@ def write_table(summaries: list[dict], specs: list[RunSpec], results: Path) -> p
 
 def table_markdown(t: pd.DataFrame) -> str:
     head = (
-        "| scheme | seeds × episodes | mean satisfaction | low / medium / high | served | "
-        "violations b / o / c per episode | UAV failures | first failure (slot) |\n"
+        "| scheme | seeds × episodes | mean satisfaction [95 % interval] | low / medium / high "
+        "| served | violations b / o / c per episode | UAV failures | first failure (slot) |\n"
         "|---|---|---|---|---|---|---|---|\n"
     )
     rows = []
@@ -104,9 +105,15 @@ def table_markdown(t: pd.DataFrame) -> str:
         ff = "–" if pd.isna(r.first_failure_slot) else f"{r.first_failure_slot:.0f}"
         rows.append(
             f"| {r.scheme} | {r.seeds} × {r.episodes // max(r.seeds, 1)} | "
-            f"{r.mean_satisfaction:.3f} ± {r.std_satisfaction:.3f} | "
+            f"{r.mean_satisfaction:.3f} [{r.ci_low:.3f}, {r.ci_high:.3f}] | "
             f"{r.sat_low:.2f} / {r.sat_medium:.2f} / {r.sat_high:.2f} | {r.served_fraction:.2f} | "
             f"{r.viol_boundary:.1f} / {r.viol_obstacle:.1f} / {r.viol_collision:.1f} | "
             f"{r.uav_failures:.2f} | {ff} |"
         )
-    return head + "\n".join(rows) + "\n"
+    foot = (
+        "\nMean satisfaction: S_total/(K·T), the mean over seeds of each run's mean over the "
+        f"evaluation episodes. 95 % interval: {METHOD}. With one seed of a learned scheme the "
+        "interval covers the evaluation episodes only, not the seed-to-seed spread. "
+        "Violations: UAV-slots per episode.\n"
+    )
+    return head + "\n".join(rows) + "\n" + foot

@@ -5,7 +5,10 @@ values (or explicit points, each a set of overrides), the schemes and the seeds,
 per-preset reductions. Each point × scheme × seed is one run folder under
 ``results/PRESET/sweeps/NAME/``; the tidy CSV ``results/PRESET/sweeps/NAME.csv`` holds
 one row per finished run and is rewritten atomically after each run, so a killed sweep
-loses nothing and a rerun skips what is done.
+loses nothing and a rerun skips what is done. Next to it, ``NAME.summary.csv`` holds the
+mean over seeds of each (point, scheme) with its 95 % interval, and ``NAME.json`` the
+sweep's label and the interval method. :class:`uavsim.runner.sweep_run.SweepRun` runs
+sweeps and rewrites these files.
 """
 
 from __future__ import annotations
@@ -21,19 +24,19 @@ from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_valida
 from uavsim.config.loader import (
     EXPERIMENTS,
     ConfigError,
-    config_hash,
     config_to_dict,
     known_keys,
     load_config,
     yaml_load,
 )
 from uavsim.errors import UserError, did_you_mean
-from uavsim.runner.run_folder import atomic_write_csv, atomic_write_text
+from uavsim.plotting.registry import SWEEP_FIGURE_NAMES
+from uavsim.runner.run_folder import atomic_write_csv, atomic_write_text, read_manifest
+from uavsim.runner.stats import METHOD
 from uavsim.runner.tasks import RunSpec
 from uavsim.schemes import get_scheme
 
 SWEEPS = EXPERIMENTS / "sweeps"
-FIGURES = ("fig5", "fig6", "fig7", "fig8", "fig9", "fig10", "spectrum")
 METRICS = [
     "mean_satisfaction",
     "mean_satisfaction_std",
@@ -85,8 +88,9 @@ class SweepFile(_Strict):
 
     @model_validator(mode="after")
     def _shape(self) -> SweepFile:
-        if self.figure is not None and self.figure not in FIGURES:
-            raise ValueError(f"figure must be one of {', '.join(FIGURES)} (or omitted)")
+        if self.figure is not None and self.figure not in SWEEP_FIGURE_NAMES:
+            names = ", ".join(SWEEP_FIGURE_NAMES)
+            raise ValueError(f"figure must be one of {names} (or omitted)")
         if (self.key is None) == (self.points is None):
             raise ValueError("give either key + values or points")
         if self.key is not None and not self.values:
@@ -199,9 +203,8 @@ def sweep_specs(
 
 
 def sweep_table(name: str, specs: list[RunSpec], summaries: dict[int, dict]) -> pd.DataFrame:
-    """The tidy table of the finished runs among ``specs``."""
-    from uavsim.config.loader import build_config
-
+    """The tidy table of the finished runs among ``specs``; ``config_hash`` is the hash in
+    each run's own manifest (the config it ran with)."""
     rows = []
     for i, spec in enumerate(specs):
         if i not in summaries:
@@ -216,7 +219,7 @@ def sweep_table(name: str, specs: list[RunSpec], summaries: dict[int, dict]) -> 
                 "seed": spec.config.get("seed", 0),
                 **{m: s.get(m) for m in METRICS},
                 "episodes": s.get("episodes"),
-                "config_hash": config_hash(build_config(spec.config)),
+                "config_hash": read_manifest(spec.run_dir).get("config_hash"),
                 # relative to the CSV's folder, so results move and compare across folders
                 "run_dir": spec.run_dir.relative_to(spec.run_dir.parents[2]).as_posix(),
             }
@@ -231,5 +234,11 @@ def write_sweep_csv(path: Path, table: pd.DataFrame) -> None:
 def write_sweep_meta(path: Path, name: str, sweep: SweepFile) -> None:
     """``NAME.json`` next to ``NAME.csv``: what the x column is, for figures drawn from
     the result files alone (``uavsim plot NAME`` of any sweep)."""
-    meta = {"sweep": name, "figure": sweep.figure, "label": sweep.label, "key": sweep.key}
+    meta = {
+        "sweep": name,
+        "figure": sweep.figure,
+        "label": sweep.label,
+        "key": sweep.key,
+        "interval": f"95 % interval of the mean over seeds and episodes: {METHOD}",
+    }
     atomic_write_text(path, json.dumps(meta, indent=2, sort_keys=True) + "\n")

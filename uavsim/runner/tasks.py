@@ -1,4 +1,4 @@
-"""Run specifications and their execution, locally in a process pool.
+"""Run specifications and their execution: serially, in a local process pool, or on Ray.
 
 A :class:`RunSpec` names one (scheme, resolved config) pair and its run folder.
 :func:`execute` is idempotent: a finished run is skipped, an interrupted training resumes
@@ -9,12 +9,12 @@ simply started again.
 from __future__ import annotations
 
 import os
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Iterator, Sequence
 from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
 from dataclasses import dataclass
 from multiprocessing import get_context
 from pathlib import Path
-from typing import Any
+from typing import Any, Literal
 
 THREAD_VARS = ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS")
 
@@ -28,9 +28,12 @@ class RunSpec:
 
     @property
     def label(self) -> str:
-        return f"{self.scheme} s{self.config.get('seed', 0)} " + " ".join(
-            f"{k}={v}" for k, v in self.tags if k != "sweep"
-        )
+        """E.g. ``antennas fixed s0 x=4`` (sweep, scheme, seed, point)."""
+        tags = dict(self.tags)
+        words = [str(tags.pop("sweep"))] if "sweep" in tags else []
+        words += [self.scheme, f"s{self.config.get('seed', 0)}"]
+        words += [f"{k}={v:g}" if isinstance(v, float) else f"{k}={v}" for k, v in tags.items()]
+        return " ".join(words)
 
 
 def is_done(spec: RunSpec) -> bool:
@@ -94,34 +97,57 @@ def _init_worker() -> None:
     torch.set_num_threads(1)
 
 
+Backend = Literal["local", "ray"]
+Outcome = Iterator[tuple[int, Callable[[], dict[str, Any]]]]  # (spec index, its result)
+
+
 def run_all(
     specs: Sequence[RunSpec],
     workers: int = 1,
     on_done: Callable[[RunSpec, dict[str, Any]], None] | None = None,
+    backend: Backend = "local",
+    address: str | None = None,
+    retries: int = 2,
 ) -> list[dict[str, Any]]:
-    """Execute every spec (finished ones are skipped) with ``workers`` processes; BLAS and
-    torch use one thread per worker so the cores are not oversubscribed."""
+    """Execute every spec (finished ones are skipped) and return their summaries in order.
+
+    ``backend="local"`` runs ``workers`` processes (serially in this process for one
+    worker or one run); BLAS and torch use one thread per worker so the cores are not
+    oversubscribed. ``backend="ray"`` runs each spec as a Ray task with ``retries``
+    retries on a local Ray runtime (``address=None``) or a cluster (``"auto"``, or
+    HEAD:6379); run folders must then be on storage every node sees. ``on_done`` is
+    called in this process for every finished spec, in completion order. A failed run
+    does not lose the others: the failures are raised together at the end."""
     results: dict[int, dict[str, Any]] = {}
     failures: list[str] = []
     todo = [i for i, s in enumerate(specs) if not is_done(s)]
+
+    def collect(i: int, result: Callable[[], dict[str, Any]]) -> None:
+        try:
+            results[i] = result()
+        except Exception as exc:  # one failed run must not lose the others
+            failures.append(_failure(specs[i], getattr(exc, "cause", None) or exc))
+            return
+        if on_done:
+            on_done(specs[i], results[i])
+
+    waiting = set(todo)
     for i, s in enumerate(specs):
-        if i not in todo:
-            results[i] = execute(s)
-            if on_done:
-                on_done(s, results[i])
-    if workers <= 1 or len(todo) <= 1:
-        for i in todo:
-            try:
-                results[i] = execute(specs[i])
-            except (KeyboardInterrupt, SystemExit):
-                raise
-            except Exception as exc:  # one failed run must not lose the others
-                failures.append(_failure(specs[i], exc))
-                continue
-            if on_done:
-                on_done(specs[i], results[i])
-        _raise_failures(failures)
-        return [results[i] for i in range(len(specs))]
+        if i not in waiting:
+            collect(i, lambda s=s: read_summary(s))
+    if backend == "ray":
+        outcomes = _ray(specs, todo, address, retries)
+    elif workers <= 1 or len(todo) <= 1:
+        outcomes = ((i, lambda s=specs[i]: execute(s)) for i in todo)
+    else:
+        outcomes = _pool(specs, todo, workers)
+    for i, result in outcomes:
+        collect(i, result)
+    _raise_failures(failures)
+    return [results[i] for i in range(len(specs))]
+
+
+def _pool(specs: Sequence[RunSpec], todo: list[int], workers: int) -> Outcome:
     saved = {v: os.environ.get(v) for v in THREAD_VARS}
     os.environ.update({v: "1" for v in THREAD_VARS})
     try:
@@ -130,50 +156,16 @@ def run_all(
             while pending:
                 finished, _ = wait(pending, return_when=FIRST_COMPLETED)
                 for fut in finished:
-                    i = pending.pop(fut)
-                    try:
-                        results[i] = fut.result()
-                    except Exception as exc:  # one failed run must not lose the others
-                        failures.append(_failure(specs[i], exc))
-                        continue
-                    if on_done:
-                        on_done(specs[i], results[i])
+                    yield pending.pop(fut), fut.result
     finally:
         for v, old in saved.items():
             if old is None:
                 os.environ.pop(v, None)
             else:
                 os.environ[v] = old
-    _raise_failures(failures)
-    return [results[i] for i in range(len(specs))]
 
 
-def _failure(spec: RunSpec, exc: BaseException) -> str:
-    """One failed run, as the failure report lists it."""
-    return f"{spec.run_dir} ({type(exc).__name__}: {exc})"
-
-
-def _raise_failures(failures: list[str]) -> None:
-    if failures:
-        from uavsim.errors import UserError
-
-        shown = "; ".join(f[:200] for f in failures[:3])
-        more = f" (+{len(failures) - 3} more)" if len(failures) > 3 else ""
-        raise UserError(
-            f"{len(failures)} run(s) failed: {shown}{more}; finished runs are kept, "
-            "rerun the same command to retry the rest"
-        )
-
-
-def run_all_ray(
-    specs: Sequence[RunSpec],
-    address: str | None = None,
-    on_done: Callable[[RunSpec, dict[str, Any]], None] | None = None,
-    retries: int = 2,
-) -> list[dict[str, Any]]:
-    """Execute every spec as a Ray task (``retries`` retries on worker failure). With
-    ``address=None`` a local Ray runtime is started; ``"auto"`` joins a running cluster
-    (``ray start --head``). Run folders must be on storage every node sees."""
+def _ray(specs: Sequence[RunSpec], todo: list[int], address: str | None, retries: int) -> Outcome:
     from uavsim.errors import UserError
 
     try:
@@ -196,30 +188,29 @@ def run_all_ray(
                 f"cannot reach a Ray cluster at {address or 'local'} ({first}); start one with "
                 "`ray start --head`, or drop --ray-address to run Ray locally"
             ) from None
-    failures: list[str] = []
     try:
         task = ray.remote(num_cpus=1, max_retries=retries)(execute)
-        results: dict[int, dict[str, Any]] = {}
-        refs = {}
-        for i, s in enumerate(specs):
-            if is_done(s):
-                results[i] = execute(s)
-                if on_done:
-                    on_done(s, results[i])
-            else:
-                refs[task.remote(s)] = i
+        refs = {task.remote(specs[i]): i for i in todo}
         while refs:
             ready, _ = ray.wait(list(refs), num_returns=1)
-            i = refs.pop(ready[0])
-            try:
-                results[i] = ray.get(ready[0])
-            except Exception as exc:  # one failed run must not lose the others
-                failures.append(_failure(specs[i], getattr(exc, "cause", None) or exc))
-                continue
-            if on_done:
-                on_done(specs[i], results[i])
-        _raise_failures(failures)
-        return [results[i] for i in range(len(specs))]
+            yield refs.pop(ready[0]), lambda ref=ready[0]: ray.get(ref)
     finally:
         if started:
             ray.shutdown()
+
+
+def _failure(spec: RunSpec, exc: BaseException) -> str:
+    """One failed run, as the failure report lists it."""
+    return f"{spec.run_dir} ({type(exc).__name__}: {exc})"
+
+
+def _raise_failures(failures: list[str]) -> None:
+    if failures:
+        from uavsim.errors import UserError
+
+        shown = "; ".join(f[:200] for f in failures[:3])
+        more = f" (+{len(failures) - 3} more)" if len(failures) > 3 else ""
+        raise UserError(
+            f"{len(failures)} run(s) failed: {shown}{more}; finished runs are kept, "
+            "rerun the same command to retry the rest"
+        )

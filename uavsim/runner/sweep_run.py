@@ -1,0 +1,184 @@
+"""One batch of runs into one results folder: ``uavsim sweep`` and ``uavsim reproduce``.
+
+A :class:`SweepRun` holds the default-scenario runs of ``reproduce`` (table, Figs. 4 and
+11) and/or the runs of sweeps, prices them (``--dry-run``), refuses to add runs made from
+uncommitted code to a committed results folder, runs them on any backend, and after each
+finished run rewrites its sweep's ``NAME.csv`` and ``NAME.summary.csv``; at the end the
+evaluation table. Finished runs are skipped, so an interrupted batch is simply rerun.
+"""
+
+from __future__ import annotations
+
+import subprocess
+import time
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import pandas as pd
+
+from uavsim.config.loader import preset_path
+from uavsim.errors import UserError
+from uavsim.runner.cost import Cost
+from uavsim.runner.episodes import run_episodes, summarize
+from uavsim.runner.reproduce import default_specs, write_table
+from uavsim.runner.run_folder import atomic_write_csv, git_commit
+from uavsim.runner.sweep import (
+    SweepFile,
+    load_sweep,
+    sweep_names,
+    sweep_specs,
+    sweep_table,
+    write_sweep_csv,
+    write_sweep_meta,
+)
+from uavsim.runner.tasks import Backend, RunSpec, is_done, run_all
+
+DEFAULT = "default"  # the part name of the default-scenario runs
+
+
+def committed_folder(path: Path) -> bool:
+    """``path`` holds files tracked by git (a committed results folder, results/quick)."""
+    path = Path(path)
+    if not path.is_dir():
+        return False
+    try:
+        out = subprocess.run(
+            ["git", "-C", str(path), "ls-files", "--", "."],
+            capture_output=True,
+            text=True,
+            timeout=10,
+        )
+    except (OSError, subprocess.SubprocessError):
+        return False
+    return out.returncode == 0 and bool(out.stdout.strip())
+
+
+@dataclass
+class SweepRun:
+    preset: str
+    results: Path
+    default: list[RunSpec] = field(default_factory=list)
+    sweeps: dict[str, tuple[SweepFile, list[RunSpec]]] = field(default_factory=dict)
+    _episodes: dict[Path, pd.DataFrame] = field(default_factory=dict, repr=False)
+
+    @classmethod
+    def of_sweep(
+        cls,
+        name_or_path: str,
+        preset: str,
+        results: Path,
+        sets: Sequence[str] = (),
+        files: Sequence[Path] = (),
+    ) -> SweepRun:
+        preset_path(preset)  # unknown presets stop here, with the known ones listed
+        stem, sweep = load_sweep(name_or_path)
+        specs = sweep_specs(stem, sweep, preset, results, list(sets), list(files))
+        return cls(preset, results, sweeps={stem: (sweep, specs)})
+
+    @classmethod
+    def of_reproduce(
+        cls,
+        preset: str,
+        results: Path,
+        part: str = "all",
+        sets: Sequence[str] = (),
+        files: Sequence[Path] = (),
+    ) -> SweepRun:
+        """``part``: all, default (the default scenario) or sweeps."""
+        if part not in ("all", DEFAULT, "sweeps"):
+            raise UserError(f"--part must be all, default or sweeps, not {part!r}")
+        preset_path(preset)
+        default = (
+            default_specs(preset, results, list(sets), list(files)) if part != "sweeps" else []
+        )
+        sweeps = {}
+        for name in sweep_names() if part != DEFAULT else []:
+            stem, sweep = load_sweep(name)
+            sweeps[stem] = (
+                sweep,
+                sweep_specs(stem, sweep, preset, results, list(sets), list(files)),
+            )
+        return cls(preset, results, default, sweeps)
+
+    @property
+    def specs(self) -> list[RunSpec]:
+        """The default runs, then the sweeps' runs seed-major: every point of every sweep
+        gets its first seed before any gets a second one."""
+        swept = [s for _, specs in self.sweeps.values() for s in specs]
+        return self.default + sorted(swept, key=lambda s: s.config["seed"])
+
+    def part_of(self, spec: RunSpec) -> str:
+        return dict(spec.tags).get("sweep", DEFAULT)
+
+    def todo(self) -> list[RunSpec]:
+        """The runs not finished yet. A finished run of another config in a run folder is
+        a UserError, raised here, before anything runs."""
+        return [s for s in self.specs if not is_done(s)]
+
+    def cost(self, specs: Sequence[RunSpec] | None = None) -> Cost:
+        return Cost.of(self.todo() if specs is None else specs, self.part_of)
+
+    def check_provenance(self, allow_dirty: bool) -> None:
+        """Runs made from uncommitted code go into a committed results folder only with
+        ``allow_dirty``: their manifests could not name the code that made them."""
+        if allow_dirty or not committed_folder(self.results):
+            return
+        if git_commit().get("dirty"):
+            raise UserError(
+                f"{self.results} is a committed results folder and the working tree has "
+                "uncommitted changes (git status): commit them first, so every run's "
+                "manifest names the code that made it, or pass --allow-dirty"
+            )
+
+    def run(
+        self,
+        workers: int = 1,
+        backend: Backend = "local",
+        ray_address: str | None = None,
+        echo: Callable[[str], None] = print,
+    ) -> pd.DataFrame | None:
+        """Run every spec; returns the evaluation table of the default runs (if any)."""
+        for stem, (sweep, _) in self.sweeps.items():
+            write_sweep_meta(self._csv(stem).with_suffix(".json"), stem, sweep)
+        specs = self.specs
+        finished: dict[Path, dict] = {}
+        t0 = time.perf_counter()
+
+        def done(spec: RunSpec, summary: dict) -> None:
+            finished[spec.run_dir] = summary
+            if (part := self.part_of(spec)) != DEFAULT:
+                self._rewrite(part, finished)
+            echo(
+                f"[{len(finished)}/{len(specs)}] {spec.label}: mean satisfaction "
+                f"{summary['mean_satisfaction']:.3f} ({time.perf_counter() - t0:.0f} s)"
+            )
+
+        run_all(specs, workers, done, backend, ray_address)
+        for stem in self.sweeps:
+            echo(f"wrote {self._csv(stem)} and {self._csv(stem).with_suffix('.summary.csv')}")
+        if not self.default:
+            return None
+        table = write_table(self.default, self.results)
+        echo(f"wrote {self.results}/evaluation.csv and evaluation.md")
+        return table
+
+    def _csv(self, stem: str) -> Path:
+        return self.results / "sweeps" / f"{stem}.csv"
+
+    def _rewrite(self, stem: str, finished: dict[Path, dict]) -> None:
+        """``NAME.csv`` (one row per finished run) and ``NAME.summary.csv`` (per point and
+        scheme: mean over seeds, 95 % interval over seeds and episodes)."""
+        specs = self.sweeps[stem][1]
+        done = {i: finished[s.run_dir] for i, s in enumerate(specs) if s.run_dir in finished}
+        frames = []
+        for i in done:
+            spec = specs[i]
+            if spec.run_dir not in self._episodes:
+                ep = run_episodes(spec.run_dir).assign(x=dict(spec.tags)["x"])
+                self._episodes[spec.run_dir] = ep
+            frames.append(self._episodes[spec.run_dir])
+        summary = summarize(pd.concat(frames, ignore_index=True), ["x", "scheme"])
+        summary.insert(0, "sweep", stem)
+        atomic_write_csv(summary, self._csv(stem).with_suffix(".summary.csv"))
+        write_sweep_csv(self._csv(stem), sweep_table(stem, specs, done))
