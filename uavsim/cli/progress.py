@@ -46,3 +46,28 @@ def training_progress(total: int, label: str) -> Iterator[Callable[[int, float],
             )
 
     yield update
+
+
+@contextlib.contextmanager
+def slot_progress(total: int, label: str) -> Iterator[Callable[[int, int], None]]:
+    """Yields ``update(slots_done, slots)`` for an evaluation (all episodes step at once)."""
+    if sys.stderr.isatty():
+        with Progress(
+            TextColumn("[bold]{task.description}"),
+            BarColumn(),
+            TextColumn("slot {task.completed:>4.0f}/{task.total:.0f}"),
+            TimeElapsedColumn(),
+            transient=True,
+        ) as bar:
+            task = bar.add_task(label, total=total)
+            yield lambda done, _total: bar.update(task, completed=done)
+        return
+    t0, last = time.perf_counter(), [0.0]
+
+    def update(done: int, slots: int) -> None:
+        now = time.perf_counter() - t0
+        if now - last[0] >= 15:  # a line every 15 s of a long evaluation (CI logs)
+            last[0] = now
+            print(f"{label}: slot {done}/{slots} ({now:.0f} s)", file=sys.stderr, flush=True)
+
+    yield update

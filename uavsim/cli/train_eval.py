@@ -17,7 +17,7 @@ from uavsim.cli.common import (
     resolve_config,
     user_errors,
 )
-from uavsim.cli.progress import training_progress
+from uavsim.cli.progress import slot_progress, training_progress
 
 
 def train_command(
@@ -104,7 +104,9 @@ def train_command(
                 typer.echo(f"trained {sch.name} → {run_dir}")
             if evaluate:
                 controller = scheme_controller(sch, cfg, run_dir)
-                res = evaluate_controller(cfg, controller, cfg.training.eval_episodes)
+                n = cfg.training.eval_episodes
+                with slot_progress(cfg.scene.n_slots, f"evaluate {sch.name} ({n} episodes)") as p:
+                    res = evaluate_controller(cfg, controller, n, progress=p)
                 write_evaluation(res, cfg, run_dir / "eval", sch.name)
                 _print_summary(sch.name, res.summary())
         except KeyboardInterrupt as exc:
@@ -204,7 +206,8 @@ def evaluate_command(
             get_scheme(target)  # raises: unknown scheme, listing the known ones
         out_dir = run_dir / "eval"
         n = episodes or cfg.training.eval_episodes
-        res = evaluate_controller(cfg, controller, n)
+        with slot_progress(cfg.scene.n_slots, f"evaluate {sch.name} ({n} episodes)") as p:
+            res = evaluate_controller(cfg, controller, n, progress=p)
         write_evaluation(res, cfg, out_dir, sch.name)
         _print_summary(sch.name, res.summary())
         typer.echo(f"wrote {out_dir}/metrics.csv and trajectory.csv")

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import json
 import warnings
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -49,8 +50,10 @@ def evaluate_controller(
     episodes: int,
     trajectory_episodes: int = 2,
     first_episode: int = 0,
+    progress: Callable[[int, int], None] | None = None,
 ) -> EvalResult:
-    """Run ``episodes`` evaluation episodes at once (one batched simulator)."""
+    """Run ``episodes`` evaluation episodes at once (one batched simulator);
+    ``progress(slots_done, slots)`` is called after every slot."""
     sim = Simulator(cfg, eval_streams(episodes, first_episode))
     obs = sim.reset()
     controller.reset(sim)
@@ -71,6 +74,8 @@ def evaluate_controller(
     n_traj = min(trajectory_episodes, B)
     for t in range(T):
         obs, reward, _, info = sim.step(controller.act(obs, sim))
+        if progress:
+            progress(t + 1, T)
         sat = info["satisfaction"]
         sat_sum += sat.sum(-1)
         onehot = np.eye(n_cls)[info["urgency"]]  # (B, K, C)
