@@ -60,7 +60,7 @@ def test_unknown_key_exits_2(tmp_path):
 
 SUBCOMMANDS = [
     ["train"], ["evaluate"], ["plot"], ["reproduce"], ["claims"], ["sweep"],
-    ["scenario"], ["scenario", "show"],
+    ["scenario"], ["scenario", "show"], ["animate"],
 ]  # fmt: skip
 
 

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import typer
 
-from uavsim.cli import plot, reproduce, scenario, sweep, train_eval
+from uavsim.cli import animate, plot, reproduce, scenario, sweep, train_eval
 from uavsim.cli.common import Command
 
 app = typer.Typer(
@@ -25,6 +25,7 @@ app.command("plot", cls=Command)(plot.plot_command)
 app.command("reproduce", cls=Command)(reproduce.reproduce_command)
 app.command("claims", cls=Command)(reproduce.claims_command)
 app.command("sweep", cls=Command)(sweep.sweep_command)
+app.command("animate", cls=Command)(animate.animate_command)
 
 
 def main() -> None:

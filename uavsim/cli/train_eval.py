@@ -210,7 +210,7 @@ def evaluate_command(
             res = evaluate_controller(cfg, controller, n, progress=p)
         write_evaluation(res, cfg, out_dir, sch.name)
         _print_summary(sch.name, res.summary())
-        typer.echo(f"wrote {out_dir}/metrics.csv and trajectory.csv")
+        typer.echo(f"wrote {out_dir}/metrics.csv, trajectory.csv and uds.csv")
 
 
 def _trained_run(scheme: str, seed: int) -> Path:
