@@ -8,5 +8,7 @@ points:
 schemes: [proposed, proposed-sat, fixed, heuristic, random]
 seeds: [0, 1, 2]
 presets:
-  smoke: {seeds: [0], schemes: [proposed, fixed]}
-  quick: {seeds: [0, 1], set: {training.total_steps: 50000}}
+  smoke: {seeds: [0], schemes: [proposed, fixed, random]}
+  # quick: every point, 3 training seeds of every scheme. PLACEHOLDER budget: 150000 steps per
+  # learning run until the learning study fixes the plateau (issue 11, item 3).
+  quick: {seeds: [0, 1, 2], set: {training.total_steps: 150000}}
