@@ -144,5 +144,14 @@ def spectrum_study(root: Path, spec: FigureSpec) -> plt.Figure:
     ax.set_ylabel("mean user satisfaction")
     ax.set_title(spec.title)
     ax.grid(alpha=0.3, axis="y")
-    ax.legend(title="n: training seeds; bars: 95 % interval", title_fontsize=6, fontsize=6)
+    note = "n: training seeds" + ("; bars: 95 % interval" if agg["low"].notna().any() else "")
+    ax.legend(
+        loc="upper center",
+        bbox_to_anchor=(0.5, -0.3),
+        ncol=2,
+        frameon=False,
+        title=note,
+        title_fontsize=6,
+        fontsize=6,
+    )
     return fig

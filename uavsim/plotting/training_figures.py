@@ -239,13 +239,13 @@ def fig11(
         for i, name in enumerate(names)
     ] + [
         Line2D([], [], ls="", marker="s", ms=4, mfc="w", mec="k", label="indoor UD (square)"),
-        Line2D([], [], ls="", marker="o", ms=4, color="k", label="UAV start ○"),
-        Line2D([], [], ls="", marker="x", ms=4, color="k", label="UAV end ×"),
+        Line2D([], [], ls="", marker="o", ms=4, color="k", label="UAV start"),
+        Line2D([], [], ls="", marker="x", ms=4, color="k", label="UAV end"),
     ]  # fmt: skip
     fig.legend(handles=keys, loc="lower center", ncol=3, frameon=False, fontsize=6)
     fig.suptitle(
         f"{spec.title} (episode {episode}; the UAV starts are drawn anew for each episode)",
         fontsize=8,
     )
-    fig.subplots_adjust(bottom=0.1, top=0.93)
+    fig.subplots_adjust(bottom=0.1, top=0.93, hspace=0.12)
     return fig
