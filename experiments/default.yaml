@@ -46,6 +46,8 @@ energy:
   solidity: 0.05     # s, rotor solidity
   rotor_area: 0.503  # m², A
   battery_j: 20000.0 # J, E_UAV
+  climb: none        # none | linear (adds W·max(v_z, 0): climbing costs, descending is free)
+  weight_n: 20.0     # N, UAV weight W for climb: linear (Zeng et al. 2019)
 
 channel:
   rho_db: -30.0          # dB, channel power gain at 1 m

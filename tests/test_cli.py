@@ -28,7 +28,8 @@ def test_scenario_show_writes_png(tmp_path):
     assert result.exit_code == 0, _all_output(result)
     assert out.is_file()
     assert out.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
-    assert "6 indoor" in result.output  # round(0.2·30) indoor UDs of the default layout
+    # round(0.2·30) = 6 UDs drawn indoors, 2 outdoor draws covered by a rectangle
+    assert "8 indoor" in result.output
 
 
 def test_bad_override_exits_2_with_one_line_error(tmp_path):

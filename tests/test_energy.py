@@ -11,7 +11,7 @@ from hypothesis import strategies as st
 from uavsim.config import load_config
 from uavsim.envs import UAVNetworkEnv
 from uavsim.physics import PropulsionParams, energy_optimal_speed, propulsion_power
-from uavsim.physics.energy import slot_mean_speed
+from uavsim.physics.energy import climb_power, slot_mean_speed
 
 BATTERY_J = 20_000.0
 
@@ -145,3 +145,49 @@ def test_hovering_uav_fails_at_slot_145():
             # Failed UAVs serve nobody, so every UD is unserved.
             assert np.all(info["serving"] == -1)
             assert np.all(info["satisfaction"] == 0.0)
+
+
+@pytest.mark.parametrize(
+    ("a", "b", "expected_w"),
+    [
+        (2.0, 2.0, 40.0),  # steady climb at 2 m/s: W·v_z = 20 N · 2 m/s
+        (-3.0, -1.0, 0.0),  # descending is free
+        (0.0, 4.0, 40.0),  # mean of a linear ramp 0 → 4 m/s
+        (2.0, -2.0, 10.0),  # climbs for half the slot at a mean 1 m/s
+        (-2.0, 6.0, 45.0),  # climbs for 3/4 of the slot at a mean 3 m/s
+    ],
+)
+def test_climb_power_hand_values(a, b, expected_w):
+    assert float(climb_power(a, b, 20.0)) == pytest.approx(expected_w)
+
+
+@settings(max_examples=100)
+@given(st.floats(-10, 10), st.floats(-10, 10))
+def test_climb_power_is_the_mean_of_the_positive_vertical_speed(a, b):
+    tau = np.linspace(0.0, 1.0, 200_001)
+    ref = 20.0 * np.mean(np.maximum(a + (b - a) * tau, 0.0))
+    assert float(climb_power(a, b, 20.0)) == pytest.approx(ref, abs=1e-3)
+
+
+def test_linear_climb_costs_w_times_height_gained():
+    """energy.climb: linear — a UAV climbing steadily at 2 m/s spends 40 W more than the
+    same flight with climb: none; climb: none is the paper's model (no change)."""
+    spent = {}
+    for climb in ("none", "linear"):
+        cfg = load_config(
+            overrides=[
+                "scene.n_uavs=1",
+                "action.association=gain",
+                "action.motion_mode=velocity",
+                f"energy.climb={climb}",
+            ]
+        )
+        env = UAVNetworkEnv(cfg)
+        env.reset(seed=0)
+        env.sim.state.q[0, 0] = [250.0, 250.0, 110.0]
+        env.sim.state.v[0, 0] = [0.0, 0.0, 2.0]
+        action = np.zeros(env.action_space.shape, np.float32)
+        action[2] = 2.0 / cfg.kinematics.v_max
+        _, _, _, _, info = env.step(action)
+        spent[climb] = BATTERY_J - float(info["energy_j"][0])
+    assert spent["linear"] - spent["none"] == pytest.approx(40.0)

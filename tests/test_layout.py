@@ -11,6 +11,7 @@ from hypothesis import strategies as st
 
 from uavsim.config import Config, load_config
 from uavsim.sim import Simulator, make_streams, sample_layout, sample_uav_starts
+from uavsim.sim.layout import seeded_layout
 
 
 def _circle_circle_overlap(a, b):
@@ -60,11 +61,12 @@ def check_layout(cfg: Config, lay) -> None:
     for c in lay.cylinders:
         for r in lay.rects:
             assert not _circle_rect_overlap(c, r)
-    # UDs: in the area; round(fraction·K) inside their obstacle, all others outside all.
+    # UDs: in the area; the first round(fraction·K) are drawn inside an obstacle; any
+    # other UD is indoor exactly when it stands in a footprint (indoor by geometry).
     K = u.n_users
     assert lay.ud_xy.shape == (K, 2)
     assert np.all((lay.ud_xy >= 0) & (lay.ud_xy <= [s.x_max, s.y_max]))
-    assert int(np.sum(lay.indoor)) == round(u.indoor_fraction * K)
+    assert np.all(lay.indoor[: u.n_indoor])
     shapes = [("cyl", c) for c in lay.cylinders] + [("rect", r) for r in lay.rects]
     for k in range(K):
         p = lay.ud_xy[k]
@@ -91,10 +93,10 @@ def check_starts(cfg: Config, lay, starts: np.ndarray) -> None:
 
 def test_default_layout_seed_2018():
     cfg = Config()
-    lay = sample_layout(cfg, np.random.default_rng(2018))
+    lay = seeded_layout(cfg)
     check_layout(cfg, lay)
-    assert int(lay.indoor.sum()) == 6  # round(0.2·30)
-    assert np.all(lay.indoor[:6])
+    # round(0.2·30) = 6 drawn indoors, and two outdoor draws land in a rectangle
+    assert np.all(lay.indoor[:6]) and int(lay.indoor.sum()) == 8
     starts = sample_uav_starts(cfg, lay, make_streams(0, 1)[0])
     check_starts(cfg, lay, starts)
 
@@ -190,4 +192,52 @@ def test_per_episode_layout_differs_between_streams():
 def test_indoor_count(k, expected):
     cfg = load_config(overrides=[f"users.n_users={k}"])
     lay = sample_layout(cfg, np.random.default_rng(3))
-    assert int(lay.indoor.sum()) == expected
+    assert np.all(lay.indoor[:expected])  # drawn indoors; more may be covered by geometry
+    assert int(lay.indoor.sum()) >= expected
+
+
+def _layout(*overrides: str):
+    return seeded_layout(load_config(overrides=list(overrides)))
+
+
+@pytest.mark.parametrize("k_small", [10, 20, 25])
+def test_layouts_nest_across_k(k_small):
+    """The indoor and the outdoor UDs of K' < K are the first ones of K (issue 13), with
+    the same initial urgency; the obstacles do not change."""
+    big, small = _layout("users.n_users=30"), _layout(f"users.n_users={k_small}")
+    n_big, n_small = round(0.2 * 30), round(0.2 * k_small)
+    np.testing.assert_array_equal(small.ud_xy[:n_small], big.ud_xy[:n_small])
+    np.testing.assert_array_equal(small.urgency[:n_small], big.urgency[:n_small])
+    n_out = k_small - n_small
+    np.testing.assert_array_equal(small.ud_xy[n_small:], big.ud_xy[n_big : n_big + n_out])
+    np.testing.assert_array_equal(small.urgency[n_small:], big.urgency[n_big : n_big + n_out])
+    np.testing.assert_array_equal(small.cylinders, big.cylinders)
+    np.testing.assert_array_equal(small.rects, big.rects)
+
+
+def test_layouts_nest_across_j_and_covered_uds_become_indoor():
+    """The first J rectangles are the same at J' > J, the cylinders and the outdoor draws
+    never move, and an outdoor UD that an added rectangle covers becomes indoor."""
+    layouts = {j: _layout(f"obstacles.n_rectangles={j}") for j in (0, 3, 8)}
+    base = layouts[0]
+    n_in = round(0.2 * 30)
+    for j, lay in layouts.items():
+        np.testing.assert_array_equal(lay.cylinders, base.cylinders)
+        np.testing.assert_array_equal(lay.rects, layouts[8].rects[:j])
+        np.testing.assert_array_equal(lay.ud_xy[n_in:], base.ud_xy[n_in:])
+        np.testing.assert_array_equal(lay.urgency, base.urgency)
+    covered = layouts[8].indoor[n_in:] & ~base.indoor[n_in:]
+    assert covered.any()  # (with layout seed 2018 some outdoor draws fall in new rectangles)
+    idx = n_in + np.flatnonzero(covered)
+    n_cyl = len(base.cylinders)
+    assert np.all(layouts[8].ud_obstacle[idx] >= n_cyl)  # held by a rectangle
+    assert np.all(layouts[3].indoor[idx] == (layouts[3].ud_obstacle[idx] >= 0))
+
+
+def test_changing_one_count_leaves_the_other_kinds_draws_alone():
+    base = _layout()
+    more_cyl = _layout("obstacles.n_cylinders=3")
+    np.testing.assert_array_equal(more_cyl.cylinders[:2], base.cylinders)
+    n_in = round(0.2 * 30)
+    np.testing.assert_array_equal(more_cyl.ud_xy[n_in:], base.ud_xy[n_in:])
+    np.testing.assert_array_equal(more_cyl.urgency, base.urgency)

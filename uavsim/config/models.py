@@ -122,6 +122,9 @@ class EnergyConfig(_Strict):
     solidity: PosFloat = 0.05  # s
     rotor_area: PosFloat = 0.503  # m²
     battery_j: PosFloat = 20_000.0  # E_UAV, J
+    # none: the paper's horizontal model fed the 3-D speed; linear: plus W·max(v_z, 0)
+    climb: Literal["none", "linear"] = "none"
+    weight_n: PosFloat = 20.0  # W, N (Zeng et al. 2019), used by climb: linear
 
 
 class ChannelConfig(_Strict):

@@ -22,7 +22,12 @@ from uavsim.physics.channel import (
     link_geometry,
     upa_steering,
 )
-from uavsim.physics.energy import PropulsionParams, energy_optimal_speed, propulsion_power
+from uavsim.physics.energy import (
+    PropulsionParams,
+    climb_power,
+    energy_optimal_speed,
+    propulsion_power,
+)
 from uavsim.physics.geometry import (
     box_overshoot,
     cylinder_signed_distance,
@@ -39,6 +44,7 @@ __all__ = [
     "PropulsionParams",
     "box_overshoot",
     "channel_rows",
+    "climb_power",
     "cylinder_signed_distance",
     "downlink_sinr",
     "draw_fading",

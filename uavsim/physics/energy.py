@@ -67,3 +67,20 @@ def energy_optimal_speed(params: PropulsionParams | None = None, v_max: float = 
     """Speed (m/s) minimising propulsion power, found on a fine grid (maximum endurance)."""
     grid = np.linspace(0.0, v_max, 40_001)
     return float(grid[np.argmin(propulsion_power(grid, params))])
+
+
+def climb_power(vz_start: np.ndarray, vz_end: np.ndarray, weight_n: float) -> np.ndarray:
+    """Mean climb power over a slot, W·(1/δt)∫max(v_z, 0)dt, for a vertical speed that
+    changes linearly from vz_start to vz_end (m/s) and weight W (N); descending is free.
+
+    With a = vz_start, b = vz_end: ∫₀¹ max(a + (b − a)τ, 0)dτ = (b⁺² − a⁺²)/(2(b − a)),
+    which is (a + b)/2 when both climb and the positive triangle when the sign changes.
+    Returns W, elementwise (any shape).
+    """
+    a, b = np.asarray(vz_start, dtype=float), np.asarray(vz_end, dtype=float)
+    ap, bp = np.maximum(a, 0.0), np.maximum(b, 0.0)
+    diff = b - a
+    same = np.abs(diff) < 1e-12
+    with np.errstate(divide="ignore", invalid="ignore"):
+        mean_up = np.where(same, ap, (bp * bp - ap * ap) / (2.0 * np.where(same, 1.0, diff)))
+    return weight_n * mean_up

@@ -54,7 +54,12 @@ from uavsim.physics.channel import (
     link_geometry,
 )
 from uavsim.physics.energy import energy_optimal_speed, propulsion_power
-from uavsim.physics.geometry import cylinder_signed_distance, los_blocked, rect_signed_distance
+from uavsim.physics.geometry import (
+    cylinder_signed_distance,
+    los_blocked,
+    rect_signed_distance,
+    segment_obstacle_depths,
+)
 from uavsim.physics.rates import received_power
 from uavsim.physics.satisfaction import satisfaction
 from uavsim.schemes.base import Scheme, register
@@ -578,12 +583,12 @@ class HeuristicController:
         cyl[..., 2] += inflate
         rect = st.rects.copy()
         rect[..., 2:] += inflate
-        B, N = st.q.shape[:2]
-        # a "UAV" at z = 0 makes los_blocked test the horizontal segment itself
-        ground = np.concatenate([st.q[..., :2], np.zeros((B, N, 1))], -1)
-        path_blocked = np.diagonal(
-            los_blocked(ground, self.hover[..., :2], cyl, rect, h_obs), axis1=-2, axis2=-1
-        )  # (B, N): the horizontal segment UAV → hover centre
+        # the simulator's own path check (segment_obstacle_depths), on the low horizontal
+        # segment UAV → hover centre against the inflated footprints
+        low_start = np.concatenate([st.q[..., :2], np.zeros_like(st.q[..., :1])], -1)
+        low_end = np.concatenate([self.hover[..., :2], np.zeros_like(st.q[..., :1])], -1)
+        cyl_d, rect_d = segment_obstacle_depths(low_start, low_end, cyl, rect, h_obs)
+        path_blocked = np.any(cyl_d > 0, -1) | np.any(rect_d > 0, -1)  # (B, N)
         low_ok = ~path_blocked | self.orbiting
         z_cmd = np.where(low_ok, z_hover, z_cruise)
         # below the obstacle tops and not allowed low: hold back horizontally while climbing

@@ -36,38 +36,56 @@ class Layout:
         return self.ud_obstacle >= 0
 
 
-def _place_obstacles(cfg: Config, rng: np.random.Generator) -> tuple[np.ndarray, np.ndarray]:
+# One stream per kind of object, derived from the layout seed (spawn keys), so that
+# changing one count never shifts the draws of another kind, and the first n objects
+# of a kind are the same at every count ≥ n (layouts nest across K and J).
+STREAM_KEYS = {
+    "cylinders": 0,
+    "rectangles": 1,
+    "indoor UDs": 2,
+    "outdoor UDs": 3,
+    "urgency of indoor UDs": 4,
+    "urgency of outdoor UDs": 5,
+}
+
+
+def layout_streams(seed: int) -> dict[str, np.random.Generator]:
+    """The generators of every kind of layout object for layout seed ``seed``."""
+    return {
+        kind: np.random.default_rng(np.random.SeedSequence(seed, spawn_key=(key,)))
+        for kind, key in STREAM_KEYS.items()
+    }
+
+
+def _place_obstacles(
+    cfg: Config, cyl_rng: np.random.Generator, rect_rng: np.random.Generator
+) -> tuple[np.ndarray, np.ndarray]:
+    """Cylinders from their stream, then rectangles from theirs; each object is drawn
+    until it overlaps none placed before it (up to _MAX_TRIES draws)."""
     o, s = cfg.obstacles, cfg.scene
-    for _ in range(50):
-        placed: list[tuple[str, np.ndarray]] = []
-        ok = True
-        for kind, count in (("cyl", o.n_cylinders), ("rect", o.n_rectangles)):
-            for _ in range(count):
-                for _ in range(_MAX_TRIES):
-                    if kind == "cyl":
-                        r = rng.uniform(*o.cylinder_radius)
-                        half = np.array([r, r])
-                        shape = np.array([0.0, 0.0, r])
-                    else:
-                        half = rng.uniform(*o.rect_half_side, size=2)
-                        shape = np.array([0.0, 0.0, *half])
-                    shape[0] = rng.uniform(half[0], s.x_max - half[0])
-                    shape[1] = rng.uniform(half[1], s.y_max - half[1])
-                    if not any(footprints_overlap(kind, shape, k2, sh2) for k2, sh2 in placed):
-                        placed.append((kind, shape))
-                        break
+    placed: list[tuple[str, np.ndarray]] = []
+    for kind, count, rng in (("cyl", o.n_cylinders, cyl_rng), ("rect", o.n_rectangles, rect_rng)):
+        for _ in range(count):
+            for _ in range(_MAX_TRIES):
+                if kind == "cyl":
+                    r = rng.uniform(*o.cylinder_radius)
+                    half = np.array([r, r])
+                    shape = np.array([0.0, 0.0, r])
                 else:
-                    ok = False
+                    half = rng.uniform(*o.rect_half_side, size=2)
+                    shape = np.array([0.0, 0.0, *half])
+                shape[0] = rng.uniform(half[0], s.x_max - half[0])
+                shape[1] = rng.uniform(half[1], s.y_max - half[1])
+                if not any(footprints_overlap(kind, shape, k2, sh2) for k2, sh2 in placed):
+                    placed.append((kind, shape))
                     break
-            if not ok:
-                break
-        if ok:
-            cyl = np.array([sh for k, sh in placed if k == "cyl"]).reshape(-1, 3)
-            rect = np.array([sh for k, sh in placed if k == "rect"]).reshape(-1, 4)
-            return cyl, rect
-    raise LayoutError(
-        "obstacles cannot be placed without overlapping: use fewer or smaller obstacles"
-    )
+            else:
+                raise LayoutError(
+                    "obstacles cannot be placed without overlapping: use fewer or smaller obstacles"
+                )
+    cyl = np.array([sh for k, sh in placed if k == "cyl"]).reshape(-1, 3)
+    rect = np.array([sh for k, sh in placed if k == "rect"]).reshape(-1, 4)
+    return cyl, rect
 
 
 def inside_any_obstacle(xy: np.ndarray, cylinders: np.ndarray, rects: np.ndarray) -> np.ndarray:
@@ -80,12 +98,27 @@ def inside_any_obstacle(xy: np.ndarray, cylinders: np.ndarray, rects: np.ndarray
     return inside
 
 
-def _uniform_in_footprint(rng: np.random.Generator, kind: str, shape: np.ndarray) -> np.ndarray:
+def _in_footprint(kind: str, shape: np.ndarray, u: np.ndarray) -> np.ndarray:
+    """The point of a footprint that two uniforms u (2,) in [0, 1) map to: uniform by
+    area, strictly inside (radius ≤ 0.99 R, half-sides ≤ 0.99)."""
     if kind == "cyl":
-        r = shape[2] * np.sqrt(rng.uniform(0.0, 0.98))
-        phi = rng.uniform(0.0, 2 * np.pi)
+        r = shape[2] * np.sqrt(0.98 * u[0])
+        phi = 2 * np.pi * u[1]
         return shape[:2] + r * np.array([np.cos(phi), np.sin(phi)])
-    return shape[:2] + rng.uniform(-0.99, 0.99, size=2) * shape[2:4]
+    return shape[:2] + (2.0 * u - 1.0) * 0.99 * shape[2:4]
+
+
+def holding_obstacle(xy: np.ndarray, cylinders: np.ndarray, rects: np.ndarray) -> np.ndarray:
+    """(P, 2) points → (P,) index of the footprint each lies strictly inside (cylinders
+    first, then rectangles), −1 outside all. Footprints never overlap."""
+    inside = np.zeros((xy.shape[0], 0), dtype=bool)
+    if len(cylinders):
+        inside = np.concatenate([inside, cylinder_signed_distance(xy, cylinders) < 0], -1)
+    if len(rects):
+        inside = np.concatenate([inside, rect_signed_distance(xy, rects) < 0], -1)
+    if inside.shape[-1] == 0:
+        return -np.ones(xy.shape[0], dtype=int)
+    return np.where(np.any(inside, -1), np.argmax(inside, -1), -1)
 
 
 def urgency_from_uniform(u: np.ndarray, probs: np.ndarray) -> np.ndarray:
@@ -99,37 +132,61 @@ def draw_urgency(rng: np.random.Generator, probs: np.ndarray, size: int) -> np.n
     return urgency_from_uniform(rng.uniform(size=size), probs)
 
 
-def sample_layout(cfg: Config, rng: np.random.Generator) -> Layout:
-    """Obstacles (non-overlapping, inside the area), K UDs of which round(fraction·K)
-    inside obstacles (obstacle chosen by footprint area), and initial urgency classes."""
-    s, u = cfg.scene, cfg.users
-    cyl, rect = _place_obstacles(cfg, rng)
+def layout_from_seed(cfg: Config, seed: int) -> Layout:
+    """The scenario layout of layout seed ``seed`` (SPEC §1, issue 13: nested layouts).
+
+    Each kind of object has its own stream (:data:`STREAM_KEYS`):
+
+    - cylinders, then rectangles, each drawn until it overlaps no earlier obstacle;
+    - round(fraction·K) **indoor** UDs: each takes three uniforms from its stream, one to
+      pick an obstacle with probability ∝ footprint area, two for its point inside;
+    - K − round(fraction·K) **outdoor** UDs: uniform over the area, two uniforms each,
+      not redrawn when an obstacle covers them — such a UD is indoor by geometry
+      (``ud_obstacle`` is the footprint it stands in), so adding a rectangle turns the
+      UDs it covers indoor instead of moving them;
+    - the initial urgency class of each indoor and each outdoor UD, from two streams.
+
+    So the first n indoor (outdoor) UDs are the same at every K with ≥ n of them, the
+    first J rectangles are the same at every J' ≥ J, and the UD draws never depend on
+    the obstacle counts (only which obstacle an indoor UD picks does). UDs are ordered
+    indoor first.
+    """
+    u, s = cfg.users, cfg.scene
+    rngs = layout_streams(seed)
+    cyl, rect = _place_obstacles(cfg, rngs["cylinders"], rngs["rectangles"])
     shapes = [("cyl", c) for c in cyl] + [("rect", r) for r in rect]
-    areas = np.array([np.pi * sh[2] ** 2 if k == "cyl" else 4 * sh[2] * sh[3] for k, sh in shapes])
-    ud = np.zeros((u.n_users, 2))
-    holder = -np.ones(u.n_users, dtype=int)
-    n_in = u.n_indoor
+    n_in, n_out = u.n_indoor, u.n_users - u.n_indoor
+    indoor = np.zeros((n_in, 2))
+    holder_in = np.zeros(n_in, dtype=int)
     if n_in:
-        picks = rng.choice(len(shapes), size=n_in, p=areas / areas.sum())
-        for i, j in enumerate(picks):
-            ud[i] = _uniform_in_footprint(rng, *shapes[j])
-            holder[i] = j
-    for i in range(n_in, u.n_users):
-        for _ in range(_MAX_TRIES):
-            p = rng.uniform([0.0, 0.0], [s.x_max, s.y_max])
-            if not inside_any_obstacle(p[None], cyl, rect)[0]:
-                ud[i] = p
-                break
-        else:
-            raise LayoutError("no room for outdoor UDs: obstacles cover the area")
+        areas = np.array(
+            [np.pi * sh[2] ** 2 if k == "cyl" else 4 * sh[2] * sh[3] for k, sh in shapes]
+        )
+        draws = rngs["indoor UDs"].random((n_in, 3))
+        cdf = np.cumsum(areas / areas.sum())
+        holder_in = np.searchsorted(cdf, draws[:, 0], side="right").clip(0, len(shapes) - 1)
+        for i, j in enumerate(holder_in):
+            indoor[i] = _in_footprint(*shapes[j], draws[i, 1:])
+    outdoor = rngs["outdoor UDs"].random((n_out, 2)) * [s.x_max, s.y_max]
     probs = np.array([c.prob for c in u.classes])
-    urgency = draw_urgency(rng, probs, u.n_users)
-    return Layout(cyl, rect, ud, holder, urgency)
+    urgency = np.concatenate(
+        [
+            draw_urgency(rngs["urgency of indoor UDs"], probs, n_in),
+            draw_urgency(rngs["urgency of outdoor UDs"], probs, n_out),
+        ]
+    )
+    holder = np.concatenate([holder_in, holding_obstacle(outdoor, cyl, rect)])
+    return Layout(cyl, rect, np.concatenate([indoor, outdoor]), holder, urgency)
+
+
+def sample_layout(cfg: Config, rng: np.random.Generator) -> Layout:
+    """A layout whose seed is drawn from ``rng`` (``users.layout: per-episode``)."""
+    return layout_from_seed(cfg, int(rng.integers(2**63)))
 
 
 def seeded_layout(cfg: Config) -> Layout:
     """The layout drawn from ``users.layout_seed``: the scenario's fixed layout."""
-    return sample_layout(cfg, np.random.default_rng(cfg.users.layout_seed))
+    return layout_from_seed(cfg, cfg.users.layout_seed)
 
 
 def sample_uav_starts(cfg: Config, layout: Layout, rng: np.random.Generator) -> np.ndarray:

@@ -33,7 +33,7 @@ from uavsim.physics.channel import (
     large_scale_gain_db,
     link_geometry,
 )
-from uavsim.physics.energy import propulsion_power
+from uavsim.physics.energy import climb_power, propulsion_power
 from uavsim.physics.geometry import (
     cylinder_signed_distance,
     los_blocked,
@@ -290,9 +290,12 @@ class Simulator:
         return Motion(st.q, ks.q, ks.v, ks.overshoot, ks.mean_speed)
 
     def _spend_energy(self, motion: Motion) -> Energy:
-        """E −= P(V̄)·δt; a UAV whose battery empties fails in this slot (SPEC §3)."""
-        st = self.state
+        """E −= P(V̄)·δt (+ the climb power with ``energy.climb: linear``); a UAV whose
+        battery empties fails in this slot (SPEC §3)."""
+        st, e = self.state, self.cfg.energy
         power = propulsion_power(motion.mean_speed, self.prop)
+        if e.climb == "linear":
+            power = power + climb_power(st.v[..., 2], motion.v[..., 2], e.weight_n)
         spent = np.where(st.failed, 0.0, power * self.cfg.scene.dt)
         energy = np.maximum(st.energy - spent, 0.0)
         newly_failed = (~st.failed) & (energy <= 0.0)
