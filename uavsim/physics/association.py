@@ -31,10 +31,10 @@ def greedy_association(
     uav = np.arange(N)[:, None]  # (N, 1), to one-hot a UAV index per UD
     neg = -s  # ascending sort key: best score first
     for _ in range(N * K + 1):  # each round rejects ≥ 1 pair or ends
-        free = ~np.any(held, axis=-2)  # (..., K)
+        free = ~held.any(-2)  # (..., K)
         cand = np.where(rejected, -np.inf, s)
         best = np.argmax(cand, axis=-2)  # (..., K), each UD's best UAV not yet rejecting it
-        can = free & (np.max(cand, axis=-2) > -np.inf)
+        can = free & (cand.max(-2) > -np.inf)
         if not np.any(can):
             break
         pool = held | ((uav == best[..., None, :]) & can[..., None, :])  # held + proposals
@@ -44,7 +44,7 @@ def greedy_association(
         keep = pool & top
         rejected |= pool & ~keep
         held = keep
-    served = np.any(held, axis=-2)
+    served = held.any(-2)
     return np.where(served, np.argmax(held, axis=-2), -1)
 
 

@@ -29,7 +29,7 @@ def water_filling_exact(noise_over_gain: np.ndarray, p_max: np.ndarray | float) 
     rel = np.where(finite, srt - base, 0.0)
     level = (P + np.cumsum(rel, axis=-1)) / np.arange(1, n.shape[-1] + 1)  # above base
     valid = finite & (level > rel)
-    count = np.sum(valid, axis=-1, keepdims=True)
+    count = valid.sum(-1, keepdims=True)
     L = np.take_along_axis(level, np.maximum(count - 1, 0), axis=-1)
     active = np.isfinite(n)
     p = np.where(active, np.maximum(L - np.where(active, n - base, 0.0), 0.0), 0.0)
@@ -53,13 +53,13 @@ def water_filling_bisection(
     n = np.asarray(noise_over_gain, dtype=float)
     P = np.broadcast_to(np.asarray(p_max, dtype=float), n.shape[:-1])[..., None]
     active = np.isfinite(n)
-    any_active = np.any(active, axis=-1, keepdims=True)
+    any_active = active.any(-1, keepdims=True)
     base = np.min(np.where(active, n, np.inf), axis=-1, keepdims=True)
     rel = np.where(active, n - np.where(any_active, base, 0.0), 0.0)
     lo, hi = np.zeros_like(P), P.copy()  # Σp(lo) = 0 ≤ P ≤ Σp(hi)
 
     def total(level: np.ndarray) -> np.ndarray:
-        return np.sum(np.where(active, np.maximum(level - rel, 0.0), 0.0), axis=-1, keepdims=True)
+        return np.where(active, np.maximum(level - rel, 0.0), 0.0).sum(-1, keepdims=True)
 
     done = ~any_active
     level = 0.5 * (lo + hi)
@@ -112,7 +112,7 @@ def zf_precoder(
     K, Nr = H.shape[-2:]
     lead = H.shape[:-2]
     mask = np.ones((*lead, K), dtype=bool) if mask is None else np.broadcast_to(mask, (*lead, K))
-    counts = np.sum(mask, axis=-1)
+    counts = mask.sum(-1)
     prefix = np.arange(K) < counts[..., None]
     order = None
     if not np.array_equal(mask, prefix):  # move the active rows first (stable)
@@ -122,14 +122,14 @@ def zf_precoder(
     Hm_h = np.ascontiguousarray(np.conj(np.swapaxes(Hm, -1, -2)))  # (M, N_r, K)
     G = Hm @ Hm_h  # zero outside each matrix's leading active block
     n_act = np.maximum(counts.reshape(-1), 1)
-    delta = regularization * np.sum(np.real(np.diagonal(G, axis1=-2, axis2=-1)), -1) / n_act
+    delta = regularization * np.real(np.diagonal(G, axis1=-2, axis2=-1)).sum(-1) / n_act
     _add_to_diagonal(G, np.where(prefix.reshape(-1, K), delta[:, None], 0.0))
     # the columns of W = Hᴴ G⁻¹ as rows: Wᵀ = conj(G⁻¹ H), since G⁻¹ is Hermitian
     Wt = np.conj(_inverse_of_leading_blocks(G, counts.reshape(-1)) @ Hm)  # (M, K, N_r)
-    norms = np.sqrt(np.sum(Wt.real**2 + Wt.imag**2, axis=-1))
+    norms = np.sqrt((Wt.real**2 + Wt.imag**2).sum(-1))
     keep = prefix.reshape(-1, K) & (norms > _TINY)
     Wt /= np.where(keep, norms, np.inf)[..., None]  # unit rows; x / inf zeroes
-    proj = np.sum(Hm * Wt, axis=-1)  # h_k w_k
+    proj = (Hm * Wt).sum(-1)  # h_k w_k
     gain = np.where(keep, proj.real**2 + proj.imag**2, 0.0)
     W_dir = np.ascontiguousarray(np.swapaxes(Wt, -1, -2))
     W_dir, gain = W_dir.reshape(*lead, Nr, K), gain.reshape(*lead, K)
@@ -193,7 +193,7 @@ def equal_beams(mask: np.ndarray, n_antennas: int, p_max: np.ndarray | float) ->
 
     mask: (..., K) bool. Returns (..., N_r, K) with ‖W‖²_F = p_max where |U| > 0.
     """
-    n_act = np.maximum(np.sum(mask, axis=-1), 1)
+    n_act = np.maximum(mask.sum(-1), 1)
     amp = np.sqrt(np.asarray(p_max, dtype=float) / (n_act * n_antennas))
     col = np.where(mask, amp[..., None], 0.0)  # (..., K)
     return np.broadcast_to(
@@ -205,7 +205,7 @@ def free_beams(raw: np.ndarray, mask: np.ndarray, p_max: np.ndarray | float) -> 
     """Pure-PPO beamforming: the policy's complex matrix, inactive columns zeroed and the
     rest scaled to ‖W‖²_F = p_max. raw: (..., N_r, K) complex; mask: (..., K)."""
     W = np.where(mask[..., None, :], raw, 0.0)
-    fro = np.sqrt(np.sum(np.abs(W) ** 2, axis=(-2, -1)))
+    fro = np.sqrt((np.abs(W) ** 2).sum((-2, -1)))
     scale = np.sqrt(np.asarray(p_max, dtype=float)) / np.maximum(fro, 1e-12)
     return W * np.where(fro > 1e-12, scale, 0.0)[..., None, None]
 
@@ -233,14 +233,14 @@ def satisfaction_power(
     take_sorted = np.isfinite(srt) & (csum <= P)
     include = np.zeros_like(take_sorted)
     np.put_along_axis(include, order, take_sorted, axis=-1)
-    spent = np.sum(np.where(include, cost, 0.0), axis=-1, keepdims=True)
+    spent = np.where(include, cost, 0.0).sum(-1, keepdims=True)
     leftover = np.maximum(P - spent, 0.0)
-    n_left = np.sum(take_sorted, axis=-1, keepdims=True)  # index of the next-cheapest
+    n_left = take_sorted.sum(-1, keepdims=True)  # index of the next-cheapest
     nxt_sorted = np.arange(n.shape[-1]) == np.minimum(n_left, n.shape[-1] - 1)
     nxt_sorted &= np.isfinite(srt) & ~take_sorted
     nxt = np.zeros_like(nxt_sorted)
     np.put_along_axis(nxt, order, nxt_sorted, axis=-1)
-    has_next = np.any(nxt, axis=-1, keepdims=True)
+    has_next = nxt.any(-1, keepdims=True)
     topup = water_filling_exact(
         np.where(include, n + np.where(include, cost, 0.0), np.inf), leftover[..., 0]
     )

@@ -48,9 +48,9 @@ def slot_mean_speed(v_start: np.ndarray, v_end: np.ndarray) -> np.ndarray:
     G(s) = ½(s√(h² + s²) + h² asinh(s/h)). v_start, v_end: (..., 3) m/s → (...).
     """
     d = v_end - v_start
-    L = np.linalg.norm(d, axis=-1)
+    L = np.sqrt((d * d).sum(-1))
     e = d / np.maximum(L, 1e-12)[..., None]
-    s0 = np.sum(v_start * e, axis=-1)
+    s0 = (v_start * e).sum(-1)
     s1 = s0 + L
     h = np.linalg.norm(v_start - s0[..., None] * e, axis=-1)
     h_safe = np.maximum(h, 1e-300)

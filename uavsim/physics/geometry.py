@@ -20,7 +20,7 @@ def cylinder_signed_distance(xy: np.ndarray, cylinders: np.ndarray) -> np.ndarra
     xy: (..., P, 2) m; cylinders: (..., I, 3). Returns (..., P, I) m.
     """
     d = xy[..., :, None, :] - cylinders[..., None, :, :2]
-    return np.sqrt(np.sum(d * d, axis=-1)) - cylinders[..., None, :, 2]
+    return np.sqrt((d * d).sum(-1)) - cylinders[..., None, :, 2]
 
 
 def rect_signed_distance(xy: np.ndarray, rects: np.ndarray) -> np.ndarray:
@@ -32,8 +32,8 @@ def rect_signed_distance(xy: np.ndarray, rects: np.ndarray) -> np.ndarray:
     Returns (..., P, J) m.
     """
     d = np.abs(xy[..., :, None, :] - rects[..., None, :, :2]) - rects[..., None, :, 2:4]
-    outside = np.sqrt(np.sum(np.maximum(d, 0.0) ** 2, axis=-1))
-    inside = np.minimum(np.max(d, axis=-1), 0.0)
+    outside = np.sqrt((np.maximum(d, 0.0) ** 2).sum(-1))
+    inside = np.minimum(d.max(-1), 0.0)
     return outside + inside
 
 
@@ -95,7 +95,9 @@ def _segment_circle_depth(ax, ay, ex, ey, lo, hi, circ: np.ndarray) -> np.ndarra
     cx, cy, r = (circ[..., None, :, i] for i in range(3))  # (..., 1, I)
     sx, sy, dx, dy = (c[..., None] for c in (ax, ay, ex, ey))  # (..., N, 1)
     L2 = dx * dx + dy * dy
-    t = np.clip(((cx - sx) * dx + (cy - sy) * dy) / np.maximum(L2, _EPS), lo, np.maximum(hi, lo))
+    t = np.minimum(
+        np.maximum(((cx - sx) * dx + (cy - sy) * dy) / np.maximum(L2, _EPS), lo), np.maximum(hi, lo)
+    )
     off_x, off_y = sx + t * dx - cx, sy + t * dy - cy
     depth = np.maximum(r - np.sqrt(off_x * off_x + off_y * off_y), 0.0)
     return np.where(hi >= lo, depth, 0.0)
@@ -115,6 +117,8 @@ def _segment_rect_depth(ax, ay, ex, ey, lo, hi, rect: np.ndarray) -> np.ndarray:
     t_in = np.maximum(np.maximum(lo_x, lo_y), lo)
     t_out = np.minimum(np.minimum(hi_x, hi_y), hi)
     inside = t_in <= t_out
+    if not np.any(inside):  # the common case: no chord meets a rectangle
+        return np.zeros_like(x0)
     with np.errstate(divide="ignore", invalid="ignore"):
         cands = [-x0 / dx, -y0 / dy]
         for s1 in (1.0, -1.0):
@@ -123,7 +127,7 @@ def _segment_rect_depth(ax, ay, ex, ey, lo, hi, rect: np.ndarray) -> np.ndarray:
     best = np.zeros_like(x0)
     lo_c, hi_c = np.where(inside, t_in, 0.0), np.where(inside, t_out, 0.0)
     for t in (lo_c, hi_c, *cands):
-        t = np.clip(np.nan_to_num(t, nan=0.0, posinf=0.0, neginf=0.0), lo_c, hi_c)
+        t = np.minimum(np.maximum(np.nan_to_num(t, nan=0.0, posinf=0.0, neginf=0.0), lo_c), hi_c)
         d = np.minimum(w - np.abs(x0 + t * dx), h - np.abs(y0 + t * dy))
         best = np.maximum(best, d)
     return np.where(inside, np.maximum(best, 0.0), 0.0)
@@ -135,10 +139,10 @@ def min_pair_distance(p0: np.ndarray, p1: np.ndarray) -> np.ndarray:
     p0, p1: (..., N, 3) m. Returns (..., N, N) m (0 on the diagonal)."""
     r0 = p0[..., :, None, :] - p0[..., None, :, :]
     dr = (p1[..., :, None, :] - p1[..., None, :, :]) - r0
-    dd = np.sum(dr * dr, axis=-1)
-    tau = np.clip(-np.sum(r0 * dr, axis=-1) / np.maximum(dd, _EPS), 0.0, 1.0)
+    dd = (dr * dr).sum(-1)
+    tau = np.minimum(np.maximum(-np.sum(r0 * dr, axis=-1) / np.maximum(dd, _EPS), 0.0), 1.0)
     closest = r0 + tau[..., None] * dr
-    return np.sqrt(np.sum(closest * closest, axis=-1))
+    return np.sqrt((closest * closest).sum(-1))
 
 
 def box_overshoot(q: np.ndarray, lo: np.ndarray, hi: np.ndarray) -> np.ndarray:
@@ -147,7 +151,7 @@ def box_overshoot(q: np.ndarray, lo: np.ndarray, hi: np.ndarray) -> np.ndarray:
     q: (..., 3) m; lo, hi: (3,) m. Returns (...) m.
     """
     excess = np.maximum(lo - q, 0.0) + np.maximum(q - hi, 0.0)
-    return np.sqrt(np.sum(excess * excess, axis=-1))
+    return np.sqrt((excess * excess).sum(-1))
 
 
 def _segment_hits_circle(
@@ -164,7 +168,7 @@ def _segment_hits_circle(
     ax, ay = sx[..., None, :], sy[..., None, :]  # (..., 1, M)
     ex, ey = dx[..., None, :], dy[..., None, :]
     L2 = ex * ex + ey * ey
-    t = np.clip(((cx - ax) * ex + (cy - ay) * ey) / np.maximum(L2, _EPS), 0.0, 1.0)
+    t = np.minimum(np.maximum(((cx - ax) * ex + (cy - ay) * ey) / np.maximum(L2, _EPS), 0.0), 1.0)
     off_x = (ax + t * ex) - cx  # closest point on the segment, relative to the centre
     off_y = (ay + t * ey) - cy
     return off_x * off_x + off_y * off_y < r * r
@@ -228,7 +232,7 @@ def los_blocked(
     uav: (..., N, 3) m; ud: (..., K, 2) m. Returns bool (..., N, K).
     """
     z = uav[..., :, None, 2]
-    tau0 = np.clip((z - h_obs) / np.maximum(z, _EPS), 0.0, 1.0)  # (..., N, 1)
+    tau0 = np.minimum(np.maximum((z - h_obs) / np.maximum(z, _EPS), 0.0), 1.0)  # (..., N, 1)
     qx, qy = uav[..., :, None, 0], uav[..., :, None, 1]  # (..., N, 1)
     ux, uy = ud[..., None, :, 0], ud[..., None, :, 1]  # (..., 1, K)
     sx = qx + tau0 * (ux - qx)  # where the segment enters the obstacle layer, (..., N, K)
@@ -239,9 +243,9 @@ def los_blocked(
     seg = [c.reshape(*lead, n * k) for c in (sx, sy, dx, dy)]
     hit = np.zeros((*lead, n * k), dtype=bool)
     if cylinders.shape[-2]:
-        hit |= np.any(_segment_hits_circle(*seg, cylinders), axis=-2)
+        hit |= _segment_hits_circle(*seg, cylinders).any(-2)
     if rects.shape[-2]:
-        hit |= np.any(_segment_hits_rect(*seg, rects), axis=-2)
+        hit |= _segment_hits_rect(*seg, rects).any(-2)
     return hit.reshape(*lead, n, k)
 
 

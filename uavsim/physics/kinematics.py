@@ -18,7 +18,7 @@ class KinematicStep(NamedTuple):
 
 def project_to_ball(x: np.ndarray, radius: float) -> np.ndarray:
     """Scale vectors on the last axis whose norm exceeds ``radius`` back onto the ball."""
-    norm = np.linalg.norm(x, axis=-1, keepdims=True)
+    norm = np.sqrt((x * x).sum(-1, keepdims=True))
     return x * np.minimum(1.0, radius / np.maximum(norm, 1e-12))
 
 
@@ -34,12 +34,12 @@ def slot_box_excursion(
     dv = v_end - v
     with np.errstate(divide="ignore", invalid="ignore"):
         tau = np.where(np.abs(dv) > 1e-12, -v / dv, 0.0)
-    tau = np.clip(tau, 0.0, 1.0)
+    tau = np.minimum(np.maximum(tau, 0.0), 1.0)
     q_vertex = q + v * tau * dt + 0.5 * dv * tau * tau * dt
     high = np.maximum(q_end, q_vertex) - hi
     low = lo - np.minimum(q_end, q_vertex)
     excess = np.maximum(np.maximum(high, low), 0.0)
-    return np.sqrt(np.sum(excess * excess, axis=-1))
+    return np.sqrt((excess * excess).sum(-1))
 
 
 def step_kinematics(
@@ -69,7 +69,7 @@ def step_kinematics(
     v_end = project_to_ball(v + a * dt, v_max)
     q_free = q + 0.5 * (v + v_end) * dt
     overshoot = slot_box_excursion(q, v, v_end, dt, lo, hi)
-    q_new = np.clip(q_free, lo, hi)
+    q_new = np.minimum(np.maximum(q_free, lo), hi)
     at_lo = q_free <= lo
     at_hi = q_free >= hi
     v_end = np.where((at_lo & (v_end < 0)) | (at_hi & (v_end > 0)), 0.0, v_end)

@@ -29,7 +29,7 @@ def downlink_sinr(
     where each UAV has its own band). Returns (..., K).
     """
     signal = np.take_along_axis(rx_own, np.maximum(slot, 0)[..., None], axis=-1)[..., 0]
-    interference = np.maximum(np.sum(rx_own, axis=-1) - signal, 0.0) + rx_other
+    interference = np.maximum(rx_own.sum(-1) - signal, 0.0) + rx_other
     return signal / (interference + noise_power)
 
 

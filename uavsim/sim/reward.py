@@ -48,8 +48,8 @@ def boundary_potential(
     m = np.minimum(margin, (hi - lo) / 4.0)
     near_lo = np.maximum(m - (q - lo), 0.0) / m
     near_hi = np.maximum(m - (hi - q), 0.0) / m
-    per_uav = np.sum(near_lo**2 + near_hi**2, axis=-1)
-    return -np.sum(np.where(live, per_uav, 0.0), axis=-1)
+    per_uav = (near_lo**2 + near_hi**2).sum(-1)
+    return -np.where(live, per_uav, 0.0).sum(-1)
 
 
 def compute_reward(
@@ -69,13 +69,12 @@ def compute_reward(
     close = v.pair_close & iu
     proximity = np.where(close, np.exp(-v.pair_dist / v.d_min), 0.0)
     return RewardTerms(
-        satisfaction=np.mean(sat, axis=-1),
-        flat=cfg.kappa0 * np.sum(v.violating, axis=-1),
-        boundary=cfg.kappa1 * np.sum((v.overshoot / u) ** 2, axis=-1),
-        cylinder=cfg.kappa2 * np.sum((v.cyl_depth / u) ** 2, axis=(-2, -1)),
-        rectangle=cfg.kappa3 * np.sum((v.rect_depth / u) ** 2, axis=(-2, -1)),
-        collision=cfg.kappa4 * np.sum(proximity, axis=(-2, -1)),
-        bonus=cfg.kappa5 * np.sum(bonus_cyl, axis=(-2, -1))
-        + cfg.kappa6 * np.sum(bonus_rect, axis=(-2, -1)),
+        satisfaction=sat.mean(-1),
+        flat=cfg.kappa0 * v.violating.sum(-1),
+        boundary=cfg.kappa1 * ((v.overshoot / u) ** 2).sum(-1),
+        cylinder=cfg.kappa2 * ((v.cyl_depth / u) ** 2).sum((-2, -1)),
+        rectangle=cfg.kappa3 * ((v.rect_depth / u) ** 2).sum((-2, -1)),
+        collision=cfg.kappa4 * proximity.sum((-2, -1)),
+        bonus=cfg.kappa5 * bonus_cyl.sum((-2, -1)) + cfg.kappa6 * bonus_rect.sum((-2, -1)),
         shaping=np.zeros(sat.shape[:-1]) if shaping is None else shaping,
     )

@@ -222,7 +222,7 @@ class Simulator:
             [
                 st.ud / np.array([s.x_max, s.y_max]),
                 onehot,
-                np.clip(st.rate / (2 * self.target.max()), 0.0, 1.0)[..., None],
+                np.minimum(np.maximum(st.rate / (2 * self.target.max()), 0.0), 1.0)[..., None],
                 st.sat[..., None],
                 (st.ud_obstacle >= 0)[..., None].astype(float),
             ],
@@ -231,7 +231,7 @@ class Simulator:
         obs = np.concatenate(
             [np.full((B, 1), st.t / self.n_slots), uav.reshape(B, -1), ud.reshape(B, -1)], axis=-1
         )
-        return np.clip(obs, -1.0, 1.0).astype(np.float32)
+        return np.minimum(np.maximum(obs, -1.0), 1.0).astype(np.float32)
 
     # ------------------------------------------------------------------- step
     def association_scores(self, gain_db: np.ndarray, action: np.ndarray) -> np.ndarray:
@@ -253,7 +253,7 @@ class Simulator:
         (each a method returning a small NamedTuple, timed by benchmarks/step_profile.py).
         """
         st = self.state
-        act = np.clip(np.asarray(action, dtype=float).reshape(self.B, -1), -1.0, 1.0)
+        act = np.minimum(np.maximum(np.asarray(action, dtype=float).reshape(self.B, -1), -1.0), 1.0)
         noise = self._draw_slot_noise()
         motion = self._move(act)
         energy = self._spend_energy(motion)
@@ -388,18 +388,18 @@ class Simulator:
             "satisfaction": service.sat,
             "serving": serving,
             "urgency": st.urgency.copy(),
-            "blocked_served": np.sum(srv_blocked & served, axis=-1),
+            "blocked_served": (srv_blocked & served).sum(-1),
             "violations": {
-                "boundary": np.sum(v.boundary, -1),
-                "obstacle": np.sum(v.obstacle, -1),
-                "collision": np.sum(v.collision, -1),
+                "boundary": v.boundary.sum(-1),
+                "obstacle": v.obstacle.sum(-1),
+                "collision": v.collision.sum(-1),
             },
-            "violating_uavs": np.sum(v.violating, -1),
+            "violating_uavs": v.violating.sum(-1),
             "energy_j": energy.energy,
             "failed": energy.failed,
-            "new_failures": np.sum(energy.newly_failed, -1),
-            "reassociations": np.sum((st.serving >= 0) & served & (serving != st.serving), -1),
-            "speed": np.linalg.norm(motion.v, axis=-1),
+            "new_failures": energy.newly_failed.sum(-1),
+            "reassociations": ((st.serving >= 0) & served & (serving != st.serving)).sum(-1),
+            "speed": np.sqrt((motion.v * motion.v).sum(-1)),
         }
 
     def _draw_slot_noise(self) -> SlotNoise:
@@ -448,8 +448,8 @@ class Simulator:
         rx_other: np.ndarray | float = 0.0
         if beams.H_all is not None:
             srv = np.maximum(serving, 0)
-            rx_all = np.sum(received_power(beams.H_all, W), axis=-1)  # (B, N, K)
-            other_ud = np.sum(rx_all, axis=1) - rx_all[self._b_col, srv, self._k_row]
+            rx_all = (received_power(beams.H_all, W)).sum(-1)  # (B, N, K)
+            other_ud = rx_all.sum(1) - rx_all[self._b_col, srv, self._k_row]
             rx_other = other_ud[self._b_3d, ud_idx]  # (B, N, K_n)
         rx = received_power(beams.H_slots, W)  # (B, N, K_n, K_n)
         own_beam = np.broadcast_to(np.arange(self.cap), valid.shape)
