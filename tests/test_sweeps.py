@@ -203,6 +203,8 @@ def test_rerun_with_another_config_is_refused_before_anything_runs(tmp_path) -> 
     assert res.exit_code == 2 and "Traceback" not in res.output
     assert "holds a finished run of another config (differs at channel.p_max_dbm" in res.output
     assert {p: p.read_bytes() for p in res_dir.rglob("*") if p.is_file()} == before
+    res = runner.invoke(app, [*args, "--set", "channel.p_max_dbm=40", "--dry-run"])
+    assert res.exit_code == 0 and "4 run folder(s) hold finished runs of another" in res.output
 
 
 def test_sweep_takes_config_files_and_refuses_to_override_its_own_key(tmp_path) -> None:

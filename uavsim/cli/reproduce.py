@@ -59,7 +59,9 @@ def reproduce_command(
         root = results or Path("results") / preset
         fig_dir = figures or Path("figures") / preset
         batch = SweepRun.of_reproduce(preset, root, part, sets or [], config or [])
-        specs, todo = batch.specs, batch.todo()
+        specs, (todo, clash) = batch.specs, batch.pending()
+        if clash and not dry_run:
+            batch.todo()  # raises, naming the first folder and the differing key
         cost = batch.cost(todo)
         typer.echo(
             f"reproduce {preset}: {len(specs)} runs ({len(specs) - len(todo)} already done), "
@@ -68,6 +70,11 @@ def reproduce_command(
         if dry_run:
             for line in cost.lines(workers):
                 typer.echo(line)
+            if clash:
+                typer.echo(
+                    f"  {len(clash)} run folder(s) hold finished runs of another config, e.g. "
+                    f"{clash[0].run_dir}: move them away before running"
+                )
             return
         batch.check_provenance(allow_dirty)
         table = batch.run(workers, echo=typer.echo)

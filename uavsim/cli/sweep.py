@@ -27,7 +27,9 @@ def run_sweep(
 
     batch = SweepRun.of_sweep(name, preset, results, sets, files)
     ((stem, (sweep, specs)),) = batch.sweeps.items()
-    todo = batch.todo()
+    todo, clash = batch.pending()
+    if clash and not dry_run:
+        batch.todo()  # raises, naming the first folder and the differing key
     cost = batch.cost(todo)
     echo(
         f"sweep {stem} ({sweep.figure or 'CSV only'}, {preset}): {len(specs)} runs, "
@@ -38,6 +40,11 @@ def run_sweep(
     if dry_run:
         for line in cost.lines(workers)[1:]:
             echo(line)
+        if clash:
+            echo(
+                f"  {len(clash)} run folder(s) hold finished runs of another config, e.g. "
+                f"{clash[0].run_dir}: move them away before running"
+            )
         return csv
     batch.check_provenance(allow_dirty)
     batch.run(workers, backend, ray_address, echo=lambda line: echo("  " + line))

@@ -116,6 +116,20 @@ class SweepRun:
         a UserError, raised here, before anything runs."""
         return [s for s in self.specs if not is_done(s)]
 
+    def pending(self) -> tuple[list[RunSpec], list[RunSpec]]:
+        """(the runs not finished yet, those among them whose folder holds a finished run
+        of another config): ``--dry-run`` counts and names them, a real run stops at the
+        first (:meth:`todo`)."""
+        todo, clash = [], []
+        for s in self.specs:
+            try:
+                if not is_done(s):
+                    todo.append(s)
+            except UserError:
+                todo.append(s)
+                clash.append(s)
+        return todo, clash
+
     def cost(self, specs: Sequence[RunSpec] | None = None) -> Cost:
         return Cost.of(self.todo() if specs is None else specs, self.part_of)
 
