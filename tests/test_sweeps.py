@@ -189,8 +189,11 @@ def test_same_sweep_twice_gives_byte_identical_csvs(tmp_path) -> None:
         args[args.index("--results") + 1] = str(tmp_path / name)
         res = runner.invoke(app, args)
         assert res.exit_code == 0, res.output
-        csvs.append((tmp_path / name / "sweeps" / "uav-count.csv").read_bytes())
-    assert csvs[0] == csvs[1]
+        sweeps = tmp_path / name / "sweeps"
+        csvs.append(
+            b"".join((sweeps / f).read_bytes() for f in ("uav-count.csv", "uav-count.summary.csv"))
+        )
+    assert csvs[0] == csvs[1]  # the summary's bootstrap is seeded too
     assert b"uav-count/proposed/x1-s0" in csvs[0]
 
 
