@@ -3,7 +3,8 @@
 Measures, in one run and with the default configuration ``uavsim.config.Config()``:
 
 (a) one :class:`~uavsim.envs.UAVNetworkEnv` stepped in a Python loop, and
-(b) :class:`~uavsim.envs.UAVNetworkVecEnv` at B = 1, 8, 64 (one call steps B scenarios),
+(b) :class:`~uavsim.envs.UAVNetworkVecEnv` at B = 1, 8, 64 (``--batch-sizes``; one call
+    steps B scenarios),
 
 with random actions generated before timing, a warm-up, and episode resets included
 (the VecEnv auto-resets; the single env is reset when its episode ends). Each case is
@@ -11,7 +12,7 @@ timed ``--repeats`` times, interleaved so that a concurrent load hits every case
 and the best repeat is kept. "× single" is a case's steps/s over the single env's, by
 wall-clock time and by process CPU time (the CPU ratio is steadier on a busy machine).
 
-    python benchmarks/env_throughput.py [--steps N] [--repeats R] [--json PATH]
+    python benchmarks/env_throughput.py [--steps N] [--repeats R] [--batch-sizes B…] [--json PATH]
 """
 
 from __future__ import annotations
@@ -76,7 +77,13 @@ def vec_env_timer(cfg: Config, n_envs: int, n_calls: int, warmup: int, seed: int
     return lambda: _timed(lambda: run(actions))
 
 
-def measure(n_steps: int, repeats: int, warmup: int, seed: int = 0) -> list[dict]:
+def measure(
+    n_steps: int,
+    repeats: int,
+    warmup: int,
+    seed: int = 0,
+    batch_sizes: tuple[int, ...] = BATCH_SIZES,
+) -> list[dict]:
     """Best-of-``repeats`` throughput of every case; one row per case.
 
     The single env takes ``n_steps`` steps per timing; a VecEnv of B scenarios takes
@@ -86,7 +93,7 @@ def measure(n_steps: int, repeats: int, warmup: int, seed: int = 0) -> list[dict
     cases: list[tuple[str, int, int, Timer]] = [
         ("UAVNetworkEnv loop", 1, n_steps, single_env_timer(cfg, n_steps, warmup, seed))
     ]
-    for B in BATCH_SIZES:
+    for B in batch_sizes:
         n_calls = max(1, -(-n_steps // B))
         timer = vec_env_timer(cfg, B, n_calls, max(1, warmup // B), seed)
         cases.append((f"UAVNetworkVecEnv B={B}", B, n_calls, timer))
@@ -132,8 +139,11 @@ def main(argv: list[str] | None = None) -> None:
     parser.add_argument("--repeats", type=int, default=3, help="timings per case (best kept)")
     parser.add_argument("--warmup", type=int, default=64, help="warm-up scenario-slots per case")
     parser.add_argument("--json", type=Path, default=None, help="also write the rows as JSON")
+    parser.add_argument(
+        "--batch-sizes", type=int, nargs="+", default=list(BATCH_SIZES), help="B of each case"
+    )
     args = parser.parse_args(argv)
-    rows = measure(args.steps, args.repeats, args.warmup)
+    rows = measure(args.steps, args.repeats, args.warmup, batch_sizes=tuple(args.batch_sizes))
     print_table(rows)
     if args.json is not None:
         meta = {

@@ -111,7 +111,8 @@ def render_markdown(runs: dict) -> str:
     for label in labels:
         r = runs[label]
         lines.append(f"- **{label}**: commit {r['commit']}, {r['machine']}")
-    for B in BATCH_SIZES:
+    sizes = [r["B"] for r in runs[labels[0]]["rows"]]
+    for B in (b for b in sizes if all(any(x["B"] == b for x in runs[la]["rows"]) for la in labels)):
         lines += ["", f"## B = {B}", ""]
         head = "| phase |" + "".join(f" {lab} ms/call | {lab} share |" for lab in labels)
         lines += [head, "|---|" + "---|---|" * len(labels)]

@@ -1,25 +1,41 @@
-"""Training throughput of `proposed` against the same SB3 PPO on a zero-cost env.
+"""Training throughput: the old and the new PPO rollout shape, each against its floor.
 
-Both runs use identical observation/action spaces, batch layout and PPO settings, in one
-process, one after the other; the ratio is the share of training time the simulator
-leaves to learning (goal ≥ 0.75).
-Usage: python benchmarks/training_fps.py [--steps N] [--preset P] [--json FILE]
+Measures, in one run and one process (one torch thread), env steps per second of SB3 PPO
+training `proposed`:
+
+- **old**: the previous default rollout shape (``--old``, n_envs × n_steps × epochs);
+- **new**: the current defaults (``experiments/default.yaml``);
+- the **floor** of each: the same PPO, spaces and rollout shape on a zero-cost env, so
+  ``fps / floor_fps`` is the share of training time the simulator leaves to learning;
+- **DDPG** at ``utd_ratio`` 1 (the paper preset) and its zero-cost floor;
+- optionally (``--scan-n-envs``) PPO at several n_envs with the rollout size of the new
+  setting kept (n_steps = rollout / n_envs), for the scaling figure.
+
+    python benchmarks/training_fps.py --json results/benchmarks/training_fps.json \\
+        [--steps N] [--scan-n-envs 8 16 32 64 128]
+
+The JSON holds {"old": {n_envs, n_steps, n_epochs, fps, floor_fps}, "new": {…},
+"speedup": new.fps / old.fps, "ddpg": {…}, "scan": [...], "meta": {…}}.
 """
 
 from __future__ import annotations
 
 import argparse
 import json
+import platform
 import time
+from pathlib import Path
 
 import numpy as np
 import torch
 from stable_baselines3.common.vec_env import VecEnv
 
-from uavsim.config import load_config
+from uavsim.config import Config, load_config
 from uavsim.envs.vec_env import UAVNetworkVecEnv
 from uavsim.runner.training import build_model, reward_normalizer
 from uavsim.schemes import get_scheme
+
+OLD_SHAPE = (8, 256, 10)  # n_envs, n_steps, n_epochs: the default before issue 9
 
 
 class ZeroCostVecEnv(VecEnv):
@@ -66,39 +82,99 @@ class ZeroCostVecEnv(VecEnv):
         return [False] * self.num_envs
 
 
-def fps(venv, cfg, steps: int) -> float:
-    model = build_model("ppo", cfg, reward_normalizer(venv, cfg), None)
-    model.learn(cfg.training.ppo.n_steps * venv.num_envs)  # warm-up: one rollout + update
+def shaped(cfg: Config, n_envs: int, n_steps: int, n_epochs: int) -> Config:
+    """cfg with another PPO rollout shape."""
+    t = cfg.training
+    ppo = t.ppo.model_copy(update={"n_steps": n_steps, "n_epochs": n_epochs})
+    return cfg.model_copy(update={"training": t.model_copy(update={"n_envs": n_envs, "ppo": ppo})})
+
+
+def fps(algo: str, cfg: Config, steps: int, zero_cost: bool) -> float:
+    """Env steps per second of ``steps`` training steps after a warm-up update."""
+    real = UAVNetworkVecEnv(cfg, n_envs=cfg.training.n_envs, seed=0)
+    venv = ZeroCostVecEnv(real) if zero_cost else real
+    model = build_model(algo, cfg, reward_normalizer(venv, cfg, algo), None)
+    t = cfg.training
+    warm = t.ppo.n_steps * t.n_envs if algo == "ppo" else t.ddpg.learning_starts + 4 * t.n_envs
+    model.learn(warm)
     t0 = time.perf_counter()
     model.learn(steps, reset_num_timesteps=False)
     return steps / (time.perf_counter() - t0)
 
 
+def measure(algo: str, cfg: Config, steps: int) -> dict:
+    t = cfg.training
+    row = {"n_envs": t.n_envs}
+    if algo == "ppo":
+        row |= {"n_steps": t.ppo.n_steps, "n_epochs": t.ppo.n_epochs}
+    else:
+        row |= {"utd_ratio": t.ddpg.utd_ratio}
+    row["fps"] = fps(algo, cfg, steps, zero_cost=False)
+    row["floor_fps"] = fps(algo, cfg, steps, zero_cost=True)
+    row["fps_over_floor"] = row["fps"] / row["floor_fps"]
+    return row
+
+
 def main(argv: list[str] | None = None) -> dict:
-    ap = argparse.ArgumentParser(description=__doc__)
-    ap.add_argument("--steps", type=int, default=20_480)
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--steps", type=int, default=40_960, help="timed env steps per case")
     ap.add_argument("--preset", default=None, help="config preset (default: default.yaml)")
-    ap.add_argument("--json", default=None)
+    ap.add_argument(
+        "--old",
+        default=",".join(map(str, OLD_SHAPE)),
+        help="old rollout shape n_envs,n_steps,n_epochs",
+    )
+    ap.add_argument("--ddpg-steps", type=int, default=None, help="timed steps of DDPG")
+    ap.add_argument("--scan-n-envs", type=int, nargs="*", default=[])
+    ap.add_argument("--json", type=Path, default=None)
     args = ap.parse_args(argv)
     torch.set_num_threads(1)
-    cfg = get_scheme("proposed").configure(load_config(preset=args.preset))
-    real = UAVNetworkVecEnv(cfg, n_envs=cfg.training.n_envs, seed=0)
-    real_fps = fps(real, cfg, args.steps)
-    zero_fps = fps(ZeroCostVecEnv(real), cfg, args.steps)
-    out = {
-        "proposed_fps": real_fps,
-        "zero_cost_fps": zero_fps,
-        "ratio": real_fps / zero_fps,
-        "n_envs": cfg.training.n_envs,
+    base = load_config(preset=args.preset)
+    cfg = get_scheme("proposed").configure(base)
+    old_cfg = shaped(cfg, *(int(x) for x in args.old.split(",")))
+    out: dict = {"old": measure("ppo", old_cfg, args.steps), "new": measure("ppo", cfg, args.steps)}
+    out["speedup"] = out["new"]["fps"] / out["old"]["fps"]
+    ddpg_cfg = get_scheme("ddpg").configure(base)
+    d = ddpg_cfg.training.ddpg.model_copy(update={"utd_ratio": 1.0})
+    ddpg_cfg = ddpg_cfg.model_copy(
+        update={"training": ddpg_cfg.training.model_copy(update={"ddpg": d})}
+    )
+    out["ddpg"] = measure("ddpg", ddpg_cfg, args.ddpg_steps or max(args.steps // 8, 64))
+    rollout = cfg.training.n_envs * cfg.training.ppo.n_steps
+    out["scan"] = [
+        {
+            "n_envs": n,
+            "fps": fps(
+                "ppo",
+                shaped(cfg, n, max(rollout // n, 8), cfg.training.ppo.n_epochs),
+                args.steps,
+                False,
+            ),
+        }
+        for n in args.scan_n_envs
+    ]
+    out["meta"] = {
         "steps": args.steps,
+        "machine": f"{platform.machine()}, {torch.get_num_threads()} torch thread, "
+        f"Python {platform.python_version()}, torch {torch.__version__}",
     }
-    print(f"PPO training, n_envs={cfg.training.n_envs}, {args.steps} steps each, one run:")
-    print(f"  proposed (real env) : {real_fps:8.0f} env steps/s")
-    print(f"  zero-cost env       : {zero_fps:8.0f} env steps/s")
-    print(f"  ratio               : {out['ratio']:.2f}  (goal >= 0.75)")
-    if args.json:
-        with open(args.json, "w") as fh:
-            json.dump(out, fh, indent=2)
+    for name in ("old", "new"):
+        r = out[name]
+        print(
+            f"PPO {name}: {r['n_envs']} envs × {r['n_steps']} steps × {r['n_epochs']} epochs: "
+            f"{r['fps']:7.0f} env steps/s, floor {r['floor_fps']:7.0f} "
+            f"(ratio {r['fps_over_floor']:.2f}, goal ≥ 0.75)"
+        )
+    print(f"speedup new/old: {out['speedup']:.2f} (goal ≥ 3)")
+    r = out["ddpg"]
+    print(
+        f"DDPG utd 1, {r['n_envs']} envs: {r['fps']:7.0f} env steps/s, floor "
+        f"{r['floor_fps']:7.0f} (ratio {r['fps_over_floor']:.2f})"
+    )
+    for r in out["scan"]:
+        print(f"  n_envs {r['n_envs']:>4}: {r['fps']:7.0f} env steps/s")
+    if args.json is not None:
+        args.json.write_text(json.dumps(out, indent=2) + "\n")
     return out
 
 
