@@ -25,7 +25,7 @@ ARGS = [
     "train", "--scheme", "proposed", "--preset", "smoke",
     *set_args({**TINY_TRAINING, "training.checkpoint_every": 10**6}), "--no-evaluate",
 ]  # fmt: skip
-STEPS = 1500
+STEPS = 600  # a few seconds: the signal comes at step 20, long before the end
 
 
 def _interrupted_training(run: Path, sig: int) -> tuple[int, str]:
@@ -44,13 +44,10 @@ def _interrupted_training(run: Path, sig: int) -> tuple[int, str]:
     return proc.returncode, err
 
 
-@pytest.mark.parametrize("sig", [signal.SIGINT, signal.SIGTERM], ids=["SIGINT", "SIGTERM"])
-def test_signal_saves_a_checkpoint_and_the_printed_command_resumes(
-    tmp_path: Path, sig: int
-) -> None:
+def test_sigint_saves_a_checkpoint_and_the_printed_command_resumes(tmp_path: Path) -> None:
     run = tmp_path / "run"
-    code, err = _interrupted_training(run, sig)
-    assert code == 128 + sig, err
+    code, err = _interrupted_training(run, signal.SIGINT)
+    assert code == 130, err
     (_, steps), *older = saved_checkpoints(run)
     assert not older and 0 < steps < STEPS
     assert not (run / "model.zip").exists()  # not mistaken for a finished run
@@ -58,8 +55,6 @@ def test_signal_saves_a_checkpoint_and_the_printed_command_resumes(
     cmd = shlex.split(err.split("continue with: ")[1].strip())
     assert cmd[:2] == ["uavsim", "train"] and cmd[-1] == "--resume"
     assert cmd[cmd.index("--out") + 1] == str(run) and cmd[cmd.index("--steps") + 1] == str(STEPS)
-    if sig == signal.SIGTERM:
-        return  # one resume is enough
     again = runner.invoke(app, cmd[1:-1])  # the same command without --resume is refused
     assert again.exit_code == 2 and f"checkpoint at step {steps}); add --resume" in again.output
     before = pd.read_csv(run / "curve.csv")
@@ -72,6 +67,29 @@ def test_signal_saves_a_checkpoint_and_the_printed_command_resumes(
     pd.testing.assert_frame_equal(after.iloc[: len(kept)], kept, check_dtype=False)  # kept
     assert after["episode"].tolist() == list(range(1, len(after) + 1))
     assert after["env_steps"].iloc[len(kept)] > steps
+
+
+def test_sigterm_saves_a_checkpoint_too(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    """In-process: the progress callback, called at the first episode end inside learn(),
+    sends SIGTERM to this process (the handler is installed there)."""
+    import contextlib
+    import os
+
+    from uavsim.cli import train_eval
+
+    @contextlib.contextmanager
+    def terminate_at_first_episode(total, label):
+        yield lambda steps, sat: os.kill(os.getpid(), signal.SIGTERM)
+
+    monkeypatch.setattr(train_eval, "training_progress", terminate_at_first_episode)
+    handler = signal.getsignal(signal.SIGTERM)
+    run = tmp_path / "run"
+    res = runner.invoke(app, [*ARGS, "--steps", str(STEPS), "--out", str(run)])
+    assert res.exit_code == 128 + signal.SIGTERM, res.output
+    (_, steps), *older = saved_checkpoints(run)
+    assert not older and 0 < steps < STEPS
+    assert f"interrupted at step {steps}" in res.output and "--resume" in res.output
+    assert signal.getsignal(signal.SIGTERM) is handler  # the previous handler is back
 
 
 def test_resume_without_a_checkpoint_says_so(tmp_path: Path) -> None:

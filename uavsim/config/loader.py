@@ -30,8 +30,9 @@ class ConfigError(ValueError):
     """A configuration problem, phrased as one line for the user."""
 
 
-class YamlLoader(yaml.SafeLoader):
-    """SafeLoader that also reads 1e-9 and 1E6 as floats (YAML 1.2), not strings."""
+class YamlLoader(getattr(yaml, "CSafeLoader", yaml.SafeLoader)):
+    """SafeLoader (libyaml's, 8× faster, where PyYAML has it) that also reads 1e-9 and 1E6
+    as floats (YAML 1.2), not strings."""
 
 
 YamlLoader.add_implicit_resolver(
