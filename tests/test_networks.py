@@ -128,3 +128,14 @@ def test_the_shared_actor_network_refuses_free_beams() -> None:
     env = reward_normalizer(UAVNetworkVecEnv(cfg, n_envs=1, seed=0), cfg)
     with pytest.raises(UserError, match=r"no head for free beams"):
         build_model("ppo", cfg, env, None, shared_actor_network)
+
+
+def test_linear_learning_rate_schedule_decays_to_zero() -> None:
+    from uavsim.runner.training import learning_rate
+
+    sched = learning_rate(5e-4, "linear")
+    # SB3 passes progress_remaining: 1 at the start of training, 0 at the end
+    assert sched(1.0) == pytest.approx(5e-4)
+    assert sched(0.5) == pytest.approx(2.5e-4)
+    assert sched(0.0) == pytest.approx(0.0)
+    assert learning_rate(5e-4, "constant") == 5e-4

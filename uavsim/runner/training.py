@@ -26,6 +26,7 @@ from stable_baselines3.common.base_class import BaseAlgorithm
 from stable_baselines3.common.callbacks import BaseCallback
 from stable_baselines3.common.noise import OrnsteinUhlenbeckActionNoise, VectorizedActionNoise
 from stable_baselines3.common.on_policy_algorithm import OnPolicyAlgorithm
+from stable_baselines3.common.utils import LinearSchedule
 from stable_baselines3.common.vec_env import VecEnv, VecNormalize
 
 from uavsim.config.models import Config
@@ -69,13 +70,20 @@ def ddpg_network(sim: Simulator, cfg: Config) -> PolicySpec:
     return "MlpPolicy", {"net_arch": list(cfg.training.ddpg.net_arch)}
 
 
+def learning_rate(initial: float, schedule: str):
+    """SB3's learning rate: constant, or linear from ``initial`` to 0 over the run."""
+    if schedule == "linear":
+        return LinearSchedule(initial, 0.0, 1.0)
+    return initial
+
+
 def make_ppo(cfg: Config, venv, sim: Simulator, spec: PolicySpec, tb: str | None) -> PPO:
     p = cfg.training.ppo
     policy, policy_kwargs = spec
     model = PPO(
         policy,
         venv,
-        learning_rate=p.learning_rate,
+        learning_rate=learning_rate(p.learning_rate, p.lr_schedule),
         n_steps=p.n_steps,
         batch_size=p.batch_size,
         n_epochs=p.n_epochs,

@@ -1,0 +1,20 @@
+# Issue 10, item 2: the paper's `proposed` given its best chance within SPEC §7. One change
+# per point to what §7 leaves open (the flat [256, 128] MLP, the action, ZF water-filling,
+# lr 5e-4, γ, minibatch 256, GAE and clip stay), 64 envs × 32 steps, 2 seeds, 200 K steps.
+# x is only a label. Diagnostics (approx KL, clip fraction, explained variance) are in each
+# run's diagnostics.csv. Run:
+#   uavsim sweep experiments/studies/ppo-tuning.yaml --preset quick --results results/quick
+label: "change to proposed (0 = none)"
+points:
+  - {x: 0, set: {}}                                     # 10 epochs, no KL stop
+  - {x: 1, set: {training.ppo.target_kl: 0.05}}         # stop an update's epochs past KL 0.05
+  - {x: 2, set: {training.ppo.target_kl: 0.015}}        # … past KL 0.015
+  - {x: 3, set: {training.ppo.n_epochs: 3}}             # 3 epochs per update
+  - {x: 4, set: {training.ppo.log_std_init: -0.5}}      # initial std 0.61 instead of 0.37
+  - {x: 5, set: {training.ppo.lr_schedule: linear}}     # lr 5e-4 decaying linearly to 0
+  - {x: 6, set: {training.ppo.ent_coef: 0.01}}          # entropy bonus
+schemes: [proposed]
+seeds: [0, 1]
+set: {training.total_steps: 200000, training.n_envs: 64, training.ppo.n_steps: 32}
+presets:
+  smoke: {points: [0, 1], seeds: [0], set: {training.n_envs: 2, training.ppo.n_steps: 40}}

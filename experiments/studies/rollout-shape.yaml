@@ -1,0 +1,14 @@
+# Issue 9, item 4: PPO rollout shape for throughput, at the same env-step budget.
+# `proposed`, the old default (8 envs × 256 steps) against 64 envs × 32 steps (the same
+# 2,048-step rollout, 10 epochs, minibatch 256), 3 training seeds, 200 K steps each.
+# Run: uavsim sweep experiments/studies/rollout-shape.yaml --preset quick --results results/benchmarks
+# The learning curves and the figure: python benchmarks/rollout_shape.py
+label: envs per rollout
+points:
+  - {x: 8, set: {training.n_envs: 8, training.ppo.n_steps: 256}}
+  - {x: 64, set: {training.n_envs: 64, training.ppo.n_steps: 32}}
+schemes: [proposed]
+seeds: [0, 1, 2]
+set: {training.total_steps: 200000}
+presets:
+  smoke: {seeds: [0], set: {training.n_envs: 2, training.ppo.n_steps: 40}}
