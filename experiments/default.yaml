@@ -60,6 +60,7 @@ channel:
   antennas_x: 4          # A_x
   antennas_y: 4          # A_y
   spectrum: orthogonal   # orthogonal | shared (co-channel UAVs interfere)
+  model: rician-upa      # channel model (SPEC §4: Rician, UPA steering, blockage); plugins add more
 
 beamforming:
   method: zf-wf          # zf-wf | zf-sat (satisfaction-aware power) | equal | free (Pure-PPO)
@@ -123,5 +124,8 @@ training:
     ou_sigma: 0.2
     ou_theta: 0.15
     net_arch: [256, 128]
+  residual:                # schemes that learn a correction to a base controller
+    motion: 0.5            # scale of the ±1 acceleration correction (of a_max)
+    association: 1.0       # scale of the ±1 association-score correction (of assoc_scale_db)
 
 seed: 0   # training seed (< 2**32): policy init, UAV starts, fading, urgency changes

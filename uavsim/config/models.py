@@ -138,6 +138,8 @@ class ChannelConfig(_Strict):
     antennas_x: Annotated[int, Field(ge=1, le=32)] = 4
     antennas_y: Annotated[int, Field(ge=1, le=32)] = 4
     spectrum: Literal["orthogonal", "shared"] = "orthogonal"
+    # a name in uavsim.physics.channel.CHANNEL_MODELS (checked when a Simulator is built)
+    model: Annotated[str, Field(min_length=1)] = "rician-upa"
 
     @property
     def n_antennas(self) -> int:
@@ -226,6 +228,13 @@ class DDPGConfig(_Strict):
     net_arch: list[Annotated[int, Field(ge=1)]] = Field(default_factory=lambda: [256, 128])
 
 
+class ResidualConfig(_Strict):
+    """Scales of a residual learner's corrections (schemes with a base controller)."""
+
+    motion: Annotated[float, Field(ge=0, le=2)] = 0.5  # of the ±1 acceleration action
+    association: Annotated[float, Field(ge=0, le=2)] = 1.0  # of the ±1 score adjustment
+
+
 class TrainingConfig(_Strict):
     total_steps: Annotated[int, Field(ge=1)] = 200_000  # env steps, all envs together
     n_envs: Annotated[int, Field(ge=1, le=1024)] = 8  # scenarios stepped together (batched env)
@@ -234,6 +243,7 @@ class TrainingConfig(_Strict):
     normalize_reward: bool = True  # SB3 VecNormalize running reward scaling
     ppo: PPOConfig = PPOConfig()
     ddpg: DDPGConfig = DDPGConfig()
+    residual: ResidualConfig = ResidualConfig()
 
 
 class Config(_Strict):

@@ -413,7 +413,9 @@ def train(
                 "--tensorboard needs the tensorboard package: pip install tensorboard"
             ) from None
     torch.set_num_threads(1)
-    base = UAVNetworkVecEnv(cfg, n_envs=cfg.training.n_envs, seed=cfg.seed)
+    base = scheme.training_env(
+        UAVNetworkVecEnv(cfg, n_envs=cfg.training.n_envs, seed=cfg.seed), cfg
+    )
     rows: list[dict] = []
     if resume and (run_dir / "config.yaml").is_file():
         from uavsim.runner.run_folder import read_run_config
@@ -513,4 +515,4 @@ def scheme_controller(scheme: Scheme, cfg: Config, run_dir: Path):
     path = Path(run_dir) / "model.zip"
     if not path.is_file():
         raise UserError(f"{run_dir} has no model.zip; finish it with `uavsim train --resume`")
-    return PolicyController(load_model(scheme.algo, path))
+    return scheme.trained_controller(PolicyController(load_model(scheme.algo, path)), cfg)

@@ -5,7 +5,13 @@ schemes of installed plugins: any package that declares an entry point in the gr
 from importlib.metadata import entry_points
 
 # importing these modules registers their schemes
-from uavsim.schemes import baselines, heuristic, satisfaction_aware, shared_actor  # noqa: F401
+from uavsim.schemes import (  # noqa: F401
+    baselines,
+    beyond_heuristic,
+    heuristic,
+    satisfaction_aware,
+    shared_actor,
+)
 from uavsim.schemes.base import Controller, Scheme, get_scheme, register, scheme_names
 
 PLUGIN_GROUP = "uavsim.schemes"

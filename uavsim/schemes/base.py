@@ -42,10 +42,28 @@ class Scheme:
     algo: Literal["ppo", "ddpg"] | None = None  # learner; None = no training
     controller: Callable[[Config], Controller] | None = None  # for schemes without a learner
     network: NetworkFactory | None = None  # the learner's policy; None: the algorithm's default
+    # residual learning: the learner's action corrects this controller's (schemes/residual.py)
+    base: Callable[[Config], Controller] | None = None
 
     @property
     def learns(self) -> bool:
         return self.algo is not None
+
+    def training_env(self, venv, cfg: Config):
+        """The env the learner trains on: ``venv``, or seen through the base controller."""
+        if self.base is None:
+            return venv
+        from uavsim.schemes.residual import ResidualVecEnv
+
+        return ResidualVecEnv(venv, self.base(cfg), cfg)
+
+    def trained_controller(self, policy: Controller, cfg: Config) -> Controller:
+        """The controller that evaluates a trained ``policy`` of this scheme."""
+        if self.base is None:
+            return policy
+        from uavsim.schemes.residual import ResidualController
+
+        return ResidualController(policy, self.base(cfg), cfg)
 
     def configure(self, cfg: Config) -> Config:
         """The user's config with this scheme's patch applied (validated again)."""
@@ -62,6 +80,8 @@ def register(scheme: Scheme) -> Scheme:
         raise ValueError(f"scheme {scheme.name!r} needs exactly one of algo and controller")
     if scheme.network is not None and scheme.algo is None:
         raise ValueError(f"scheme {scheme.name!r} has a network but no algo to train it")
+    if scheme.base is not None and scheme.algo is None:
+        raise ValueError(f"scheme {scheme.name!r} has a residual base but no algo to train it")
     _REGISTRY[scheme.name] = scheme
     return scheme
 

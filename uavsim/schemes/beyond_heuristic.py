@@ -1,0 +1,53 @@
+"""Schemes beyond the paper that build on the heuristic or aim past it (issue 10).
+
+- ``heuristic-sat``: the learning-free ``heuristic`` with satisfaction-aware power
+  (``beamforming.method: zf-sat``). A baseline: the strongest scheme without learning.
+- ``residual-sat``: **residual learning** over ``heuristic-sat``. PPO's action is a
+  correction to the heuristic's accelerations (±``training.residual.motion``·a_max)
+  and gain-anchored association adjustments (±``training.residual.association``·10 dB),
+  with the shared per-UAV actor; at r = 0 it is ``heuristic-sat`` (schemes/residual.py).
+- ``shared-sat``: the purely learned counterpart, reported beside it: the per-UAV shared
+  actor with velocity-command actions (the same kinematics, another parametrisation) and
+  zf-sat beams, learning everything from scratch.
+"""
+
+from __future__ import annotations
+
+from uavsim.schemes.base import Scheme, register
+from uavsim.schemes.heuristic import HeuristicController
+from uavsim.schemes.shared_actor import shared_actor_network
+
+register(
+    Scheme(
+        "heuristic-sat",
+        "The heuristic with satisfaction-aware power (zf-sat): the strongest scheme "
+        "without learning.",
+        patch={"action": {"association": "gain"}, "beamforming": {"method": "zf-sat"}},
+        controller=HeuristicController,
+    )
+)
+register(
+    Scheme(
+        "residual-sat",
+        "Residual learning: a shared per-UAV PPO actor corrects heuristic-sat's "
+        "accelerations and adjusts its gain-anchored association.",
+        patch={
+            "action": {"association": "anchored"},
+            "beamforming": {"method": "zf-sat"},
+            "training": {"ppo": {"log_std_init": -1.5}},
+        },
+        algo="ppo",
+        network=shared_actor_network,
+        base=HeuristicController,
+    )
+)
+register(
+    Scheme(
+        "shared-sat",
+        "Purely learned: the shared per-UAV PPO actor with velocity commands and zf-sat "
+        "beams (no heuristic).",
+        patch={"action": {"motion_mode": "velocity"}, "beamforming": {"method": "zf-sat"}},
+        algo="ppo",
+        network=shared_actor_network,
+    )
+)
