@@ -129,7 +129,7 @@ def test_malformed_and_missing_yaml(tmp_path) -> None:
     [
         (("train", "--scheme", "nope"), "unknown scheme 'nope'"),
         (("train", "--scheme", "fixed"), "does not learn"),
-        (("evaluate", "proposed"), "must be trained first"),
+        (("evaluate", "proposed", "--set", "seed=987654"), "must be trained first"),  # no such run
         (("evaluate", "nope"), "unknown scheme"),
         (("sweep", "nope"), "unknown sweep"),
         (("plot", "fig99"), "unknown figure"),
