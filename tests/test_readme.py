@@ -63,3 +63,29 @@ def test_schemes_from_installed_plugins_are_registered(tmp_path, monkeypatch) ->
     ep = EntryPoint("mine", "my_plugin_mod", "uavsim.schemes")
     assert load_plugins([ep]) == ["mine"]
     assert get_scheme("plugin-scheme").learns
+
+
+def test_adding_a_channel_model_snippet_works(monkeypatch) -> None:
+    """'Adding a channel model': the snippet's Rayleigh model drives a Simulator."""
+    import numpy as np
+
+    from uavsim.physics import channel as channel_mod
+    from uavsim.sim.simulator import Simulator, make_streams
+
+    monkeypatch.setattr(channel_mod, "CHANNEL_MODELS", dict(channel_mod.CHANNEL_MODELS))
+    text = README.read_text()
+    start = text.index("### Adding a channel model")
+    section = text[start : text.index("\n## ", start)]
+    snippet = re.search(r"```python\n(.*?)```", section, re.S).group(1)
+    exec(compile(snippet, "README.md", "exec"), {"__name__": "readme_channel"})
+    sim = Simulator(Config(**{"channel": {"model": "rayleigh"}}), make_streams(0, 2))
+    assert type(sim.channel).__name__ == "Rayleigh"
+    dist, blocked = np.array([10.0, 100.0]), np.array([False, True])
+    # ρ = −30 dB, β = 2.2, L = 10 dB: −52 dB at 10 m, −84 dB at 100 m behind an obstacle
+    np.testing.assert_allclose(sim.channel.large_scale_gain_db(dist, blocked), [-52.0, -84.0])
+    no_fading = np.zeros((2, sim.Nr))  # no line of sight: nothing without the fading
+    rows = sim.channel.channel_rows(dist, np.zeros((2, 3)), blocked, no_fading)
+    assert rows.shape == (2, 16) and np.all(rows == 0)
+    sim.reset()
+    _, reward, _, info = sim.step(np.zeros((2, sim.action_layout.size)))
+    assert np.all(np.isfinite(reward)) and info["rate_mbps"].max() > 0

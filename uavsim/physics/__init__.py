@@ -14,12 +14,17 @@ from uavsim.physics.beamforming import (
     zf_water_filling,
 )
 from uavsim.physics.channel import (
+    CHANNEL_MODELS,
+    ChannelModel,
     ChannelParams,
+    RicianUPA,
     channel_rows,
     draw_fading,
     draw_fading_streams,
     large_scale_gain_db,
     link_geometry,
+    make_channel_model,
+    register_channel_model,
     upa_steering,
 )
 from uavsim.physics.energy import (
@@ -40,8 +45,11 @@ from uavsim.physics.rates import downlink_sinr, received_power, shannon_rate_mbp
 from uavsim.physics.satisfaction import satisfaction
 
 __all__ = [
+    "CHANNEL_MODELS",
+    "ChannelModel",
     "ChannelParams",
     "PropulsionParams",
+    "RicianUPA",
     "box_overshoot",
     "channel_rows",
     "climb_power",
@@ -56,10 +64,12 @@ __all__ = [
     "large_scale_gain_db",
     "link_geometry",
     "los_blocked",
+    "make_channel_model",
     "obstacle_depths",
     "propulsion_power",
     "received_power",
     "rect_signed_distance",
+    "register_channel_model",
     "satisfaction",
     "shannon_rate_mbps",
     "slot_layout",

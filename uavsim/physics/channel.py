@@ -1,4 +1,5 @@
-"""UPA steering, Rician channel with obstacle blockage (eq. channel, SPEC §4).
+"""UPA steering, Rician channel with obstacle blockage (eq. channel, SPEC §4), and the
+:class:`ChannelModel` interface through which the simulator and the heuristic use it.
 
 Channel *rows*: ``H[..., n, k, :]`` is h_{n,k}ᴴ, so UD k receives ``H[..., n, k, :] @ w``
 from a beam w of UAV n. Powers in W, distances in m, gains linear unless named _db.
@@ -6,10 +7,14 @@ from a beam w of UAV n. Powers in W, distances in m, gains linear unless named _
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Callable, Iterable, Sequence
 from dataclasses import dataclass
+from importlib.metadata import EntryPoint, entry_points
+from typing import Protocol, runtime_checkable
 
 import numpy as np
+
+from uavsim.errors import UserError, did_you_mean
 
 
 @dataclass(frozen=True)
@@ -112,3 +117,108 @@ def channel_rows(
     h = los_w[..., None] * upa_steering(direction, p.antennas_x, p.antennas_y)
     h = h + nlos_w[..., None] * fading  # fading may broadcast over more leading axes
     return np.conj(h, out=h)
+
+
+# ------------------------------------------------------------------------ the interface
+@runtime_checkable
+class ChannelModel(Protocol):
+    """What the simulator and the heuristic ask of a channel model (``channel.model``).
+
+    Links are batched over leading axes (..., N, K) or any other shape: dist (...) m ≥ 1,
+    direction (..., 3) unit vectors UAV → UD, blocked (...) bool (the segment crosses an
+    obstacle volume). The caller draws the fading, CN(0, 1) samples of
+    ``fading_shape(links)`` (the simulator from each scenario's stream, the heuristic from
+    its own generator), so a model never holds a generator.
+    """
+
+    @property
+    def n_antennas(self) -> int:
+        """N_r, the length of a channel row."""
+        ...
+
+    def large_scale_gain_db(self, dist: np.ndarray, blocked: np.ndarray) -> np.ndarray:
+        """Gain without fading (...) dB: what association scores and planners see."""
+        ...
+
+    def fading_shape(self, links: tuple[int, ...]) -> tuple[int, ...]:
+        """Shape of the CN(0, 1) draws that :meth:`channel_rows` needs for links of shape
+        ``links``; drawn anew every slot."""
+        ...
+
+    def channel_rows(
+        self, dist: np.ndarray, direction: np.ndarray, blocked: np.ndarray, fading: np.ndarray
+    ) -> np.ndarray:
+        """Rows h_{n,k}ᴴ (..., N_r) complex; ``fading`` may carry extra leading axes."""
+        ...
+
+    def steering(self, direction: np.ndarray) -> np.ndarray:
+        """Array response a(u) (..., N_r), |a_i| = 1, oriented so that a line-of-sight row
+        is ∝ aᴴ: the beam a adds coherently at the UD (used by equal beamforming)."""
+        ...
+
+
+@dataclass(frozen=True)
+class RicianUPA:
+    """SPEC §4: Rician fading with UPA steering, path loss and blockage (``rician-upa``)."""
+
+    p: ChannelParams
+
+    @property
+    def n_antennas(self) -> int:
+        return self.p.n_antennas
+
+    def large_scale_gain_db(self, dist: np.ndarray, blocked: np.ndarray) -> np.ndarray:
+        return large_scale_gain_db(dist, blocked, self.p)
+
+    def fading_shape(self, links: tuple[int, ...]) -> tuple[int, ...]:
+        return (*links, self.p.n_antennas)  # g ~ CN(0, I) per link
+
+    def channel_rows(
+        self, dist: np.ndarray, direction: np.ndarray, blocked: np.ndarray, fading: np.ndarray
+    ) -> np.ndarray:
+        return channel_rows(dist, direction, blocked, fading, self.p)
+
+    def steering(self, direction: np.ndarray) -> np.ndarray:
+        return upa_steering(direction, self.p.antennas_x, self.p.antennas_y)
+
+
+ChannelFactory = Callable[[ChannelParams], ChannelModel]
+
+# name → factory; ``channel.model`` picks one. Plugins add theirs with
+# :func:`register_channel_model` or an entry point of :data:`PLUGIN_GROUP`.
+CHANNEL_MODELS: dict[str, ChannelFactory] = {"rician-upa": RicianUPA}
+PLUGIN_GROUP = "uavsim.channel_models"
+
+
+def register_channel_model(name: str, factory: ChannelFactory) -> None:
+    """Make ``channel.model: name`` build ``factory(ChannelParams)``."""
+    CHANNEL_MODELS[name] = factory
+
+
+def make_channel_model(
+    name: str, p: ChannelParams, plugins: Iterable[EntryPoint] | None = None
+) -> ChannelModel:
+    """The registered model ``name`` built on ``p``. An unknown name first loads the
+    entry points of :data:`PLUGIN_GROUP` (entry point name → factory; ``plugins``
+    replaces the installed ones in tests), then raises a :class:`UserError`."""
+    if name not in CHANNEL_MODELS:
+        found = entry_points(group=PLUGIN_GROUP) if plugins is None else plugins
+        for ep in found:
+            if ep.name == name:
+                register_channel_model(ep.name, ep.load())
+    if name not in CHANNEL_MODELS:
+        known = sorted(CHANNEL_MODELS)
+        hint = did_you_mean(name, known)
+        raise UserError(
+            f"channel.model = {name!r} is not a registered channel model"
+            + (f"; {hint}" if hint else "")
+            + f" (known: {', '.join(known)}; add one with "
+            "uavsim.physics.channel.register_channel_model, see README 'Adding a channel model')"
+        )
+    return CHANNEL_MODELS[name](p)
+
+
+def slot_links(n_uavs: int, n_uds: int, spectrum: str) -> tuple[int, ...]:
+    """The links whose fading a slot draws: one per UD (orthogonal spectrum, where only
+    the serving link is ever used) or one per (UAV, UD) pair (shared)."""
+    return (n_uavs, n_uds) if spectrum == "shared" else (n_uds,)

@@ -36,3 +36,21 @@ def downlink_sinr(
 def shannon_rate_mbps(sinr: np.ndarray, bandwidth_hz: float) -> np.ndarray:
     """R = B0 log2(1 + SINR), in Mbit/s."""
     return bandwidth_hz * np.log2(1.0 + sinr) / 1e6
+
+
+def beam_slot_sinr(
+    H_slots: np.ndarray,
+    W: np.ndarray,
+    noise_power: float,
+    rx_other: np.ndarray | float = 0.0,
+) -> np.ndarray:
+    """SINR of the UD in each beam slot of each UAV: slot s of a UAV is served by its
+    beam s, so the UD's own beam sits on the diagonal of |H_slots W|².
+
+    H_slots: (..., K_n, N_r) rows of each slot's UD to its serving UAV; W: (..., N_r, K_n)
+    that UAV's precoder; rx_other: (..., K_n) power from other UAVs' beams (shared
+    spectrum) or 0. Returns (..., K_n); padded slots get whatever their zero beam gives.
+    """
+    rx = received_power(H_slots, W)  # (..., K_n, K_n)
+    own_beam = np.broadcast_to(np.arange(rx.shape[-1]), rx.shape[:-1])
+    return downlink_sinr(rx, own_beam, noise_power, rx_other)

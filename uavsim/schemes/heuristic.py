@@ -47,12 +47,7 @@ from scipy.optimize import linear_sum_assignment
 from uavsim.config.models import Config
 from uavsim.physics.association import greedy_association, slot_layout
 from uavsim.physics.beamforming import water_filling_exact, zf_water_filling
-from uavsim.physics.channel import (
-    channel_rows,
-    draw_fading,
-    large_scale_gain_db,
-    link_geometry,
-)
+from uavsim.physics.channel import draw_fading, link_geometry
 from uavsim.physics.energy import energy_optimal_speed, propulsion_power
 from uavsim.physics.geometry import (
     cylinder_signed_distance,
@@ -60,7 +55,7 @@ from uavsim.physics.geometry import (
     rect_signed_distance,
     segment_obstacle_depths,
 )
-from uavsim.physics.rates import received_power
+from uavsim.physics.rates import beam_slot_sinr, shannon_rate_mbps
 from uavsim.physics.satisfaction import satisfaction
 from uavsim.schemes.base import Scheme, register
 from uavsim.sim.params import propulsion_params
@@ -196,9 +191,13 @@ class LinkModel:
     * :meth:`iid_satisfaction`: fading-free, ZF gain g_k = G_k (N_r − |C| + 1) (its mean
       under i.i.d. Rayleigh fading), sum-rate water-filling. Cheap, but blind to the
       correlation of nearby UDs' line-of-sight steering vectors, so optimistic.
-    * :meth:`mc_satisfaction`: the simulator's own channel model (Rician rows with UPA
-      steering and blockage) with ``samples`` fading draws from the model's *own*
-      generator (never the simulator's), ZF water-filling beams, SINR and satisfaction.
+    * :meth:`mc_satisfaction`: the simulator's own channel model (``sim.channel``, the
+      configured ``channel.model``; by default Rician rows with UPA steering and
+      blockage) with ``samples`` fading draws from the model's *own* generator (never the
+      simulator's), ZF water-filling beams, and the simulator's SINR, rate and
+      satisfaction functions.
+
+    Large-scale gains, which drive the association, come from ``sim.channel`` as well.
     """
 
     def __init__(self, sim: Simulator, b: int, seed: int = 0):
@@ -218,7 +217,7 @@ class LinkModel:
         flat = pos.reshape(-1, 1, 3)
         dist, direction = link_geometry(flat, self.ud)
         blocked = los_blocked(flat, self.ud, self.cylinders, self.rects, self.h_obs)
-        gain_db = large_scale_gain_db(dist, blocked, self.sim.chan)
+        gain_db = self.sim.channel.large_scale_gain_db(dist, blocked)
         lead = pos.shape[:-1]
         return Links(
             dist.reshape(*lead, -1),
@@ -243,7 +242,7 @@ class LinkModel:
         n_over_g = np.where(member, ch.noise_w / zf_gain, np.inf)
         p = water_filling_exact(n_over_g, ch.p_max_w)
         snr = np.sum(np.where(member, p / n_over_g, 0.0), axis=-2)  # (..., K)
-        rate = ch.bandwidth_hz * np.log2(1.0 + snr) / 1e6
+        rate = shannon_rate_mbps(snr, ch.bandwidth_hz)
         return (self._expected_sat(rate) * (serving >= 0)).mean(-1)
 
     def mc_satisfaction(self, links: Links, samples: int, chunk: int = 512) -> np.ndarray:
@@ -267,15 +266,13 @@ class LinkModel:
         # the same draws for every configuration (common random numbers): candidates
         # are compared on equal fading, so ranking noise stays small
         rng = np.random.default_rng(self.seed)
-        fading = draw_fading(rng, (samples, 1, *idx.shape[1:], sim.Nr))
-        H = channel_rows(d, u, bl, fading, sim.chan)  # (S, X, N, cap, N_r)
+        fading = draw_fading(rng, (samples, 1, *sim.channel.fading_shape(idx.shape[1:])))
+        H = sim.channel.channel_rows(d, u, bl, fading)  # (S, X, N, cap, N_r)
         W = zf_water_filling(
             H, ch.p_max_w, ch.noise_w, valid, "exact", bf.tolerance, bf.regularization
         )
-        rx = received_power(H, W)  # (S, X, N, cap, cap)
-        sig = np.diagonal(rx, axis1=-2, axis2=-1)
-        sinr = sig / (np.maximum(rx.sum(-1) - sig, 0.0) + ch.noise_w)
-        rate = ch.bandwidth_hz * np.log2(1.0 + sinr) / 1e6
+        sinr = beam_slot_sinr(H, W, ch.noise_w)  # (S, X, N, cap), as the simulator's
+        rate = shannon_rate_mbps(sinr, ch.bandwidth_hz)
         f = satisfaction(rate[..., None], sim.lam, sim.target, self.cfg.users.shaping_c)
         s = np.sum(f * self.w[idx], axis=-1) * valid  # (S, X, N, cap)
         return s.sum((-1, -2)).mean(0) / sim.K

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from uavsim.config.models import Config
-from uavsim.physics.channel import ChannelParams
+from uavsim.physics.channel import ChannelModel, ChannelParams, make_channel_model
 from uavsim.physics.energy import PropulsionParams
 
 
@@ -31,3 +31,8 @@ def channel_params(cfg: Config) -> ChannelParams:
         antennas_x=c.antennas_x,
         antennas_y=c.antennas_y,
     )
+
+
+def channel_model(cfg: Config) -> ChannelModel:
+    """The ``channel.model`` of ``cfg`` on its channel parameters (UserError if unknown)."""
+    return make_channel_model(cfg.channel.model, channel_params(cfg))

@@ -27,12 +27,7 @@ from uavsim.physics.beamforming import (
     zf_satisfaction,
     zf_water_filling,
 )
-from uavsim.physics.channel import (
-    channel_rows,
-    draw_fading_streams,
-    large_scale_gain_db,
-    link_geometry,
-)
+from uavsim.physics.channel import draw_fading_streams, link_geometry, slot_links
 from uavsim.physics.energy import climb_power, propulsion_power
 from uavsim.physics.geometry import (
     cylinder_signed_distance,
@@ -42,7 +37,7 @@ from uavsim.physics.geometry import (
     segment_obstacle_depths,
 )
 from uavsim.physics.kinematics import step_kinematics
-from uavsim.physics.rates import downlink_sinr, received_power, shannon_rate_mbps
+from uavsim.physics.rates import beam_slot_sinr, received_power, shannon_rate_mbps
 from uavsim.physics.satisfaction import satisfaction
 from uavsim.sim.allocator import keep_freed_memory
 from uavsim.sim.layout import (
@@ -52,7 +47,7 @@ from uavsim.sim.layout import (
     seeded_layout,
     urgency_from_uniform,
 )
-from uavsim.sim.params import channel_params, propulsion_params
+from uavsim.sim.params import channel_model, channel_params, propulsion_params
 from uavsim.sim.phases import Beams, Energy, Links, Motion, Service, SlotNoise, Violations
 from uavsim.sim.reward import RewardTerms, boundary_potential, compute_reward
 
@@ -132,6 +127,8 @@ class Simulator:
         self.lo = np.array([0.0, 0.0, s.h_min])
         self.hi = np.array([s.x_max, s.y_max, s.h_max])
         self.chan = channel_params(cfg)
+        # ``channel.model``: gains, rows and fading of every link (the heuristic uses it too)
+        self.channel = channel_model(cfg)
         self.prop = propulsion_params(cfg)
         cls = cfg.users.classes
         self.lam = np.array([k.lam for k in cls])
@@ -306,7 +303,7 @@ class Simulator:
         st = self.state
         dist, direction = link_geometry(q, st.ud)
         blocked = los_blocked(q, st.ud, st.cylinders, st.rects, self.cfg.obstacles.h_obs)
-        return Links(dist, direction, blocked, large_scale_gain_db(dist, blocked, self.chan))
+        return Links(dist, direction, blocked, self.channel.large_scale_gain_db(dist, blocked))
 
     def _associate(self, links: Links, act: np.ndarray, alive: np.ndarray) -> np.ndarray:
         """Serving UAV of each UD (B, K), −1 unserved: greedy by score under capacity."""
@@ -406,9 +403,9 @@ class Simulator:
         """All random draws of one slot. Scenario b draws from its own stream, in a fixed
         order that never depends on the actions: fading (standard normals), then K
         uniforms for the urgency switches, then K uniforms for the redrawn classes."""
-        B, N, K, Nr = self.B, self.N, self.K, self.Nr
-        shape = (N, K, Nr) if self.cfg.channel.spectrum == "shared" else (K, Nr)
-        fading = draw_fading_streams(self.rngs, shape)
+        B, N, K = self.B, self.N, self.K
+        links = slot_links(N, K, self.cfg.channel.spectrum)
+        fading = draw_fading_streams(self.rngs, self.channel.fading_shape(links))
         u = np.empty((B, 2, K))
         for row, rng in zip(u, self.rngs, strict=True):
             rng.random(out=row)
@@ -424,18 +421,20 @@ class Simulator:
         """Channel rows of each UD's serving link (B, K, N_r) and, with shared spectrum,
         of every link (B, N, K, N_r).
 
-        With orthogonal spectrum only the serving link of each UD is ever used, so one
-        CN(0, I) vector is drawn per UD and slot (``fading`` (B, K, N_r)) and given to that
-        link: the same law as drawing every link, at 1/N of the cost, and still
-        independent of the actions. Shared spectrum: ``fading`` is (B, N, K, N_r).
+        With orthogonal spectrum only the serving link of each UD is ever used, so the
+        fading of one link is drawn per UD and slot (``fading`` (B, K, …), e.g. one CN(0, I)
+        vector with ``rician-upa``) and given to that link: the same law as drawing every
+        link, at 1/N of the cost, and still independent of the actions. Shared spectrum:
+        ``fading`` is (B, N, K, …). The rows come from the configured ``channel.model``.
         """
         dist, direction, blocked = links.dist, links.direction, links.blocked
         srv = np.maximum(serving, 0)  # (B, K); unserved UDs read UAV 0 (never used)
+        rows = self.channel.channel_rows
         if self.cfg.channel.spectrum == "shared":
-            H_all = channel_rows(dist, direction, blocked, fading, self.chan)
+            H_all = rows(dist, direction, blocked, fading)
             return H_all[self._b_col, srv, self._k_row], H_all
         own = (self._b_col, srv, self._k_row)
-        return channel_rows(dist[own], direction[own], blocked[own], fading, self.chan), None
+        return rows(dist[own], direction[own], blocked[own], fading), None
 
     def _sinr(self, serving: np.ndarray, beams: Beams) -> np.ndarray:
         """SINR (B, K) of each UD at its own beam, 0 for unserved UDs.
@@ -451,9 +450,7 @@ class Simulator:
             rx_all = (received_power(beams.H_all, W)).sum(-1)  # (B, N, K)
             other_ud = rx_all.sum(1) - rx_all[self._b_col, srv, self._k_row]
             rx_other = other_ud[self._b_3d, ud_idx]  # (B, N, K_n)
-        rx = received_power(beams.H_slots, W)  # (B, N, K_n, K_n)
-        own_beam = np.broadcast_to(np.arange(self.cap), valid.shape)
-        sinr_slot = downlink_sinr(rx, own_beam, self.cfg.channel.noise_w, rx_other)
+        sinr_slot = beam_slot_sinr(beams.H_slots, W, self.cfg.channel.noise_w, rx_other)
         sinr = np.zeros((self.B, self.K))
         b_i, n_i, s_i = np.nonzero(valid)
         sinr[b_i, ud_idx[b_i, n_i, s_i]] = sinr_slot[b_i, n_i, s_i]
