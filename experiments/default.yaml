@@ -60,10 +60,12 @@ channel:
   antennas_x: 4          # A_x
   antennas_y: 4          # A_y
   spectrum: orthogonal   # orthogonal | shared (co-channel UAVs interfere)
-  model: rician-upa      # channel model (SPEC §4: Rician, UPA steering, blockage); plugins add more
+  model: rician-upa      # channel model: rician-upa (SPEC §4) or a registered plugin
 
 beamforming:
-  method: zf-wf          # zf-wf | zf-sat (satisfaction-aware power) | equal | free (Pure-PPO)
+  # zf-wf | zf-sat (satisfaction-aware power) | equal (constant-modulus beams steered to
+  # each UD's line of sight, no CSI) | equal-ones (identical all-ones beams) | free (Pure-PPO)
+  method: zf-wf
   solver: exact          # exact | bisection (Algorithm 1); equal to within tolerance
   tolerance: 1.0e-9      # ε / P_max of the bisection
   regularization: 1.0e-10 # δ of H Hᴴ + δI, relative to its mean diagonal

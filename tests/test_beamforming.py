@@ -11,7 +11,7 @@ from hypothesis import strategies as st
 from hypothesis.extra import numpy as hnp
 
 from uavsim.physics import (
-    equal_beams,
+    equal_ones_beams,
     free_beams,
     water_filling,
     water_filling_bisection,
@@ -290,9 +290,9 @@ def test_zf_masked_equals_reduced_problem(rng):
 # ------------------------------------------------------------ baselines
 
 
-def test_equal_beams_hand_case():
+def test_equal_ones_beams_hand_case():
     mask = np.array([True, False, True])
-    W = equal_beams(mask, 4, 2.0)
+    W = equal_ones_beams(mask, 4, 2.0)
     # √(P/(|U| N_r)) = √(2/(2·4)) = 0.5 in every entry of each active column.
     assert W.shape == (4, 3)
     np.testing.assert_allclose(W[:, [0, 2]], 0.5, rtol=1e-15)
@@ -300,10 +300,10 @@ def test_equal_beams_hand_case():
     assert np.sum(np.abs(W) ** 2) == pytest.approx(2.0, rel=1e-12)
 
 
-def test_equal_beams_batched_per_row_power():
+def test_equal_ones_beams_batched_per_row_power():
     mask = np.array([[True, True, True, True], [True, False, False, False], [False] * 4])
     p = np.array([1.0, 9.0, 5.0])
-    W = equal_beams(mask, 9, p)
+    W = equal_ones_beams(mask, 9, p)
     assert W.shape == (3, 9, 4)
     np.testing.assert_allclose(W[0], np.sqrt(1.0 / 36.0), rtol=1e-12)
     np.testing.assert_allclose(W[1][:, 0], 1.0, rtol=1e-12)  # √(9/(1·9))

@@ -113,7 +113,7 @@ def test_reward_is_mean_satisfaction_without_penalties():
         assert r == pytest.approx(float(np.mean(info["satisfaction"])), rel=1e-12, abs=1e-15)
 
 
-@pytest.mark.parametrize("method", ["zf-wf", "equal"])
+@pytest.mark.parametrize("method", ["zf-wf", "equal", "equal-ones"])
 @pytest.mark.parametrize("spectrum", ["orthogonal", "shared"])
 def test_rate_of_overhead_los_link_hand_computed(method, spectrum):
     """One UAV 100 m straight above one UD, no obstacles, ς → ∞ (LoS only): the steering

@@ -119,7 +119,9 @@ def overrides(draw) -> list[str]:
         "channel.antennas_x": ax,
         "channel.antennas_y": ay,
         "channel.spectrum": draw(st.sampled_from(["orthogonal", "shared"])),
-        "beamforming.method": draw(st.sampled_from(["zf-wf", "zf-sat", "equal", "free"])),
+        "beamforming.method": draw(
+            st.sampled_from(["zf-wf", "zf-sat", "equal", "equal-ones", "free"])
+        ),
         "beamforming.solver": draw(st.sampled_from(["exact", "bisection"])),
         "beamforming.capacity": draw(st.sampled_from(["null", 1, ax * ay])),
         "action.motion": draw(st.booleans()),
@@ -189,7 +191,7 @@ EXTREMES = {
 }
 
 
-@pytest.mark.parametrize("method", ["zf-wf", "zf-sat", "equal", "free"])
+@pytest.mark.parametrize("method", ["zf-wf", "zf-sat", "equal", "equal-ones", "free"])
 @pytest.mark.parametrize("extreme", list(EXTREMES), ids=list(EXTREMES))
 def test_extreme_parameters_with_a_ud_under_a_uav(extreme: str, method: str) -> None:
     """Each extreme of issue #5 × each beamforming method, with UAV 0 placed directly

@@ -160,7 +160,7 @@ class ChannelConfig(_Strict):
 
 
 class BeamformingConfig(_Strict):
-    method: Literal["zf-wf", "zf-sat", "equal", "free"] = "zf-wf"
+    method: Literal["zf-wf", "zf-sat", "equal", "equal-ones", "free"] = "zf-wf"
     solver: Literal["exact", "bisection"] = "exact"
     tolerance: Annotated[float, Field(gt=0, lt=1)] = 1e-9  # ε / P_max
     regularization: Annotated[float, Field(ge=0, lt=1)] = 1e-10  # δ relative to mean Gram diag

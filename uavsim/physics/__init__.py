@@ -6,6 +6,7 @@ stable-baselines3 or matplotlib."""
 from uavsim.physics.association import greedy_association, slot_layout
 from uavsim.physics.beamforming import (
     equal_beams,
+    equal_ones_beams,
     free_beams,
     water_filling,
     water_filling_bisection,
@@ -59,6 +60,7 @@ __all__ = [
     "draw_fading_streams",
     "energy_optimal_speed",
     "equal_beams",
+    "equal_ones_beams",
     "free_beams",
     "greedy_association",
     "large_scale_gain_db",

@@ -188,8 +188,25 @@ def zf_water_filling(
     return W_dir * np.sqrt(p)[..., None, :]
 
 
-def equal_beams(mask: np.ndarray, n_antennas: int, p_max: np.ndarray | float) -> np.ndarray:
-    """Equal beamforming baseline, no CSI: w_k = √(P_max/(|U| N_r))·1 for each active UD.
+def equal_beams(steering: np.ndarray, mask: np.ndarray, p_max: np.ndarray | float) -> np.ndarray:
+    """Equal beamforming baseline (SPEC §5, revised reading): w_k = √(P_max/(|U| N_r))·a_k,
+    a constant-modulus beam steered to each active UD's line-of-sight direction.
+
+    No CSI: a_k is the array response a(u_k) (|a_i| = 1) from the geometry alone, no
+    fading and no blockage. Rows are h_kᴴ and a LoS row is ∝ a_kᴴ, so UD k's own beam adds
+    coherently (array gain N_r). Every element radiates p_max/N_r. steering: (..., K, N_r)
+    complex; mask: (..., K) bool. Returns (..., N_r, K) with ‖W‖²_F = p_max where |U| > 0.
+    """
+    n_antennas = steering.shape[-1]
+    n_act = np.maximum(mask.sum(-1), 1)
+    amp = np.sqrt(np.asarray(p_max, dtype=float) / (n_act * n_antennas))
+    col = np.where(mask, amp[..., None], 0.0)  # (..., K)
+    return np.swapaxes(steering, -1, -2) * col[..., None, :]
+
+
+def equal_ones_beams(mask: np.ndarray, n_antennas: int, p_max: np.ndarray | float) -> np.ndarray:
+    """The earlier reading of equal beamforming (``equal-ones``): the same all-ones beam
+    w_k = √(P_max/(|U| N_r))·1 for every active UD, no CSI and no geometry.
 
     mask: (..., K) bool. Returns (..., N_r, K) with ‖W‖²_F = p_max where |U| > 0.
     """

@@ -23,6 +23,7 @@ from uavsim.config.models import Config
 from uavsim.physics.association import greedy_association, slot_layout
 from uavsim.physics.beamforming import (
     equal_beams,
+    equal_ones_beams,
     free_beams,
     zf_satisfaction,
     zf_water_filling,
@@ -257,7 +258,7 @@ class Simulator:
         links = self._links(motion.q)
         serving = self._associate(links, act, energy.alive)
         H_srv, H_all = self._channels(serving, links, noise.fading)
-        beams = self._beams(serving, H_srv, H_all, energy.alive, act)
+        beams = self._beams(serving, links, H_srv, H_all, energy.alive, act)
         service = self._rates(serving, beams)
         violations = self._violations(motion, energy)
         terms, phi = self._reward(motion, energy, service, violations)
@@ -312,6 +313,7 @@ class Simulator:
     def _beams(
         self,
         serving: np.ndarray,
+        links: Links,
         H_srv: np.ndarray,
         H_all: np.ndarray | None,
         alive: np.ndarray,
@@ -322,7 +324,10 @@ class Simulator:
         ud_idx, valid = slot_layout(serving, self.N, self.cap)
         H_slots = H_srv[self._b_3d, ud_idx]  # (B, N, cap, Nr): row s = UAV n's s-th UD
         p_max = np.where(alive, self.cfg.channel.p_max_w, 0.0)
-        W = self.beams(H_slots, valid, p_max, act, ud_idx)
+        direction = None
+        if self.cfg.beamforming.method == "equal":  # geometry only: the slot links' LoS
+            direction = links.direction[self._b_3d, np.arange(self.N)[:, None], ud_idx]
+        W = self.beams(H_slots, valid, p_max, act, ud_idx, direction)
         return Beams(ud_idx, valid, H_slots, W, H_all)
 
     def _rates(self, serving: np.ndarray, beams: Beams) -> Service:
@@ -463,11 +468,18 @@ class Simulator:
         p_max: np.ndarray,
         act: np.ndarray,
         ud_idx: np.ndarray,
+        direction: np.ndarray | None = None,
     ) -> np.ndarray:
-        """Each UAV's precoder (B, N, N_r, K_n) by the configured method (SPEC §5)."""
+        """Each UAV's precoder (B, N, N_r, K_n) by the configured method (SPEC §5).
+        ``direction`` (B, N, K_n, 3): unit vectors from each UAV to its slots' UDs, needed
+        by ``equal`` only (beams steered by geometry, no CSI)."""
         bf = self.cfg.beamforming
         if bf.method == "equal":
-            return equal_beams(valid, self.Nr, p_max)
+            if direction is None:
+                raise ValueError("equal beamforming needs the directions of the slot links")
+            return equal_beams(self.channel.steering(direction), valid, p_max)
+        if bf.method == "equal-ones":
+            return equal_ones_beams(valid, self.Nr, p_max)
         if bf.method == "free":
             raw = act[:, self.action_layout.beams].reshape(self.B, self.N, self.Nr, self.cap, 2)
             return free_beams(raw[..., 0] + 1j * raw[..., 1], valid, p_max)
