@@ -102,7 +102,7 @@ def test_the_cli_imports_no_matplotlib_for_completion_and_help():
         ("uavsim pl", {"plot"}),
         ("uavsim plot fig1", {"fig10", "fig11"}),
         ("uavsim train --scheme pro", {"proposed", "proposed-sat", "proposed-shared"}),
-        ("uavsim evaluate he", {"heuristic"}),
+        ("uavsim evaluate he", {"heuristic", "heuristic-sat"}),
         ("uavsim sweep uav", {"uav-count"}),
         ("uavsim reproduce --preset q", {"quick"}),
         ("uavsim reproduce --part s", {"sweeps"}),
