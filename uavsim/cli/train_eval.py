@@ -43,9 +43,7 @@ def train_command(
     ] = None,
     seed: Annotated[
         int | None,
-        typer.Option(
-            metavar="N", help="Training seed (sets the config's seed).", show_default="0"
-        ),
+        typer.Option(metavar="N", help="Training seed (sets the config's seed).", show_default="0"),
     ] = None,
     out: Annotated[
         Path | None,
