@@ -93,7 +93,7 @@ action:
 
 training:
   total_steps: 200000      # env steps over all envs (1,000 episodes of 200 slots)
-  n_envs: 8                # scenarios stepped together by the batched env
+  n_envs: 64               # scenarios stepped together by the batched env (issue 9 study)
   eval_episodes: 20        # evaluation episodes (seeds disjoint from training)
   checkpoint_every: 20000  # env steps between checkpoints
   normalize_reward: true   # scale rewards by a running return std (SB3 VecNormalize)
@@ -101,7 +101,7 @@ training:
     learning_rate: 0.0005
     gamma: 0.99
     batch_size: 256
-    n_steps: 256           # rollout length per env (n_steps·n_envs divisible by batch_size)
+    n_steps: 32            # rollout length per env (n_steps·n_envs divisible by batch_size)
     n_epochs: 10
     gae_lambda: 0.95
     clip_range: 0.2

@@ -197,7 +197,7 @@ class PPOConfig(_Strict):
     learning_rate: PosFloat = 5e-4
     gamma: Annotated[float, Field(gt=0, le=1)] = 0.99
     batch_size: Annotated[int, Field(ge=8)] = 256
-    n_steps: Annotated[int, Field(ge=8)] = 256  # rollout length per env
+    n_steps: Annotated[int, Field(ge=8)] = 32  # rollout length per env
     n_epochs: Annotated[int, Field(ge=1)] = 10
     gae_lambda: Annotated[float, Field(ge=0, le=1)] = 0.95
     clip_range: Annotated[float, Field(gt=0, lt=1)] = 0.2
@@ -237,7 +237,7 @@ class ResidualConfig(_Strict):
 
 class TrainingConfig(_Strict):
     total_steps: Annotated[int, Field(ge=1)] = 200_000  # env steps, all envs together
-    n_envs: Annotated[int, Field(ge=1, le=1024)] = 8  # scenarios stepped together (batched env)
+    n_envs: Annotated[int, Field(ge=1, le=1024)] = 64  # scenarios stepped together (batched env)
     eval_episodes: Annotated[int, Field(ge=1)] = 20
     checkpoint_every: Annotated[int, Field(ge=1)] = 20_000  # env steps
     normalize_reward: bool = True  # SB3 VecNormalize running reward scaling

@@ -1,0 +1,133 @@
+"""The scaling figure and the README performance tables, from results/benchmarks/*.json.
+
+Reads what `env_throughput.py` and `training_fps.py` wrote (nothing is measured here):
+
+    python benchmarks/plot_throughput.py [--results results/benchmarks] \\
+        [--out figures/benchmarks/throughput.png] [--markdown]
+
+Left: env steps/s of the batched env against B (and the single-env loop). Right: PPO
+training env steps/s against n_envs at a fixed rollout size, with the old and the new
+default shapes marked. ``--markdown`` prints the README's performance tables.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+from pathlib import Path
+
+REPO = Path(__file__).resolve().parents[1]
+
+
+def load(results: Path) -> tuple[dict, dict]:
+    env = json.loads((results / "env_throughput.json").read_text())
+    train = json.loads((results / "training_fps.json").read_text())
+    return env, train
+
+
+def markdown(env: dict, train: dict) -> str:
+    """The two README tables (env scaling, training throughput)."""
+    rows = env["rows"]
+    single = rows[0]
+    lines = [
+        "| batched env (`UAVNetworkVecEnv`), default scenario | env steps/s | × single env loop |",
+        "|---|---|---|",
+        f"| single `UAVNetworkEnv` in a Python loop | {single['steps_per_s']:,.0f} | 1.00 |",
+    ]
+    lines += [
+        f"| B = {r['B']} | {r['steps_per_s']:,.0f} | {r['ratio_vs_single']:.2f} |" for r in rows[1:]
+    ]
+    lines += [
+        "",
+        "| PPO training of `proposed` (1 torch thread) | env steps/s | zero-cost floor | "
+        "ratio to floor |",
+        "|---|---|---|---|",
+    ]
+    for name in ("old", "new"):
+        r = train[name]
+        shape = f"{r['n_envs']} envs × {r['n_steps']} steps × {r['n_epochs']} epochs"
+        lines.append(
+            f"| {name} default: {shape} | {r['fps']:,.0f} | {r['floor_fps']:,.0f} | "
+            f"{r['fps_over_floor']:.2f} |"
+        )
+    d = train["ddpg"]
+    lines.append(
+        f"| DDPG, utd 1, {d['n_envs']} envs | {d['fps']:,.0f} | {d['floor_fps']:,.0f} | "
+        f"{d['fps_over_floor']:.2f} |"
+    )
+    lines += ["", f"Speedup of the new PPO default over the old: {train['speedup']:.2f}×."]
+    return "\n".join(lines)
+
+
+def draw(env: dict, train: dict, out: Path) -> None:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, (a, b) = plt.subplots(1, 2, figsize=(9.5, 3.6))
+    rows = env["rows"]
+    batched = rows[1:]
+    a.loglog(
+        [r["B"] for r in batched],
+        [r["steps_per_s"] for r in batched],
+        "o-",
+        label="batched env, one call per B scenarios",
+    )
+    a.axhline(rows[0]["steps_per_s"], color="grey", ls="--", label="single env in a loop")
+    a.set_xlabel("scenarios per call B")
+    a.set_ylabel("env steps/s")
+    a.set_title("Simulator throughput")
+    a.legend(fontsize=8, loc="lower right")
+    scan = train.get("scan") or []
+    if scan:
+        b.semilogx(
+            [r["n_envs"] for r in scan],
+            [r["fps"] for r in scan],
+            "o-",
+            label="PPO, fixed rollout size",
+        )
+    for name, marker in (("old", "s"), ("new", "D")):
+        r = train[name]
+        b.plot(
+            r["n_envs"],
+            r["fps"],
+            marker,
+            ms=8,
+            label=f"{name} default ({r['n_envs']}×{r['n_steps']}, {r['n_epochs']} epochs)",
+        )
+        b.plot(
+            r["n_envs"],
+            r["floor_fps"],
+            marker,
+            ms=8,
+            mfc="none",
+            label=f"{name}: zero-cost env floor",
+        )
+    b.set_xlabel("envs per rollout n_envs")
+    b.set_ylabel("training env steps/s")
+    b.set_title("PPO training throughput (proposed)")
+    b.legend(fontsize=7, loc="best")
+    fig.suptitle(env.get("meta", {}).get("machine", ""), fontsize=8, y=0.02)
+    fig.tight_layout()
+    out.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(out, dpi=130, metadata={"Software": None})
+    plt.close(fig)
+
+
+def main(argv: list[str] | None = None) -> str:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--results", type=Path, default=REPO / "results" / "benchmarks")
+    ap.add_argument("--out", type=Path, default=REPO / "figures" / "benchmarks" / "throughput.png")
+    ap.add_argument("--markdown", action="store_true", help="print the README tables")
+    args = ap.parse_args(argv)
+    env, train = load(args.results)
+    draw(env, train, args.out)
+    text = markdown(env, train)
+    if args.markdown:
+        print(text)
+    return text
+
+
+if __name__ == "__main__":
+    main()
