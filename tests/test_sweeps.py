@@ -12,6 +12,7 @@ from _helpers import TINY_SWEEP, TINY_TRAINING, set_args
 from typer.testing import CliRunner
 
 from uavsim.cli.main import app
+from uavsim.config import load_config
 from uavsim.runner.sweep import CSV_COLUMNS
 
 runner = CliRunner()
@@ -331,3 +332,21 @@ def test_plot_without_results_gives_the_sweeps_cost_and_the_smoke_preset(tmp_pat
     assert len(line.splitlines()) == 1 and "Traceback" not in line
     assert f"uavsim sweep uav-count --preset quick --results {tmp_path / 'none'}" in line
     assert "CPU-" in line and "by --dry-run" in line and "--preset smoke" in line
+
+
+def test_reproduce_plan_gives_per_scheme_step_budgets(tmp_path, monkeypatch) -> None:
+    """experiments/reproduce.yaml may give a learning scheme its own training.total_steps;
+    schemes without learning never get one."""
+    from uavsim.runner import reproduce
+
+    plan = tmp_path / "plan.yaml"
+    plan.write_text(
+        "schemes: [proposed, heuristic]\n"
+        "presets:\n  smoke:\n    seeds: {default: [0]}\n"
+        "    steps: {proposed: 640, default: 999}\n"
+    )
+    monkeypatch.setattr(reproduce, "PLAN_FILE", plan)
+    specs = {s.scheme: s for s in reproduce.default_specs("smoke", tmp_path)}
+    assert specs["proposed"].config["training"]["total_steps"] == 640
+    smoke_steps = load_config(preset="smoke").training.total_steps
+    assert specs["heuristic"].config["training"]["total_steps"] == smoke_steps

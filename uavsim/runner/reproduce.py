@@ -39,9 +39,16 @@ TABLE_COLUMNS = [
 class PresetPlan(BaseModel):
     model_config = ConfigDict(extra="forbid")
     seeds: dict[str, list[int]] = Field(min_length=1)
+    # training.total_steps per learning scheme (``default`` for the rest); none: the preset's
+    steps: dict[str, int] = Field(default_factory=dict)
 
     def seeds_of(self, scheme: str) -> list[int]:
         return self.seeds.get(scheme, self.seeds.get("default", [0]))
+
+    def steps_of(self, scheme: str) -> list[str]:
+        """The --set override of the scheme's step budget, if the plan gives one."""
+        steps = self.steps.get(scheme, self.steps.get("default"))
+        return [] if steps is None else [f"training.total_steps={steps}"]
 
 
 class Plan(BaseModel):
@@ -50,7 +57,8 @@ class Plan(BaseModel):
     presets: dict[str, PresetPlan]
 
 
-def load_plan(path: Path = PLAN_FILE) -> Plan:
+def load_plan(path: Path | None = None) -> Plan:
+    path = PLAN_FILE if path is None else path
     try:
         plan = Plan.model_validate(yaml_load(path.read_text()))
     except (yaml.YAMLError, ValidationError) as exc:
@@ -69,8 +77,10 @@ def default_specs(
     specs = []
     for name in plan.schemes:
         scheme = get_scheme(name)
+        budget = plan.presets[preset].steps_of(name) if scheme.learns else []
         for seed in plan.presets[preset].seeds_of(name):
-            cfg = scheme.configure(load_config(files, [*sets, f"seed={seed}"], preset=preset))
+            overrides = [*budget, *sets, f"seed={seed}"]
+            cfg = scheme.configure(load_config(files, overrides, preset=preset))
             specs.append(RunSpec(name, results / "runs" / f"{name}-s{seed}", config_to_dict(cfg)))
     return specs
 
