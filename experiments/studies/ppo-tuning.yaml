@@ -13,6 +13,8 @@ points:
   - {x: 4, set: {training.ppo.log_std_init: -0.5}}      # initial std 0.61 instead of 0.37
   - {x: 5, set: {training.ppo.lr_schedule: linear}}     # lr 5e-4 decaying linearly to 0
   - {x: 6, set: {training.ppo.ent_coef: 0.01}}          # entropy bonus
+  # round 2, on top of the best of round 1 (x = 5): fewer epochs, for throughput
+  - {x: 7, set: {training.ppo.lr_schedule: linear, training.ppo.n_epochs: 3}}
 schemes: [proposed]
 seeds: [0, 1]
 set: {training.total_steps: 200000, training.n_envs: 64, training.ppo.n_steps: 32}
