@@ -106,7 +106,7 @@ training:
     gae_lambda: 0.95
     clip_range: 0.2
     target_kl: null        # early-stop an update's epochs past this KL (null: never)
-    lr_schedule: constant  # constant | linear (learning_rate decays linearly to 0 over the run)
+    lr_schedule: linear    # constant | linear (learning_rate decays linearly to 0 over the run; issue 10 study)
     ent_coef: 0.0
     log_std_init: -1.0     # initial log std of the Gaussian policy (std 0.37 of the ±1 range)
     log_std_init_association: null  # initial log std of the association adjustments (null: same)

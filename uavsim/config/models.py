@@ -202,7 +202,7 @@ class PPOConfig(_Strict):
     gae_lambda: Annotated[float, Field(ge=0, le=1)] = 0.95
     clip_range: Annotated[float, Field(gt=0, lt=1)] = 0.2
     target_kl: Annotated[float, Field(gt=0)] | None = None  # stop an update's epochs beyond it
-    lr_schedule: Literal["constant", "linear"] = "constant"  # linear: learning_rate → 0
+    lr_schedule: Literal["constant", "linear"] = "linear"  # linear: learning_rate → 0
     ent_coef: NonNegFloat = 0.0
     log_std_init: float = -1.0  # initial log std of the Gaussian policy
     log_std_init_association: float | None = None  # for the association part; None: same
