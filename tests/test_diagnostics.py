@@ -38,7 +38,9 @@ def test_ppo_writes_one_row_per_update_with_sb3s_metrics(tmp_path) -> None:
     assert diag["env_steps"].tolist() == [40, 80, 120]
     assert diag["n_updates"].tolist() == [2, 4, 6]  # SB3 counts epochs
     assert np.isfinite(diag.drop(columns="wall_time_s").to_numpy()).all()
-    assert (diag["learning_rate"] == 5e-4).all() and (diag["clip_range"] == 0.2).all()
+    # the default linear schedule: 5e-4 × the share of the 120 steps still to come
+    np.testing.assert_allclose(diag["learning_rate"], 5e-4 * (1 - diag["env_steps"] / 120))
+    assert (diag["clip_range"] == 0.2).all()
     assert diag["clip_fraction"].between(0, 1).all() and (diag["approx_kl"] >= 0).all()
     assert (diag["value_loss"] > 0).all() and (diag["entropy_loss"] < 0).all()
     # std is the Gaussian's mean exp(log std) after the update: the final row is the model's
@@ -70,8 +72,12 @@ def test_resume_appends_each_update_once(tmp_path) -> None:
     resumed = train(run, "proposed", 160, "--resume")  # from the final state at 80
     assert resumed["env_steps"].tolist() == [40, 80, 120, 160]
     assert resumed["n_updates"].tolist() == whole["n_updates"].tolist() == [2, 4, 6, 8]
-    cols = ["env_steps", "n_updates", "learning_rate", "clip_range"]
+    cols = ["env_steps", "n_updates", "clip_range"]
     pd.testing.assert_frame_equal(resumed[cols], whole[cols])
+    # the linear schedule decays over each learn() call's total: the first 80 steps to 0,
+    # then from the step the larger budget continues at (SB3's progress_remaining)
+    np.testing.assert_allclose(resumed["learning_rate"], 5e-4 * np.array([0.5, 0, 0.25, 0]))
+    np.testing.assert_allclose(whole["learning_rate"], 5e-4 * np.array([0.75, 0.5, 0.25, 0]))
 
 
 def test_resume_from_a_checkpoint_before_an_update_drops_that_update(tmp_path) -> None:
