@@ -149,7 +149,7 @@ def _inverse_of_leading_blocks(G: np.ndarray, counts: np.ndarray) -> np.ndarray:
     K = G.shape[-1]
     out = np.zeros_like(G)
     out[:, np.arange(K), np.arange(K)] = 1.0
-    for c in np.unique(counts[counts > 0]):
+    for c in sorted(set(counts.tolist()) - {0}):  # (a Python set: cheaper than np.unique)
         sel = np.flatnonzero(counts == c)
         out[sel, :c, :c] = np.linalg.inv(G[sel, :c, :c])
     return out

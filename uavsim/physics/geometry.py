@@ -68,7 +68,12 @@ def _below_interval(z0: np.ndarray, z1: np.ndarray, h_obs: float) -> tuple[np.nd
 
 
 def segment_obstacle_depths(
-    p0: np.ndarray, p1: np.ndarray, cylinders: np.ndarray, rects: np.ndarray, h_obs: float
+    p0: np.ndarray,
+    p1: np.ndarray,
+    cylinders: np.ndarray,
+    rects: np.ndarray,
+    h_obs: float,
+    boxes: np.ndarray | None = None,
 ) -> tuple[np.ndarray, np.ndarray]:
     """Deepest intrusion of straight 3-D segments into obstacle volumes (0 if none).
 
@@ -77,8 +82,20 @@ def segment_obstacle_depths(
     horizontal distance to the footprint's edge along that part (the paper's D^c, D^r,
     maximised over the path). A segment that only grazes a footprint has depth 0; a
     zero-length segment gives :func:`obstacle_depths` of its point.
-    p0, p1: (..., N, 3) m. Returns (cyl_depth (..., N, I), rect_depth (..., N, J)) m.
+    p0, p1: (..., N, 3) m; ``boxes`` the obstacles' :func:`footprint_boxes` if known.
+    Returns (cyl_depth (..., N, I), rect_depth (..., N, J)) m.
     """
+    if boxes is None:
+        boxes = footprint_boxes(cylinders, rects)
+    lo = np.minimum(p0[..., :2], p1[..., :2])[..., :, None, :]  # (..., N, 1, 2)
+    hi = np.maximum(p0[..., :2], p1[..., :2])[..., :, None, :]
+    b = boxes[..., None, :, :]  # (..., 1, O, 4)
+    near = (lo < b[..., 2:]) & (hi > b[..., :2])
+    if not near.all(-1).any():  # the common case: no chord's box meets a footprint's box
+        return (
+            np.zeros((*p0.shape[:-1], cylinders.shape[-2])),
+            np.zeros((*p0.shape[:-1], rects.shape[-2])),
+        )
     t_lo, t_hi = _below_interval(p0[..., 2], p1[..., 2], h_obs)  # (..., N)
     ax, ay = p0[..., 0], p0[..., 1]
     ex, ey = p1[..., 0] - ax, p1[..., 1] - ay
@@ -87,6 +104,16 @@ def segment_obstacle_depths(
         _segment_circle_depth(ax, ay, ex, ey, lo, hi, cylinders),
         _segment_rect_depth(ax, ay, ex, ey, lo, hi, rects),
     )
+
+
+def footprint_boxes(cylinders: np.ndarray, rects: np.ndarray) -> np.ndarray:
+    """Axis-aligned bounding boxes (..., I + J, 4) = (x_lo, y_lo, x_hi, y_hi) m of the
+    footprints, cylinders first."""
+    c = np.concatenate(
+        [cylinders[..., :2] - cylinders[..., 2:3], cylinders[..., :2] + cylinders[..., 2:3]], -1
+    )
+    r = np.concatenate([rects[..., :2] - rects[..., 2:4], rects[..., :2] + rects[..., 2:4]], -1)
+    return np.concatenate([c, r], -2)
 
 
 def _segment_circle_depth(ax, ay, ex, ey, lo, hi, circ: np.ndarray) -> np.ndarray:
@@ -140,7 +167,7 @@ def min_pair_distance(p0: np.ndarray, p1: np.ndarray) -> np.ndarray:
     r0 = p0[..., :, None, :] - p0[..., None, :, :]
     dr = (p1[..., :, None, :] - p1[..., None, :, :]) - r0
     dd = (dr * dr).sum(-1)
-    tau = np.minimum(np.maximum(-np.sum(r0 * dr, axis=-1) / np.maximum(dd, _EPS), 0.0), 1.0)
+    tau = np.minimum(np.maximum(-(r0 * dr).sum(-1) / np.maximum(dd, _EPS), 0.0), 1.0)
     closest = r0 + tau[..., None] * dr
     return np.sqrt((closest * closest).sum(-1))
 

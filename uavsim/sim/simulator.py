@@ -32,6 +32,7 @@ from uavsim.physics.channel import draw_fading_streams, link_geometry, slot_link
 from uavsim.physics.energy import climb_power, propulsion_power
 from uavsim.physics.geometry import (
     cylinder_signed_distance,
+    footprint_boxes,
     los_blocked,
     min_pair_distance,
     rect_signed_distance,
@@ -143,6 +144,7 @@ class Simulator:
         self._b_3d = np.arange(self.B)[:, None, None]
         self._k_row = np.arange(self.K)[None, :]
         self._not_self = ~np.eye(self.N, dtype=bool)
+        self._boxes: np.ndarray | None = None  # footprint boxes of the current episode
 
     @property
     def state(self) -> SimState:
@@ -181,6 +183,7 @@ class Simulator:
             [sample_uav_starts(self.cfg, lay, r) for lay, r in zip(layouts, self.rngs, strict=True)]
         )
         B, N, K = self.B, self.N, self.K
+        self._boxes = None
         live = np.ones((B, N), dtype=bool)
         self._state = SimState(
             t=0,
@@ -345,8 +348,15 @@ class Simulator:
         into each obstacle below H_obs, and each pair's closest approach along the chords
         (the chord is within a δt²a_max/8 = 0.6 m of the constant-acceleration path)."""
         st, flew = self.state, energy.flew
+        if self._boxes is None:  # the obstacles' bounding boxes, once per episode
+            self._boxes = footprint_boxes(st.cylinders, st.rects)
         cyl_depth, rect_depth = segment_obstacle_depths(
-            motion.q_start, motion.q, st.cylinders, st.rects, self.cfg.obstacles.h_obs
+            motion.q_start,
+            motion.q,
+            st.cylinders,
+            st.rects,
+            self.cfg.obstacles.h_obs,
+            self._boxes,
         )
         cyl_depth = np.where(flew[..., None], cyl_depth, 0.0)
         rect_depth = np.where(flew[..., None], rect_depth, 0.0)
