@@ -102,17 +102,28 @@ def fps(algo: str, cfg: Config, steps: int, zero_cost: bool) -> float:
     return steps / (time.perf_counter() - t0)
 
 
-def measure(algo: str, cfg: Config, steps: int) -> dict:
+def describe(algo: str, cfg: Config) -> dict:
     t = cfg.training
-    row = {"n_envs": t.n_envs}
+    row: dict = {"n_envs": t.n_envs}
     if algo == "ppo":
-        row |= {"n_steps": t.ppo.n_steps, "n_epochs": t.ppo.n_epochs}
-    else:
-        row |= {"utd_ratio": t.ddpg.utd_ratio}
-    row["fps"] = fps(algo, cfg, steps, zero_cost=False)
-    row["floor_fps"] = fps(algo, cfg, steps, zero_cost=True)
-    row["fps_over_floor"] = row["fps"] / row["floor_fps"]
-    return row
+        return row | {"n_steps": t.ppo.n_steps, "n_epochs": t.ppo.n_epochs}
+    return row | {"utd_ratio": t.ddpg.utd_ratio}
+
+
+def measure_all(cases: dict[str, tuple[str, Config, int]], repeats: int) -> dict[str, dict]:
+    """fps and floor fps of every case, the best of ``repeats`` rounds in which the cases
+    take turns (so a slow spell of the machine hits every case alike)."""
+    best = {name: {"fps": 0.0, "floor_fps": 0.0} for name in cases}
+    for _ in range(repeats):
+        for name, (algo, cfg, steps) in cases.items():
+            for key, zero in (("fps", False), ("floor_fps", True)):
+                best[name][key] = max(best[name][key], fps(algo, cfg, steps, zero_cost=zero))
+    out = {}
+    for name, (algo, cfg, _) in cases.items():
+        row = describe(algo, cfg) | best[name]
+        row["fps_over_floor"] = row["fps"] / row["floor_fps"]
+        out[name] = row
+    return out
 
 
 def main(argv: list[str] | None = None) -> dict:
@@ -126,20 +137,25 @@ def main(argv: list[str] | None = None) -> dict:
     )
     ap.add_argument("--ddpg-steps", type=int, default=None, help="timed steps of DDPG")
     ap.add_argument("--scan-n-envs", type=int, nargs="*", default=[])
+    ap.add_argument("--repeats", type=int, default=1, help="rounds of old/new/DDPG, best kept")
     ap.add_argument("--json", type=Path, default=None)
     args = ap.parse_args(argv)
     torch.set_num_threads(1)
     base = load_config(preset=args.preset)
     cfg = get_scheme("proposed").configure(base)
     old_cfg = shaped(cfg, *(int(x) for x in args.old.split(",")))
-    out: dict = {"old": measure("ppo", old_cfg, args.steps), "new": measure("ppo", cfg, args.steps)}
-    out["speedup"] = out["new"]["fps"] / out["old"]["fps"]
     ddpg_cfg = get_scheme("ddpg").configure(base)
     d = ddpg_cfg.training.ddpg.model_copy(update={"utd_ratio": 1.0})
     ddpg_cfg = ddpg_cfg.model_copy(
         update={"training": ddpg_cfg.training.model_copy(update={"ddpg": d})}
     )
-    out["ddpg"] = measure("ddpg", ddpg_cfg, args.ddpg_steps or max(args.steps // 8, 64))
+    cases = {
+        "old": ("ppo", old_cfg, args.steps),
+        "new": ("ppo", cfg, args.steps),
+        "ddpg": ("ddpg", ddpg_cfg, args.ddpg_steps or max(args.steps // 8, 64)),
+    }
+    out: dict = measure_all(cases, args.repeats)
+    out["speedup"] = out["new"]["fps"] / out["old"]["fps"]
     rollout = cfg.training.n_envs * cfg.training.ppo.n_steps
     out["scan"] = [
         {
@@ -155,6 +171,7 @@ def main(argv: list[str] | None = None) -> dict:
     ]
     out["meta"] = {
         "steps": args.steps,
+        "repeats": args.repeats,
         "machine": f"{platform.machine()}, {torch.get_num_threads()} torch thread, "
         f"Python {platform.python_version()}, torch {torch.__version__}",
     }

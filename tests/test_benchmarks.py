@@ -96,3 +96,15 @@ def test_step_profile_times_every_phase_and_renders_markdown(tmp_path) -> None:
     assert sum(ms[p] for p in [*script.PHASES, "rest of step"]) == pytest.approx(ms["total"])
     text = md.read_text()
     assert "## B = 2" in text and "| beams |" in text and "before ms/call" in text
+
+
+def test_readme_performance_tables_come_from_the_committed_benchmark_files() -> None:
+    """The README's tables are exactly what plot_throughput prints from results/benchmarks."""
+    readme = (BENCHMARKS.parent / "README.md").read_text()
+    start = readme.index("<!-- performance tables: generated -->") + len(
+        "<!-- performance tables: generated -->"
+    )
+    end = readme.index("<!-- end of generated tables -->")
+    script = load_script("plot_throughput")
+    env, train = script.load(BENCHMARKS.parent / "results" / "benchmarks")
+    assert readme[start:end].strip() == script.markdown(env, train).strip()
