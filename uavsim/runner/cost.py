@@ -23,7 +23,7 @@ def training_seconds(scheme: str, config: dict) -> float:
     t = config["training"]
     if algo == "ddpg":  # gradient updates dominate: the time scales with the UTD ratio
         rate = STEPS_PER_CPU_SECOND["ddpg"] * DDPG_MEASURED_UTD / max(t["ddpg"]["utd_ratio"], 0.05)
-    elif t["ppo"]["policy"] == "per-uav":
+    elif t["ppo"]["policy"] == "per-uav" or get_scheme(scheme).network is not None:
         rate = STEPS_PER_CPU_SECOND["per-uav"]
     else:
         rate = STEPS_PER_CPU_SECOND["ppo"]

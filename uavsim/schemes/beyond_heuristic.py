@@ -5,7 +5,8 @@
 - ``residual-sat``: **residual learning** over ``heuristic-sat``. PPO's action is a
   correction to the heuristic's accelerations (±``training.residual.motion``·a_max)
   and gain-anchored association adjustments (±``training.residual.association``·10 dB),
-  with the shared per-UAV actor; at r = 0 it is ``heuristic-sat`` (schemes/residual.py).
+  with the paper's [256, 128] MLP (the shared per-UAV actor trains at a quarter of its
+  speed); at r = 0 it is ``heuristic-sat`` (schemes/residual.py).
 - ``shared-sat``: the purely learned counterpart, reported beside it: the per-UAV shared
   actor with velocity-command actions (the same kinematics, another parametrisation) and
   zf-sat beams, learning everything from scratch.
@@ -29,15 +30,14 @@ register(
 register(
     Scheme(
         "residual-sat",
-        "Residual learning: a shared per-UAV PPO actor corrects heuristic-sat's "
-        "accelerations and adjusts its gain-anchored association.",
+        "Residual learning: PPO corrects heuristic-sat's accelerations and adjusts its "
+        "gain-anchored association.",
         patch={
             "action": {"association": "anchored"},
             "beamforming": {"method": "zf-sat"},
             "training": {"ppo": {"log_std_init": -1.5}},
         },
         algo="ppo",
-        network=shared_actor_network,
         base=HeuristicController,
     )
 )
