@@ -282,7 +282,10 @@ def zf_satisfaction(
     n_over_g = np.where(gain > 0, noise_power / np.maximum(gain, _TINY), np.inf)
     powered = satisfaction_power(n_over_g, p_max, snr_needed) > 0
     mask2 = mask & powered
-    W_dir, gain = zf_precoder(H, mask2, regularization)
+    redo = np.any(mask2 != mask, axis=-1)  # only matrices that lost a UD need a new ZF
+    if np.any(redo):
+        W_dir, gain = W_dir.copy(), gain.copy()
+        W_dir[redo], gain[redo] = zf_precoder(H[redo], mask2[redo], regularization)
     n_over_g = np.where(gain > 0, noise_power / np.maximum(gain, _TINY), np.inf)
     p = satisfaction_power(n_over_g, p_max, snr_needed)
     return W_dir * np.sqrt(p)[..., None, :]
