@@ -350,3 +350,38 @@ def test_reproduce_plan_gives_per_scheme_step_budgets(tmp_path, monkeypatch) -> 
     assert specs["proposed"].config["training"]["total_steps"] == 640
     smoke_steps = load_config(preset="smoke").training.total_steps
     assert specs["heuristic"].config["training"]["total_steps"] == smoke_steps
+
+
+def test_a_point_shared_by_two_sweeps_runs_once_and_is_copied(tmp_path) -> None:
+    """Two sweeps whose points resolve to the same config (the default point every sweep
+    contains) train it once; the other sweep gets a copy that names its own sweep and the
+    folder it was copied from, and both CSVs report the same numbers."""
+    from uavsim.runner.sweep import SweepFile, sweep_specs
+    from uavsim.runner.sweep_run import SweepRun
+
+    a = SweepFile.model_validate(yaml.safe_load(TINY_SWEEP))  # N ∈ {1, 2}
+    b = a.model_copy(update={"values": [2.0]})  # N = 2 only: shared with sweep a
+    sets = [f"{k}={v}" for k, v in TINY_TRAINING.items()] + ["training.total_steps=40"]
+    run = SweepRun(
+        "smoke",
+        tmp_path,
+        sweeps={
+            name: (sw, sweep_specs(name, sw, "smoke", tmp_path, sets))
+            for name, sw in (("sa", a), ("sb", b))
+        },
+    )
+    unique, copies = run.shared()
+    assert len(unique) == 4 and sum(len(c) for c in copies.values()) == 2
+    run.run(workers=1, echo=lambda _: None)
+    src = tmp_path / "sweeps" / "sa" / "proposed" / "x2-s0"
+    dst = tmp_path / "sweeps" / "sb" / "proposed" / "x2-s0"
+    manifest = json.loads((dst / "manifest.json").read_text())
+    assert manifest["sweep"] == "sb" and manifest["copy_of"] == "../../../sa/proposed/x2-s0"
+    assert (dst / "eval" / "metrics.csv").read_bytes() == (
+        src / "eval" / "metrics.csv"
+    ).read_bytes()
+    assert not (dst / "checkpoints").exists() and (src / "checkpoints").exists()
+    rows_a = pd.read_csv(tmp_path / "sweeps" / "sa.csv").query("x == 2")
+    rows_b = pd.read_csv(tmp_path / "sweeps" / "sb.csv")
+    assert sorted(rows_a["mean_satisfaction"]) == sorted(rows_b["mean_satisfaction"])
+    assert run.todo() == []  # everything, copies included, is done

@@ -3,10 +3,17 @@ figure: fig8
 label: $P_{\max}$ per UAV (dBm)
 key: channel.p_max_dbm
 values: [20, 25, 30, 35, 40]
-schemes: [proposed, pure-ppo, ddpg, equal-bf, fixed, heuristic, proposed-sat, proposed-shared, random]
+schemes: [proposed, residual-sat, pure-ppo, ddpg, equal-bf, fixed, heuristic, heuristic-sat, random]
 seeds: [0, 1, 2]
 presets:
   smoke: {values: [25, 35], seeds: [0], schemes: [proposed, fixed, heuristic, random]}
-  # quick: every point, 3 training seeds of every scheme. PLACEHOLDER budget: 150000 steps per
-  # learning run until the learning study fixes the plateau (issue 11, item 3).
-  quick: {seeds: [0, 1, 2], set: {training.total_steps: 150000}}
+  # quick (issue 11): every point; 3 training seeds of proposed and residual-sat (the
+  # learned scheme of issue 10), 1 of the paper's other learned baselines (pure-ppo, ddpg,
+  # equal-bf; their cost), 1 of each scheme that does not learn (seeds change nothing for
+  # them); 150 K steps per PPO run (the plateau criterion of docs/model.md §6 holds there
+  # under the linear learning-rate schedule) and DDPG at utd 0.05, to keep the whole quick
+  # reproduction near 8 CPU-hours (uavsim reproduce --preset quick --dry-run).
+  quick:
+    seeds: [0, 1, 2]
+    scheme_seeds: {pure-ppo: [0], ddpg: [0], equal-bf: [0], fixed: [0], heuristic: [0], heuristic-sat: [0], random: [0]}
+    set: {training.total_steps: 150000, training.ddpg.utd_ratio: 0.05}

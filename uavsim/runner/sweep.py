@@ -73,6 +73,8 @@ class PresetReduction(_Strict):
     seeds: list[int] | None = Field(default=None, min_length=1)
     schemes: list[str] | None = Field(default=None, min_length=1)
     set: dict[str, Any] = Field(default_factory=dict)  # extra overrides for this preset
+    # seeds of particular schemes (e.g. fewer for costly baselines), else ``seeds``
+    scheme_seeds: dict[str, list[int]] = Field(default_factory=dict)
 
 
 class SweepFile(_Strict):
@@ -152,7 +154,7 @@ def load_sweep(name_or_path: str) -> tuple[str, SweepFile]:
     for s in sweep.schemes:
         get_scheme(s)
     for red in sweep.presets.values():
-        for s in red.schemes or []:
+        for s in [*(red.schemes or []), *red.scheme_seeds]:
             get_scheme(s)
     return path.stem, sweep
 
@@ -188,8 +190,8 @@ def sweep_specs(
     for p in points:
         for scheme_name in schemes:
             scheme = get_scheme(scheme_name)
-            for seed in seeds:
-                red = sweep.presets.get(preset)
+            red = sweep.presets.get(preset)
+            for seed in red.scheme_seeds.get(scheme_name, seeds) if red else seeds:
                 extra = _overrides(red.set) if red else []
                 over = [*_overrides(sweep.set), *extra, *_overrides(p.set), *sets, f"seed={seed}"]
                 try:

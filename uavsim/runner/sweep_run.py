@@ -9,6 +9,9 @@ evaluation table. Finished runs are skipped, so an interrupted batch is simply r
 
 from __future__ import annotations
 
+import json
+import os
+import shutil
 import subprocess
 import time
 from collections.abc import Callable, Sequence
@@ -22,7 +25,7 @@ from uavsim.errors import UserError
 from uavsim.runner.cost import Cost
 from uavsim.runner.episodes import run_episodes, summarize
 from uavsim.runner.reproduce import default_specs, write_table
-from uavsim.runner.run_folder import atomic_write_csv, git_commit
+from uavsim.runner.run_folder import atomic_write_csv, atomic_write_text, git_commit
 from uavsim.runner.sweep import (
     SweepFile,
     load_sweep,
@@ -32,7 +35,7 @@ from uavsim.runner.sweep import (
     write_sweep_csv,
     write_sweep_meta,
 )
-from uavsim.runner.tasks import Backend, RunSpec, is_done, run_all
+from uavsim.runner.tasks import Backend, RunSpec, is_done, read_summary, run_all
 
 DEFAULT = "default"  # the part name of the default-scenario runs
 
@@ -52,6 +55,20 @@ def committed_folder(path: Path) -> bool:
     except (OSError, subprocess.SubprocessError):
         return False
     return out.returncode == 0 and bool(out.stdout.strip())
+
+
+def copy_run(src: RunSpec, dst: RunSpec) -> None:
+    """Give ``dst`` (the same scheme and config as ``src``) the finished run of ``src``:
+    its files without the checkpoints, its manifest naming ``dst``'s sweep tags and the
+    folder it was copied from (``copy_of``, relative to ``dst``'s folder)."""
+    if dst.run_dir.exists():
+        shutil.rmtree(dst.run_dir)
+    shutil.copytree(src.run_dir, dst.run_dir, ignore=shutil.ignore_patterns("checkpoints"))
+    path = dst.run_dir / "manifest.json"
+    manifest = json.loads(path.read_text())
+    manifest.update(dict(dst.tags))
+    manifest["copy_of"] = os.path.relpath(src.run_dir, dst.run_dir)
+    atomic_write_text(path, json.dumps(manifest, indent=2, sort_keys=True))
 
 
 @dataclass
@@ -108,20 +125,41 @@ class SweepRun:
         swept = [s for _, specs in self.sweeps.values() for s in specs]
         return self.default + sorted(swept, key=lambda s: s.config["seed"])
 
+    def shared(self) -> tuple[list[RunSpec], dict[Path, list[RunSpec]]]:
+        """(the runs to execute, copies): a run whose scheme and resolved config equal an
+        earlier spec's (the default point that several sweeps share) is not trained again;
+        it becomes a copy of that run's folder once the run has finished."""
+        first: dict[str, RunSpec] = {}
+        copies: dict[Path, list[RunSpec]] = {}
+        unique = []
+        for spec in self.specs:
+            key = spec.scheme + json.dumps(spec.config, sort_keys=True)
+            if key in first:
+                copies.setdefault(first[key].run_dir, []).append(spec)
+            else:
+                first[key] = spec
+                unique.append(spec)
+        return unique, copies
+
     def part_of(self, spec: RunSpec) -> str:
         return dict(spec.tags).get("sweep", DEFAULT)
 
     def todo(self) -> list[RunSpec]:
-        """The runs not finished yet. A finished run of another config in a run folder is
-        a UserError, raised here, before anything runs."""
-        return [s for s in self.specs if not is_done(s)]
+        """The runs not finished yet (one per shared config, :meth:`shared`). A finished
+        run of another config in a run folder is a UserError, raised here, before anything
+        runs."""
+        unique, copies = self.shared()
+        for spec in unique:  # check the copies' folders too
+            for c in copies.get(spec.run_dir, []):
+                is_done(c)
+        return [s for s in unique if not is_done(s)]
 
     def pending(self) -> tuple[list[RunSpec], list[RunSpec]]:
         """(the runs not finished yet, those among them whose folder holds a finished run
         of another config): ``--dry-run`` counts and names them, a real run stops at the
         first (:meth:`todo`)."""
         todo, clash = [], []
-        for s in self.specs:
+        for s in self.shared()[0]:
             try:
                 if not is_done(s):
                     todo.append(s)
@@ -156,10 +194,11 @@ class SweepRun:
         for stem, (sweep, _) in self.sweeps.items():
             write_sweep_meta(self._csv(stem).with_suffix(".json"), stem, sweep)
         specs = self.specs
+        unique, copies = self.shared()
         finished: dict[Path, dict] = {}
         t0 = time.perf_counter()
 
-        def done(spec: RunSpec, summary: dict) -> None:
+        def record(spec: RunSpec, summary: dict) -> None:
             finished[spec.run_dir] = summary
             if (part := self.part_of(spec)) != DEFAULT:
                 self._rewrite(part, finished)
@@ -168,7 +207,19 @@ class SweepRun:
                 f"{summary['mean_satisfaction']:.3f} ({time.perf_counter() - t0:.0f} s)"
             )
 
-        run_all(specs, workers, done, backend, ray_address)
+        def done(spec: RunSpec, summary: dict) -> None:
+            record(spec, summary)
+            for copy in copies.get(spec.run_dir, []):
+                if not is_done(copy):
+                    copy_run(spec, copy)
+                record(copy, read_summary(copy))
+
+        for spec in unique:  # copies of runs finished before this batch started
+            if spec.run_dir in copies and is_done(spec):
+                for copy in copies[spec.run_dir]:
+                    if not is_done(copy):
+                        copy_run(spec, copy)
+        run_all(unique, workers, done, backend, ray_address)
         for stem in self.sweeps:
             echo(f"wrote {self._csv(stem)} and {self._csv(stem).with_suffix('.summary.csv')}")
         if not self.default:
