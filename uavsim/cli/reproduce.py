@@ -63,9 +63,12 @@ def reproduce_command(
         if clash and not dry_run:
             batch.todo()  # raises, naming the first folder and the differing key
         cost = batch.cost(todo)
+        unique = batch.shared()[0]
+        shared = len(specs) - len(unique)
         typer.echo(
-            f"reproduce {preset}: {len(specs)} runs ({len(specs) - len(todo)} already done), "
-            f"about {cost.seconds / 60:.1f} CPU-minutes left, {workers} worker(s)"
+            f"reproduce {preset}: {len(specs)} runs ({len(unique) - len(todo)} already done"
+            + (f", {shared} shared with another sweep" if shared else "")
+            + f"), about {cost.seconds / 60:.1f} CPU-minutes left, {workers} worker(s)"
         )
         if dry_run:
             for line in cost.lines(workers):
