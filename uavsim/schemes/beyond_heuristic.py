@@ -6,7 +6,8 @@
   correction to the heuristic's accelerations (±``training.residual.motion``·a_max)
   and gain-anchored association adjustments (±``training.residual.association``·10 dB),
   with the paper's [256, 128] MLP (the shared per-UAV actor trains at a quarter of its
-  speed); at r = 0 it is ``heuristic-sat`` (schemes/residual.py).
+  speed) and a 17× smaller learning rate (3e-5) than SPEC's, so that PPO's updates stay
+  small corrections; at r = 0 it is ``heuristic-sat`` (schemes/residual.py).
 - ``shared-sat``: the purely learned counterpart, reported beside it: the per-UAV shared
   actor with velocity-command actions (the same kinematics, another parametrisation) and
   zf-sat beams, learning everything from scratch.
@@ -35,7 +36,10 @@ register(
         patch={
             "action": {"association": "anchored"},
             "beamforming": {"method": "zf-sat"},
-            "training": {"ppo": {"log_std_init": -1.5}},
+            # small steps: at SPEC's lr 5e-4 a 300 K pilot drifted away from the base
+            # (approx KL 6–12 per update, training satisfaction 0.93 → 0.89 with UAV
+            # failures); at 3e-5 the KL is 0.01 and it stays at or above the base
+            "training": {"ppo": {"log_std_init": -1.5, "learning_rate": 3e-5}},
         },
         algo="ppo",
         base=HeuristicController,
