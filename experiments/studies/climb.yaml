@@ -1,0 +1,13 @@
+# Issue 13, item 3: climb power as an option. The default scenario with energy.climb none
+# (the paper's horizontal model fed the 3-D speed) against linear (+ W·max(v_z, 0),
+# W = 20 N): the heuristic, its zf-sat variant and the learned residual-sat, 1 seed.
+# Run: uavsim sweep experiments/studies/climb.yaml --preset quick  → results/quick/sweeps/climb.csv
+label: "energy.climb (0 = none, 1 = linear)"
+points:
+  - {x: 0, set: {energy.climb: none}}
+  - {x: 1, set: {energy.climb: linear}}
+schemes: [heuristic, heuristic-sat, residual-sat]
+seeds: [0]
+set: {training.total_steps: 150000}
+presets:
+  smoke: {schemes: [heuristic]}
