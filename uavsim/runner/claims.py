@@ -39,7 +39,14 @@ from uavsim.runner.stats import (
 )
 
 PAPER_BASELINES = ("pure-ppo", "ddpg", "fixed", "equal-bf")
-BEYOND_PAPER = ("heuristic", "proposed-sat", "proposed-shared")
+BEYOND_PAPER = (
+    "heuristic",
+    "heuristic-sat",
+    "residual-sat",
+    "shared-sat",
+    "proposed-sat",
+    "proposed-shared",
+)
 PAPER_SWEEPS = ("uav-count", "ud-count", "antennas", "power", "obstacle-height", "rect-count")
 HOLDS, FAILS, INCONCLUSIVE = "holds", "fails", "inconclusive"
 MIN_POINTS = 5  # points of a sweep before a trend is judged
@@ -361,8 +368,9 @@ def c10_obstacles(default: pd.DataFrame | None, limit: float = 1.0) -> Claim:
         return sides, ev
 
     sides, ev = evidence("proposed")
-    if "proposed-shared" in set(default["scheme"]):
-        ev += "; beyond the paper, " + evidence("proposed-shared")[1]
+    for other in ("residual-sat", "shared-sat", "proposed-shared"):
+        if other in set(default["scheme"]):
+            ev += "; beyond the paper, " + evidence(other)[1]
     side = _all_of(sides)
     if why := _seeds(default, ["proposed"]):
         return Claim("C10", text, INCONCLUSIVE if side != -1 else FAILS, ev + f"; {why}", rule)
