@@ -14,9 +14,9 @@ from pydantic import BaseModel, ConfigDict, Field, ValidationError
 
 from uavsim.config.loader import EXPERIMENTS, config_to_dict, load_config, yaml_load
 from uavsim.errors import UserError
-from uavsim.runner.episodes import common_episodes, run_episodes, summarize
+from uavsim.runner.episodes import cells, common_episodes, run_episodes, summarize
 from uavsim.runner.run_folder import atomic_write_csv, atomic_write_text
-from uavsim.runner.stats import METHOD
+from uavsim.runner.stats import METHOD, paired_difference
 from uavsim.runner.tasks import RunSpec
 from uavsim.schemes import get_scheme
 
@@ -100,8 +100,52 @@ def write_table(specs: list[RunSpec], results: Path) -> pd.DataFrame:
     table.insert(0, "seeds", g["seed"].nunique())
     table = table.sort_values("mean_satisfaction", ascending=False).reset_index()
     atomic_write_csv(table, results / "evaluation.csv")
-    atomic_write_text(results / "evaluation.md", table_markdown(table))
+    paired = paired_table(common_episodes(allm), list(table["scheme"]))
+    atomic_write_csv(paired, results / "evaluation_paired.csv")
+    atomic_write_text(results / "evaluation.md", table_markdown(table) + paired_markdown(paired))
     return table
+
+
+# each scheme is compared, over the shared evaluation episodes, with these references
+REFERENCES = ("heuristic-sat", "heuristic", "proposed")
+
+
+def paired_table(df: pd.DataFrame, order: list[str]) -> pd.DataFrame:
+    """scheme − reference mean satisfaction over the same evaluation episodes (common
+    random numbers), with its 95 % interval, for every scheme (in ``order``) and every
+    reference present."""
+    by = cells(df, "mean_satisfaction", ["scheme"])
+    rows = []
+    for ref in (r for r in REFERENCES if (r,) in by):
+        for scheme in order:
+            if scheme == ref or (scheme,) not in by:
+                continue
+            d = paired_difference(by[(scheme,)], by[(ref,)])
+            rows.append([scheme, ref, d.n_seeds, d.value, d.low, d.high])
+    return pd.DataFrame(
+        rows, columns=["scheme", "reference", "min_seeds", "diff", "ci_low", "ci_high"]
+    )
+
+
+def paired_markdown(t: pd.DataFrame) -> str:
+    if t.empty:
+        return ""
+    refs = list(dict.fromkeys(t["reference"]))
+    head = "\n| scheme | " + " | ".join(f"− {r} [95 % interval]" for r in refs) + " |\n"
+    head += "|---|" + "---|" * len(refs) + "\n"
+    rows = []
+    for scheme, g in t.groupby("scheme", sort=False):
+        cell = {
+            r.reference: f"{r.diff:+.3f} [{r.ci_low:+.3f}, {r.ci_high:+.3f}]"
+            for r in g.itertuples()
+        }
+        rows.append(f"| {scheme} | " + " | ".join(cell.get(r, "–") for r in refs) + " |")
+    foot = (
+        "\nPaired differences of mean satisfaction over the same evaluation episodes (every "
+        "scheme plays the same starts, fading and urgency changes), same interval method; an "
+        "interval above 0 means the scheme beats the reference on this scenario.\n"
+    )
+    return head + "\n".join(rows) + "\n" + foot
 
 
 def table_markdown(t: pd.DataFrame) -> str:
