@@ -159,12 +159,14 @@ def _urgency_names(run_dir: Path, n: int) -> list[str]:
 def fig11(
     root: Path,
     spec: FigureSpec,
-    schemes: tuple[str, str] = ("proposed", "pure-ppo"),
+    schemes: tuple[str, ...] = ("proposed", "pure-ppo"),
     episode: int = 0,
+    optional: tuple[str, ...] = ("residual-sat",),
 ) -> plt.Figure:
     """3-D trajectories (top) and top views (bottom) of one evaluation episode of each
     scheme's first training seed: obstacles as solids, UDs coloured by urgency (squares
-    indoors), start ○ and end × marks."""
+    indoors), start ○ and end × marks. The ``optional`` schemes (the best learned scheme
+    beyond the paper) get a column of their own when their runs exist."""
     from matplotlib.lines import Line2D
     from matplotlib.patches import Rectangle
 
@@ -178,8 +180,12 @@ def fig11(
         raise UserError(
             f"no evaluated run of {missing} under {runs_root}; train and evaluate first"
         )
+    for r in find_training_runs(runs_root, optional):
+        runs.setdefault(r.scheme, r)
+    schemes = (*schemes, *(s for s in optional if s in runs))
+    cols = len(schemes)
     apply_style()
-    fig = plt.figure(figsize=(2 * COLUMN_WIDTH_IN, 2 * COLUMN_WIDTH_IN * 1.0))
+    fig = plt.figure(figsize=(cols * COLUMN_WIDTH_IN, 2 * COLUMN_WIDTH_IN * 1.0))
     names: list[str] = []
     for col, scheme in enumerate(schemes):
         run = runs[scheme]
@@ -197,10 +203,10 @@ def fig11(
         colors = np.array([URGENCY_COLORS[u % len(URGENCY_COLORS)] for u in urgency])
         xmax, ymax = layout["area"]
         pad = 0.04 * max(xmax, ymax)  # trajectories and end marks on the box stay visible
-        ax3 = fig.add_subplot(2, 2, col + 1, projection="3d")
+        ax3 = fig.add_subplot(2, cols, col + 1, projection="3d")
         _draw_obstacles_3d(ax3, layout)
         ax3.scatter(ud[:, 0], ud[:, 1], 0, c=colors, s=6, depthshade=False)
-        ax2 = fig.add_subplot(2, 2, col + 3)
+        ax2 = fig.add_subplot(2, cols, col + 1 + cols)
         _draw_obstacles_2d(ax2, layout)
         ax2.add_patch(Rectangle((0, 0), xmax, ymax, fill=False, ec="k", lw=0.6, ls="--"))
         ax2.scatter(ud[~indoor, 0], ud[~indoor, 1], c=colors[~indoor], s=8, zorder=3)
