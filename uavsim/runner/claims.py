@@ -104,6 +104,16 @@ def steps_to_converge(curve: pd.DataFrame, frac: float = 0.9) -> tuple[float, fl
     return (float(reached.iloc[0]) if len(reached) else float("nan")), float(rise)
 
 
+def plateau_rise(curve: pd.DataFrame) -> float:
+    """The plateau criterion of issue 10: the mean episode satisfaction over the last 20 %
+    of the budget minus that over the preceding 20 % (a plateau: < 0.01)."""
+    end = float(curve["env_steps"].max())
+    sat, steps = curve["mean_satisfaction"], curve["env_steps"]
+    last = sat[steps > 0.8 * end].mean()
+    before = sat[(steps > 0.6 * end) & (steps <= 0.8 * end)].mean()
+    return float(last - before)
+
+
 def late_instability(curve: pd.DataFrame) -> float:
     """Std of the smoothed curve over the last 30 % of training."""
     c = _smooth(curve)
@@ -131,9 +141,12 @@ def c1_convergence(curves: dict[str, list[pd.DataFrame]]) -> Claim:
     rise = {s: float(np.mean([r for _, r in v])) for s, v in conv.items()}
     steps = {s: _per_seed([x for x, _ in v]) for s, v in conv.items()}
     inst = {s: _per_seed([late_instability(c) for c in curves[s]]) for s in ("proposed", "ddpg")}
+    plateau = ", ".join(f"{plateau_rise(c):+.3f}" for c in curves["proposed"])
     ev = (
         f"rise proposed {rise['proposed']:+.3f}, pure-ppo {rise['pure-ppo']:+.3f}; "
-        f"late std ddpg {inst['ddpg'].mean():.4f} vs proposed {inst['proposed'].mean():.4f}"
+        f"late std ddpg {inst['ddpg'].mean():.4f} vs proposed {inst['proposed'].mean():.4f}; "
+        f"proposed's plateau criterion (last 20 % − preceding 20 % of the budget, < 0.01 "
+        f"is a plateau) per seed {plateau}"
     )
     flat = [s for s, r in rise.items() if r < 0.02]
     if flat:
