@@ -56,12 +56,21 @@ def test_animate_writes_one_gif_frame_per_slot(run: Path, tmp_path: Path) -> Non
     assert [p.name for p in tmp_path.iterdir()] == ["episode.gif"]  # no temporary left
 
 
+def test_animate_every_n_slots_keeps_the_last_slot(run: Path, tmp_path: Path) -> None:
+    out = tmp_path / "sparse.gif"
+    res = runner.invoke(app, ["animate", str(run), "--every", "4", "--out", str(out)])
+    assert res.exit_code == 0, res.output
+    with Image.open(out) as gif:  # slots 0, 4, 8, … and the last one
+        assert gif.n_frames == len({*range(0, SLOTS, 4), SLOTS - 1})
+
+
 @pytest.mark.parametrize(
     ("args", "needle"),
     [
         (["--episode", "5"], "episode 5 is not recorded in"),
         (["--out", "x.png"], "--out must end in .gif or .mp4"),
         (["--fps", "0"], "--fps must be at least 1"),
+        (["--every", "0"], "--every must be at least 1"),
     ],
 )
 def test_animate_bad_input_is_one_line(run: Path, tmp_path: Path, args, needle) -> None:

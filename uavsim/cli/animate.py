@@ -20,7 +20,10 @@ def animate_command(
     out: Annotated[
         Path, typer.Option(metavar="FILE", help="Output: .gif (Pillow) or .mp4 (needs ffmpeg).")
     ] = Path("episode.gif"),
-    fps: Annotated[int, typer.Option(metavar="N", help="Frames (slots) per second.")] = 8,
+    fps: Annotated[int, typer.Option(metavar="N", help="Frames per second.")] = 8,
+    every: Annotated[
+        int, typer.Option(metavar="N", help="One frame per N slots (smaller files).")
+    ] = 1,
 ) -> None:
     """Animate one evaluation episode: top view with UAV trails and serving links coloured
     by each UD's satisfaction, batteries and failures, and an altitude strip.
@@ -36,4 +39,4 @@ def animate_command(
 
         if not run.is_dir():
             raise UserError(f"no run folder at {run}; train or evaluate one first")
-        typer.echo(f"wrote {animate_run(run, out, episode, fps)}")
+        typer.echo(f"wrote {animate_run(run, out, episode, fps, every)}")

@@ -108,9 +108,12 @@ def load_episode(run_dir: Path, episode: int) -> Episode:
     )
 
 
-def episode_animation(ep: Episode, fps: int = 8) -> tuple[plt.Figure, animation.FuncAnimation]:
+def episode_animation(
+    ep: Episode, fps: int = 8, every: int = 1
+) -> tuple[plt.Figure, animation.FuncAnimation]:
     """Top view (UAVs with trails, UDs by urgency, serving links coloured by the UD's
-    satisfaction), the batteries and an altitude strip; one frame per slot."""
+    satisfaction), the batteries and an altitude strip; one frame per ``every`` slots
+    (the last slot always gets one)."""
     apply_style()
     s, T, N = ep.cfg.scene, len(ep.slots), ep.q.shape[1]
     classes = [c.name for c in ep.cfg.users.classes]
@@ -185,6 +188,7 @@ def episode_animation(ep: Episode, fps: int = 8) -> tuple[plt.Figure, animation.
             bars[n].set_width(frac)
             bars[n].set_color("0.6" if failed[n] else UAV_COLORS(n))
             labels[n].set_text("failed" if failed[n] else f"{100 * frac:.0f} %")
+            labels[n].set_position((min(frac, 0.75) + 0.02, n))  # beside the bar, readable
         colours = palette[ep.urgency[i]]
         outdoor.set_facecolor(colours[~ep.indoor])
         indoor.set_facecolor(colours[ep.indoor])
@@ -200,7 +204,8 @@ def episode_animation(ep: Episode, fps: int = 8) -> tuple[plt.Figure, animation.
         return [*uavs, *names, *trails, *heights, *bars, *labels, outdoor, indoor, links, now]
 
     fig.subplots_adjust(left=0.08, right=0.97, top=0.93, bottom=0.08, wspace=0.35, hspace=0.35)
-    anim = animation.FuncAnimation(fig, draw, frames=T, interval=1000 / fps, blit=False)
+    frames = sorted({*range(0, T, every), T - 1})
+    anim = animation.FuncAnimation(fig, draw, frames=frames, interval=1000 / fps, blit=False)
     return fig, anim
 
 
@@ -216,12 +221,17 @@ def movie_writer(out: Path, fps: int) -> animation.AbstractMovieWriter:
     raise UserError(f"--out must end in .gif or .mp4 (got {Path(out).name!r})")
 
 
-def animate_run(run_dir: Path, out: Path, episode: int = 0, fps: int = 8) -> Path:
-    """``run_dir``'s evaluation episode ``episode`` → ``out`` (GIF or MP4), atomically."""
+def animate_run(
+    run_dir: Path, out: Path, episode: int = 0, fps: int = 8, every: int = 1
+) -> Path:
+    """``run_dir``'s evaluation episode ``episode`` → ``out`` (GIF or MP4), atomically;
+    one frame per ``every`` slots."""
     if fps < 1:
         raise UserError(f"--fps must be at least 1 (got {fps})")
+    if every < 1:
+        raise UserError(f"--every must be at least 1 (got {every})")
     writer = movie_writer(out, fps)
-    fig, anim = episode_animation(load_episode(run_dir, episode), fps)
+    fig, anim = episode_animation(load_episode(run_dir, episode), fps, every)
 
     def write(tmp: str) -> None:
         staged = f"{tmp}{Path(out).suffix.lower()}"  # the writers go by the file's suffix
