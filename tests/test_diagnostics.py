@@ -107,8 +107,9 @@ def fake_run(path, rows: int, columns: list[str], seed: int):
 def test_diagnostics_figure_has_a_panel_per_metric_and_a_line_per_run(tmp_path) -> None:
     from uavsim.plotting.diagnostics import diagnostics_figure
 
-    (a, da), (b, db) = fake_run(tmp_path / "a", 7, PPO_COLUMNS, 0), fake_run(
-        tmp_path / "b", 5, DDPG_COLUMNS, 1
+    (a, da), (b, db) = (
+        fake_run(tmp_path / "a", 7, PPO_COLUMNS, 0),
+        fake_run(tmp_path / "b", 5, DDPG_COLUMNS, 1),
     )
     fig = diagnostics_figure([a, b])
     panels = [ax for ax in fig.axes if ax.get_visible()]

@@ -221,9 +221,7 @@ def movie_writer(out: Path, fps: int) -> animation.AbstractMovieWriter:
     raise UserError(f"--out must end in .gif or .mp4 (got {Path(out).name!r})")
 
 
-def animate_run(
-    run_dir: Path, out: Path, episode: int = 0, fps: int = 8, every: int = 1
-) -> Path:
+def animate_run(run_dir: Path, out: Path, episode: int = 0, fps: int = 8, every: int = 1) -> Path:
     """``run_dir``'s evaluation episode ``episode`` → ``out`` (GIF or MP4), atomically;
     one frame per ``every`` slots."""
     if fps < 1:
