@@ -332,3 +332,19 @@ def test_free_beams_scaled_to_p_max(rng):
 def test_free_beams_zero_raw_gives_zero_not_nan():
     W = free_beams(np.zeros((4, 2), dtype=complex), np.array([True, True]), 1.0)
     assert np.all(W == 0)
+
+
+def test_free_beam_action_box_expresses_the_zf_water_filling_beams_exactly(rng):
+    """Issue 10: pure-ppo's beam scaling is not what stops it. Any precoder that spends
+    p_max, here ZF water-filling from full CSI, is one action in [−1, 1]^(2·N_r·K)
+    away (divide by its largest entry), and any positive multiple of that action gives
+    the same beams: magnitude is free, only the direction has to be learned."""
+    H = complex_normal(rng, (5, 4, 16)) * 1e-4  # (B, K, N_r) rows h_kᴴ
+    mask = np.ones((5, 4), dtype=bool)
+    mask[1, 3] = False
+    W = zf_water_filling(H, 2.0, 10 ** (-9.5), mask, regularization=1e-10)
+    peak = np.maximum(np.abs(W.real), np.abs(W.imag)).max(axis=(-2, -1), keepdims=True)
+    action = W / peak  # what the policy would output, within the action box
+    assert np.abs(action.real).max() <= 1.0 and np.abs(action.imag).max() <= 1.0
+    for c in (1.0, 0.3, 1e-3):
+        np.testing.assert_allclose(free_beams(c * action, mask, 2.0), W, rtol=1e-9, atol=1e-15)
