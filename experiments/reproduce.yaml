@@ -1,7 +1,8 @@
 # What `uavsim reproduce --preset P` trains and evaluates on the default scenario
 # (Fig. 4a, 4b, 11 and the evaluation table). Seeds and step budgets per scheme;
-# `default` for the rest. Budgets (issue 10): `proposed` to its plateau (500 K steps:
-# the last 20 % of the curve above the preceding 20 % by < 0.01), residual-sat to 1 M and
+# `default` for the rest. Budgets (issue 10): `proposed` to its plateau (1 M steps: the
+# last 20 % of the curve above the preceding 20 % by < 0.01; at 500 K two of three seeds
+# still rose by 0.022 and 0.011, results/quick/studies/proposed-500k), residual-sat to 1 M and
 # its purely learned counterpart shared-sat to 500 K (quick); the other learning schemes
 # at the paper's 200 K.
 schemes: [residual-sat, proposed, shared-sat, pure-ppo, ddpg, proposed-sat, proposed-shared, equal-bf, fixed, heuristic, heuristic-sat, random]
@@ -10,7 +11,7 @@ presets:
     seeds: {proposed: [0, 1, 2], default: [0]}
   quick:
     seeds: {proposed: [0, 1, 2], pure-ppo: [0, 1], ddpg: [0, 1], equal-bf: [0], proposed-sat: [0, 1, 2], proposed-shared: [0, 1, 2], residual-sat: [0, 1, 2], shared-sat: [0, 1, 2], default: [0]}
-    steps: {proposed: 500000, pure-ppo: 500000, residual-sat: 1000000, shared-sat: 500000, default: 200000}
+    steps: {proposed: 1000000, pure-ppo: 500000, residual-sat: 1000000, shared-sat: 500000, default: 200000}
   paper:
     seeds: {default: [0, 1, 2]}
-    steps: {proposed: 500000, pure-ppo: 500000, residual-sat: 1000000, shared-sat: 1000000, default: 200000}
+    steps: {proposed: 1000000, pure-ppo: 500000, residual-sat: 1000000, shared-sat: 1000000, default: 200000}
