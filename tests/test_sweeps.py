@@ -385,3 +385,24 @@ def test_a_point_shared_by_two_sweeps_runs_once_and_is_copied(tmp_path) -> None:
     rows_b = pd.read_csv(tmp_path / "sweeps" / "sb.csv")
     assert sorted(rows_a["mean_satisfaction"]) == sorted(rows_b["mean_satisfaction"])
     assert run.todo() == []  # everything, copies included, is done
+
+
+def test_reproduce_runs_sweeps_seed_major_in_figure_order(tmp_path) -> None:
+    """An interrupted reproduction has the first seed of every point of Fig. 5 before
+    Fig. 6's, …, and the first seed of every sweep before any sweep's second seed."""
+    from uavsim.runner.sweep_run import SweepRun
+
+    specs = SweepRun.of_reproduce("quick", tmp_path, part="sweeps").specs
+    seeds = [s.config["seed"] for s in specs]
+    assert seeds == sorted(seeds) and len(set(seeds)) == 3
+    first = [dict(s.tags)["sweep"] for s in specs if s.config["seed"] == 0]
+    order = list(dict.fromkeys(first))
+    assert order[:6] == [
+        "uav-count",
+        "ud-count",
+        "antennas",
+        "power",
+        "obstacle-height",
+        "rect-count",
+    ]
+    assert set(order[6:]) == {"spectrum"}

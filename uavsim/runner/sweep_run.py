@@ -71,6 +71,13 @@ def copy_run(src: RunSpec, dst: RunSpec) -> None:
     atomic_write_text(path, json.dumps(manifest, indent=2, sort_keys=True))
 
 
+def figure_order(stem: str, sweep: SweepFile) -> tuple[int, str]:
+    """Sweeps in the paper's figure order (fig5 … fig10, then the rest by name), so that an
+    interrupted reproduction has the first seed of Fig. 5 before that of Fig. 10."""
+    fig = sweep.figure or ""
+    return (int(fig[3:]) if fig[3:].isdigit() else 99, stem)
+
+
 @dataclass
 class SweepRun:
     preset: str
@@ -109,19 +116,17 @@ class SweepRun:
         default = (
             default_specs(preset, results, list(sets), list(files)) if part != "sweeps" else []
         )
-        sweeps = {}
-        for name in sweep_names() if part != DEFAULT else []:
-            stem, sweep = load_sweep(name)
-            sweeps[stem] = (
-                sweep,
-                sweep_specs(stem, sweep, preset, results, list(sets), list(files)),
-            )
+        loaded = [load_sweep(name) for name in (sweep_names() if part != DEFAULT else [])]
+        sweeps = {
+            stem: (sweep, sweep_specs(stem, sweep, preset, results, list(sets), list(files)))
+            for stem, sweep in sorted(loaded, key=lambda s: figure_order(*s))
+        }
         return cls(preset, results, default, sweeps)
 
     @property
     def specs(self) -> list[RunSpec]:
-        """The default runs, then the sweeps' runs seed-major: every point of every sweep
-        gets its first seed before any gets a second one."""
+        """The default runs, then the sweeps' runs seed-major (every point of every sweep
+        gets its first seed before any gets a second one), sweeps in figure order."""
         swept = [s for _, specs in self.sweeps.values() for s in specs]
         return self.default + sorted(swept, key=lambda s: s.config["seed"])
 
