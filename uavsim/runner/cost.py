@@ -8,8 +8,12 @@ from dataclasses import dataclass, field
 from uavsim.runner.tasks import RunSpec
 
 # Training env steps per CPU second of one worker at the default scenario, measured from
-# the wall_time_s of the committed quick runs (results/quick/runs/*/curve.csv).
-STEPS_PER_CPU_SECOND = {"ppo": 1500.0, "per-uav": 475.0, "ddpg": 275.0}
+# the wall_time_s of the committed quick runs (results/quick/runs/*/curve.csv, two
+# single-threaded workers on the 2-core machine of the README): by learner, and for the
+# schemes whose step costs more (residual-sat runs heuristic-sat's controller every step;
+# shared-sat is the per-UAV actor with velocity commands).
+STEPS_PER_CPU_SECOND = {"ppo": 1900.0, "per-uav": 515.0, "ddpg": 300.0}
+SCHEME_STEPS_PER_CPU_SECOND = {"residual-sat": 950.0, "shared-sat": 290.0}
 DDPG_MEASURED_UTD = 0.25  # the update-to-data ratio of that DDPG measurement
 EVAL_SLOTS_PER_CPU_SECOND = 2000.0  # evaluation: batched episodes, slots of all episodes
 RUN_OVERHEAD_S = 2.0  # start-up, files
@@ -21,7 +25,9 @@ def training_seconds(scheme: str, config: dict) -> float:
 
     algo = get_scheme(scheme).algo
     t = config["training"]
-    if algo == "ddpg":  # gradient updates dominate: the time scales with the UTD ratio
+    if scheme in SCHEME_STEPS_PER_CPU_SECOND:
+        rate = SCHEME_STEPS_PER_CPU_SECOND[scheme]
+    elif algo == "ddpg":  # gradient updates dominate: the time scales with the UTD ratio
         rate = STEPS_PER_CPU_SECOND["ddpg"] * DDPG_MEASURED_UTD / max(t["ddpg"]["utd_ratio"], 0.05)
     elif t["ppo"]["policy"] == "per-uav" or get_scheme(scheme).network is not None:
         rate = STEPS_PER_CPU_SECOND["per-uav"]
