@@ -406,3 +406,17 @@ def test_reproduce_runs_sweeps_seed_major_in_figure_order(tmp_path) -> None:
         "rect-count",
     ]
     assert set(order[6:]) == {"spectrum"}
+
+
+def test_spectrum_figure_of_a_partial_sweep_draws(tmp_path) -> None:
+    """An interrupted reproduction leaves the spectrum study with its orthogonal point
+    only; `plot spectrum` still draws it (the shared series has no runs yet)."""
+    sweeps = tmp_path / "sweeps"
+    sweeps.mkdir()
+    rows = [{"x": 0, "scheme": s, "seed": 0, "mean_satisfaction": m} for s, m in
+            (("fixed", 0.4), ("heuristic", 0.8))]  # fmt: skip
+    pd.DataFrame(rows).to_csv(sweeps / "spectrum.csv", index=False)
+    res = runner.invoke(app, ["plot", "spectrum", "--results", str(tmp_path), "--out",
+                              str(tmp_path / "fig")])  # fmt: skip
+    assert res.exit_code == 0, res.output
+    assert (tmp_path / "fig" / "spectrum.png").is_file()

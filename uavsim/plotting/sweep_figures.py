@@ -58,6 +58,8 @@ def point_means(csv: Path) -> pd.DataFrame:
 
 
 def _seeds_label(n: pd.Series) -> str:
+    if n.empty:  # a partial sweep: this series has no finished run yet
+        return "no runs yet"
     lo, hi = int(n.min()), int(n.max())
     return f"n={lo}" if lo == hi else f"n={lo}–{hi}"
 

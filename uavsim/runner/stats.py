@@ -161,9 +161,11 @@ def paired_difference(a: np.ndarray, b: np.ndarray) -> Estimate:
 
 
 def slope(x: np.ndarray, y: np.ndarray) -> np.ndarray:
-    """Least-squares slope of y (..., P) against x (P,)."""
+    """Least-squares slope of y (..., P) against x (P,); NaN when x has a single value (a
+    sweep with one finished point)."""
     xc = np.asarray(x, dtype=float) - np.mean(x)
-    return (y - y.mean(-1, keepdims=True)) @ xc / (xc @ xc)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        return (y - y.mean(-1, keepdims=True)) @ xc / (xc @ xc)
 
 
 def fitted_change(
