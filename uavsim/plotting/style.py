@@ -24,7 +24,15 @@ SCHEME_COLORS = {
     "proposed-sat": "#17becf",
     "proposed-shared": "#8c564b",
     "random": "#bcbd22",
+    "heuristic-sat": "#000000",
+    "residual-sat": "#e377c2",
+    "shared-sat": "#98df8a",
+    "equal-ones": "#c5b0d5",
 }
+
+
+# the paper's scheme and its four baselines; sweep figures draw the others dashed
+PAPER_SCHEMES = ("proposed", "pure-ppo", "ddpg", "fixed", "equal-bf")
 
 
 def apply_style() -> None:

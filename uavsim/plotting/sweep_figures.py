@@ -15,7 +15,7 @@ import pandas as pd
 
 from uavsim.errors import UserError
 from uavsim.plotting.registry import FigureSpec, any_sweep_figure
-from uavsim.plotting.style import COLUMN_WIDTH_IN, SCHEME_COLORS, apply_style
+from uavsim.plotting.style import COLUMN_WIDTH_IN, PAPER_SCHEMES, SCHEME_COLORS, apply_style
 from uavsim.result_files import read_result_csv, read_result_json
 
 MARKERS = "osD^v<>ph*"
@@ -78,6 +78,7 @@ def sweep_figure(root: Path, spec: FigureSpec) -> plt.Figure:
             "marker": MARKERS[i % len(MARKERS)],
             "ms": 3.5,
             "lw": 1.0,
+            "ls": "-" if scheme in PAPER_SCHEMES else "--",
             "label": f"{scheme} ({_seeds_label(g['n'])})",
         }
         has_bar = (g["n"] >= 2) & g["low"].notna()
@@ -100,6 +101,8 @@ def sweep_figure(root: Path, spec: FigureSpec) -> plt.Figure:
     note = "n: training seeds per point" + (
         "; bars: 95 % interval over seeds and episodes" if bars_drawn else ""
     )
+    if set(agg["scheme"]) - set(PAPER_SCHEMES):
+        note += "; dashed: beyond the paper"
     ax.legend(
         loc="upper center",
         bbox_to_anchor=(0.5, -0.2),
