@@ -11,9 +11,10 @@ presets:
   # quick (issue 11): every point; 3 training seeds of proposed and residual-sat (the
   # learned scheme of issue 10), 1 of the paper's other learned baselines (pure-ppo, ddpg,
   # equal-bf; their cost), 1 of each scheme that does not learn (seeds change nothing for
-  # them); 150 K steps per PPO run (the plateau criterion of docs/model.md §6 holds there
-  # under the linear learning-rate schedule) and DDPG at utd 0.05, to keep the whole quick
-  # reproduction near 8 CPU-hours (uavsim reproduce --preset quick --dry-run).
+  # them); 150 K steps per PPO run, issue 11's floor, and DDPG at utd 0.05, for cost
+  # (uavsim reproduce --preset quick --dry-run). At 150 K `proposed` has not reached its
+  # plateau (criterion +0.023 at the default point against < 0.01 at 1 M steps, and 0.484
+  # against 0.531 mean satisfaction): the sweeps compare schemes at that budget.
   quick:
     seeds: [0, 1, 2]
     scheme_seeds: {pure-ppo: [0], ddpg: [0], equal-bf: [0], fixed: [0], heuristic: [0], heuristic-sat: [0], random: [0]}
