@@ -149,7 +149,8 @@ def spectrum_study(root: Path, spec: FigureSpec) -> plt.Figure:
     ax.set_ylabel("mean user satisfaction")
     ax.set_title(spec.title)
     ax.grid(alpha=0.3, axis="y")
-    note = "n: training seeds" + ("; bars: 95 % interval" if agg["low"].notna().any() else "")
+    with_bars = ((agg["n"] >= 2) & agg["low"].notna()).any()
+    note = "n: training seeds" + ("; bars: 95 % interval" if with_bars else "")
     ax.legend(
         loc="upper center",
         bbox_to_anchor=(0.5, -0.3),
