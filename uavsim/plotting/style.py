@@ -31,10 +31,6 @@ SCHEME_COLORS = {
 }
 
 
-# the paper's scheme and its four baselines; sweep figures draw the others dashed
-PAPER_SCHEMES = ("proposed", "pure-ppo", "ddpg", "fixed", "equal-bf")
-
-
 def apply_style() -> None:
     plt.rcParams.update(
         {

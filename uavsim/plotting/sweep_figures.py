@@ -14,8 +14,9 @@ import numpy as np
 import pandas as pd
 
 from uavsim.errors import UserError
+from uavsim.paper import PAPER_SCHEMES  # the others are drawn dashed
 from uavsim.plotting.registry import FigureSpec, any_sweep_figure
-from uavsim.plotting.style import COLUMN_WIDTH_IN, PAPER_SCHEMES, SCHEME_COLORS, apply_style
+from uavsim.plotting.style import COLUMN_WIDTH_IN, SCHEME_COLORS, apply_style
 from uavsim.result_files import read_result_csv, read_result_json
 
 MARKERS = "osD^v<>ph*"

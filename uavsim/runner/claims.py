@@ -20,6 +20,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
+from uavsim.paper import PAPER_BASELINES, PAPER_SCHEMES
 from uavsim.result_files import find_training_runs, read_curve
 from uavsim.runner.episodes import (
     cells,
@@ -38,7 +39,6 @@ from uavsim.runner.stats import (
     paired_difference,
 )
 
-PAPER_BASELINES = ("pure-ppo", "ddpg", "fixed", "equal-bf")
 BEYOND_PAPER = (
     "heuristic",
     "heuristic-sat",
@@ -249,7 +249,7 @@ def c4_small_k(df: pd.DataFrame | None, level: float = 0.8) -> Claim:
     if df is None:
         return Claim("C4", text, INCONCLUSIVE, "ud-count sweep not run", rule)
     k_min = df["x"].min()
-    d = common_episodes(df[(df["x"] == k_min) & df["scheme"].isin(("proposed", *PAPER_BASELINES))])
+    d = common_episodes(df[(df["x"] == k_min) & df["scheme"].isin(PAPER_SCHEMES)])
     sides, parts = [], []
     for (scheme,), m in cells(d, SAT, ["scheme"]).items():
         e = mean_interval(m)

@@ -212,18 +212,21 @@ class SweepRun:
                 f"{summary['mean_satisfaction']:.3f} ({time.perf_counter() - t0:.0f} s)"
             )
 
-        def done(spec: RunSpec, summary: dict) -> None:
-            record(spec, summary)
+        def fill_copies(spec: RunSpec) -> list[RunSpec]:
+            """Copy ``spec``'s finished run into those of its copies that lack it."""
             for copy in copies.get(spec.run_dir, []):
                 if not is_done(copy):
                     copy_run(spec, copy)
+            return copies.get(spec.run_dir, [])
+
+        def done(spec: RunSpec, summary: dict) -> None:
+            record(spec, summary)
+            for copy in fill_copies(spec):
                 record(copy, read_summary(copy))
 
         for spec in unique:  # copies of runs finished before this batch started
             if spec.run_dir in copies and is_done(spec):
-                for copy in copies[spec.run_dir]:
-                    if not is_done(copy):
-                        copy_run(spec, copy)
+                fill_copies(spec)
         run_all(unique, workers, done, backend, ray_address)
         for stem in self.sweeps:
             echo(f"wrote {self._csv(stem)} and {self._csv(stem).with_suffix('.summary.csv')}")
