@@ -7,33 +7,50 @@ from dataclasses import dataclass, field
 
 from uavsim.runner.tasks import RunSpec
 
-# Training env steps per CPU second of one worker at the default scenario, measured from
-# the wall_time_s of the committed quick runs (results/quick/runs/*/curve.csv, two
-# single-threaded workers on the 2-core machine of the README): by learner, and for the
-# schemes whose step costs more (residual-sat runs heuristic-sat's controller every step;
+# Training env steps per CPU second of one single-threaded worker: the medians over the
+# committed quick runs (sweep points included) of env steps over the wall time in each
+# run's curve.csv, two workers on the 2-core machine of the README. Measured, and checked
+# against the committed runs, by benchmarks/run_rates.py (results/benchmarks/run_rates.json).
+# By learner, and for the schemes whose step costs more or less than their learner's
+# (residual-sat runs heuristic-sat's controller every step; pure-ppo has no water-filling;
 # shared-sat is the per-UAV actor with velocity commands).
-STEPS_PER_CPU_SECOND = {"ppo": 1900.0, "per-uav": 515.0, "ddpg": 300.0}
-SCHEME_STEPS_PER_CPU_SECOND = {"residual-sat": 950.0, "shared-sat": 290.0}
-DDPG_MEASURED_UTD = 0.25  # the update-to-data ratio of that DDPG measurement
+STEPS_PER_CPU_SECOND = {"ppo": 2200.0, "per-uav": 515.0}
+SCHEME_STEPS_PER_CPU_SECOND = {"residual-sat": 1900.0, "pure-ppo": 3600.0, "shared-sat": 300.0}
+# DDPG: a CPU time per env step plus one per gradient update, times the update-to-data
+# ratio (fitted to the runs at UTD 0.25 and 0.05: 300 and 1,200 steps/s)
+DDPG_SECONDS_PER_STEP = 2.1e-4
+DDPG_SECONDS_PER_UPDATE = 1.25e-2
 EVAL_SLOTS_PER_CPU_SECOND = 2000.0  # evaluation: batched episodes, slots of all episodes
 RUN_OVERHEAD_S = 2.0  # start-up, files
 
 
-def training_seconds(scheme: str, config: dict) -> float:
-    """Rough CPU seconds to train ``scheme`` under ``config`` (a resolved config dict)."""
+def rate_class(scheme: str, config: dict) -> str:
+    """Which measured rate prices ``scheme``'s training: a scheme of its own, or its
+    learner (``ppo``, ``per-uav``, ``ddpg``)."""
     from uavsim.schemes import get_scheme
 
-    algo = get_scheme(scheme).algo
-    t = config["training"]
     if scheme in SCHEME_STEPS_PER_CPU_SECOND:
-        rate = SCHEME_STEPS_PER_CPU_SECOND[scheme]
-    elif algo == "ddpg":  # gradient updates dominate: the time scales with the UTD ratio
-        rate = STEPS_PER_CPU_SECOND["ddpg"] * DDPG_MEASURED_UTD / max(t["ddpg"]["utd_ratio"], 0.05)
-    elif t["ppo"]["policy"] == "per-uav" or get_scheme(scheme).network is not None:
-        rate = STEPS_PER_CPU_SECOND["per-uav"]
-    else:
-        rate = STEPS_PER_CPU_SECOND["ppo"]
-    return t["total_steps"] / rate + 3.0
+        return scheme
+    s = get_scheme(scheme)
+    if s.algo == "ddpg":
+        return "ddpg"
+    if config["training"]["ppo"]["policy"] == "per-uav" or s.network is not None:
+        return "per-uav"
+    return "ppo"
+
+
+def assumed_rate(scheme: str, config: dict) -> float:
+    """Training env steps per CPU second assumed for ``scheme`` under ``config``."""
+    key = rate_class(scheme, config)
+    if key == "ddpg":
+        utd = config["training"]["ddpg"]["utd_ratio"]
+        return 1.0 / (DDPG_SECONDS_PER_STEP + utd * DDPG_SECONDS_PER_UPDATE)
+    return SCHEME_STEPS_PER_CPU_SECOND.get(key) or STEPS_PER_CPU_SECOND[key]
+
+
+def training_seconds(scheme: str, config: dict) -> float:
+    """Rough CPU seconds to train ``scheme`` under ``config`` (a resolved config dict)."""
+    return config["training"]["total_steps"] / assumed_rate(scheme, config) + 3.0
 
 
 def run_seconds(spec: RunSpec) -> float:
