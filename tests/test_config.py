@@ -227,3 +227,33 @@ def test_first_difference_names_the_key():
     assert first_difference(a, load_config()) is None
     b = load_config(overrides=["training.ppo.n_epochs=3"])
     assert first_difference(a, b) == "training.ppo.n_epochs (10 vs 3)"
+
+
+def test_the_users_settings_win_over_a_schemes_defaults_but_not_its_patch(tmp_path) -> None:
+    """residual-sat's tuned lr (a default) yields to --set and to a user file; its beamformer
+    (what the scheme is) cannot be contradicted, but may be restated."""
+    from uavsim.schemes import get_scheme
+
+    residual = get_scheme("residual-sat")
+    assert residual.load_config().training.ppo.learning_rate == pytest.approx(3e-5)
+    assert DEFAULT_CONFIG.is_file() and load_config().training.ppo.learning_rate == 5e-4
+    cfg = residual.load_config(overrides=["training.ppo.learning_rate=1e-4"])
+    assert cfg.training.ppo.learning_rate == pytest.approx(1e-4)
+    assert cfg.training.ppo.log_std_init == -1.5  # the other default stays
+    user = tmp_path / "mine.yaml"
+    user.write_text("training: {ppo: {learning_rate: 2.0e-4}}\n")
+    assert residual.load_config([user]).training.ppo.learning_rate == pytest.approx(2e-4)
+    assert residual.load_config(overrides=["beamforming.method=zf-sat"]).beamforming.method == (
+        "zf-sat"
+    )
+    with pytest.raises(ConfigError, match=r"^beamforming\.method: scheme residual-sat fixes"):
+        residual.load_config(overrides=["beamforming.method=zf"])
+    # a sweep point is a user setting too: the residual-tuning study varies the lr
+    from uavsim.runner.sweep import load_sweep, sweep_specs
+
+    name, sweep = load_sweep(str(DEFAULT_CONFIG.parent / "studies" / "residual-tuning.yaml"))
+    lrs = {
+        s.config["training"]["ppo"]["learning_rate"]
+        for s in sweep_specs(name, sweep, "quick", tmp_path)
+    }
+    assert lrs == {3e-5, 1e-4, 5e-4}

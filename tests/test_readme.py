@@ -21,6 +21,11 @@ def test_adding_a_scheme_snippet_works() -> None:
     scheme = get_scheme("my-scheme")
     cfg = scheme.configure(Config())
     assert cfg.channel.spectrum == "shared" and cfg.action.assoc_scale_db == 20.0
+    assert cfg.training.ppo.learning_rate == 1e-4
+    assert (
+        scheme.load_config(overrides=["training.ppo.learning_rate=3e-4"]).training.ppo.learning_rate
+        == 3e-4
+    )
     assert scheme.learns
     env = UAVNetworkEnv(cfg)
     env.reset(seed=0)

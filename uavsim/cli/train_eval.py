@@ -76,7 +76,7 @@ def train_command(
             extra.append(f"training.total_steps={steps}")
         if seed is not None:
             extra.append(f"seed={seed}")
-        cfg = sch.configure(resolve_config(config, extra, preset))
+        cfg = sch.load_config(config or [], extra or [], preset)
         run_dir = out or Path("runs") / f"{sch.name}-s{cfg.seed}"
         again = [
             "uavsim", "train", "--scheme", scheme,
@@ -177,7 +177,13 @@ def evaluate_command(
             sch = get_scheme(manifest["scheme"])
             cfg = read_run_config(path)
             if config or sets or preset:
-                new = load_config(config or [], sets or [], preset=preset, base=config_to_dict(cfg))
+                new = load_config(
+                    config or [],
+                    sets or [],
+                    preset=preset,
+                    base=config_to_dict(cfg),
+                    scheme=(sch.name, {}, sch.patch),
+                )
                 if new != cfg and out is None:
                     raise UserError(
                         "evaluating a run folder under a changed config "
@@ -193,7 +199,7 @@ def evaluate_command(
                 write_manifest(run_dir, cfg, sch.name, {"algo": sch.algo, "policy": str(path)})
         elif target in scheme_names():
             sch = get_scheme(target)
-            cfg = sch.configure(resolve_config(config, sets, preset))
+            cfg = sch.load_config(config or [], sets or [], preset)
             run_dir = out or Path("runs") / f"{sch.name}-s{cfg.seed}"
             _refuse_other_config(run_dir, cfg)
             write_manifest(run_dir, cfg, sch.name, {"algo": None})

@@ -11,7 +11,7 @@ import hashlib
 import json
 import re
 import typing
-from collections.abc import Iterable, Mapping
+from collections.abc import Iterable, Iterator, Mapping
 from pathlib import Path
 from typing import Any
 
@@ -198,18 +198,46 @@ def load_config(
     *,
     preset: str | None = None,
     base: Mapping[str, Any] | None = None,
+    scheme: tuple[str, Mapping[str, Any], Mapping[str, Any]] | None = None,
 ) -> Config:
-    """Merge default.yaml, the preset, ``files`` in order, then ``overrides``; validate once."""
+    """Merge default.yaml, the preset, ``files`` in order, then ``overrides``; validate once.
+
+    ``scheme = (name, defaults, fixed)`` layers a scheme's settings: its ``defaults`` (tuned
+    hyperparameters) go under the user's ``files`` and ``overrides``, which win over them;
+    its ``fixed`` keys (what makes the scheme that scheme) go over everything, and a user
+    setting that contradicts one is a ConfigError."""
     if base is None:
         base = _read_yaml(DEFAULT_CONFIG) if DEFAULT_CONFIG.is_file() else {}
     data: dict[str, Any] = dict(base)
     if preset is not None:
         data = deep_merge(data, _read_yaml(preset_path(preset)))
+    user: dict[str, Any] = {}
     for f in files:
-        data = deep_merge(data, _read_yaml(Path(f)))
+        user = deep_merge(user, _read_yaml(Path(f)))
     for item in overrides:
-        data = deep_merge(data, parse_override(item))
-    return build_config(data)
+        user = deep_merge(user, parse_override(item))
+    if scheme is not None:
+        name, defaults, fixed = scheme
+        data = deep_merge(data, defaults)
+        mine = dict(flat_items(user))
+        for key, value in flat_items(fixed):
+            if key in mine and mine[key] != value:
+                raise ConfigError(
+                    f"{key}: scheme {name} fixes it to {value!r} (that is what the scheme "
+                    f"is), not {mine[key]!r}; drop that setting or choose another scheme"
+                )
+        user = deep_merge(user, fixed)
+    return build_config(deep_merge(data, user))
+
+
+def flat_items(tree: Mapping[str, Any], prefix: str = "") -> Iterator[tuple[str, Any]]:
+    """(dotted key path, leaf value) of a nested mapping."""
+    for key, val in tree.items():
+        path = f"{prefix}{key}"
+        if isinstance(val, Mapping) and val:
+            yield from flat_items(val, path + ".")
+        else:
+            yield path, val
 
 
 def config_to_dict(cfg: Config) -> dict[str, Any]:

@@ -12,7 +12,7 @@ import pandas as pd
 import yaml
 from pydantic import BaseModel, ConfigDict, Field, ValidationError
 
-from uavsim.config.loader import EXPERIMENTS, config_to_dict, load_config, yaml_load
+from uavsim.config.loader import EXPERIMENTS, config_to_dict, yaml_load
 from uavsim.errors import UserError
 from uavsim.runner.episodes import cells, common_episodes, run_episodes, summarize
 from uavsim.runner.run_folder import atomic_write_csv, atomic_write_text
@@ -80,7 +80,7 @@ def default_specs(
         budget = plan.presets[preset].steps_of(name) if scheme.learns else []
         for seed in plan.presets[preset].seeds_of(name):
             overrides = [*budget, *sets, f"seed={seed}"]
-            cfg = scheme.configure(load_config(files, overrides, preset=preset))
+            cfg = scheme.load_config(files, overrides, preset)
             specs.append(RunSpec(name, results / "runs" / f"{name}-s{seed}", config_to_dict(cfg)))
     return specs
 

@@ -26,7 +26,6 @@ from uavsim.config.loader import (
     ConfigError,
     config_to_dict,
     known_keys,
-    load_config,
     yaml_load,
 )
 from uavsim.errors import UserError, did_you_mean
@@ -175,7 +174,8 @@ def sweep_specs(
     files: list[Path] = (),
 ) -> list[RunSpec]:
     """One RunSpec per point × scheme × seed. Config layers, later ones winning: default,
-    preset, ``files``, the sweep's ``set``, its preset ``set``, the point, ``sets``."""
+    preset, the scheme's defaults, ``files``, the sweep's ``set``, its preset ``set``, the
+    point, ``sets``, then the scheme's patch (which none of them may contradict)."""
     points, schemes, seeds = sweep.resolved(preset)
     swept = {k for p in points for k in p.set}
     for item in sets:
@@ -195,7 +195,7 @@ def sweep_specs(
                 extra = _overrides(red.set) if red else []
                 over = [*_overrides(sweep.set), *extra, *_overrides(p.set), *sets, f"seed={seed}"]
                 try:
-                    cfg = scheme.configure(load_config(files, over, preset=preset))
+                    cfg = scheme.load_config(files, over, preset)
                 except ConfigError as exc:
                     raise UserError(f"sweep {name}, point x={p.x:g}: {exc}") from None
                 run_dir = base_dir / scheme_name / f"x{_num(p.x)}-s{seed}"

@@ -1,17 +1,19 @@
 """Schemes: how actions are chosen. A scheme is a config patch (what the env simulates,
-e.g. the beamformer) plus either a learner (PPO/DDPG, trained by ``uavsim train``, with
+e.g. the beamformer), optional defaults (its tuned hyperparameters, which the user may
+override) plus either a learner (PPO/DDPG, trained by ``uavsim train``, with
 the algorithm's default network or the scheme's own) or a controller that needs no
 training. Register new schemes with :func:`register`."""
 
 from __future__ import annotations
 
-from collections.abc import Callable, Mapping
+from collections.abc import Callable, Iterable, Mapping
 from dataclasses import dataclass, field
+from pathlib import Path
 from typing import Any, Literal, Protocol
 
 import numpy as np
 
-from uavsim.config.loader import build_config, config_to_dict, deep_merge
+from uavsim.config.loader import build_config, config_to_dict, deep_merge, load_config
 from uavsim.config.models import Config
 from uavsim.errors import UserError, did_you_mean
 from uavsim.sim.simulator import Simulator
@@ -38,7 +40,12 @@ class Controller(Protocol):
 class Scheme:
     name: str
     summary: str
-    patch: Mapping[str, Any] = field(default_factory=dict)  # merged over the user's config
+    # what makes the scheme this scheme (say its beamformer): merged over the user's
+    # config; a user setting that contradicts it is an error
+    patch: Mapping[str, Any] = field(default_factory=dict)
+    # the scheme's tuned hyperparameters (say its learning rate): the user's files and
+    # --set win over them
+    defaults: Mapping[str, Any] = field(default_factory=dict)
     algo: Literal["ppo", "ddpg"] | None = None  # learner; None = no training
     controller: Callable[[Config], Controller] | None = None  # for schemes without a learner
     network: NetworkFactory | None = None  # the learner's policy; None: the algorithm's default
@@ -66,8 +73,24 @@ class Scheme:
         return ResidualController(policy, self.base(cfg), cfg)
 
     def configure(self, cfg: Config) -> Config:
-        """The user's config with this scheme's patch applied (validated again)."""
-        return build_config(deep_merge(config_to_dict(cfg), self.patch))
+        """``cfg`` with this scheme's defaults and then its patch applied (validated again).
+
+        A Config does not record which values were set on purpose, so both layers win
+        here; :meth:`load_config` lets the user's files and overrides win over the
+        defaults."""
+        return build_config(deep_merge(deep_merge(config_to_dict(cfg), self.defaults), self.patch))
+
+    def load_config(
+        self,
+        files: Iterable[str | Path] = (),
+        overrides: Iterable[str] = (),
+        preset: str | None = None,
+    ) -> Config:
+        """default.yaml, the preset, the scheme's defaults, the user's ``files`` and
+        ``overrides``, then the scheme's patch (a contradicting user setting is an error)."""
+        return load_config(
+            files, overrides, preset=preset, scheme=(self.name, self.defaults, self.patch)
+        )
 
 
 _REGISTRY: dict[str, Scheme] = {}

@@ -23,7 +23,8 @@ register(
         # With ~1,600 action dimensions the PPO log-ratio overflows and the policy turns
         # NaN within a few updates; a KL stop (checked before each minibatch step) keeps
         # it finite. It is the only setting that differs from `proposed`.
-        patch={"beamforming": {"method": "free"}, "training": {"ppo": {"target_kl": 0.05}}},
+        patch={"beamforming": {"method": "free"}},
+        defaults={"training": {"ppo": {"target_kl": 0.05}}},
         algo="ppo",
     )
 )

@@ -1,0 +1,17 @@
+# Issue 10, item 3: what stops residual learning over heuristic-sat from improving on it.
+# One change per point from the adopted residual-sat (lr 3e-5, motion and association
+# corrections; x = 3 changes one thing from x = 2), 2 seeds, 300 K steps each (the budget
+# of the pilots that chose lr 3e-5). x is only a label. Run:
+#   uavsim sweep experiments/studies/residual-tuning.yaml --preset quick --results results/quick
+label: "change to residual-sat (0 = none)"
+points:
+  - {x: 0, set: {}}                                        # lr 3e-5 (the adopted value)
+  - {x: 1, set: {training.ppo.learning_rate: 1.0e-4}}      # lr 1e-4
+  - {x: 2, set: {training.ppo.learning_rate: 5.0e-4}}      # SPEC's lr 5e-4
+  - {x: 3, set: {training.ppo.learning_rate: 5.0e-4, training.ppo.target_kl: 0.02}}  # … with a KL stop
+  - {x: 4, set: {training.residual.motion: 0.0}}           # association corrections only
+schemes: [residual-sat]
+seeds: [0, 1]
+set: {training.total_steps: 300000}
+presets:
+  smoke: {points: [0, 4], seeds: [0]}
