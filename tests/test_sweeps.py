@@ -420,3 +420,21 @@ def test_spectrum_figure_of_a_partial_sweep_draws(tmp_path) -> None:
                               str(tmp_path / "fig")])  # fmt: skip
     assert res.exit_code == 0, res.output
     assert (tmp_path / "fig" / "spectrum.png").is_file()
+
+
+@pytest.mark.parametrize(
+    "path",
+    sorted((Path(__file__).resolve().parents[1] / "experiments").glob("*/*.yaml")),
+    ids=lambda p: p.stem,
+)
+def test_every_sweep_and_study_file_keeps_the_smoke_preset_tiny(path, tmp_path) -> None:
+    """`--preset smoke` must train in seconds: a budget in a sweep file's global `set`
+    would override the smoke preset's (put it in `presets: quick: set:` instead)."""
+    if path.parent.name == "presets":
+        pytest.skip("a preset, not a sweep file")
+    from uavsim.runner.sweep import load_sweep, sweep_specs
+
+    name, sweep = load_sweep(str(path))
+    specs = sweep_specs(name, sweep, "smoke", tmp_path)
+    smoke = load_config(preset="smoke").training.total_steps
+    assert specs and all(s.config["training"]["total_steps"] <= smoke for s in specs)

@@ -8,6 +8,6 @@ points:
   - {x: 1, set: {energy.climb: linear}}
 schemes: [heuristic, heuristic-sat, residual-sat]
 seeds: [0]
-set: {training.total_steps: 150000}
 presets:
   smoke: {schemes: [heuristic]}
+  quick: {set: {training.total_steps: 150000}}

@@ -18,6 +18,7 @@ points:
 schemes: [proposed]
 seeds: [0, 1]
 # the study's reference is the lr schedule of its time (constant); x = 5 chose linear, now the default
-set: {training.total_steps: 200000, training.n_envs: 64, training.ppo.n_steps: 32, training.ppo.lr_schedule: constant}
+set: {training.n_envs: 64, training.ppo.n_steps: 32, training.ppo.lr_schedule: constant}
 presets:
   smoke: {points: [0, 1], seeds: [0], set: {training.n_envs: 2, training.ppo.n_steps: 40}}
+  quick: {set: {training.total_steps: 200000}}

@@ -12,6 +12,6 @@ points:
   - {x: 4, set: {training.residual.motion: 0.0}}           # association corrections only
 schemes: [residual-sat]
 seeds: [0, 1]
-set: {training.total_steps: 300000}
 presets:
   smoke: {points: [0, 4], seeds: [0]}
+  quick: {set: {training.total_steps: 300000}}

@@ -235,6 +235,15 @@ class ResidualConfig(_Strict):
     association: Annotated[float, Field(ge=0, le=2)] = 1.0  # of the ±1 score adjustment
 
 
+class CurriculumConfig(_Strict):
+    """A curriculum over the battery during training (beyond the paper; evaluation always
+    uses energy.battery_j). Each training episode starts with battery_start × battery_j,
+    the factor moving linearly to 1 over the first ``until`` of total_steps."""
+
+    battery_start: Annotated[float, Field(gt=0, le=10)] = 1.0  # 1: no curriculum
+    until: Annotated[float, Field(gt=0, le=1)] = 0.5  # fraction of training
+
+
 class TrainingConfig(_Strict):
     total_steps: Annotated[int, Field(ge=1)] = 200_000  # env steps, all envs together
     n_envs: Annotated[int, Field(ge=1, le=1024)] = 64  # scenarios stepped together (batched env)
@@ -244,6 +253,7 @@ class TrainingConfig(_Strict):
     ppo: PPOConfig = PPOConfig()
     ddpg: DDPGConfig = DDPGConfig()
     residual: ResidualConfig = ResidualConfig()
+    curriculum: CurriculumConfig = CurriculumConfig()
 
 
 class Config(_Strict):

@@ -32,6 +32,7 @@ from stable_baselines3.common.vec_env import VecEnv, VecNormalize
 from uavsim.config.models import Config
 from uavsim.envs.vec_env import UAVNetworkVecEnv
 from uavsim.errors import UserError
+from uavsim.runner.curriculum import curriculum_callbacks
 from uavsim.runner.diagnostics import TrainingDiagnostics
 from uavsim.runner.run_folder import atomic_write_csv, atomic_write_text, write_manifest
 from uavsim.schemes.base import NetworkFactory, PolicySpec, Scheme
@@ -461,7 +462,10 @@ def train(
         stop = StopOnSignal()
         with stop.installed():
             model.learn(
-                remaining, callback=[logger, stop], reset_num_timesteps=not found, tb_log_name="tb"
+                remaining,
+                callback=[logger, stop, *curriculum_callbacks(cfg, base, model.num_timesteps)],
+                reset_num_timesteps=not found,
+                tb_log_name="tb",
             )
         # the final state as a checkpoint too: a later, larger --steps continues from it
         save_checkpoint(model, run_dir, model.num_timesteps)

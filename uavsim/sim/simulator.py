@@ -112,6 +112,7 @@ class SimState:
     sat: np.ndarray  # (B, K) satisfaction of the last slot
     serving: np.ndarray  # (B, K) serving UAV of the last slot, −1
     phi: np.ndarray  # (B,) boundary shaping potential Φ of the current state
+    battery: float  # J, the episode's battery (energy.battery_j unless a curriculum sets it)
 
 
 class Simulator:
@@ -138,6 +139,9 @@ class Simulator:
         self.class_probs = np.array([k.prob for k in cls])
         self.action_layout = self._action_layout()
         self.fixed_layout = seeded_layout(cfg) if cfg.users.layout == "fixed" else None
+        # the battery of the episodes reset from now on, J (a training curriculum may set it;
+        # the observation shows the residual energy as a fraction of it)
+        self.battery_j = cfg.energy.battery_j
         self._state: SimState | None = None
         # index helpers for per-scenario gathers: x[self._b_col, idx (B, K)] → (B, K, ...)
         self._b_col = np.arange(self.B)[:, None]
@@ -189,7 +193,8 @@ class Simulator:
             t=0,
             q=starts,
             v=np.zeros((B, N, 3)),
-            energy=np.full((B, N), self.cfg.energy.battery_j),
+            energy=np.full((B, N), self.battery_j),
+            battery=self.battery_j,
             failed=np.zeros((B, N), dtype=bool),
             cylinders=np.stack([lay.cylinders for lay in layouts]),
             rects=np.stack([lay.rects for lay in layouts]),
@@ -213,7 +218,7 @@ class Simulator:
             [
                 (st.q - self.lo) / span,
                 st.v / self.cfg.kinematics.v_max,
-                (st.energy / self.cfg.energy.battery_j)[..., None],
+                (st.energy / st.battery)[..., None],
                 (~st.failed)[..., None].astype(float),
             ],
             axis=-1,

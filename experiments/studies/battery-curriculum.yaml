@@ -1,0 +1,16 @@
+# Issue 10, item 3 (curricula): does a curriculum over the battery let the paper's
+# `proposed` learn to save energy (docs/model.md §6: every UAV still fails, the energy
+# signal arrives only after slot ~145)? One change per point, 2 seeds × 500 K steps.
+# Training episodes start with battery_start × energy.battery_j, moving linearly to 1 over
+# the first half of training; evaluation always uses the full battery. x is only a label.
+# Run: uavsim sweep experiments/studies/battery-curriculum.yaml --preset quick --results results/quick
+label: "battery curriculum (0 = none, 1 = easy first, 2 = hard first)"
+points:
+  - {x: 0, set: {}}                                          # no curriculum
+  - {x: 1, set: {training.curriculum.battery_start: 2.0}}    # twice the battery at first: no failures early
+  - {x: 2, set: {training.curriculum.battery_start: 0.5}}    # half at first: failures mid-episode, an early energy signal
+schemes: [proposed]
+seeds: [0, 1]
+presets:
+  smoke: {points: [0, 2], seeds: [0]}
+  quick: {set: {training.total_steps: 500000}}
