@@ -129,5 +129,8 @@ training:
   residual:                # schemes that learn a correction to a base controller
     motion: 0.5            # scale of the ±1 acceleration correction (of a_max)
     association: 1.0       # scale of the ±1 association-score correction (of assoc_scale_db)
+  curriculum:              # beyond the paper; evaluation always uses energy.battery_j
+    battery_start: 1.0     # training episodes start with this × battery_j (1: no curriculum) …
+    until: 0.5             # … moving linearly to 1 over this fraction of total_steps
 
 seed: 0   # training seed (< 2**32): policy init, UAV starts, fading, urgency changes
