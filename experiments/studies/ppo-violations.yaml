@@ -1,4 +1,4 @@
-# Diagnosis (beyond the paper): why trained `proposed` keeps ~190 boundary violations
+# Diagnosis (beyond the paper): why trained `proposed` keeps ~140 boundary violations
 # per episode. One change to the default setting per point, everything else as is;
 # x is only a label. Run: uavsim sweep experiments/studies/ppo-violations.yaml --preset quick
 # → results/quick/sweeps/ppo-violations.csv (viol_boundary, viol_obstacle per episode).
