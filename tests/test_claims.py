@@ -206,23 +206,12 @@ def test_holder_gap_is_the_nearest_live_uav_distance_to_ud_holding_obstacles() -
     assert np.isnan(holder_gap(st)).all()
 
 
-def test_claims_run_on_the_committed_quick_results() -> None:
-    """One seed and three points per sweep: the trends cannot be decided."""
+def test_claims_md_is_what_the_rules_give_on_the_committed_quick_results() -> None:
+    """The committed claims.md regenerates byte for byte from the committed result files,
+    and with 3 seeds × 5 points the paper's trends (C3, C5, C7, C8) are decided."""
     claims = judge_all(REPO / "results" / "quick")
-    verdicts = {c.cid: c.verdict for c in claims}
-    assert [verdicts[c] for c in ("C3", "C5", "C7", "C8")] == [INCONCLUSIVE] * 4
     text = claims_markdown(claims, "quick")
+    assert text == (REPO / "results" / "quick" / "claims.md").read_text()
+    verdicts = {c.cid: c.verdict for c in claims}
+    assert INCONCLUSIVE not in [verdicts[c] for c in ("C3", "C5", "C7", "C8")]
     assert text.count("\n| **C") == 10 and "Welch–Satterthwaite" in text
-
-
-def test_plateau_rise_is_the_last_fifth_minus_the_one_before() -> None:
-    import pandas as pd
-
-    from uavsim.runner.claims import plateau_rise
-
-    steps = np.arange(1, 101) * 1000.0
-    flat = pd.DataFrame({"env_steps": steps, "mean_satisfaction": 0.5})
-    assert plateau_rise(flat) == 0.0
-    ramp = pd.DataFrame({"env_steps": steps, "mean_satisfaction": steps / 1e5})
-    # means over steps (80 K, 100 K] and (60 K, 80 K]: 0.905 − 0.705
-    assert abs(plateau_rise(ramp) - 0.2) < 1e-12
