@@ -9,6 +9,8 @@ points:
   - {x: 64, set: {training.n_envs: 64, training.ppo.n_steps: 32}}
 schemes: [proposed]
 seeds: [0, 1, 2]
+# the lr schedule of its time (constant; linear is the default since the tuning study)
+set: {training.ppo.lr_schedule: constant}
 presets:
   smoke: {seeds: [0], set: {training.n_envs: 2, training.ppo.n_steps: 40}}
   quick: {set: {training.total_steps: 200000}}
