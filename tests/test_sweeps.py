@@ -438,3 +438,31 @@ def test_every_sweep_and_study_file_keeps_the_smoke_preset_tiny(path, tmp_path) 
     specs = sweep_specs(name, sweep, "smoke", tmp_path)
     smoke = load_config(preset="smoke").training.total_steps
     assert specs and all(s.config["training"]["total_steps"] <= smoke for s in specs)
+
+
+def _committed_sweeps() -> list[tuple[Path, Path]]:
+    """(sweep or study file, the committed results folder holding its CSV)."""
+    repo = Path(__file__).resolve().parents[1]
+    out = []
+    for path in sorted((repo / "experiments").glob("*/*.yaml")):
+        for root in (repo / "results" / "quick", repo / "results" / "benchmarks"):
+            if (root / "sweeps" / f"{path.stem}.csv").is_file():
+                out.append((path, root))
+    return out
+
+
+@pytest.mark.parametrize("path,root", _committed_sweeps(), ids=lambda v: v.stem)
+def test_committed_sweep_runs_match_what_their_file_resolves_to_today(path, root) -> None:
+    """Rerunning a committed sweep or study finds every run of its CSV finished: a changed
+    default that the file does not pin would otherwise retrain them silently."""
+    from uavsim.runner.sweep import load_sweep, sweep_specs
+    from uavsim.runner.tasks import is_done
+
+    name, sweep = load_sweep(str(path))
+    listed = set(pd.read_csv(root / "sweeps" / f"{name}.csv")["run_dir"])
+    specs = [
+        s for s in sweep_specs(name, sweep, "quick", root)
+        if str(s.run_dir.relative_to(root / "sweeps")) in listed
+    ]  # fmt: skip
+    assert len(specs) == len(listed)
+    assert all(is_done(s) for s in specs)  # is_done raises on a run of another config
