@@ -34,10 +34,9 @@ register(
         "Residual learning: PPO corrects heuristic-sat's accelerations and adjusts its "
         "gain-anchored association.",
         patch={"action": {"association": "anchored"}, "beamforming": {"method": "zf-sat"}},
-        # small steps: at SPEC's lr 5e-4 a 300 K pilot drifted away from the base
-        # (approx KL 6–12 per update, training satisfaction 0.93 → 0.89 with UAV
-        # failures); at 3e-5 the KL is 0.01 and it stays at or above the base
-        # (experiments/studies/residual-tuning.yaml)
+        # small steps: at SPEC's lr 5e-4 the policy drifts from its base (median approx
+        # KL 1.6 per update, −0.014 satisfaction); at 3e-5 the KL is 0.016 and it stays
+        # at its base (experiments/studies/residual-tuning.yaml, docs/model.md §6)
         defaults={"training": {"ppo": {"log_std_init": -1.5, "learning_rate": 3e-5}}},
         algo="ppo",
         base=HeuristicController,
