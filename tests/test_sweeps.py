@@ -466,3 +466,27 @@ def test_committed_sweep_runs_match_what_their_file_resolves_to_today(path, root
     ]  # fmt: skip
     assert len(specs) == len(listed)
     assert all(is_done(s) for s in specs)  # is_done raises on a run of another config
+
+
+def test_result_files_being_written_do_not_make_the_tree_dirty(tmp_path) -> None:
+    """A sweep continued into a committed results folder rebuilds its committed CSV as
+    runs land; that must not mark the runs after it as made from uncommitted code."""
+    import subprocess
+
+    from uavsim.runner.run_folder import git_commit
+
+    def git(*args: str) -> None:
+        subprocess.run(["git", *args], cwd=tmp_path, check=True, capture_output=True)
+
+    for rel in ("uavsim/code.py", "experiments/sweep.yaml", "results/q/s.csv", "figures/q/f.png"):
+        (tmp_path / rel).parent.mkdir(parents=True, exist_ok=True)
+        (tmp_path / rel).write_text("0\n")
+    git("init", "-q")
+    git("add", ".")
+    git("-c", "user.name=t", "-c", "user.email=t@t", "commit", "-qm", "init")
+    assert git_commit(tmp_path)["dirty"] is False
+    (tmp_path / "results/q/s.csv").write_text("1\n")
+    (tmp_path / "figures/q/f.png").write_text("1\n")
+    assert git_commit(tmp_path)["dirty"] is False
+    (tmp_path / "experiments/sweep.yaml").write_text("1\n")
+    assert git_commit(tmp_path)["dirty"] is True

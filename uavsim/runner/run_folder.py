@@ -31,15 +31,22 @@ def atomic_write_csv(df: pd.DataFrame, path: Path) -> None:
     atomic_write_text(path, df.to_csv(index=False, float_format="%.10g"))
 
 
-def git_commit() -> dict[str, Any]:
+CODE_PATHS = (".", ":(exclude)results", ":(exclude)figures")
+
+
+def git_commit(root: Path = REPO_ROOT) -> dict[str, Any]:
+    """The commit of the code at ``root`` and whether its code or configs differ from it."""
+
     def git(*args: str) -> str:
         return subprocess.run(
-            ["git", *args], cwd=REPO_ROOT, capture_output=True, text=True, timeout=10
+            ["git", *args], cwd=root, capture_output=True, text=True, timeout=10
         ).stdout.strip()
 
     try:
         commit = git("rev-parse", "HEAD")
-        dirty = bool(git("status", "--porcelain", "--untracked-files=no"))
+        # the code and configs: the result and figure files the runs themselves write
+        # (say a committed sweep CSV rebuilt as its runs land) do not make a tree dirty
+        dirty = bool(git("status", "--porcelain", "--untracked-files=no", "--", *CODE_PATHS))
     except (OSError, subprocess.SubprocessError):
         return {"commit": None, "dirty": None}
     return {"commit": commit or None, "dirty": dirty if commit else None}
