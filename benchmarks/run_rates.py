@@ -10,9 +10,9 @@ rate class (``ppo``, ``per-uav``, ``ddpg`` and the schemes priced on their own):
     python benchmarks/run_rates.py [results/quick ...] \\
         [--json results/benchmarks/run_rates.json]
 
-For each class it prints the runs, the median measured/assumed ratio and its quartiles
-(DDPG by UTD ratio). The cost model's constants are
-checked against the committed JSON in the test suite (tests/test_benchmarks.py).
+For each class (DDPG by UTD ratio) it prints the runs and the median measured/assumed
+ratio with its quartiles. The test suite checks the cost model's constants against the
+committed JSON (tests/test_benchmarks.py).
 """
 
 from __future__ import annotations
@@ -24,6 +24,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
+from uavsim.config.loader import config_to_dict
 from uavsim.runner.cost import assumed_rate, rate_class
 from uavsim.runner.run_folder import read_run_config
 
@@ -39,7 +40,7 @@ def run_rows(roots: list[Path]) -> pd.DataFrame:
             if not (run / "manifest.json").is_file():
                 continue
             scheme = json.loads((run / "manifest.json").read_text())["scheme"]
-            config = read_run_config(run).model_dump(mode="json")
+            config = config_to_dict(read_run_config(run))
             last = pd.read_csv(curve).iloc[-1]
             if last["wall_time_s"] <= 0:
                 continue
@@ -64,7 +65,7 @@ def run_rows(roots: list[Path]) -> pd.DataFrame:
 
 
 def summarise(rows: pd.DataFrame) -> dict[str, dict]:
-    """Per rate class: runs, quartiles of measured/assumed, and the implied constant."""
+    """Per rate class: runs, quartiles of measured/assumed, and the median measured rate."""
     out = {}
     for key, g in rows.groupby("rate_class"):
         q1, med, q3 = np.percentile(g["ratio"], [25, 50, 75])
