@@ -132,5 +132,11 @@ training:
   curriculum:              # beyond the paper; evaluation always uses energy.battery_j
     battery_start: 1.0     # training episodes start with this × battery_j (1: no curriculum) …
     until: 0.5             # … moving linearly to 1 over this fraction of total_steps
+  plan_search:             # plan-search only (beyond the paper): CMA-ES over heuristic-sat's orbit centres
+    popsize: 16            # candidates per generation
+    episodes: 16           # fitting episodes, the same for every candidate (common random numbers)
+    sigma_m: 10.0          # initial step of the search, metres
+    violation_cost: 0.01   # score = mean satisfaction − this × violating UAV-slots per episode …
+    failure_cost: 0.05     # … − this × failed UAVs per episode
 
 seed: 0   # training seed (< 2**32): policy init, UAV starts, fading, urgency changes

@@ -15,3 +15,6 @@ training:
     learning_starts: 40
     batch_size: 32
     utd_ratio: 0.25
+  plan_search:            # plan-search: 2 generations of 4 candidates × 2 episodes
+    popsize: 4
+    episodes: 2

@@ -244,6 +244,18 @@ class CurriculumConfig(_Strict):
     until: Annotated[float, Field(gt=0, le=1)] = 0.5  # fraction of training
 
 
+class PlanSearchConfig(_Strict):
+    """The black-box plan search of ``plan-search`` (CMA-ES over heuristic-sat's orbit
+    centres). A generation scores ``popsize`` candidates on the same ``episodes`` fitting
+    episodes; ``total_steps`` buys total_steps // (popsize·episodes·slots) generations."""
+
+    popsize: Annotated[int, Field(ge=2, le=256)] = 16
+    episodes: Annotated[int, Field(ge=1, le=256)] = 16  # fitting episodes per candidate
+    sigma_m: Annotated[float, Field(gt=0, le=200)] = 10.0  # initial search step, metres
+    violation_cost: Annotated[float, Field(ge=0)] = 0.01  # per violating UAV-slot and episode
+    failure_cost: Annotated[float, Field(ge=0)] = 0.05  # per failed UAV and episode
+
+
 class TrainingConfig(_Strict):
     total_steps: Annotated[int, Field(ge=1)] = 200_000  # env steps, all envs together
     n_envs: Annotated[int, Field(ge=1, le=1024)] = 64  # scenarios stepped together (batched env)
@@ -254,6 +266,7 @@ class TrainingConfig(_Strict):
     ddpg: DDPGConfig = DDPGConfig()
     residual: ResidualConfig = ResidualConfig()
     curriculum: CurriculumConfig = CurriculumConfig()
+    plan_search: PlanSearchConfig = PlanSearchConfig()
 
 
 class Config(_Strict):

@@ -15,7 +15,12 @@ from uavsim.runner.tasks import RunSpec
 # (residual-sat runs heuristic-sat's controller every step; pure-ppo has no water-filling;
 # shared-sat is the per-UAV actor with velocity commands).
 STEPS_PER_CPU_SECOND = {"ppo": 2200.0, "per-uav": 515.0}
-SCHEME_STEPS_PER_CPU_SECOND = {"residual-sat": 1900.0, "pure-ppo": 3600.0, "shared-sat": 300.0}
+SCHEME_STEPS_PER_CPU_SECOND = {
+    "residual-sat": 1900.0,
+    "pure-ppo": 3600.0,
+    "shared-sat": 300.0,
+    "plan-search": 6000.0,  # no gradient updates: 256 scenarios of heuristic-sat per call
+}
 # DDPG: a CPU time per env step plus one per gradient update, times the update-to-data
 # ratio (fitted to the runs at UTD 0.25 and 0.05: 300 and 1,200 steps/s)
 DDPG_SECONDS_PER_STEP = 2.1e-4

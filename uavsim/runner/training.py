@@ -39,6 +39,7 @@ from uavsim.schemes.base import NetworkFactory, PolicySpec, Scheme
 from uavsim.schemes.shared_actor import shared_actor_network
 from uavsim.sim.simulator import Simulator
 
+MODEL_FILES = ("model.zip", "plan.json")  # an SB3 model; plan-search's offsets
 CURVE_COLUMNS = [
     "env_steps",
     "episode",
@@ -360,9 +361,10 @@ def load_model(algo: str, path: Path, venv: UAVNetworkVecEnv | None = None) -> B
 
 
 def trained_steps(run_dir: Path) -> int | None:
-    """Env steps behind ``run_dir/model.zip`` (None: no final model yet)."""
+    """Env steps behind ``run_dir/model.zip`` (``plan.json`` for plan-search; None: no
+    final model yet)."""
     run_dir = Path(run_dir)
-    if not (run_dir / "model.zip").is_file():
+    if not any((run_dir / name).is_file() for name in MODEL_FILES):
         return None
     meta = run_dir / "model.json"
     if meta.is_file():
@@ -396,6 +398,13 @@ def train(
             f"scheme {scheme.name!r} does not learn; run `uavsim evaluate {scheme.name}`"
         )
     run_dir = Path(run_dir)
+    if scheme.algo == "cma":
+        from uavsim.runner.plan_search import train_plan_search
+
+        return train_plan_search(
+            scheme, cfg, run_dir, resume=resume, stop=StopOnSignal(),
+            progress=progress or (lambda steps, sat: None), extra_manifest=extra_manifest,
+        )  # fmt: skip
     total = cfg.training.total_steps
     if (run_dir / "model.zip").exists() and not resume:
         raise UserError(f"{run_dir} already holds a trained model; use --resume or another --out")
@@ -481,10 +490,19 @@ def train(
 def check_policy_fits(controller, cfg: Config) -> None:
     """A trained policy evaluated under ``cfg`` must see the observation and produce the
     action it was trained with (N, K, the association and beam parts fix both)."""
-    if not isinstance(controller, PolicyController):
-        return
+    from uavsim.schemes.plan_search import PlannedController
     from uavsim.sim.simulator import Simulator, make_streams
 
+    if isinstance(controller, PlannedController) and controller.offsets is not None:
+        n = Simulator(cfg, make_streams(0, 1)).N
+        if len(controller.offsets) != n:
+            raise UserError(
+                f"the trained plan moves {len(controller.offsets)} UAVs, this config has "
+                f"{n}: evaluate under a config with the same N"
+            )
+        return
+    if not isinstance(controller, PolicyController):
+        return
     sim = Simulator(cfg, make_streams(0, 1))
     want_obs = controller.model.observation_space.shape
     want_act = controller.model.action_space.shape
@@ -516,6 +534,11 @@ def scheme_controller(scheme: Scheme, cfg: Config, run_dir: Path):
     ``run_dir/model.zip`` if it learns, else its own controller."""
     if not scheme.learns:
         return scheme.controller(cfg)
+    if scheme.algo == "cma":
+        from uavsim.runner.plan_search import load_plan
+        from uavsim.schemes.plan_search import PlannedController
+
+        return PlannedController(cfg, load_plan(run_dir))
     path = Path(run_dir) / "model.zip"
     if not path.is_file():
         raise UserError(f"{run_dir} has no model.zip; finish it with `uavsim train --resume`")

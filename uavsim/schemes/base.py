@@ -46,7 +46,7 @@ class Scheme:
     # the scheme's tuned hyperparameters (say its learning rate): the user's files and
     # --set win over them
     defaults: Mapping[str, Any] = field(default_factory=dict)
-    algo: Literal["ppo", "ddpg"] | None = None  # learner; None = no training
+    algo: Literal["ppo", "ddpg", "cma"] | None = None  # learner; None = no training
     controller: Callable[[Config], Controller] | None = None  # for schemes without a learner
     network: NetworkFactory | None = None  # the learner's policy; None: the algorithm's default
     # residual learning: the learner's action corrects this controller's (schemes/residual.py)

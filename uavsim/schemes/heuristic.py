@@ -493,9 +493,14 @@ class HeuristicController:
                 if len(self._cache) >= PLAN_CACHE_SIZE:
                     self._cache.clear()
                 self._cache[key] = plan_hover_points(sim, b, self.p)
-            hover[b] = match_to_uavs(self._cache[key], st.q[b])
+            hover[b] = match_to_uavs(self.adjust_plan(self._cache[key], b), st.q[b])
         self.hover = hover
         self.orbiting = np.zeros((sim.B, sim.N), dtype=bool)
+
+    def adjust_plan(self, hover: np.ndarray, b: int) -> np.ndarray:
+        """Scenario b's hover points (N, 3) m in cluster order, before matching to the
+        UAVs: a hook for controllers that refine the plan (schemes/plan_search.py)."""
+        return hover
 
     # -------------------------------------------------------------------- flight
     def act(self, obs: np.ndarray, sim: Simulator) -> np.ndarray:
