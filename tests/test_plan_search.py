@@ -99,3 +99,6 @@ def test_cli_trains_and_evaluates_plan_search(tmp_path):
     assert res.exit_code == 0, res.output
     assert (out / "plan.json").is_file() and (out / "search.csv").is_file()
     assert (out / "eval" / "summary.json").is_file()
+    res = CliRunner().invoke(app, ["plot", "diagnostics", str(out)])  # CMA-ES's search.csv
+    assert res.exit_code == 0, res.output
+    assert (out / "diagnostics.png").is_file()

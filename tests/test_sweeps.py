@@ -277,6 +277,15 @@ def test_sweep_csv_carries_each_runs_manifest_hash_and_a_summary(tmp_path) -> No
         summary["mean"] <= summary["ci_high"]
     ).all()
     assert "Welch" in json.loads((sweeps / "uav-count.json").read_text())["interval"]
+    # per point, each scheme − proposed (a reference) over the same evaluation episodes
+    paired = pd.read_csv(sweeps / "uav-count.paired.csv")
+    assert list(paired[["x", "scheme", "reference"]].itertuples(index=False, name=None)) == [
+        (1, "fixed", "proposed"), (2, "fixed", "proposed")
+    ]  # fmt: skip
+    mean = summary.set_index(["x", "scheme"])["mean"]
+    for r in paired.itertuples():
+        assert r.diff == pytest.approx(mean[(r.x, "fixed")] - mean[(r.x, "proposed")])
+        assert r.ci_low <= r.diff <= r.ci_high
 
 
 def committed_results(tmp_path: Path) -> Path:

@@ -1,5 +1,6 @@
 """``uavsim plot diagnostics RUN…``: SB3's training metrics of runs, from their
-``diagnostics.csv`` only (one panel per metric, one line per run, x = env steps)."""
+``diagnostics.csv`` only (one panel per metric, one line per run, x = env steps); for
+``plan-search`` runs, CMA-ES's per-generation ``search.csv``."""
 
 from __future__ import annotations
 
@@ -13,7 +14,7 @@ from uavsim.errors import UserError
 from uavsim.plotting.style import COLUMN_WIDTH_IN, apply_style
 from uavsim.result_files import read_result_csv
 
-NOT_METRICS = ("env_steps", "n_updates", "wall_time_s")
+NOT_METRICS = ("env_steps", "n_updates", "wall_time_s", "generation")
 LABELS = {
     "explained_variance": "explained variance of V",
     "entropy_loss": "entropy loss (= −entropy)",
@@ -27,6 +28,10 @@ LABELS = {
     "learning_rate": "learning rate",
     "std": "action std (mean of exp(log std))",
     "clip_range": "clip range",
+    "sigma_m": "CMA-ES step size σ (m)",
+    "best_score": "best candidate's score",
+    "mean_score": "mean score of the generation",
+    "centre_shift_m": "move of the search mean (m)",
 }
 
 
@@ -37,6 +42,10 @@ def need_runs(runs: list[Path]) -> None:
 
 def read_diagnostics(run: Path) -> pd.DataFrame:
     path = Path(run) / "diagnostics.csv"
+    search = Path(run) / "search.csv"
+    if not path.is_file() and search.is_file():  # plan-search: CMA-ES's own diagnostics
+        fix = f"it is written while training plan-search; train it again into {run}"
+        return read_result_csv(search, ["env_steps", "generation"], fix)
     fix = (
         "it is written while training a PPO or DDPG scheme; "
         f"continue it with `uavsim train --resume --out {run}` or train it again"

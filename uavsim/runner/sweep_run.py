@@ -23,8 +23,8 @@ import pandas as pd
 from uavsim.config.loader import preset_path
 from uavsim.errors import UserError
 from uavsim.runner.cost import Cost
-from uavsim.runner.episodes import run_episodes, summarize
-from uavsim.runner.reproduce import default_specs, write_table
+from uavsim.runner.episodes import common_episodes, run_episodes, summarize
+from uavsim.runner.reproduce import default_specs, paired_table, write_table
 from uavsim.runner.run_folder import atomic_write_csv, atomic_write_text, git_commit
 from uavsim.runner.sweep import (
     SweepFile,
@@ -240,8 +240,10 @@ class SweepRun:
         return self.results / "sweeps" / f"{stem}.csv"
 
     def _rewrite(self, stem: str, finished: dict[Path, dict]) -> None:
-        """``NAME.csv`` (one row per finished run) and ``NAME.summary.csv`` (per point and
-        scheme: mean over seeds, 95 % interval over seeds and episodes)."""
+        """``NAME.csv`` (one row per finished run), ``NAME.summary.csv`` (per point and
+        scheme: mean over seeds, 95 % interval over seeds and episodes) and
+        ``NAME.paired.csv`` (per point: each scheme − heuristic-sat, heuristic and proposed
+        where present, over the same evaluation episodes, with its interval)."""
         specs = self.sweeps[stem][1]
         done = {i: finished[s.run_dir] for i, s in enumerate(specs) if s.run_dir in finished}
         frames = []
@@ -251,7 +253,17 @@ class SweepRun:
                 ep = run_episodes(spec.run_dir).assign(x=dict(spec.tags)["x"])
                 self._episodes[spec.run_dir] = ep
             frames.append(self._episodes[spec.run_dir])
-        summary = summarize(pd.concat(frames, ignore_index=True), ["x", "scheme"])
+        episodes = pd.concat(frames, ignore_index=True)
+        summary = summarize(episodes, ["x", "scheme"])
         summary.insert(0, "sweep", stem)
         atomic_write_csv(summary, self._csv(stem).with_suffix(".summary.csv"))
+        order = list(dict.fromkeys(s.scheme for s in specs))
+        paired = [
+            paired_table(common_episodes(g), order).assign(x=x)
+            for x, g in episodes.groupby("x", sort=True)
+        ]
+        paired_all = pd.concat(paired, ignore_index=True)
+        paired_all.insert(0, "sweep", stem)
+        paired_all.insert(1, "x", paired_all.pop("x"))
+        atomic_write_csv(paired_all, self._csv(stem).with_suffix(".paired.csv"))
         write_sweep_csv(self._csv(stem), sweep_table(stem, specs, done))
