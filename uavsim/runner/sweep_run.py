@@ -229,7 +229,9 @@ class SweepRun:
                 fill_copies(spec)
         run_all(unique, workers, done, backend, ray_address)
         for stem in self.sweeps:
-            echo(f"wrote {self._csv(stem)} and {self._csv(stem).with_suffix('.summary.csv')}")
+            csv = self._csv(stem)
+            tables = f"{csv.with_suffix('.summary.csv')} and {csv.with_suffix('.paired.csv')}"
+            echo(f"wrote {csv}, {tables}")
         if not self.default:
             return None
         table = write_table(self.default, self.results)
