@@ -26,6 +26,7 @@ SCHEME_COLORS = {
     "random": "#bcbd22",
     "heuristic-sat": "#000000",
     "residual-sat": "#e377c2",
+    "plan-search": "#006d2c",
     "shared-sat": "#98df8a",
     "equal-ones": "#c5b0d5",
 }

@@ -161,7 +161,7 @@ def fig11(
     spec: FigureSpec,
     schemes: tuple[str, ...] = ("proposed", "pure-ppo"),
     episode: int = 0,
-    optional: tuple[str, ...] = ("residual-sat",),
+    optional: tuple[str, ...] = ("plan-search",),
 ) -> plt.Figure:
     """3-D trajectories (top) and top views (bottom) of one evaluation episode of each
     scheme's first training seed: obstacles as solids, UDs coloured by urgency (squares
