@@ -159,12 +159,34 @@ LEARNERS: dict[str, Learner] = {
 }
 
 
+@dataclass(frozen=True)
+class SearchLearner:
+    """A scheme's ``algo`` outside SB3: ``train(scheme, cfg, run_dir, *, resume, stop,
+    progress, extra_manifest)`` writes the run folder, and ``controller(cfg, run_dir)``
+    is what evaluates it."""
+
+    train: Callable[..., Path]
+    controller: Callable[[Config, Path], Any]
+
+
+def _cma() -> SearchLearner:
+    from uavsim.runner.plan_search import load_plan, train_plan_search
+    from uavsim.schemes.plan_search import PlannedController
+
+    return SearchLearner(train_plan_search, lambda cfg, d: PlannedController(cfg, load_plan(d)))
+
+
+# built on first use: plan-search's modules import this one
+SEARCH_LEARNERS: dict[str, Callable[[], SearchLearner]] = {"cma": _cma}
+
+
 def learner(algo: str) -> Learner:
     try:
         return LEARNERS[algo]
     except KeyError:
         raise UserError(
-            f"unknown learning algorithm {algo!r} (a scheme's algo); known: {', '.join(LEARNERS)}"
+            f"unknown learning algorithm {algo!r} (a scheme's algo); known: "
+            f"{', '.join([*LEARNERS, *SEARCH_LEARNERS])}"
         ) from None
 
 
@@ -398,10 +420,8 @@ def train(
             f"scheme {scheme.name!r} does not learn; run `uavsim evaluate {scheme.name}`"
         )
     run_dir = Path(run_dir)
-    if scheme.algo == "cma":
-        from uavsim.runner.plan_search import train_plan_search
-
-        return train_plan_search(
+    if scheme.algo in SEARCH_LEARNERS:  # not SB3: its own loop and run files
+        return SEARCH_LEARNERS[scheme.algo]().train(
             scheme, cfg, run_dir, resume=resume, stop=StopOnSignal(),
             progress=progress or (lambda steps, sat: None), extra_manifest=extra_manifest,
         )  # fmt: skip
@@ -534,11 +554,8 @@ def scheme_controller(scheme: Scheme, cfg: Config, run_dir: Path):
     ``run_dir/model.zip`` if it learns, else its own controller."""
     if not scheme.learns:
         return scheme.controller(cfg)
-    if scheme.algo == "cma":
-        from uavsim.runner.plan_search import load_plan
-        from uavsim.schemes.plan_search import PlannedController
-
-        return PlannedController(cfg, load_plan(run_dir))
+    if scheme.algo in SEARCH_LEARNERS:
+        return SEARCH_LEARNERS[scheme.algo]().controller(cfg, Path(run_dir))
     path = Path(run_dir) / "model.zip"
     if not path.is_file():
         raise UserError(f"{run_dir} has no model.zip; finish it with `uavsim train --resume`")
