@@ -499,3 +499,17 @@ def test_result_files_being_written_do_not_make_the_tree_dirty(tmp_path) -> None
     assert git_commit(tmp_path)["dirty"] is False
     (tmp_path / "experiments/sweep.yaml").write_text("1\n")
     assert git_commit(tmp_path)["dirty"] is True
+
+
+def test_scheme_set_changes_only_its_scheme(tmp_path) -> None:
+    from uavsim.errors import UserError
+    from uavsim.runner.sweep import load_sweep, sweep_specs
+
+    text = TINY_SWEEP.replace("[fixed, proposed]", "[fixed, plan-search]")
+    preset = "presets:\n  smoke:\n    scheme_set: {%s: {training.plan_search.popsize: 3}}\n"
+    name, sweep = load_sweep(str(write_sweep(tmp_path / "s.yaml", text + preset % "plan-search")))
+    specs = sweep_specs(name, sweep, "smoke", tmp_path)
+    pop = {s.scheme: s.config["training"]["plan_search"]["popsize"] for s in specs}
+    assert pop == {"fixed": 4, "plan-search": 3}  # 4: the smoke preset's
+    with pytest.raises(UserError, match="plan-search"):  # a misspelt scheme: did you mean
+        load_sweep(str(write_sweep(tmp_path / "b.yaml", text + preset % "plan-serch")))

@@ -3,7 +3,7 @@ figure: fig8
 label: $P_{\max}$ per UAV (dBm)
 key: channel.p_max_dbm
 values: [20, 25, 30, 35, 40]
-schemes: [proposed, residual-sat, pure-ppo, ddpg, equal-bf, fixed, heuristic, heuristic-sat, random]
+schemes: [proposed, residual-sat, plan-search, pure-ppo, ddpg, equal-bf, fixed, heuristic, heuristic-sat, random]
 seeds: [0, 1, 2]
 presets:
   smoke: {values: [25, 35], seeds: [0], schemes: [proposed, fixed, heuristic, random]}
@@ -19,3 +19,7 @@ presets:
     seeds: [0, 1, 2]
     scheme_seeds: {fixed: [0], heuristic: [0], heuristic-sat: [0], random: [0]}
     set: {training.total_steps: 150000, training.ddpg.utd_ratio: 0.05}
+    # plan-search (issue 10's best learned scheme): 8 candidates × 8 fitting episodes per
+    # generation, 11 generations in the 150 K steps (0.954 and 0.955 at the default point
+    # against 0.955 for 16 × 16 × 20 generations; heuristic-sat 0.952)
+    scheme_set: {plan-search: {training.plan_search.popsize: 8, training.plan_search.episodes: 8}}

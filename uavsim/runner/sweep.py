@@ -74,6 +74,9 @@ class PresetReduction(_Strict):
     set: dict[str, Any] = Field(default_factory=dict)  # extra overrides for this preset
     # seeds of particular schemes (e.g. fewer for costly baselines), else ``seeds``
     scheme_seeds: dict[str, list[int]] = Field(default_factory=dict)
+    # extra overrides of particular schemes only, after ``set`` (say a search's budget
+    # shape): the other schemes' configs stay as they are
+    scheme_set: dict[str, dict[str, Any]] = Field(default_factory=dict)
 
 
 class SweepFile(_Strict):
@@ -153,7 +156,7 @@ def load_sweep(name_or_path: str) -> tuple[str, SweepFile]:
     for s in sweep.schemes:
         get_scheme(s)
     for red in sweep.presets.values():
-        for s in [*(red.schemes or []), *red.scheme_seeds]:
+        for s in [*(red.schemes or []), *red.scheme_seeds, *red.scheme_set]:
             get_scheme(s)
     return path.stem, sweep
 
@@ -174,8 +177,9 @@ def sweep_specs(
     files: list[Path] = (),
 ) -> list[RunSpec]:
     """One RunSpec per point × scheme × seed. Config layers, later ones winning: default,
-    preset, the scheme's defaults, ``files``, the sweep's ``set``, its preset ``set``, the
-    point, ``sets``, then the scheme's patch (which none of them may contradict)."""
+    preset, the scheme's defaults, ``files``, the sweep's ``set``, its preset ``set`` and
+    ``scheme_set`` of the scheme, the point, ``sets``, then the scheme's patch (which none
+    of them may contradict)."""
     points, schemes, seeds = sweep.resolved(preset)
     swept = {k for p in points for k in p.set}
     for item in sets:
@@ -192,7 +196,11 @@ def sweep_specs(
             scheme = get_scheme(scheme_name)
             red = sweep.presets.get(preset)
             for seed in red.scheme_seeds.get(scheme_name, seeds) if red else seeds:
-                extra = _overrides(red.set) if red else []
+                extra = (
+                    [*_overrides(red.set), *_overrides(red.scheme_set.get(scheme_name, {}))]
+                    if red
+                    else []
+                )
                 over = [*_overrides(sweep.set), *extra, *_overrides(p.set), *sets, f"seed={seed}"]
                 try:
                     cfg = scheme.load_config(files, over, preset)
