@@ -20,6 +20,6 @@ presets:
     scheme_seeds: {pure-ppo: [0], ddpg: [0], equal-bf: [0], fixed: [0], heuristic: [0], heuristic-sat: [0], random: [0]}
     set: {training.total_steps: 150000, training.ddpg.utd_ratio: 0.05}
     # plan-search (issue 10's best learned scheme): 8 candidates × 8 fitting episodes per
-    # generation, 11 generations in the 150 K steps (0.954 and 0.955 at the default point
-    # against 0.955 for 16 × 16 × 20 generations; heuristic-sat 0.952)
+    # generation, 11 generations in the 150 K steps (pilot, 2 seeds at the default point:
+    # 0.954 and 0.955, against 0.955 for 16 × 16 × 20 generations; heuristic-sat 0.952)
     scheme_set: {plan-search: {training.plan_search.popsize: 8, training.plan_search.episodes: 8}}

@@ -19,7 +19,7 @@ SCHEME_STEPS_PER_CPU_SECOND = {
     "residual-sat": 1900.0,
     "pure-ppo": 3600.0,
     "shared-sat": 300.0,
-    "plan-search": 6500.0,  # no gradient updates: 256 scenarios of heuristic-sat per call
+    "plan-search": 5400.0,  # no gradient updates: batches of heuristic-sat scenarios
 }
 # DDPG: a CPU time per env step plus one per gradient update, times the update-to-data
 # ratio (fitted to the runs at UTD 0.25 and 0.05: 300 and 1,200 steps/s)
