@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 import os
+import re
 import signal
 import subprocess
 import sys
@@ -86,7 +87,10 @@ def test_kill_9_during_sweep_keeps_finished_runs_and_rerun_completes(tmp_path: P
     assert 2 <= len(before) < 4, "kill -9 should land while proposed is still training"
     res = subprocess.run(sweep_cmd(tmp_path, "res"), capture_output=True, text=True, timeout=300)
     assert res.returncode == 0, res.stderr
-    assert f"{len(before)} already done" in res.stdout + res.stderr
+    # every run in the CSV is kept; a run that finished just before the kill, when its
+    # folder was complete but the CSV not yet rewritten, counts as done too
+    done = int(re.search(r"(\d+) already done", res.stdout + res.stderr).group(1))
+    assert len(before) <= done <= len(before) + 1
     after = pd.read_csv(csv)
     assert len(after) == 4 and not after.duplicated(["x", "scheme", "seed"]).any()
     kept = before.merge(after, on=["x", "scheme", "seed"], suffixes=("_old", ""))
