@@ -51,10 +51,12 @@ def evaluate_controller(
     trajectory_episodes: int = 2,
     first_episode: int = 0,
     progress: Callable[[int, int], None] | None = None,
+    streams: list[np.random.Generator] | None = None,
 ) -> EvalResult:
     """Run ``episodes`` evaluation episodes at once (one batched simulator);
-    ``progress(slots_done, slots)`` is called after every slot."""
-    sim = Simulator(cfg, eval_streams(episodes, first_episode))
+    ``progress(slots_done, slots)`` is called after every slot. ``streams`` (one per
+    episode) replaces the evaluation streams, e.g. by training episodes."""
+    sim = Simulator(cfg, streams or eval_streams(episodes, first_episode))
     obs = sim.reset()
     controller.reset(sim)
     B, K, T = sim.B, sim.K, sim.n_slots

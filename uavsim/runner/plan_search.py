@@ -27,7 +27,7 @@ from uavsim.errors import UserError
 from uavsim.runner.run_folder import atomic_write_csv, atomic_write_text, write_manifest
 from uavsim.schemes.base import Scheme
 from uavsim.schemes.plan_search import PlannedController
-from uavsim.sim.simulator import Simulator, new_stream
+from uavsim.sim.simulator import new_stream
 
 PLAN_FILE = "plan.json"
 CHECKPOINT = "search.pkl"
@@ -68,7 +68,10 @@ def n_generations(cfg: Config) -> int:
 
 
 def score_candidates(cfg: Config, controller: PlannedController, offsets: np.ndarray) -> Scores:
-    """Score offsets (P, N, 3) m on the fitting episodes (see module)."""
+    """Score offsets (P, N, 3) m on the fitting episodes (see module), with the
+    evaluation's own metrics."""
+    from uavsim.runner.evaluation import evaluate_controller
+
     ps = cfg.training.plan_search
     P, E = len(offsets), ps.episodes
     streams = [
@@ -76,18 +79,11 @@ def score_candidates(cfg: Config, controller: PlannedController, offsets: np.nda
         for _ in range(P)
         for e in range(E)
     ]
-    sim = Simulator(cfg, streams)
-    obs = sim.reset()
     controller.offsets = np.repeat(offsets, E, axis=0)
-    controller.reset(sim)
-    sat, viol = np.zeros(sim.B), np.zeros(sim.B)
-    for _ in range(sim.n_slots):
-        obs, _, _, info = sim.step(controller.act(obs, sim))
-        sat += info["satisfaction"].mean(-1)
-        viol += sum(np.asarray(v, dtype=float) for v in info["violations"].values())
-    assert sim.state is not None
+    m = evaluate_controller(cfg, controller, P * E, trajectory_episodes=0, streams=streams).metrics
+    viol = m[["viol_boundary", "viol_obstacle", "viol_collision"]].sum(axis=1)
     per = lambda x: np.asarray(x, dtype=float).reshape(P, E).mean(1)  # noqa: E731
-    s, v, f = per(sat / sim.n_slots), per(viol), per(sim.state.failed.sum(-1))
+    s, v, f = per(m["mean_satisfaction"]), per(viol), per(m["uav_failures"])
     return Scores(s, v, f, s - ps.violation_cost * v - ps.failure_cost * f)
 
 
@@ -127,7 +123,7 @@ def train_plan_search(
         raise UserError(
             f"{run_dir} is not empty{hint}; use --resume to continue it or another --out"
         )
-    N = Simulator(cfg, [new_stream(np.random.SeedSequence(0))]).N
+    N = cfg.scene.n_uavs
     rows: list[dict] = []
     diag: list[dict] = []
     if resume and ckpt.is_file():

@@ -514,11 +514,10 @@ def check_policy_fits(controller, cfg: Config) -> None:
     from uavsim.sim.simulator import Simulator, make_streams
 
     if isinstance(controller, PlannedController) and controller.offsets is not None:
-        n = Simulator(cfg, make_streams(0, 1)).N
-        if len(controller.offsets) != n:
+        if len(controller.offsets) != cfg.scene.n_uavs:
             raise UserError(
                 f"the trained plan moves {len(controller.offsets)} UAVs, this config has "
-                f"{n}: evaluate under a config with the same N"
+                f"{cfg.scene.n_uavs}: evaluate under a config with the same N"
             )
         return
     if not isinstance(controller, PolicyController):
