@@ -215,3 +215,25 @@ def test_claims_md_is_what_the_rules_give_on_the_committed_quick_results() -> No
     verdicts = {c.cid: c.verdict for c in claims}
     assert INCONCLUSIVE not in [verdicts[c] for c in ("C3", "C5", "C7", "C8")]
     assert text.count("\n| **C") == 10 and "Welch–Satterthwaite" in text
+
+
+def test_default_scenario_evidence_lists_every_scheme_beyond_the_paper() -> None:
+    # any scheme outside the paper's five and random is reported, e.g. a plugin's
+    xs = (1, 2, 3)
+    ahead = episodes({"proposed": [0.5] * 3, "fixed": [0.4] * 3}, xs=xs)
+    default = episodes(
+        {"proposed": [0.5], "my-plugin": [0.7], "random": [0.3], "fixed": [0.4]}, xs=(0,)
+    ).drop(columns="x")
+    ev = c9_dominance({"uav-count": ahead}, default).evidence
+    assert "my-plugin − proposed +0.200" in ev
+    assert "random − proposed" not in ev and "fixed − proposed" not in ev
+
+
+def test_obstacle_evidence_lists_trained_schemes_beyond_the_paper_only() -> None:
+    d = default_runs(0.0, 0.5)
+    other = d.assign(scheme="my-plugin")
+    both = pd.concat([d, other, d.assign(scheme="heuristic")], ignore_index=True)
+    claim = c10_obstacles(both, trained=frozenset({"proposed", "my-plugin"}))
+    assert "beyond the paper, my-plugin (3 seeds)" in claim.evidence
+    assert "heuristic" not in claim.evidence
+    assert claim.verdict == HOLDS  # judged on proposed alone

@@ -7,14 +7,17 @@ schemes: [proposed, residual-sat, plan-search, pure-ppo, ddpg, equal-bf, fixed, 
 seeds: [0, 1, 2]
 presets:
   smoke: {values: [2, 3], seeds: [0], schemes: [proposed, fixed, heuristic, random]}
-  # quick (issue 11): every point; 3 training seeds of proposed and residual-sat (the
+  # quick (issue 11): every point; 3 training seeds of proposed and plan-search (the
   # learned scheme of issue 10), 1 of the paper's other learned baselines (pure-ppo, ddpg,
   # equal-bf; their cost), 1 of each scheme that does not learn (seeds change nothing for
   # them); 150 K steps per PPO run, issue 11's floor, and DDPG at utd 0.05, for cost
   # (uavsim reproduce --preset quick --dry-run). At 150 K `proposed` has not reached its
   # plateau (criterion +0.023 at the default point against < 0.01 at 1 M steps, and 0.484
   # against 0.531 mean satisfaction): the sweeps compare schemes at that budget.
+  # residual-sat runs in --preset paper only: at 150 K steps × 3 seeds it stayed within
+  # ±0.002 of heuristic-sat at all 30 sweep points (commit 22e58ad), for 2.3 CPU-h.
   quick:
+    schemes: [proposed, plan-search, pure-ppo, ddpg, equal-bf, fixed, heuristic, heuristic-sat, random]
     seeds: [0, 1, 2]
     scheme_seeds: {pure-ppo: [0], ddpg: [0], equal-bf: [0], fixed: [0], heuristic: [0], heuristic-sat: [0], random: [0]}
     set: {training.total_steps: 150000, training.ddpg.utd_ratio: 0.05}

@@ -39,14 +39,13 @@ from uavsim.runner.stats import (
     paired_difference,
 )
 
-BEYOND_PAPER = (
-    "heuristic",
-    "heuristic-sat",
-    "residual-sat",
-    "shared-sat",
-    "proposed-sat",
-    "proposed-shared",
-)
+REFERENCE = "random"  # not a scheme the paper or uavsim proposes: its floor
+
+
+def beyond_paper(schemes) -> list[str]:
+    """The schemes among ``schemes`` that are beyond the paper (every registered scheme
+    that is not one of PAPER_SCHEMES nor the random reference), sorted by name."""
+    return sorted(set(schemes) - set(PAPER_SCHEMES) - {REFERENCE})
 PAPER_SWEEPS = ("uav-count", "ud-count", "antennas", "power", "obstacle-height", "rect-count")
 HOLDS, FAILS, INCONCLUSIVE = "holds", "fails", "inconclusive"
 MIN_POINTS = 5  # points of a sweep before a trend is judged
@@ -340,7 +339,7 @@ def c9_dominance(sweeps: dict[str, pd.DataFrame], default: pd.DataFrame | None) 
     if default is not None and not default.empty:
         g = common_episodes(default)
         by = cells(g, SAT, ["scheme"])
-        beyond = [s for s in BEYOND_PAPER if (s,) in by and ("proposed",) in by]
+        beyond = beyond_paper(s for (s,) in by) if ("proposed",) in by else []
         if beyond:
             ev += "; default scenario, beyond the paper: " + ", ".join(
                 f"{s} − proposed {paired_difference(by[(s,)], by[('proposed',)]).signed()}"
@@ -350,7 +349,11 @@ def c9_dominance(sweeps: dict[str, pd.DataFrame], default: pd.DataFrame | None) 
     return Claim("C9", text, _verdict(side), ev, rule)
 
 
-def c10_obstacles(default: pd.DataFrame | None, limit: float = 1.0) -> Claim:
+def c10_obstacles(
+    default: pd.DataFrame | None, limit: float = 1.0, trained: frozenset[str] = frozenset()
+) -> Claim:
+    """C10 for ``proposed``; the evidence also lists every scheme of ``trained`` (schemes
+    with a training curve) beyond the paper."""
     rule = (
         f"On the default scenario, over every evaluation episode: holds if the interval of "
         f"proposed's obstacle violations per episode lies below {limit:g} and that of its "
@@ -381,9 +384,8 @@ def c10_obstacles(default: pd.DataFrame | None, limit: float = 1.0) -> Claim:
         return sides, ev
 
     sides, ev = evidence("proposed")
-    for other in ("residual-sat", "shared-sat", "proposed-shared"):
-        if other in set(default["scheme"]):
-            ev += "; beyond the paper, " + evidence(other)[1]
+    for other in beyond_paper(set(default["scheme"]) & trained):
+        ev += "; beyond the paper, " + evidence(other)[1]
     side = _all_of(sides)
     if why := _seeds(default, ["proposed"]):
         return Claim("C10", text, INCONCLUSIVE if side != -1 else FAILS, ev + f"; {why}", rule)
@@ -417,7 +419,7 @@ def judge_all(results: Path) -> list[Claim]:
         trend_claim("C7", "satisfaction falls with H_obs", sweeps.get("obstacle-height"), -1),
         trend_claim("C8", "satisfaction falls with J", sweeps.get("rect-count"), -1),
         c9_dominance(sweeps, default),
-        c10_obstacles(default),
+        c10_obstacles(default, trained=frozenset(curves)),
     ]
 
 
