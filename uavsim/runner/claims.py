@@ -46,6 +46,8 @@ def beyond_paper(schemes) -> list[str]:
     """The schemes among ``schemes`` that are beyond the paper (every registered scheme
     that is not one of PAPER_SCHEMES nor the random reference), sorted by name."""
     return sorted(set(schemes) - set(PAPER_SCHEMES) - {REFERENCE})
+
+
 PAPER_SWEEPS = ("uav-count", "ud-count", "antennas", "power", "obstacle-height", "rect-count")
 HOLDS, FAILS, INCONCLUSIVE = "holds", "fails", "inconclusive"
 MIN_POINTS = 5  # points of a sweep before a trend is judged
