@@ -86,6 +86,18 @@ def _help(*cmd: str) -> str:
     return " ".join(res.output.split())  # rich's wrapping and box padding removed
 
 
+def test_no_help_shows_python_type_labels() -> None:
+    import typer.main
+
+    group = typer.main.get_command(app)
+    names = [n for n, c in group.commands.items() if not getattr(c, "commands", None)]
+    assert {"train", "plot", "sweep", "animate"} <= set(names)
+    for name in names:
+        text = _help(name)
+        assert "<bool>" not in text and "<list" not in text, name
+    assert "RUN <path>… diagnostics only" in _help("plot")
+
+
 def test_help_lists_schemes_from_the_registry_and_shows_defaults() -> None:
     from uavsim.config import load_config
     from uavsim.schemes import get_scheme, scheme_names

@@ -60,6 +60,14 @@ def _registry_names() -> dict[str, str]:
     }
 
 
+def _element_label(label: str) -> str:
+    """``<list[Path]>`` → ``<path>…``: the label of a variadic argument's values."""
+    inner = label.strip("<>")
+    if inner.startswith("list[") and inner.endswith("]"):
+        inner = inner[5:-1]
+    return f"<{inner.lower()}>…"
+
+
 class Command(TyperCommand):
     """A subcommand whose help shows no type label on flags (a flag takes no value, so
     ``<bool>`` only confuses) and may name the registered schemes: ``{learning_schemes}``
@@ -71,6 +79,9 @@ class Command(TyperCommand):
         for p in params:
             if getattr(p, "is_flag", False) and p.metavar is None:
                 p.metavar = ""
+            if p.param_type_name == "argument" and p.nargs != 1:  # <path>… not <list[Path]>
+                label = p.display_type(ctx)
+                p.display_type_rich = lambda ctx, label=label: _element_label(label)
             text = getattr(p, "help", None)
             if text and "_schemes}" in text:
                 p.help = text.format_map(_registry_names())

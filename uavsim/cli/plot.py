@@ -61,7 +61,7 @@ def plot_command(
     ],
     runs: Annotated[
         list[Path] | None,
-        typer.Argument(help="diagnostics only: run folders.", show_default=False),
+        typer.Argument(metavar="RUN", help="diagnostics only: run folders.", show_default=False),
     ] = None,
     preset: Annotated[
         str,
