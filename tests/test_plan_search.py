@@ -79,8 +79,16 @@ def test_training_is_deterministic_and_resumes_to_the_same_plan(tmp_path):
     assert json.loads((tmp_path / "c" / "plan.json").read_text())["generations"] == 1
     train(scheme, cfg2, tmp_path / "c", resume=True)
     assert (tmp_path / "c" / "plan.json").read_text() == plan
-    with pytest.raises(UserError, match="already holds a trained plan"):
+    with pytest.raises(UserError, match="already holds a trained model"):
         train(scheme, cfg2, tmp_path / "a")
+    # the checks every learner shares: a finished run resumes to itself; another config
+    # is refused, naming the key
+    before = {f: (tmp_path / "a" / f).read_bytes() for f in ("plan.json", "search.csv")}
+    train(scheme, cfg2, tmp_path / "a", resume=True)
+    assert before == {f: (tmp_path / "a" / f).read_bytes() for f in before}
+    other = smoke_cfg("training.total_steps=160", "channel.p_max_dbm=35")
+    with pytest.raises(UserError, match=r"another config \(differs at channel.p_max_dbm"):
+        train(scheme, other, tmp_path / "a", resume=True)
     # evaluation loads the plan; another N is refused with a message
     controller = scheme_controller(scheme, cfg2, tmp_path / "a")
     assert isinstance(controller, PlannedController) and controller.offsets.shape == (3, 3)

@@ -14,7 +14,6 @@ from __future__ import annotations
 
 import json
 import pickle
-import sys
 import time
 from pathlib import Path
 from typing import Any, NamedTuple
@@ -24,7 +23,13 @@ import pandas as pd
 
 from uavsim.config.models import Config
 from uavsim.errors import UserError
-from uavsim.runner.run_folder import atomic_write_csv, atomic_write_text, write_manifest
+from uavsim.runner.run_folder import (
+    announce_start,
+    atomic_write_csv,
+    atomic_write_text,
+    check_training_folder,
+    write_manifest,
+)
 from uavsim.schemes.base import Scheme
 from uavsim.schemes.plan_search import PlannedController
 from uavsim.sim.simulator import new_stream
@@ -113,27 +118,24 @@ def train_plan_search(
     """Search ``cfg``'s plan offsets into ``run_dir`` (see module); ``stop`` is the
     trainer's :class:`~uavsim.runner.training.StopOnSignal`, checked after every
     generation. Returns ``run_dir``."""
-    from uavsim.runner.training import TrainingInterrupted
+    from uavsim.runner.training import TrainingInterrupted, trained_steps
 
-    if (run_dir / PLAN_FILE).exists() and not resume:
-        raise UserError(f"{run_dir} already holds a trained plan; use --resume or another --out")
     ckpt = run_dir / "checkpoints" / CHECKPOINT
-    if run_dir.exists() and any(run_dir.iterdir()) and not resume:
-        hint = " (it holds an interrupted search)" if ckpt.is_file() else ""
-        raise UserError(
-            f"{run_dir} is not empty{hint}; use --resume to continue it or another --out"
-        )
+    interrupted = "an interrupted search" if ckpt.is_file() else None
+    check_training_folder(
+        run_dir, cfg, resume=resume, model_file=PLAN_FILE, interrupted=interrupted
+    )
+    done = trained_steps(run_dir) if resume else None
+    if done is not None and done >= n_generations(cfg) * generation_steps(cfg):
+        return run_dir  # finished: the plan and the search state stay as they are
     N = cfg.scene.n_uavs
     rows: list[dict] = []
     diag: list[dict] = []
-    if resume and ckpt.is_file():
+    found = resume and ckpt.is_file()
+    if found:
         es, rows, diag = pickle.loads(ckpt.read_bytes())
-        steps = es.countiter * generation_steps(cfg)
-        print(f"resuming {run_dir} from step {steps}", file=sys.stderr, flush=True)
-    else:
-        if resume and run_dir.is_dir() and any(run_dir.iterdir()):
-            print(f"no checkpoint in {ckpt.parent} to resume from; training from step 0",
-                  file=sys.stderr, flush=True)  # fmt: skip
+    announce_start(run_dir, resume, es.countiter * generation_steps(cfg) if found else None)
+    if not found:
         run_dir.mkdir(parents=True, exist_ok=True)
         write_manifest(run_dir, cfg, scheme.name, {"algo": "cma", **(extra_manifest or {})})
         es = new_search(cfg, N)

@@ -92,3 +92,50 @@ def read_run_config(run_dir: Path) -> Config:
     except (yaml.YAMLError, UnicodeDecodeError):
         raise UserError(f"{path} is corrupted (not YAML); retrain or restore it") from None
     return build_config(data or {})
+
+
+def check_training_folder(
+    run_dir: Path, cfg: Config, *, resume: bool, model_file: str, interrupted: str | None
+) -> None:
+    """Refuse to train into ``run_dir`` unless it is new or empty, or ``resume`` is given;
+    on resume, refuse a folder trained with another config (only the step budget,
+    ``training.total_steps``, may change). One set of checks for every learner.
+
+    model_file: the learner's final model (``model.zip``, ``plan.json``); interrupted:
+    what an interrupted run left (e.g. "checkpoint at step 2000"), or None."""
+    if (run_dir / model_file).exists() and not resume:
+        raise UserError(f"{run_dir} already holds a trained model; use --resume or another --out")
+    if run_dir.exists() and any(run_dir.iterdir()) and not resume:
+        if interrupted:
+            raise UserError(
+                f"{run_dir} holds an interrupted run ({interrupted}); "
+                "add --resume to continue it, or use another --out"
+            )
+        raise UserError(f"{run_dir} is not empty; use --resume to continue it or another --out")
+    if resume and (run_dir / "config.yaml").is_file():
+        old = read_run_config(run_dir)
+        total = cfg.training.total_steps
+        same_budget = old.model_copy(
+            update={"training": old.training.model_copy(update={"total_steps": total})}
+        )
+        if same_budget != cfg:
+            from uavsim.config.loader import first_difference
+
+            raise UserError(
+                f"{run_dir} was trained with another config (differs at "
+                f"{first_difference(same_budget, cfg)}); resume it with that config "
+                "or train into another --out"
+            )
+
+
+def announce_start(run_dir: Path, resume: bool, from_step: int | None) -> None:
+    """Tell stderr where training starts: "resuming RUN from step N", or, when a resume
+    finds a non-empty folder without a checkpoint, that it starts from step 0."""
+    if from_step is not None:
+        print(f"resuming {run_dir} from step {from_step}", file=sys.stderr, flush=True)
+    elif resume and run_dir.is_dir() and any(run_dir.iterdir()):
+        print(
+            f"no checkpoint in {run_dir / 'checkpoints'} to resume from; training from step 0",
+            file=sys.stderr,
+            flush=True,
+        )

@@ -34,7 +34,13 @@ from uavsim.envs.vec_env import UAVNetworkVecEnv
 from uavsim.errors import UserError
 from uavsim.runner.curriculum import curriculum_callbacks
 from uavsim.runner.diagnostics import TrainingDiagnostics
-from uavsim.runner.run_folder import atomic_write_csv, atomic_write_text, write_manifest
+from uavsim.runner.run_folder import (
+    announce_start,
+    atomic_write_csv,
+    atomic_write_text,
+    check_training_folder,
+    write_manifest,
+)
 from uavsim.schemes.base import NetworkFactory, PolicySpec, Scheme
 from uavsim.schemes.shared_actor import shared_actor_network
 from uavsim.sim.simulator import Simulator
@@ -426,15 +432,11 @@ def train(
             progress=progress or (lambda steps, sat: None), extra_manifest=extra_manifest,
         )  # fmt: skip
     total = cfg.training.total_steps
-    if (run_dir / "model.zip").exists() and not resume:
-        raise UserError(f"{run_dir} already holds a trained model; use --resume or another --out")
-    if run_dir.exists() and any(run_dir.iterdir()) and not resume:
-        if ckpts := saved_checkpoints(run_dir):
-            raise UserError(
-                f"{run_dir} holds an interrupted run (checkpoint at step {ckpts[0][1]}); "
-                "add --resume to continue it, or use another --out"
-            )
-        raise UserError(f"{run_dir} is not empty; use --resume to continue it or another --out")
+    ckpts = saved_checkpoints(run_dir)
+    interrupted = f"checkpoint at step {ckpts[0][1]}" if ckpts else None
+    check_training_folder(
+        run_dir, cfg, resume=resume, model_file="model.zip", interrupted=interrupted
+    )
     if tensorboard:
         try:
             import tensorboard as _tb  # noqa: F401
@@ -447,39 +449,18 @@ def train(
         UAVNetworkVecEnv(cfg, n_envs=cfg.training.n_envs, seed=cfg.seed), cfg
     )
     rows: list[dict] = []
-    if resume and (run_dir / "config.yaml").is_file():
-        from uavsim.runner.run_folder import read_run_config
-
-        old = read_run_config(run_dir)
-        same_budget = old.model_copy(
-            update={"training": old.training.model_copy(update={"total_steps": total})}
-        )
-        if same_budget != cfg:  # only the step budget may change on resume
-            from uavsim.config.loader import first_difference
-
-            raise UserError(
-                f"{run_dir} was trained with another config (differs at "
-                f"{first_difference(same_budget, cfg)}); resume it with that config "
-                "or train into another --out"
-            )
     done_steps = trained_steps(run_dir) if resume else None
     if done_steps is not None and total <= done_steps:
         return run_dir  # finished: the model, curve and checkpoints stay as they are
     found = load_checkpoint(scheme.algo, run_dir, base) if resume else None
+    announce_start(run_dir, resume, found[1] if found else None)
     if found:
         model, steps = found
-        print(f"resuming {run_dir} from step {steps}", file=sys.stderr, flush=True)
         model.num_timesteps = steps
         curve = run_dir / "curve.csv"
         if curve.is_file():
             rows = [r for r in pd.read_csv(curve).to_dict("records") if r["env_steps"] <= steps]
     else:
-        if resume and run_dir.is_dir() and any(run_dir.iterdir()):
-            print(
-                f"no checkpoint in {run_dir / 'checkpoints'} to resume from; training from step 0",
-                file=sys.stderr,
-                flush=True,
-            )
         run_dir.mkdir(parents=True, exist_ok=True)
         write_manifest(run_dir, cfg, scheme.name, {"algo": scheme.algo, **(extra_manifest or {})})
         tb = run_dir / "tb" if tensorboard else None
