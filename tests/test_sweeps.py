@@ -181,6 +181,14 @@ def test_ray_without_a_cluster_is_a_one_line_error(tmp_path) -> None:
     assert "cannot reach a Ray cluster at auto" in res.output
 
 
+def test_reproduce_runs_on_ray_too(tmp_path) -> None:
+    pytest.importorskip("ray")
+    args = ["reproduce", "--preset", "smoke", "--results", str(tmp_path / "r")]
+    res = runner.invoke(app, [*args, "--backend", "ray", "--ray-address", "auto"])
+    assert res.exit_code == 2 and "Traceback" not in res.output
+    assert "cannot reach a Ray cluster at auto" in res.output
+
+
 def test_same_sweep_twice_gives_byte_identical_csvs(tmp_path) -> None:
     """The sweep CSV has no timing column and stores run folders relative to itself, so
     the same command in two results folders writes the same bytes (issue #5)."""
@@ -447,6 +455,35 @@ def test_every_sweep_and_study_file_keeps_the_smoke_preset_tiny(path, tmp_path) 
     specs = sweep_specs(name, sweep, "smoke", tmp_path)
     smoke = load_config(preset="smoke").training.total_steps
     assert specs and all(s.config["training"]["total_steps"] <= smoke for s in specs)
+
+
+@pytest.mark.parametrize(
+    "path",
+    sorted((Path(__file__).resolve().parents[1] / "experiments" / "sweeps").glob("*.yaml")),
+    ids=lambda p: p.stem,
+)
+def test_paper_sweeps_train_each_scheme_at_the_default_scenarios_paper_budget(
+    path, tmp_path
+) -> None:
+    """`--preset paper` is the full budget (issue 11): every learned scheme of a sweep gets
+    the step budget that experiments/reproduce.yaml gives it on the default scenario (its
+    plateau, or the paper's 200 K), so the two files cannot drift apart."""
+    from uavsim.runner.reproduce import load_plan
+    from uavsim.runner.sweep import load_sweep, sweep_specs
+    from uavsim.schemes import get_scheme
+
+    plan = load_plan().presets["paper"]
+    paper = load_config(preset="paper").training.total_steps
+    name, sweep = load_sweep(str(path))
+    specs = sweep_specs(name, sweep, "paper", tmp_path)
+    learned = {s.scheme for s in specs if get_scheme(s.scheme).learns}
+    assert "proposed" in learned
+    for s in specs:
+        if s.scheme in learned:
+            want = plan.steps.get(s.scheme, plan.steps.get("default", paper))
+            assert s.config["training"]["total_steps"] == want, (s.scheme, s.run_dir)
+            assert s.config["seed"] in (0, 1, 2)
+    assert {len({s.config["seed"] for s in specs if s.scheme == n}) for n in learned} == {3}
 
 
 def _committed_sweeps() -> list[tuple[Path, Path]]:

@@ -30,3 +30,12 @@ presets:
     # generation, 11 generations in the 150 K steps (pilot, 2 seeds at the default point:
     # 0.954 and 0.955, against 0.955 for 16 × 16 × 20 generations; heuristic-sat 0.952)
     scheme_set: {plan-search: {training.plan_search.popsize: 8, training.plan_search.episodes: 8}}
+  # paper: 3 seeds of every scheme at the paper's 200 K steps, and the learned schemes
+  # that need more at the default scenario's paper budget (experiments/reproduce.yaml;
+  # a test keeps the two the same)
+  paper:
+    scheme_set:
+      proposed: {training.total_steps: 1000000}
+      residual-sat: {training.total_steps: 1000000}
+      plan-search: {training.total_steps: 1024000}
+      pure-ppo: {training.total_steps: 500000}

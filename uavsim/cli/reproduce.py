@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Annotated
+from typing import Annotated, Literal
 
 import typer
 
@@ -18,6 +18,11 @@ def reproduce_command(
         ),
     ] = "smoke",
     workers: Annotated[int, typer.Option(help="Parallel worker processes.")] = 2,
+    backend: Annotated[
+        Literal["local", "ray"],
+        typer.Option(help="local pool or Ray (e.g. --preset paper on a cluster)."),
+    ] = "local",
+    ray_address: Annotated[str | None, typer.Option(help="Ray cluster, e.g. auto.")] = None,
     results: Annotated[Path | None, typer.Option(help="Default results/PRESET.")] = None,
     figures: Annotated[Path | None, typer.Option(help="Default figures/PRESET.")] = None,
     config: ConfigOpt = None,
@@ -46,7 +51,8 @@ def reproduce_command(
     results/PRESET/claims.md. Finished runs are skipped, so an interrupted call resumes.
 
     Example: uavsim reproduce --preset smoke   (about a minute on 2 cores);
-    uavsim reproduce --preset quick --dry-run   (runs and CPU time, nothing is run)
+    uavsim reproduce --preset quick --dry-run   (runs and CPU time, nothing is run);
+    uavsim reproduce --preset paper --backend ray --ray-address auto   (on a Ray cluster)
     """
     with user_errors():
         from uavsim.errors import UserError
@@ -80,7 +86,7 @@ def reproduce_command(
                 )
             return
         batch.check_provenance(allow_dirty)
-        table = batch.run(workers, echo=typer.echo)
+        table = batch.run(workers, backend, ray_address, echo=typer.echo)
         for spec in FIGURES:
             if part != "all" and spec.reads_runs != (part == "default"):
                 continue  # --part default draws Figs. 4 and 11, --part sweeps the others
