@@ -196,3 +196,30 @@ def test_training_figures_skip_evaluation_only_folders(trained, tmp_path) -> Non
         import shutil
 
         shutil.rmtree(extra)  # the fixture is shared by the other tests of this module
+
+
+@pytest.mark.parametrize("scheme", ["proposed", "ddpg"])
+def test_multi_tensor_optimiser_steps_change_no_number(scheme, tmp_path, monkeypatch) -> None:
+    """torch's foreach Adam (uavsim's default, for speed) trains to the same bits as the
+    per-tensor loop it replaces: curves and SB3's losses equal, wall time aside."""
+    from uavsim.runner import training
+    from uavsim.schemes import get_scheme
+
+    s = get_scheme(scheme)
+    cfg = s.load_config(
+        preset="smoke", overrides=[*set_args(TINY_TRAINING)[1::2], "training.total_steps=200"]
+    )
+    training.train(s, cfg, tmp_path / "foreach")
+    model = training.load_model(s.algo, tmp_path / "foreach" / "model.zip")
+    modules = (model.policy, getattr(model, "actor", None), getattr(model, "critic", None))
+    optimizers = [m.optimizer for m in modules if hasattr(m, "optimizer")]
+    groups = [g for o in optimizers for g in o.param_groups]
+    assert groups and all(g["foreach"] for g in groups)
+    monkeypatch.setattr(training, "multi_tensor_updates", lambda model: model)
+    training.train(s, cfg, tmp_path / "loop")
+    for name in ("curve.csv", "diagnostics.csv"):
+        a, b = (
+            pd.read_csv(tmp_path / d / name).drop(columns="wall_time_s")
+            for d in ("foreach", "loop")
+        )
+        assert len(a) > 1 and a.equals(b), name

@@ -208,7 +208,20 @@ def build_model(
     spec = learner(algo)
     sim = venv.get_attr("sim")[0]
     policy = (network or spec.network)(sim, cfg)
-    return spec.make(cfg, venv, sim, policy, str(tensorboard) if tensorboard else None)
+    return multi_tensor_updates(
+        spec.make(cfg, venv, sim, policy, str(tensorboard) if tensorboard else None)
+    )
+
+
+def multi_tensor_updates(model: BaseAlgorithm) -> BaseAlgorithm:
+    """Every optimiser of ``model`` steps all its tensors at once (torch's ``foreach``
+    path, which it takes only on GPUs by default): the same numbers as the per-tensor
+    loop, bit for bit (tests/test_training.py), in less Python time."""
+    for module in (model.policy, getattr(model, "actor", None), getattr(model, "critic", None)):
+        optimizer = getattr(module, "optimizer", None)
+        for group in optimizer.param_groups if optimizer is not None else ():
+            group["foreach"] = True
+    return model
 
 
 class RunLogger(BaseCallback):
@@ -383,7 +396,7 @@ def load_checkpoint(algo: str, run_dir: Path, base: UAVNetworkVecEnv):
 def load_model(algo: str, path: Path, venv: UAVNetworkVecEnv | None = None) -> BaseAlgorithm:
     cls = learner(algo).cls
     try:
-        return cls.load(path, env=venv, device="cpu")
+        return multi_tensor_updates(cls.load(path, env=venv, device="cpu"))
     except Exception as exc:  # corrupt zips raise many different errors inside SB3/torch
         raise UserError(f"cannot load model {path} ({type(exc).__name__}); retrain it") from None
 
