@@ -7,6 +7,7 @@ The 95 % intervals come from ``sweeps/NAME.summary.csv``, which the sweep writes
 
 from __future__ import annotations
 
+import textwrap
 from pathlib import Path
 
 import matplotlib.pyplot as plt
@@ -14,7 +15,7 @@ import numpy as np
 import pandas as pd
 
 from uavsim.errors import UserError
-from uavsim.paper import PAPER_SCHEMES  # the others are drawn dashed
+from uavsim.paper import PAPER_SCHEMES, REFERENCE, beyond_paper  # line styles
 from uavsim.plotting.registry import FigureSpec, any_sweep_figure
 from uavsim.plotting.style import COLUMN_WIDTH_IN, SCHEME_COLORS, apply_style
 from uavsim.result_files import read_result_csv, read_result_json
@@ -79,7 +80,7 @@ def sweep_figure(root: Path, spec: FigureSpec) -> plt.Figure:
             "marker": MARKERS[i % len(MARKERS)],
             "ms": 3.5,
             "lw": 1.0,
-            "ls": "-" if scheme in PAPER_SCHEMES else "--",
+            "ls": "-" if scheme in PAPER_SCHEMES else (":" if scheme == REFERENCE else "--"),
             "label": f"{scheme} ({_seeds_label(g['n'])})",
         }
         has_bar = (g["n"] >= 2) & g["low"].notna()
@@ -102,17 +103,20 @@ def sweep_figure(root: Path, spec: FigureSpec) -> plt.Figure:
     note = "n: training seeds per point" + (
         "; bars: 95 % interval over seeds and episodes" if bars_drawn else ""
     )
-    if set(agg["scheme"]) - set(PAPER_SCHEMES):
+    if beyond_paper(agg["scheme"]):
         note += "; dashed: beyond the paper"
-    ax.legend(
+    if REFERENCE in set(agg["scheme"]):
+        note += f"; dotted: {REFERENCE} actions"
+    legend = ax.legend(
         loc="upper center",
         bbox_to_anchor=(0.5, -0.2),
         ncol=3,
         fontsize=6,
         frameon=False,
-        title=note,
+        title=textwrap.fill(note, 100),  # at most the width of a column figure
         title_fontsize=6,
     )
+    legend.get_title().set_multialignment("center")
     return fig
 
 
@@ -157,7 +161,7 @@ def spectrum_study(root: Path, spec: FigureSpec) -> plt.Figure:
         bbox_to_anchor=(0.5, -0.3),
         ncol=2,
         frameon=False,
-        title=note,
+        title=textwrap.fill(note, 100),  # at most the width of a column figure
         title_fontsize=6,
         fontsize=6,
     )

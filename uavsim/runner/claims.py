@@ -20,7 +20,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from uavsim.paper import PAPER_BASELINES, PAPER_SCHEMES
+from uavsim.paper import PAPER_BASELINES, PAPER_SCHEMES, beyond_paper
 from uavsim.result_files import find_training_runs, read_curve
 from uavsim.runner.episodes import (
     cells,
@@ -38,15 +38,6 @@ from uavsim.runner.stats import (
     mean_interval,
     paired_difference,
 )
-
-REFERENCE = "random"  # not a scheme the paper or uavsim proposes: its floor
-
-
-def beyond_paper(schemes) -> list[str]:
-    """The schemes among ``schemes`` that are beyond the paper (every registered scheme
-    that is not one of PAPER_SCHEMES nor the random reference), sorted by name."""
-    return sorted(set(schemes) - set(PAPER_SCHEMES) - {REFERENCE})
-
 
 PAPER_SWEEPS = ("uav-count", "ud-count", "antennas", "power", "obstacle-height", "rect-count")
 HOLDS, FAILS, INCONCLUSIVE = "holds", "fails", "inconclusive"
