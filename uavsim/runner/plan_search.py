@@ -121,7 +121,7 @@ def train_plan_search(
     from uavsim.runner.training import TrainingInterrupted, trained_steps
 
     ckpt = run_dir / "checkpoints" / CHECKPOINT
-    interrupted = "an interrupted search" if ckpt.is_file() else None
+    interrupted = f"search state in {ckpt.relative_to(run_dir)}" if ckpt.is_file() else None
     check_training_folder(
         run_dir, cfg, resume=resume, model_file=PLAN_FILE, interrupted=interrupted
     )

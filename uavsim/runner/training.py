@@ -216,7 +216,7 @@ def build_model(
 def multi_tensor_updates(model: BaseAlgorithm) -> BaseAlgorithm:
     """Every optimiser of ``model`` steps all its tensors at once (torch's ``foreach``
     path, which it takes only on GPUs by default): the same numbers as the per-tensor
-    loop, bit for bit (tests/test_training.py), in less Python time."""
+    loop, bit for bit (tests/test_training_runs.py), in less Python time."""
     for module in (model.policy, getattr(model, "actor", None), getattr(model, "critic", None)):
         optimizer = getattr(module, "optimizer", None)
         for group in optimizer.param_groups if optimizer is not None else ():
