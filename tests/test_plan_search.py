@@ -11,7 +11,8 @@ import pytest
 from uavsim.errors import UserError
 from uavsim.runner.evaluation import evaluate_controller
 from uavsim.runner.plan_search import n_generations, score_candidates
-from uavsim.runner.training import check_policy_fits, scheme_controller, train, trained_steps
+from uavsim.runner.run_folder import trained_steps
+from uavsim.runner.training import check_policy_fits, scheme_controller, train
 from uavsim.schemes import get_scheme
 from uavsim.schemes.heuristic import HeuristicController
 from uavsim.schemes.plan_search import PlannedController

@@ -11,6 +11,7 @@ import yaml
 from _helpers import TINY_SWEEP, TINY_TRAINING, set_args
 from typer.testing import CliRunner
 
+from uavsim.cli.common import figures_dir
 from uavsim.cli.main import app
 from uavsim.config import load_config
 from uavsim.runner.sweep import CSV_COLUMNS
@@ -27,7 +28,7 @@ def write_sweep(path: Path, body: str) -> Path:
 GOOD = TINY_SWEEP
 
 
-def test_sweep_end_to_end_and_plot(tmp_path) -> None:
+def test_sweep_end_to_end_and_plot(tmp_path, monkeypatch) -> None:
     res = runner.invoke(app, tiny_sweep_args(tmp_path))
     assert res.exit_code == 0, res.output
     csv = tmp_path / "res" / "sweeps" / "uav-count.csv"
@@ -46,6 +47,13 @@ def test_sweep_end_to_end_and_plot(tmp_path) -> None:
     )  # only the sweep exists: `all` draws fig5 and says what it skipped
     assert res.exit_code == 0, res.output
     assert (tmp_path / "all" / "fig5.png").is_file() and "skipped fig6: missing" in res.output
+    monkeypatch.chdir(tmp_path)  # no --out: beside those results, not ./figures/quick
+    res = runner.invoke(app, ["plot", "fig5", "--results", "res"])
+    assert res.exit_code == 0, res.output
+    assert (tmp_path / "res" / "figures" / "fig5.png").is_file()
+    assert not (tmp_path / "figures").exists()
+    assert figures_dir(None, "quick") == figures_dir(Path("results/quick"), "quick")
+    assert figures_dir(None, "quick") == Path("figures/quick")
 
 
 def tiny_sweep_args(tmp_path: Path) -> list[str]:

@@ -209,12 +209,19 @@ def test_multi_tensor_optimiser_steps_change_no_number(scheme, tmp_path, monkeyp
     cfg = s.load_config(
         preset="smoke", overrides=[*set_args(TINY_TRAINING)[1::2], "training.total_steps=200"]
     )
-    training.train(s, cfg, tmp_path / "foreach")
-    model = training.load_model(s.algo, tmp_path / "foreach" / "model.zip")
-    modules = (model.policy, getattr(model, "actor", None), getattr(model, "critic", None))
-    optimizers = [m.optimizer for m in modules if hasattr(m, "optimizer")]
-    groups = [g for o in optimizers for g in o.param_groups]
-    assert groups and all(g["foreach"] for g in groups)
+    built, build = [], training.build_model
+    with monkeypatch.context() as m:  # keep the model that train() itself builds
+        m.setattr(
+            training, "build_model", lambda *a, **k: built.append(build(*a, **k)) or built[-1]
+        )
+        training.train(s, cfg, tmp_path / "foreach")
+    loaded = training.load_model(s.algo, tmp_path / "foreach" / "model.zip")
+    for model in (*built, loaded):  # the trained model and the one loaded to resume
+        modules = (model.policy, getattr(model, "actor", None), getattr(model, "critic", None))
+        optimizers = [m.optimizer for m in modules if hasattr(m, "optimizer")]
+        groups = [g for o in optimizers for g in o.param_groups]
+        assert groups and all(g["foreach"] for g in groups)
+    assert len(built) == 1
     monkeypatch.setattr(training, "multi_tensor_updates", lambda model: model)
     training.train(s, cfg, tmp_path / "loop")
     for name in ("curve.csv", "diagnostics.csv"):

@@ -110,6 +110,15 @@ SetOpt = Annotated[
 EXIT_USAGE = 2
 
 
+def figures_dir(results: Path | None, preset: str) -> Path:
+    """Where figures go by default: figures/PRESET beside the default results/PRESET, and
+    RESULTS/figures beside any other results folder, so that drawing results from
+    elsewhere (e.g. ``--results /tmp/q``) never overwrites the committed figures."""
+    if results is None or results == Path("results") / preset:
+        return Path("figures") / preset
+    return results / "figures"
+
+
 def fail(message: str) -> typer.Exit:
     """Print ``error: message`` on stderr; the caller raises the returned Exit(2)."""
     typer.secho(f"error: {message}", err=True, fg=typer.colors.RED)

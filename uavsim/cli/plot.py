@@ -7,7 +7,7 @@ from typing import Annotated
 
 import typer
 
-from uavsim.cli.common import complete_preset, user_errors
+from uavsim.cli.common import complete_preset, figures_dir, user_errors
 
 
 def complete_figure(incomplete: str) -> list[str]:
@@ -75,7 +75,8 @@ def plot_command(
     out: Annotated[
         Path | None,
         typer.Option(
-            help="Figure folder; default figures/PRESET. diagnostics: a file or folder, "
+            help="Figure folder; default figures/PRESET, or RESULTS/figures with --results. "
+            "diagnostics: a file or folder, "
             "default RUN/diagnostics.png."
         ),
     ] = None,
@@ -112,7 +113,7 @@ def plot_command(
         spec = get_figure(figure)
         if spec and spec.sweep and not (root / "sweeps" / f"{spec.sweep}.csv").is_file():
             raise UserError(missing_sweep_hint(figure, spec.sweep, root, preset))
-        dest = out or Path("figures") / preset
+        dest = out or figures_dir(results, preset)
         skipped = []
         for name in names:
             spec = get_figure(name)

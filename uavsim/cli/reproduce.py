@@ -7,7 +7,7 @@ from typing import Annotated, Literal
 
 import typer
 
-from uavsim.cli.common import ConfigOpt, SetOpt, complete_preset, user_errors
+from uavsim.cli.common import ConfigOpt, SetOpt, complete_preset, figures_dir, user_errors
 
 
 def reproduce_command(
@@ -24,7 +24,9 @@ def reproduce_command(
     ] = "local",
     ray_address: Annotated[str | None, typer.Option(help="Ray cluster, e.g. auto.")] = None,
     results: Annotated[Path | None, typer.Option(help="Default results/PRESET.")] = None,
-    figures: Annotated[Path | None, typer.Option(help="Default figures/PRESET.")] = None,
+    figures: Annotated[
+        Path | None, typer.Option(help="Default figures/PRESET, or RESULTS/figures with --results.")
+    ] = None,
     config: ConfigOpt = None,
     sets: SetOpt = None,
     dry_run: Annotated[
@@ -63,7 +65,7 @@ def reproduce_command(
         if workers < 1:
             raise UserError("--workers must be at least 1")
         root = results or Path("results") / preset
-        fig_dir = figures or Path("figures") / preset
+        fig_dir = figures or figures_dir(results, preset)
         batch = SweepRun.of_reproduce(preset, root, part, sets or [], config or [])
         specs, (todo, clash) = batch.specs, batch.pending()
         if clash and not dry_run:

@@ -60,12 +60,8 @@ def train_command(
     with user_errors():
         from uavsim.errors import UserError
         from uavsim.runner.evaluation import evaluate_controller, write_evaluation
-        from uavsim.runner.training import (
-            TrainingInterrupted,
-            scheme_controller,
-            train,
-            trained_steps,
-        )
+        from uavsim.runner.run_folder import trained_steps
+        from uavsim.runner.training import TrainingInterrupted, scheme_controller, train
         from uavsim.schemes import get_scheme
 
         if steps is not None and steps < 1:

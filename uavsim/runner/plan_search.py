@@ -118,15 +118,14 @@ def train_plan_search(
     """Search ``cfg``'s plan offsets into ``run_dir`` (see module); ``stop`` is the
     trainer's :class:`~uavsim.runner.training.StopOnSignal`, checked after every
     generation. Returns ``run_dir``."""
-    from uavsim.runner.training import TrainingInterrupted, trained_steps
+    from uavsim.runner.training import TrainingInterrupted
 
     ckpt = run_dir / "checkpoints" / CHECKPOINT
     interrupted = f"search state in {ckpt.relative_to(run_dir)}" if ckpt.is_file() else None
-    check_training_folder(
-        run_dir, cfg, resume=resume, model_file=PLAN_FILE, interrupted=interrupted
-    )
-    done = trained_steps(run_dir) if resume else None
-    if done is not None and done >= n_generations(cfg) * generation_steps(cfg):
+    if check_training_folder(
+        run_dir, cfg, resume=resume, model_file=PLAN_FILE, interrupted=interrupted,
+        target_steps=n_generations(cfg) * generation_steps(cfg),
+    ):  # fmt: skip
         return run_dir  # finished: the plan and the search state stay as they are
     N = cfg.scene.n_uavs
     rows: list[dict] = []

@@ -31,6 +31,7 @@ def atomic_write_csv(df: pd.DataFrame, path: Path) -> None:
     atomic_write_text(path, df.to_csv(index=False, float_format="%.10g"))
 
 
+MODEL_FILES = ("model.zip", "plan.json")  # an SB3 model; plan-search's offsets
 CODE_PATHS = (".", ":(exclude)results", ":(exclude)figures")
 
 
@@ -94,15 +95,38 @@ def read_run_config(run_dir: Path) -> Config:
     return build_config(data or {})
 
 
+def trained_steps(run_dir: Path) -> int | None:
+    """Env steps behind ``run_dir/model.zip`` (``plan.json`` for plan-search; None: no
+    final model yet)."""
+    run_dir = Path(run_dir)
+    if not any((run_dir / name).is_file() for name in MODEL_FILES):
+        return None
+    meta = run_dir / "model.json"
+    if meta.is_file():
+        info = read_result_json(meta, "retrain the run or restore the file")
+        if not isinstance(info, dict) or not isinstance(info.get("steps"), int):
+            raise UserError(f"{meta} is corrupted; retrain the run or restore the file")
+        return info["steps"]
+    return read_run_config(run_dir).training.total_steps  # folders from before model.json
+
+
 def check_training_folder(
-    run_dir: Path, cfg: Config, *, resume: bool, model_file: str, interrupted: str | None
-) -> None:
+    run_dir: Path,
+    cfg: Config,
+    *,
+    resume: bool,
+    model_file: str,
+    interrupted: str | None,
+    target_steps: int,
+) -> bool:
     """Refuse to train into ``run_dir`` unless it is new or empty, or ``resume`` is given;
     on resume, refuse a folder trained with another config (only the step budget,
     ``training.total_steps``, may change). One set of checks for every learner.
 
     model_file: the learner's final model (``model.zip``, ``plan.json``); interrupted:
-    what an interrupted run left (e.g. "checkpoint at step 2000"), or None."""
+    what an interrupted run left (e.g. "checkpoint at step 2000"), or None; target_steps:
+    the env steps this call would train to. Returns True when a resume finds the run
+    finished (a final model of at least ``target_steps``): the caller leaves it as it is."""
     if (run_dir / model_file).exists() and not resume:
         raise UserError(f"{run_dir} already holds a trained model; use --resume or another --out")
     if run_dir.exists() and any(run_dir.iterdir()) and not resume:
@@ -126,6 +150,10 @@ def check_training_folder(
                 f"{first_difference(same_budget, cfg)}); resume it with that config "
                 "or train into another --out"
             )
+    if not resume:
+        return False
+    done = trained_steps(run_dir)
+    return done is not None and done >= target_steps
 
 
 def announce_start(run_dir: Path, resume: bool, from_step: int | None) -> None:

@@ -45,7 +45,6 @@ from uavsim.schemes.base import NetworkFactory, PolicySpec, Scheme
 from uavsim.schemes.shared_actor import shared_actor_network
 from uavsim.sim.simulator import Simulator
 
-MODEL_FILES = ("model.zip", "plan.json")  # an SB3 model; plan-search's offsets
 CURVE_COLUMNS = [
     "env_steps",
     "episode",
@@ -401,25 +400,6 @@ def load_model(algo: str, path: Path, venv: UAVNetworkVecEnv | None = None) -> B
         raise UserError(f"cannot load model {path} ({type(exc).__name__}); retrain it") from None
 
 
-def trained_steps(run_dir: Path) -> int | None:
-    """Env steps behind ``run_dir/model.zip`` (``plan.json`` for plan-search; None: no
-    final model yet)."""
-    run_dir = Path(run_dir)
-    if not any((run_dir / name).is_file() for name in MODEL_FILES):
-        return None
-    meta = run_dir / "model.json"
-    if meta.is_file():
-        from uavsim.result_files import read_result_json
-
-        info = read_result_json(meta, "retrain the run or restore the file")
-        if not isinstance(info, dict) or not isinstance(info.get("steps"), int):
-            raise UserError(f"{meta} is corrupted; retrain the run or restore the file")
-        return info["steps"]
-    from uavsim.runner.run_folder import read_run_config  # folders from before model.json
-
-    return read_run_config(run_dir).training.total_steps
-
-
 def train(
     scheme: Scheme,
     cfg: Config,
@@ -447,9 +427,11 @@ def train(
     total = cfg.training.total_steps
     ckpts = saved_checkpoints(run_dir)
     interrupted = f"checkpoint at step {ckpts[0][1]}" if ckpts else None
-    check_training_folder(
-        run_dir, cfg, resume=resume, model_file="model.zip", interrupted=interrupted
-    )
+    if check_training_folder(
+        run_dir, cfg, resume=resume, model_file="model.zip", interrupted=interrupted,
+        target_steps=total,
+    ):  # fmt: skip
+        return run_dir  # finished: the model, curve and checkpoints stay as they are
     if tensorboard:
         try:
             import tensorboard as _tb  # noqa: F401
@@ -462,9 +444,6 @@ def train(
         UAVNetworkVecEnv(cfg, n_envs=cfg.training.n_envs, seed=cfg.seed), cfg
     )
     rows: list[dict] = []
-    done_steps = trained_steps(run_dir) if resume else None
-    if done_steps is not None and total <= done_steps:
-        return run_dir  # finished: the model, curve and checkpoints stay as they are
     found = load_checkpoint(scheme.algo, run_dir, base) if resume else None
     announce_start(run_dir, resume, found[1] if found else None)
     if found:
