@@ -1,0 +1,198 @@
+"""What the zero-forcing solve costs at B = 64, by every way of computing it (issue 9).
+
+Zero-forcing needs G⁻¹H for each UAV's Gram matrix G = H Hᴴ + δI (its active block, c × c
+with c ≤ 16 UDs). Issue 9 suggested Cholesky solves or an elimination vectorised over
+the batch axis instead of per-matrix inverses. This script takes the Gram matrices and
+rows of a real slot at batch size B (default scenario, random actions, slot 50) and
+times, in one run:
+
+- **inverse per size** (what ``zf_precoder`` does): one ``np.linalg.inv`` per active
+  size, then one batched matmul;
+- **solve per size**: one ``np.linalg.solve`` per active size;
+- **solve, padded**: one ``np.linalg.solve`` over the whole batch, the inactive part of
+  each G set to the identity;
+- **Cholesky factor only, padded**: ``np.linalg.cholesky`` over the batch, a lower bound
+  for any numpy Cholesky route (numpy has no batched triangular solve);
+- **Gauss–Jordan over the batch axis**: elimination without pivoting (G is Hermitian
+  positive definite), one vectorised numpy pass per pivot;
+- **Cholesky in torch** (a compiled-kernel reference, outside the numpy physics layer):
+  ``torch.linalg.cholesky`` + ``cholesky_solve`` on one thread.
+
+Each variant's largest deviation from the first is reported relative to max |G⁻¹H|, and
+the whole ``Simulator.step`` at B and at B = 1 gives the budget a 20× batched step would
+have to meet.
+
+    python benchmarks/zf_solvers.py --json results/benchmarks/zf_solvers.json [--batch 64]
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import platform
+import time
+from collections.abc import Callable
+from pathlib import Path
+
+import numpy as np
+
+from uavsim.config import Config
+from uavsim.physics.beamforming import _add_to_diagonal, _inverse_of_leading_blocks
+from uavsim.sim.simulator import Simulator, make_streams
+
+FACTOR_ONLY = "Cholesky factor only, padded"  # a lower bound: no G⁻¹H to compare
+TARGET_RATIO = 20.0  # issue 9: the batched simulator at ≥ 20× the single-env loop at B = 64
+
+
+def slot_systems(
+    B: int, slot: int = 50, seed: int = 0
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """(G (M, K, K), Hm (M, K, N_r), counts (M,)) of slot ``slot`` of B scenarios, M = B·N:
+    each UAV's regularised Gram matrix and rows, active rows first, as zf_precoder builds them."""
+    sim = Simulator(Config(), make_streams(seed, B))
+    sim.reset()
+    grabbed = []
+    beams = sim._beams
+    sim._beams = lambda *a: grabbed.append(beams(*a)) or grabbed[-1]
+    rng = np.random.default_rng(seed)
+    for _ in range(slot):
+        sim.step(rng.uniform(-1.0, 1.0, (B, sim.action_layout.size)))
+    H, valid = grabbed[-1].H_slots, grabbed[-1].valid
+    K, Nr = H.shape[-2:]
+    order = np.argsort(~valid, axis=-1, kind="stable")
+    H = np.take_along_axis(H, order[..., None], axis=-2)
+    counts = valid.sum(-1).reshape(-1)
+    prefix = np.arange(K) < counts[:, None]
+    Hm = np.where(prefix[..., None], H.reshape(-1, K, Nr), 0.0)
+    G = Hm @ np.conj(np.swapaxes(Hm, -1, -2))
+    delta = 1e-10 * np.real(np.diagonal(G, axis1=-2, axis2=-1)).sum(-1) / np.maximum(counts, 1)
+    _add_to_diagonal(G, np.where(prefix, delta[:, None], 0.0))
+    return G, Hm, counts
+
+
+def _padded(G: np.ndarray, counts: np.ndarray) -> np.ndarray:
+    """G with the identity outside each active block (the block system is unchanged)."""
+    inactive = np.arange(G.shape[-1]) >= counts[:, None]
+    out = G.copy()
+    _add_to_diagonal(out, inactive.astype(float))
+    return out
+
+
+def gauss_jordan(G: np.ndarray, Hm: np.ndarray) -> np.ndarray:
+    """G⁻¹Hm by Gauss–Jordan elimination vectorised over the batch axis, no pivoting
+    (valid for Hermitian positive definite G). G: (M, K, K); Hm: (M, K, R)."""
+    K = G.shape[-1]
+    aug = np.concatenate([G, Hm], axis=-1)
+    for p in range(K):
+        aug[:, p] /= aug[:, p, p][:, None]
+        factor = aug[:, :, p].copy()
+        factor[:, p] = 0.0
+        aug -= factor[:, :, None] * aug[:, p][:, None, :]
+    return aug[:, :, K:]
+
+
+def variants(G: np.ndarray, Hm: np.ndarray, counts: np.ndarray) -> dict[str, Callable]:
+    """Each way of computing G⁻¹Hm (M, K, N_r), zero rows outside the active blocks."""
+    import torch
+
+    Gp = _padded(G, counts)
+    sizes = sorted(set(counts.tolist()) - {0})
+
+    def solve_per_size() -> np.ndarray:
+        out = np.zeros_like(Hm)
+        for c in sizes:
+            sel = np.flatnonzero(counts == c)
+            out[sel, :c] = np.linalg.solve(G[sel, :c, :c], Hm[sel, :c])
+        return out
+
+    def torch_cholesky() -> np.ndarray:
+        L = torch.linalg.cholesky(torch.from_numpy(Gp))
+        return torch.cholesky_solve(torch.from_numpy(Hm), L).numpy()
+
+    return {
+        "inverse per size (zf_precoder)": lambda: _inverse_of_leading_blocks(G, counts) @ Hm,
+        "solve per size": solve_per_size,
+        "solve, padded, one call": lambda: np.linalg.solve(Gp, Hm),
+        FACTOR_ONLY: lambda: np.linalg.cholesky(Gp),
+        "Gauss-Jordan over the batch axis": lambda: gauss_jordan(Gp, Hm),
+        "Cholesky in torch (1 thread)": torch_cholesky,
+    }
+
+
+def best_ms(fn: Callable, repeats: int, calls: int) -> float:
+    """Best of ``repeats`` means over ``calls`` calls, in ms (after one warm-up call)."""
+    fn()
+    best = float("inf")
+    for _ in range(repeats):
+        t0 = time.perf_counter()
+        for _ in range(calls):
+            fn()
+        best = min(best, (time.perf_counter() - t0) / calls)
+    return best * 1e3
+
+
+def step_ms(B: int, repeats: int, calls: int, seed: int = 0) -> float:
+    """ms per ``Simulator.step`` at batch size B (random actions, no reset on the way)."""
+    sim = Simulator(Config(), make_streams(seed, B))
+    sim.reset()
+    acts = np.random.default_rng(seed).uniform(-1.0, 1.0, (calls, B, sim.action_layout.size))
+    it = iter(np.concatenate([acts] * (repeats + 1)))
+    return best_ms(lambda: sim.step(next(it)), repeats, calls)
+
+
+def main(argv: list[str] | None = None) -> dict:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--batch", type=int, default=64)
+    ap.add_argument("--calls", type=int, default=200, help="calls per timing")
+    ap.add_argument("--repeats", type=int, default=5)
+    ap.add_argument("--json", type=Path)
+    args = ap.parse_args(argv)
+    import torch
+
+    torch.set_num_threads(1)
+    G, Hm, counts = slot_systems(args.batch)
+    cases = variants(G, Hm, counts)
+    reference = next(iter(cases.values()))()
+    scale = np.abs(reference).max()
+    rows = []
+    for name, fn in cases.items():
+        dev = float(np.abs(fn() - reference).max() / scale) if name != FACTOR_ONLY else None
+        rows.append(
+            {
+                "variant": name,
+                "ms_per_call": best_ms(fn, args.repeats, args.calls),
+                "max_rel_dev": dev,
+            }
+        )
+    calls = max(args.calls // 4, 1)
+    single, batched = step_ms(1, args.repeats, calls), step_ms(args.batch, args.repeats, calls)
+    result = {
+        "batch": args.batch,
+        "matrices": int(G.shape[0]),
+        "active_sizes": {c: n for c, n in enumerate(np.bincount(counts).tolist()) if n},
+        "variants": rows,
+        "step_ms": {"B=1": single, f"B={args.batch}": batched},
+        "step_ms_for_target": args.batch * single / TARGET_RATIO,
+        "meta": {
+            "machine": f"{platform.machine()}, Python {platform.python_version()}, "
+            f"numpy {np.__version__}, torch {torch.__version__}",
+            "calls": args.calls,
+            "repeats": args.repeats,
+        },
+    }
+    print(f"B = {args.batch}: {G.shape[0]} Gram matrices, active sizes {result['active_sizes']}")
+    for r in rows:
+        dev = "–" if r["max_rel_dev"] is None else f"{r['max_rel_dev']:.1e}"
+        print(f"  {r['variant']:<34} {r['ms_per_call']:7.3f} ms   max rel. deviation {dev}")
+    print(
+        f"step: {single:.3f} ms at B = 1, {batched:.3f} ms at B = {args.batch}; "
+        f"{TARGET_RATIO:.0f}× needs ≤ {result['step_ms_for_target']:.3f} ms per batched step"
+    )
+    if args.json:
+        args.json.parent.mkdir(parents=True, exist_ok=True)
+        args.json.write_text(json.dumps(result, indent=2) + "\n")
+    return result
+
+
+if __name__ == "__main__":
+    main()
