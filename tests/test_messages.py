@@ -98,6 +98,36 @@ def test_no_help_shows_python_type_labels() -> None:
     assert "RUN <path>… diagnostics only" in _help("plot")
 
 
+def test_help_paragraphs_reflow_to_the_terminal_and_keep_each_example_line() -> None:
+    """Typer keeps a docstring's single line breaks after its first paragraph; uavsim
+    joins them (so an 80-column terminal shows no ragged lines) but keeps one line per
+    example command."""
+    import typer.main
+
+    from uavsim.cli.common import reflow_help
+
+    doc = """Title.
+
+    A sentence wrapped
+    in the source.
+
+    Examples: uavsim a --x 1;
+    uavsim b --y
+    2
+    """
+    assert reflow_help(doc) == (
+        "Title.\n\nA sentence wrapped in the source.\n\nExamples: uavsim a --x 1;\nuavsim b --y 2"
+    )
+    res = runner.invoke(app, ["evaluate", "--help"], env={"COLUMNS": "80"}, terminal_width=80)
+    lines = [" ".join(line.split()) for line in res.output.splitlines()]
+    assert "A run folder is evaluated with its own config into RUN/eval; with" in lines
+    assert any(line.startswith("--set/--config it is evaluated under") for line in lines)
+    group = typer.main.get_command(app)
+    for name, cmd in group.commands.items():  # every subcommand's help is reflowed
+        for sub in getattr(cmd, "commands", {name: cmd}).values():
+            assert reflow_help(sub.help) == sub.help, name
+
+
 def test_help_lists_schemes_from_the_registry_and_shows_defaults() -> None:
     from uavsim.config import load_config
     from uavsim.schemes import get_scheme, scheme_names

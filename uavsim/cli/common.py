@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import contextlib
+import inspect
 import sys
 from collections.abc import Iterator
 from pathlib import Path
@@ -68,11 +69,36 @@ def _element_label(label: str) -> str:
     return f"<{inner.lower()}>…"
 
 
+def reflow_help(text: str | None) -> str | None:
+    """A docstring's paragraphs as typer should show them: typer keeps the single line
+    breaks of every paragraph after the first, which a terminal narrower than the source
+    re-wraps into ragged lines. Lines are joined again, except that each command example
+    (a line starting with ``uavsim ``) keeps a line of its own."""
+    if not text:
+        return text
+    first, *rest = inspect.cleandoc(text).split("\n\n")
+    paragraphs = [first]
+    for para in rest:
+        lines: list[str] = []
+        for line in para.split("\n"):
+            if lines and not line.startswith(("uavsim ", "\b", "\f")):
+                lines[-1] += " " + line.strip()
+            else:
+                lines.append(line)
+        paragraphs.append("\n".join(lines))
+    return "\n\n".join(paragraphs)
+
+
 class Command(TyperCommand):
     """A subcommand whose help shows no type label on flags (a flag takes no value, so
     ``<bool>`` only confuses) and may name the registered schemes: ``{learning_schemes}``
     and ``{untrained_schemes}`` in a help text are filled in from the registry when the
-    command is used, so ``uavsim --help`` and other commands never import the schemes."""
+    command is used, so ``uavsim --help`` and other commands never import the schemes.
+    Its description is re-flowed to the terminal's width (:func:`reflow_help`)."""
+
+    def __init__(self, *args, **kwargs):
+        super().__init__(*args, **kwargs)
+        self.help = reflow_help(self.help)
 
     def get_params(self, ctx):  # typer's own (vendored) click types
         params = super().get_params(ctx)
