@@ -348,3 +348,40 @@ def test_free_beam_action_box_expresses_the_zf_water_filling_beams_exactly(rng):
     assert np.abs(action.real).max() <= 1.0 and np.abs(action.imag).max() <= 1.0
     for c in (1.0, 0.3, 1e-3):
         np.testing.assert_allclose(free_beams(c * action, mask, 2.0), W, rtol=1e-9, atol=1e-15)
+
+
+# ------------------------------------------------- satisfaction-aware power (zf-sat)
+
+
+def test_satisfaction_power_hand_cases_in_one_batch():
+    """Cheapest UDs first while their costs c_k = snr_k·n_k fit, the leftover to the next
+    cheapest, or, when every UD is at its target, water-filled on top with noise n + c."""
+    from uavsim.physics.beamforming import satisfaction_power
+
+    n = np.array(
+        [
+            [1.0, 2.0, 4.0, INF],  # 1 + 2 fit in 5; UD 2 (cost 4) gets the leftover 2
+            [1.0, 2.0, INF, INF],  # both fit (3); top-up 2 over n + c = [2, 4] → [2, 0]
+            [10.0, INF, INF, INF],  # no UD fits: the cheapest gets all of p_max
+            [1.0, 1.0, INF, INF],  # costs [3, 1]: UD 1 first, UD 0 the leftover 1
+        ]
+    )
+    snr = np.array([[1.0] * 4, [1.0] * 4, [1.0] * 4, [3.0, 1.0, 1.0, 1.0]])
+    p_max = np.array([5.0, 5.0, 5.0, 2.0])
+    expected = np.array(
+        [[1.0, 2.0, 2.0, 0.0], [3.0, 2.0, 0.0, 0.0], [5.0, 0.0, 0.0, 0.0], [1.0, 1.0, 0.0, 0.0]]
+    )
+    np.testing.assert_allclose(satisfaction_power(n, p_max, snr), expected, atol=1e-12)
+
+
+def test_zf_satisfaction_brings_the_uds_it_powers_exactly_to_their_target():
+    """Orthogonal rows with gains 1, 1/4, 1/100 and unit noise: SNR 1 costs 1, 4 and 100
+    W, so 5 W bring UDs 0 and 1 exactly to SNR 1 and leave UD 2 unpowered."""
+    from uavsim.physics.beamforming import zf_satisfaction
+
+    H = np.diag([1.0, 0.5, 0.1]).astype(complex)
+    W = zf_satisfaction(H, 5.0, 1.0, np.ones(3, bool), np.ones(3), regularization=0.0)
+    rx = np.abs(H @ W) ** 2  # rx[k, j]: UD k's power from beam j
+    np.testing.assert_allclose(np.diag(rx), [1.0, 1.0, 0.0], atol=1e-12)
+    np.testing.assert_allclose((np.abs(W) ** 2).sum(), 5.0)
+    np.testing.assert_allclose(rx - np.diag(np.diag(rx)), 0.0, atol=1e-12)

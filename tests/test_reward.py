@@ -88,3 +88,58 @@ def test_close_uavs_are_a_collision_violation():
     assert info["violating_uavs"] == 2
     assert info["reward_terms"]["collision"] == pytest.approx(math.exp(-0.5))  # one pair
     assert info["reward_terms"]["flat"] == pytest.approx(2 * 0.5)
+
+
+def _one_uav_one_cylinder(extra: list[str] = ()) -> UAVNetworkEnv:
+    """One fixed UAV that serves all 10 UDs (capacity 16), one cylinder holding the
+    indoor UDs, no rectangles."""
+    return _fixed_env(
+        [
+            "scene.n_uavs=1",
+            "users.n_users=10",
+            "obstacles.n_cylinders=1",
+            "obstacles.n_rectangles=0",
+            *extra,
+        ]
+    )
+
+
+@pytest.mark.parametrize(
+    "where, expected",
+    [
+        ("5 m outside, below H_obs", 0.02 * math.exp(-0.5)),  # κ5·e^(−gap/d_safe)
+        ("15 m outside, below H_obs", 0.0),  # beyond d_safe = 10 m
+        ("above the footprint", 0.02),  # gap ≤ 0 above H_obs: e^0
+    ],
+)
+def test_approach_bonus_by_hand(where, expected):
+    env = _one_uav_one_cylinder(["reward.shaping=0"])
+    st = env.sim.state
+    cx, cy, r = st.cylinders[0, 0]
+    assert (st.ud_obstacle[0] == 0).sum() == 2  # round(0.2·10) indoor UDs, in cylinder 0
+    side = -1.0 if cx > env.sim.hi[0] / 2 else 1.0  # towards the middle of the box
+    gap = {"5 m": 5.0, "15 ": 15.0}.get(where[:3], -r)
+    z = 130.0 if gap < 0 else 110.0  # H_obs = 120 m
+    st.q[0] = [[cx + side * (r + gap), cy, z]]
+    _, _, _, _, info = env.step(np.zeros(env.action_space.shape, dtype=np.float32))
+    assert (info["serving"] == 0).all()  # the UAV serves the indoor UDs too
+    assert info["reward_terms"]["bonus"] == pytest.approx(expected)
+
+
+def test_boundary_shaping_is_the_potential_difference_kept_in_the_state():
+    """A UAV 10 m inside the x = 0 face, margin 20 m: Φ = −((20 − 10)/20)² = −0.25. With
+    Φ(s) set to 0 the first slot's shaping is 0.5·(0.99·Φ′ − 0); the simulator keeps Φ′,
+    so the next slot (the UAV does not move) gets 0.5·(0.99 − 1)·Φ′."""
+    env = _one_uav_one_cylinder()
+    st = env.sim.state
+    st.q[0] = [[10.0, env.sim.hi[1] / 2, 125.0]]  # 25 m from the z faces (margin 12.5 m)
+    st.phi[:] = 0.0
+    zero = np.zeros(env.action_space.shape, dtype=np.float32)
+    steps = [env.step(zero) for _ in range(2)]
+    terms = [info["reward_terms"] for *_, info in steps]
+    assert terms[0]["shaping"] == pytest.approx(0.5 * 0.99 * -0.25)
+    assert terms[1]["shaping"] == pytest.approx(0.5 * (0.99 - 1.0) * -0.25)
+    for (_, reward, *_), t in zip(steps, terms, strict=True):  # the sum of its signed terms
+        signed = t["satisfaction"] + t["bonus"] + t["shaping"]
+        signed -= t["flat"] + t["boundary"] + t["cylinder"] + t["rectangle"] + t["collision"]
+        assert reward == pytest.approx(signed) and t["satisfaction"] > 0
