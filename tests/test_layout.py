@@ -188,9 +188,12 @@ def test_per_episode_layout_differs_between_streams():
         check_starts(cfg, lay, sim.state.q[b])
 
 
-@pytest.mark.parametrize(("k", "expected"), [(30, 6), (10, 2), (7, 1), (1, 0), (50, 10)])
+@pytest.mark.parametrize(
+    ("k", "expected"), [(30, 6), (10, 2), (7, 1), (1, 0), (50, 10), (8, 2), (13, 3)]
+)  # 8 and 13: round(1.6) = 2 and round(2.6) = 3, where truncation would give 1 and 2
 def test_indoor_count(k, expected):
     cfg = load_config(overrides=[f"users.n_users={k}"])
+    assert cfg.users.n_indoor == expected  # round(0.2·K)
     lay = sample_layout(cfg, np.random.default_rng(3))
     assert np.all(lay.indoor[:expected])  # drawn indoors; more may be covered by geometry
     assert int(lay.indoor.sum()) >= expected

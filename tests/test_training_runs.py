@@ -5,6 +5,7 @@ from __future__ import annotations
 import json
 from pathlib import Path
 
+import numpy as np
 import pandas as pd
 import pytest
 import yaml
@@ -230,3 +231,35 @@ def test_multi_tensor_optimiser_steps_change_no_number(scheme, tmp_path, monkeyp
             for d in ("foreach", "loop")
         )
         assert len(a) > 1 and a.equals(b), name
+
+
+def _curve_run(path: Path, scheme: str, seed: int, sat: np.ndarray) -> None:
+    path.mkdir(parents=True)
+    (path / "manifest.json").write_text(json.dumps({"scheme": scheme, "seed": seed}))
+    steps = 100 * np.arange(1, len(sat) + 1)
+    pd.DataFrame({"env_steps": steps, "mean_satisfaction": sat}).to_csv(path / "curve.csv")
+
+
+def test_fig4a_and_fig4b_draw_the_smoothed_curves_of_the_files(tmp_path) -> None:
+    """Two proposed seeds at 0.2 and 0.4 give a mean line at 0.3 with a 0.2–0.4 band;
+    one pure-ppo seed rising 0, 1, …, 19 (/100) ends at its 10-episode mean, 0.145."""
+    from uavsim.plotting.registry import get_figure
+    from uavsim.plotting.training_figures import fig4a, fig4b
+
+    runs = tmp_path / "runs"
+    _curve_run(runs / "proposed-s0", "proposed", 0, np.full(20, 0.2))
+    _curve_run(runs / "proposed-s1", "proposed", 1, np.full(20, 0.4))
+    _curve_run(runs / "pure-ppo-s0", "pure-ppo", 0, np.arange(20) / 100)
+    ax = fig4a(tmp_path, get_figure("fig4a")).axes[0]
+    lines = {ln.get_label(): ln for ln in ax.get_lines()}
+    assert set(lines) == {"proposed (2 seeds)", "pure-ppo (1 seed)"}
+    np.testing.assert_allclose(lines["proposed (2 seeds)"].get_ydata(), 0.3)
+    (band,) = ax.collections  # the min–max band of the two proposed seeds
+    ys = band.get_paths()[0].vertices[:, 1]
+    assert ys.min() == pytest.approx(0.2) and ys.max() == pytest.approx(0.4)
+    pure = lines["pure-ppo (1 seed)"]
+    assert pure.get_xdata()[-1] == 2000 and pure.get_ydata()[-1] == pytest.approx(0.145)
+    assert pure.get_ydata()[0] == pytest.approx(0.0)
+    ax = fig4b(tmp_path, get_figure("fig4b")).axes[0]
+    assert [ln.get_label() for ln in ax.get_lines()] == ["seed 0", "seed 1"]
+    np.testing.assert_allclose(ax.get_lines()[1].get_ydata(), 0.4)
