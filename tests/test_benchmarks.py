@@ -92,7 +92,9 @@ def test_step_profile_times_every_phase_and_renders_markdown(tmp_path) -> None:
     assert list(runs) == ["before", "after"]
     ms = runs["after"]["rows"][0]["ms_per_call"]
     assert set(script.PHASES) <= set(ms) and ms["total"] > 0
-    # the phases and the rest add up to the step
+    # every phase was timed, and the phases take most of the step, not more than all of it
+    assert all(ms[p] > 0 for p in script.PHASES), ms
+    assert 0 <= ms["rest of step"] < ms["total"]
     assert sum(ms[p] for p in [*script.PHASES, "rest of step"]) == pytest.approx(ms["total"])
     text = md.read_text()
     assert "## B = 2" in text and "| beams |" in text and "before ms/call" in text

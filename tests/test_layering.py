@@ -23,13 +23,19 @@ FORBIDDEN = {
 }
 
 
-def imports(path: Path) -> set[str]:
+def imports(path: Path, text: str | None = None) -> set[str]:
+    """Every module ``path`` imports, relative imports resolved against its package, and
+    each name of ``from M import name`` also as ``M.name`` (it may be a submodule, as in
+    ``from uavsim import runner``). ``text``: the source, if not the file's own."""
+    package = ("uavsim", *path.relative_to(PKG).parent.parts)
     out = set()
-    for node in ast.walk(ast.parse(path.read_text())):
+    for node in ast.walk(ast.parse(path.read_text() if text is None else text)):
         if isinstance(node, ast.Import):
             out |= {a.name for a in node.names}
-        elif isinstance(node, ast.ImportFrom) and node.module and node.level == 0:
-            out.add(node.module)
+        elif isinstance(node, ast.ImportFrom):
+            base = package[: len(package) - node.level + 1] if node.level else ()
+            mod = ".".join([*base, *([node.module] if node.module else [])])
+            out |= {mod} | {f"{mod}.{a.name}" for a in node.names}
     return out
 
 
@@ -52,5 +58,13 @@ def test_imports_point_downwards(path: Path) -> None:
         assert not any(mod == f or mod.startswith(f + ".") for f in FORBIDDEN.get(here, ())), (
             f"{rel} imports {mod}"
         )
-        if top == "uavsim" and (there := part_of(mod)) is not None and there != here:
+        if top == "uavsim" and (there := part_of(mod)) in RANK and there != here:
             assert RANK[there] <= RANK[here], f"{rel} ({here}) imports {mod} ({there}): upwards"
+
+
+def test_relative_and_package_imports_are_resolved() -> None:
+    """The layering check sees imports that do not spell out their module."""
+    text = "from ..runner import stats\nfrom uavsim import runner\nfrom . import geometry\n"
+    seen = imports(PKG / "physics" / "energy.py", text)
+    assert {"uavsim.runner", "uavsim.runner.stats", "uavsim.physics.geometry"} <= seen
+    assert part_of("uavsim.runner.stats") == "runner" and RANK["runner"] > RANK["physics"]
