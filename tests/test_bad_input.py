@@ -143,8 +143,14 @@ def test_bad_names(args, needle) -> None:
 
 
 def test_plot_before_any_results(tmp_path) -> None:
-    for fig in ("fig4a", "fig5", "fig11", "all"):
-        assert_one_line_error(run("plot", fig, "--results", str(tmp_path / "none")), "")
+    none = tmp_path / "none"
+    for fig, needle in [
+        ("fig4a", f"no results at {none / 'runs'}; train or evaluate first"),
+        ("fig5", f"missing {none / 'sweeps' / 'uav-count.csv'}; run `uavsim sweep uav-count"),
+        ("fig11", f"no results at {none / 'runs'}"),
+        ("all", f"no figure could be drawn from {none}"),
+    ]:
+        assert_one_line_error(run("plot", fig, "--results", str(none)), needle)
 
 
 def test_truncated_results_csv_and_corrupted_checkpoint(tmp_path) -> None:

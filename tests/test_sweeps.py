@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import re
 from pathlib import Path
 
 import pandas as pd
@@ -300,7 +301,8 @@ def test_sweep_csv_carries_each_runs_manifest_hash_and_a_summary(tmp_path) -> No
     ]  # fmt: skip
     mean = summary.set_index(["x", "scheme"])["mean"]
     for r in paired.itertuples():
-        assert r.diff == pytest.approx(mean[(r.x, "fixed")] - mean[(r.x, "proposed")])
+        # (abs: the CSVs hold 10 significant digits, and the difference may be near 0)
+        assert r.diff == pytest.approx(mean[(r.x, "fixed")] - mean[(r.x, "proposed")], abs=1e-9)
         assert r.ci_low <= r.diff <= r.ci_high
 
 
@@ -348,6 +350,24 @@ def test_reproduce_dry_run_breaks_the_cpu_time_down(tmp_path) -> None:
     for part in ("default", "uav-count", "antennas", "proposed", "random"):
         assert f"\n  {part} " in res.output, part
     assert not (tmp_path / "q").exists()
+    # the numbers agree with the plan and with each other
+    from uavsim.runner.sweep_run import SweepRun
+
+    head = re.search(r"(\d+) runs \(0 already done, (\d+) shared.*?about ([\d.]+) CPU-minutes",
+                     res.output)  # fmt: skip
+    hours, wall = map(
+        float, re.search(r"about ([\d.]+) CPU-hours, ([\d.]+) h on 2", res.output).groups()
+    )
+    runs, shared, minutes = int(head[1]), int(head[2]), float(head[3])
+    plan = SweepRun.of_reproduce("quick", tmp_path / "q", "all", [], [])
+    assert runs == len(plan.specs) and runs - shared == len(plan.shared()[0])
+    assert minutes / 60 == pytest.approx(hours, abs=0.01)
+    assert wall == pytest.approx(hours / 2, abs=0.01)
+    rows = re.findall(r"\n  (\S+) +(\d+) +([\d.]+)", res.output)
+    split = next(i for i, (name, *_) in enumerate(rows) if name == "proposed")  # parts | schemes
+    for table in (rows[:split], rows[split:]):
+        assert sum(int(n) for _, n, _ in table) == runs - shared
+        assert sum(float(h) for *_, h in table) == pytest.approx(hours, abs=0.05)
 
 
 def test_plot_without_results_gives_the_sweeps_cost_and_the_smoke_preset(tmp_path) -> None:
