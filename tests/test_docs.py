@@ -1,0 +1,49 @@
+"""docs/model.md maps each equation to the code that computes it: every function it names
+next to a file (`uavsim/….py` · `name`) is defined in that file, so the map cannot rot."""
+
+from __future__ import annotations
+
+import ast
+import re
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+MODEL_MD = ROOT / "docs" / "model.md"
+REFERENCE = re.compile(r"`(uavsim/[\w/]+\.py)` · ((?:`[\w.]+`(?:, )?)+)")
+
+
+def defined_names(path: Path) -> set[str]:
+    """Top-level functions, classes and assignments, and ``Class.member`` of ``path``."""
+    names: set[str] = set()
+    for node in ast.parse(path.read_text()).body:
+        if isinstance(node, ast.FunctionDef | ast.AsyncFunctionDef):
+            names.add(node.name)
+        elif isinstance(node, ast.ClassDef):
+            names.add(node.name)
+            for item in node.body:
+                if isinstance(item, ast.FunctionDef | ast.AsyncFunctionDef):
+                    names.add(f"{node.name}.{item.name}")
+                elif isinstance(item, ast.AnnAssign) and isinstance(item.target, ast.Name):
+                    names.add(f"{node.name}.{item.target.id}")
+        elif isinstance(node, ast.Assign | ast.AnnAssign):
+            targets = node.targets if isinstance(node, ast.Assign) else [node.target]
+            names |= {t.id for t in targets if isinstance(t, ast.Name)}
+    return names
+
+
+def references() -> list[tuple[str, str]]:
+    out = []
+    for path, names in REFERENCE.findall(MODEL_MD.read_text()):
+        out += [(path, name) for name in re.findall(r"`([\w.]+)`", names)]
+    return out
+
+
+def test_model_md_names_only_code_that_exists() -> None:
+    refs = references()
+    assert len(refs) > 40  # the equation table and §1–§5 name many functions
+    missing = [
+        f"{path} · {name}"
+        for path, name in refs
+        if not (ROOT / path).is_file() or name not in defined_names(ROOT / path)
+    ]
+    assert not missing, missing
