@@ -233,9 +233,11 @@ def test_multi_tensor_optimiser_steps_change_no_number(scheme, tmp_path, monkeyp
         assert len(a) > 1 and a.equals(b), name
 
 
-def _curve_run(path: Path, scheme: str, seed: int, sat: np.ndarray) -> None:
+def _curve_run(path: Path, scheme: str, seed: int, sat: np.ndarray, p_max: float = 30) -> None:
     path.mkdir(parents=True)
     (path / "manifest.json").write_text(json.dumps({"scheme": scheme, "seed": seed}))
+    cfg = {"seed": seed, "channel": {"p_max_dbm": p_max}}
+    (path / "config.yaml").write_text(yaml.safe_dump(cfg))
     steps = 100 * np.arange(1, len(sat) + 1)
     pd.DataFrame({"env_steps": steps, "mean_satisfaction": sat}).to_csv(path / "curve.csv")
 
@@ -263,3 +265,21 @@ def test_fig4a_and_fig4b_draw_the_smoothed_curves_of_the_files(tmp_path) -> None
     ax = fig4b(tmp_path, get_figure("fig4b")).axes[0]
     assert [ln.get_label() for ln in ax.get_lines()] == ["seed 0", "seed 1"]
     np.testing.assert_allclose(ax.get_lines()[1].get_ydata(), 0.4)
+
+
+def test_learning_curves_of_another_config_are_another_line_not_another_seed(tmp_path) -> None:
+    """A run with its own --config (runs/my-run, seed 0 too) is not a third seed of the
+    main experiment: Fig. 4a draws it as its own line and Fig. 4b names its folder."""
+    from uavsim.plotting.registry import get_figure
+    from uavsim.plotting.training_figures import fig4a, fig4b
+
+    runs = tmp_path / "runs"
+    _curve_run(runs / "proposed-s0", "proposed", 0, np.full(20, 0.2))
+    _curve_run(runs / "proposed-s1", "proposed", 1, np.full(20, 0.4))
+    _curve_run(runs / "my-run", "proposed", 0, np.full(20, 0.9), p_max=35)
+    lines = {ln.get_label(): ln for ln in fig4a(tmp_path, get_figure("fig4a")).axes[0].get_lines()}
+    assert set(lines) == {"proposed, proposed-s0… (2 seeds)", "proposed, my-run (1 seed)"}
+    np.testing.assert_allclose(lines["proposed, proposed-s0… (2 seeds)"].get_ydata(), 0.3)
+    np.testing.assert_allclose(lines["proposed, my-run (1 seed)"].get_ydata(), 0.9)
+    labels = [ln.get_label() for ln in fig4b(tmp_path, get_figure("fig4b")).axes[0].get_lines()]
+    assert labels == ["seed 0 (my-run)", "seed 0 (proposed-s0)", "seed 1 (proposed-s1)"]

@@ -114,6 +114,22 @@ def find_training_runs(root: Path, schemes: tuple[str, ...] | None = None) -> li
     return [r for r in find_runs(root, schemes) if (r.path / "curve.csv").is_file()]
 
 
+def seed_groups(runs: list[RunRecord]) -> list[list[RunRecord]]:
+    """``runs`` of one scheme split into experiments: runs whose ``config.yaml`` agree on
+    everything but the seed are seeds of one experiment (e.g. ``runs/proposed-s0…s2``;
+    a run with its own ``--config`` is another). Largest group first, then by path."""
+    import yaml
+
+    groups: dict[str, list[RunRecord]] = {}
+    for run in runs:
+        path = run.path / "config.yaml"
+        cfg = yaml.safe_load(path.read_text()) if path.is_file() else {}
+        if isinstance(cfg, dict):
+            cfg.pop("seed", None)
+        groups.setdefault(json.dumps(cfg, sort_keys=True, default=str), []).append(run)
+    return sorted(groups.values(), key=lambda g: (-len(g), str(g[0].path)))
+
+
 def read_curve(run: RunRecord) -> pd.DataFrame:
     fix = f"rerun `uavsim train --scheme {run.scheme} --resume --out {run.path}`"
     return read_result_csv(run.path / "curve.csv", ["env_steps", "mean_satisfaction"], fix)

@@ -17,6 +17,7 @@ from uavsim.result_files import (
     read_curve,
     read_layout,
     read_result_csv,
+    seed_groups,
 )
 
 FIG4A_SCHEMES = ("proposed", "pure-ppo", "ddpg")
@@ -34,6 +35,11 @@ def _on_grid(curves: list[pd.DataFrame]) -> tuple[np.ndarray, np.ndarray]:
     start = max(c["env_steps"].iloc[0] for c in curves)
     grid = np.linspace(start, end, 200) if end > start else np.array([end])
     return grid, np.stack([np.interp(grid, c["env_steps"], c["sat"]) for c in curves])
+
+
+def _folders(group: list) -> str:
+    """A short name for a group of run folders: the first one's, … if there are more."""
+    return group[0].path.name + ("…" if len(group) > 1 else "")
 
 
 def _steps_axis(ax, max_steps: float) -> None:
@@ -55,28 +61,24 @@ def fig4a(root: Path, spec: FigureSpec, window: int = 10) -> plt.Figure:
     apply_style()
     fig, ax = plt.subplots(figsize=(COLUMN_WIDTH_IN, 2.6))
     end = 0.0
+    banded = False
     for scheme in FIG4A_SCHEMES:
-        curves = [_smoothed(read_curve(r), window) for r in runs if r.scheme == scheme]
-        if not curves:
-            continue
-        grid, ys = _on_grid(curves)
-        end = max(end, float(grid[-1]))
-        color = SCHEME_COLORS.get(scheme)
-        ax.plot(
-            grid,
-            ys.mean(0),
-            color=color,
-            label=f"{scheme} ({len(curves)} seed{'s' * (len(curves) > 1)})",
-        )
-        if len(curves) > 1:
-            ax.fill_between(grid, ys.min(0), ys.max(0), color=color, alpha=0.2, lw=0)
+        groups = seed_groups([r for r in runs if r.scheme == scheme])
+        for group, style in zip(groups, ("-", "--", ":", "-."), strict=False):
+            curves = [_smoothed(read_curve(r), window) for r in group]
+            grid, ys = _on_grid(curves)
+            end = max(end, float(grid[-1]))
+            color = SCHEME_COLORS.get(scheme)
+            seeds = f"{len(curves)} seed{'s' * (len(curves) > 1)}"
+            name = scheme if len(groups) == 1 else f"{scheme}, {_folders(group)}"
+            ax.plot(grid, ys.mean(0), style, color=color, label=f"{name} ({seeds})")
+            if len(curves) > 1:
+                ax.fill_between(grid, ys.min(0), ys.max(0), color=color, alpha=0.2, lw=0)
+                banded = True
     _steps_axis(ax, end)
     ax.set_ylabel("mean user satisfaction")
-    ax.set_title(
-        f"{spec.title}\nline: mean over seeds, band: min–max over seeds; "
-        f"{window}-episode moving mean",
-        fontsize=7,
-    )
+    how = "line: mean over seeds, band: min–max over seeds" if banded else "one seed each"
+    ax.set_title(f"{spec.title}\n{how}; {window}-episode moving mean", fontsize=7)
     ax.grid(alpha=0.3)
     ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.22), ncol=3, frameon=False)
     return fig
@@ -92,15 +94,12 @@ def fig4b(root: Path, spec: FigureSpec, scheme: str = "proposed", window: int = 
     fig, ax = plt.subplots(figsize=(COLUMN_WIDTH_IN, 2.6))
     cmap = plt.get_cmap("viridis")
     end = 0.0
+    groups = seed_groups(runs)
     for i, r in enumerate(runs):
         c = _smoothed(read_curve(r), window)
         end = max(end, float(c["env_steps"].iloc[-1]))
-        ax.plot(
-            c["env_steps"],
-            c["sat"],
-            color=cmap(i / max(len(runs) - 1, 1)),
-            label=f"seed {r.seed}",
-        )
+        label = f"seed {r.seed}" + (f" ({r.path.name})" if len(groups) > 1 else "")
+        ax.plot(c["env_steps"], c["sat"], color=cmap(i / max(len(runs) - 1, 1)), label=label)
     _steps_axis(ax, end)
     ax.set_ylabel("mean user satisfaction")
     ax.set_title(f"{spec.title}\n{window}-episode moving mean", fontsize=7)
@@ -171,17 +170,17 @@ def fig11(
     from matplotlib.patches import Rectangle
 
     runs_root = root / "runs"
-    # the first training seed of each scheme (not an evaluation under another config)
-    runs: dict = {}
-    for r in find_training_runs(runs_root, schemes):
-        runs.setdefault(r.scheme, r)
+    # the first training seed of each scheme's main experiment (its largest seed group;
+    # not an evaluation under another config)
+    found = find_training_runs(runs_root, (*schemes, *optional))
+    runs = {
+        s: seed_groups([r for r in found if r.scheme == s])[0][0] for s in {r.scheme for r in found}
+    }
     missing = [s for s in schemes if s not in runs]
     if missing:
         raise UserError(
             f"no evaluated run of {missing} under {runs_root}; train and evaluate first"
         )
-    for r in find_training_runs(runs_root, optional):
-        runs.setdefault(r.scheme, r)
     schemes = (*schemes, *(s for s in optional if s in runs))
     cols = len(schemes)
     apply_style()
