@@ -3,6 +3,7 @@ traceback, and leaves existing results untouched."""
 
 from __future__ import annotations
 
+import json
 from pathlib import Path
 
 import pandas as pd
@@ -205,6 +206,18 @@ def tiny_train(run_dir: Path, steps: int, *extra: str):
         *set_args({**TINY_TRAINING, "training.checkpoint_every": 20}),
         "--out", str(run_dir), "--no-evaluate", *extra,
     )  # fmt: skip
+
+
+def test_only_the_newest_three_checkpoints_are_kept(tmp_path) -> None:
+    run_dir = tmp_path / "run"
+    assert tiny_train(run_dir, 100).exit_code == 0  # checkpoints every 20 steps
+    last = json.loads((run_dir / "model.json").read_text())["steps"]  # whole rollouts: 120
+    names = sorted(p.name for p in (run_dir / "checkpoints").iterdir())
+    newest = (last - 40, last - 20, last)
+    assert last >= 100 and names == [
+        "latest.json",
+        *(f"step_{s:09d}.{ext}" for s in newest for ext in ("vecnormalize.pkl", "zip")),
+    ]
 
 
 def test_corrupted_newest_checkpoint_resumes_from_the_one_before(tmp_path) -> None:

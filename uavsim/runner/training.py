@@ -345,7 +345,14 @@ class StopOnSignal(BaseCallback):
                 signal.signal(s, handler)
 
 
+# checkpoints kept per run: the newest, and two to fall back on should it be unreadable
+# (a 1 M-step run would otherwise keep 50 of about 2.5 MB)
+KEEP_CHECKPOINTS = 3
+
+
 def save_checkpoint(model: BaseAlgorithm, run_dir: Path, steps: int) -> None:
+    """Save ``model`` (and its VecNormalize statistics) as ``checkpoints/step_N.zip`` and
+    delete all but the newest :data:`KEEP_CHECKPOINTS`."""
     ckpt = run_dir / "checkpoints"
     ckpt.mkdir(parents=True, exist_ok=True)
     path = ckpt / f"step_{steps:09d}.zip"
@@ -356,6 +363,9 @@ def save_checkpoint(model: BaseAlgorithm, run_dir: Path, steps: int) -> None:
         norm.save(str(path.with_suffix(".vecnormalize.pkl")))
     tmp.replace(path)
     atomic_write_text(ckpt / "latest.json", json.dumps({"steps": steps, "file": path.name}))
+    for old, _ in saved_checkpoints(run_dir)[KEEP_CHECKPOINTS:]:  # the newest few suffice
+        old.with_suffix(".vecnormalize.pkl").unlink(missing_ok=True)
+        old.unlink(missing_ok=True)
 
 
 def saved_checkpoints(run_dir: Path) -> list[tuple[Path, int]]:
