@@ -68,3 +68,21 @@ def test_holder_gap_and_approach_ratio_by_hand():
     cols = approach_columns(np.array([10.0, 0.5]), np.array([[5.0, 5.0], [1.0, 3.0]]))
     np.testing.assert_allclose(cols["approach_late_m"], [5.0, 2.0])
     np.testing.assert_allclose(cols["approach_ratio"], [0.5, 2.0])  # late / max(start, 1 m)
+
+
+def test_summary_json_is_standard_json_with_null_for_metrics_that_do_not_apply(tmp_path):
+    """No failure in any episode: first_failure_slot is null, not NaN (which JSON lacks)."""
+    import json
+
+    from uavsim.runner.evaluation import write_evaluation
+
+    scheme = get_scheme("fixed")
+    cfg = scheme.load_config(overrides=["scene.duration=5", "energy.battery_j=1e9"])
+    res = evaluate_controller(cfg, scheme.controller(cfg), 2)
+    text = (write_evaluation(res, cfg, tmp_path, "fixed") / "summary.json").read_text()
+
+    def reject(name: str):
+        raise AssertionError(f"non-standard JSON constant {name}")
+
+    summary = json.loads(text, parse_constant=reject)
+    assert summary["first_failure_slot"] is None and summary["uav_failures"] == 0.0

@@ -8,6 +8,7 @@ fading and urgency changes (common random numbers).
 from __future__ import annotations
 
 import json
+import math
 import warnings
 from collections.abc import Callable
 from dataclasses import dataclass, field
@@ -202,6 +203,13 @@ def layout_record(cfg: Config) -> dict:
     }
 
 
+def summary_json(summary: dict) -> str:
+    """``summary.json``'s text: standard JSON, so a metric that does not apply to any
+    episode (NaN, e.g. ``first_failure_slot`` without failures) is ``null``."""
+    clean = {k: None if isinstance(v, float) and math.isnan(v) else v for k, v in summary.items()}
+    return json.dumps(clean, indent=2, sort_keys=True, allow_nan=False)
+
+
 def write_evaluation(result: EvalResult, cfg: Config, out_dir: Path, scheme: str) -> Path:
     """``out_dir``/metrics.csv, trajectory.csv, uds.csv, layout.json and summary.json
     (atomic)."""
@@ -215,5 +223,5 @@ def write_evaluation(result: EvalResult, cfg: Config, out_dir: Path, scheme: str
     atomic_write_csv(result.uds, out_dir / "uds.csv")
     atomic_write_text(out_dir / "layout.json", json.dumps(layout_record(cfg)))
     summary = {"scheme": scheme, "episodes": len(metrics), **result.summary()}
-    atomic_write_text(out_dir / "summary.json", json.dumps(summary, indent=2, sort_keys=True))
+    atomic_write_text(out_dir / "summary.json", summary_json(summary))
     return out_dir
