@@ -71,13 +71,15 @@ def test_evaluate_a_scheme_name_finds_its_run_folder_and_configs_name_the_key(
     # another config names the first differing key
     p35 = ["--set", "channel.p_max_dbm=35"]
     msg = one_line_error([*train, "--resume", *p35])
-    assert "trained with another config (differs at channel.p_max_dbm (30.0 vs 35.0))" in msg
+    assert (
+        "trained with another config (differs at channel.p_max_dbm (run: 30.0, now: 35.0))" in msg
+    )
     msg = one_line_error(["evaluate", "runs/proposed-s0", *p35])
-    assert "changed config (channel.p_max_dbm (30.0 vs 35.0)) needs --out" in msg
+    assert "changed config (channel.p_max_dbm (run: 30.0, now: 35.0)) needs --out" in msg
     fixed = ["evaluate", "fixed", "--episodes", "1", "--set", "scene.duration=5"]
     assert runner.invoke(app, [*fixed, "--out", "f"]).exit_code == 0
     msg = one_line_error([*fixed, "--out", "f", *p35])
-    assert "another config (differs at channel.p_max_dbm (30.0 vs 35.0))" in msg
+    assert "another config (differs at channel.p_max_dbm (run: 30.0, now: 35.0))" in msg
 
 
 def _help(*cmd: str) -> str:

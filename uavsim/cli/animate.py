@@ -25,11 +25,11 @@ def animate_command(
         int, typer.Option(metavar="N", help="One frame per N slots (smaller files).")
     ] = 1,
 ) -> None:
-    """Animate one evaluation episode: top view with UAV trails and serving links coloured
-    by each UD's satisfaction, batteries and failures, and an altitude strip.
+    """Animate one evaluation episode of a run as a GIF or MP4.
 
-    Drawn from RUN's result files only (eval/trajectory.csv, eval/uds.csv, layout.json,
-    config.yaml), never simulated.
+    A top view with UAV trails and serving links coloured by each UD's satisfaction,
+    batteries and failures, and an altitude strip, drawn from RUN's result files only
+    (eval/trajectory.csv, eval/uds.csv, eval/layout.json, config.yaml), never simulated.
 
     Example: uavsim animate runs/proposed-s0 --episode 0 --out proposed.gif
     """

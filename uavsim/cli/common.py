@@ -77,6 +77,8 @@ def reflow_help(text: str | None) -> str | None:
     if not text:
         return text
     first, *rest = inspect.cleandoc(text).split("\n\n")
+    if not first.startswith("\b"):  # the command list shows the first paragraph as is
+        first = " ".join(line.strip() for line in first.splitlines())
     paragraphs = [first]
     for para in rest:
         lines: list[str] = []

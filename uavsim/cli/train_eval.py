@@ -245,7 +245,8 @@ def _refuse_other_config(run_dir: Path, cfg) -> None:
 
 def _print_summary(name: str, s: dict[str, float]) -> None:
     typer.echo(
-        f"{name}: mean satisfaction {s['mean_satisfaction']:.3f} ± {s['mean_satisfaction_std']:.3f}"
+        f"{name}: mean satisfaction {s['mean_satisfaction']:.3f} (episode SD "
+        f"{s['mean_satisfaction_std']:.3f})"
         f" | served {s['served_fraction']:.2f} | violations b/o/c "
         f"{s['viol_boundary']:.1f}/{s['viol_obstacle']:.1f}/{s['viol_collision']:.1f}"
         f" | UAV failures {s['uav_failures']:.2f}"

@@ -244,8 +244,10 @@ def config_to_dict(cfg: Config) -> dict[str, Any]:
     return cfg.model_dump(mode="json")
 
 
-def first_difference(a: Config, b: Config) -> str | None:
-    """The dotted key path of the first value where ``a`` and ``b`` differ (None: equal)."""
+def first_difference(a: Config, b: Config, names: tuple[str, str] = ("run", "now")) -> str | None:
+    """The dotted key path of the first value where ``a`` and ``b`` differ, with both values
+    labelled by ``names`` (default: ``a`` is a run's config, ``b`` the one asked for now),
+    e.g. "channel.p_max_dbm (run: 30.0, now: 35.0)"; None if they are equal."""
 
     def walk(x: Any, y: Any, path: str) -> str | None:
         if isinstance(x, dict) and isinstance(y, dict):
@@ -253,7 +255,7 @@ def first_difference(a: Config, b: Config) -> str | None:
                 if (found := walk(x.get(key), y.get(key), f"{path}.{key}".lstrip("."))) is not None:
                     return found
             return None
-        return None if x == y else f"{path} ({x!r} vs {y!r})"
+        return None if x == y else f"{path} ({names[0]}: {x!r}, {names[1]}: {y!r})"
 
     return walk(config_to_dict(a), config_to_dict(b), "")
 

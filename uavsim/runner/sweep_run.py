@@ -230,12 +230,12 @@ class SweepRun:
         run_all(unique, workers, done, backend, ray_address)
         for stem in self.sweeps:
             csv = self._csv(stem)
-            tables = f"{csv.with_suffix('.summary.csv')} and {csv.with_suffix('.paired.csv')}"
-            echo(f"wrote {csv}, {tables}")
+            tables = ", ".join(str(csv.with_suffix(s)) for s in (".summary.csv", ".paired.csv"))
+            echo(f"wrote {csv}, {tables} and {csv.with_suffix('.json')}")
         if not self.default:
             return None
         table = write_table(self.default, self.results)
-        echo(f"wrote {self.results}/evaluation.csv and evaluation.md")
+        echo(f"wrote {self.results}/evaluation.csv, evaluation_paired.csv and evaluation.md")
         return table
 
     def _csv(self, stem: str) -> Path:
