@@ -30,7 +30,7 @@ def reproduce_command(
     config: ConfigOpt = None,
     sets: SetOpt = None,
     dry_run: Annotated[
-        bool, typer.Option(help="Only print the number of runs and CPU time.")
+        bool, typer.Option("--dry-run", help="Only print the number of runs and CPU time.")
     ] = False,
     part: Annotated[
         str,
@@ -43,7 +43,9 @@ def reproduce_command(
     ] = "all",
     allow_dirty: Annotated[
         bool,
-        typer.Option(help="Write into a committed results folder from uncommitted code."),
+        typer.Option(
+            "--allow-dirty", help="Write into a committed results folder from uncommitted code."
+        ),
     ] = False,
 ) -> None:
     """Reproduce a preset: every run, the table, Figs. 4–11 and claims.md.

@@ -76,11 +76,13 @@ def sweep_command(
     config: ConfigOpt = None,
     sets: SetOpt = None,
     dry_run: Annotated[
-        bool, typer.Option(help="Only print the number of runs and CPU time.")
+        bool, typer.Option("--dry-run", help="Only print the number of runs and CPU time.")
     ] = False,
     allow_dirty: Annotated[
         bool,
-        typer.Option(help="Write into a committed results folder from uncommitted code."),
+        typer.Option(
+            "--allow-dirty", help="Write into a committed results folder from uncommitted code."
+        ),
     ] = False,
 ) -> None:
     """Run every point × scheme × seed of a sweep; finished runs are skipped.

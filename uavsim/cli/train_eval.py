@@ -49,9 +49,13 @@ def train_command(
         Path | None,
         typer.Option(metavar="DIR", help="Run folder.", show_default="runs/SCHEME-sSEED"),
     ] = None,
-    resume: Annotated[bool, typer.Option(help="Continue from the last checkpoint.")] = False,
-    tensorboard: Annotated[bool, typer.Option(help="Also log to OUT/tb.")] = False,
-    evaluate: Annotated[bool, typer.Option(help="Evaluate the final policy.")] = True,
+    resume: Annotated[
+        bool, typer.Option("--resume", help="Continue from the last checkpoint.")
+    ] = False,
+    tensorboard: Annotated[bool, typer.Option("--tensorboard", help="Also log to OUT/tb.")] = False,
+    no_evaluate: Annotated[
+        bool, typer.Option("--no-evaluate", help="Skip evaluating the final policy.")
+    ] = False,
 ) -> None:
     """Train a learning scheme; writes a reproducible run folder.
 
@@ -83,7 +87,7 @@ def train_command(
             *(["--seed", str(seed)] if seed is not None else []),
             *(["--out", str(out)] if out is not None else []),
             *(["--tensorboard"] if tensorboard else []),
-            *([] if evaluate else ["--no-evaluate"]),
+            *(["--no-evaluate"] if no_evaluate else []),
             "--resume",
         ]  # fmt: skip
         if resume and not (run_dir.is_dir() and any(run_dir.iterdir())):
@@ -96,7 +100,7 @@ def train_command(
                 typer.echo(f"{run_dir} is already trained ({before} steps); nothing to do")
             else:
                 typer.echo(f"trained {sch.name} → {run_dir}")
-            if evaluate:
+            if not no_evaluate:
                 controller = scheme_controller(sch, cfg, run_dir)
                 n = cfg.training.eval_episodes
                 with slot_progress(cfg.scene.n_slots, f"evaluate {sch.name} ({n} episodes)") as p:
