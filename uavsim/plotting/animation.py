@@ -188,7 +188,10 @@ def episode_animation(
             bars[n].set_width(frac)
             bars[n].set_color("0.6" if failed[n] else UAV_COLORS(n))
             labels[n].set_text("failed" if failed[n] else f"{100 * frac:.0f} %")
-            labels[n].set_position((min(frac, 0.75) + 0.02, n))  # beside the bar, readable
+            inside = frac > 0.75  # a long bar holds its label, in white; else beside it
+            labels[n].set_position((frac - 0.02 if inside else frac + 0.02, n))
+            labels[n].set_horizontalalignment("right" if inside else "left")
+            labels[n].set_color("w" if inside else "k")
         colours = palette[ep.urgency[i]]
         outdoor.set_facecolor(colours[~ep.indoor])
         indoor.set_facecolor(colours[ep.indoor])
