@@ -100,7 +100,7 @@ def sweep_figure(root: Path, spec: FigureSpec) -> plt.Figure:
     ax.set_title(spec.title)
     ax.set_ylim(bottom=0)
     ax.grid(alpha=0.3)
-    note = "n: training seeds per point" + (
+    note = "n: training seeds per point (1 for schemes that do not learn)" + (
         "; bars: 95 % interval over seeds and episodes" if bars_drawn else ""
     )
     if beyond_paper(agg["scheme"]):
@@ -155,7 +155,9 @@ def spectrum_study(root: Path, spec: FigureSpec) -> plt.Figure:
     ax.set_title(spec.title)
     ax.grid(alpha=0.3, axis="y")
     with_bars = ((agg["n"] >= 2) & agg["low"].notna()).any()
-    note = "n: training seeds" + ("; bars: 95 % interval" if with_bars else "")
+    note = "n: training seeds (1 for schemes that do not learn)" + (
+        "; bars: 95 % interval" if with_bars else ""
+    )
     ax.legend(
         loc="upper center",
         bbox_to_anchor=(0.5, -0.3),
