@@ -36,11 +36,13 @@ def draw_scenario(cfg: Config, layout: Layout, uav_starts: np.ndarray) -> plt.Fi
     ax.scatter([], [], s=22, c="w", marker="s", ec="k", lw=0.6, label="indoor UD (square)")
     ax.scatter(*uav_starts[:, :2].T, s=60, marker="^", c="k", label="UAV start", zorder=4)
     for n, (x, y, z) in enumerate(uav_starts):
+        right = x > 0.8 * cfg.scene.x_max  # near the right edge the label goes to the left
         ax.annotate(
             f"U{n} {z:.0f} m",
             (x, y),
-            xytext=(4, 4),
+            xytext=(-4 if right else 4, 4),
             textcoords="offset points",
+            ha="right" if right else "left",
             fontsize=6,
             zorder=5,
             bbox={"boxstyle": "round,pad=0.15", "fc": "white", "ec": "none", "alpha": 0.8},
