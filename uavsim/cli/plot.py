@@ -16,7 +16,8 @@ def complete_figure(incomplete: str) -> list[str]:
     return [n for n in (*FIGURE_NAMES, "all", "diagnostics") if n.startswith(incomplete)]
 
 
-def _cpu(seconds: float) -> str:
+def cpu_time(seconds: float) -> str:
+    """E.g. "3.3 CPU-hours", "50 CPU-minutes", "22 CPU-seconds"."""
     if seconds >= 3600:
         return f"{seconds / 3600:.1f} CPU-hours"
     return f"{seconds / 60:.0f} CPU-minutes" if seconds >= 120 else f"{seconds:.0f} CPU-seconds"
@@ -30,7 +31,7 @@ def missing_sweep_hint(figure: str, sweep: str, root: Path, preset: str) -> str:
 
     def cost(p: str, r: Path) -> str:
         try:
-            return _cpu(SweepRun.of_sweep(sweep, p, r).cost().seconds)
+            return cpu_time(SweepRun.of_sweep(sweep, p, r).cost().seconds)
         except UserError:  # e.g. an unknown preset: the hint still names the command
             return "unknown CPU time"
 

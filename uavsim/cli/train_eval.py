@@ -170,7 +170,7 @@ def evaluate_command(
             raise UserError(f"--episodes must be at least 1 (got {episodes})")
         path = Path(target)
         if not path.is_dir() and target in scheme_names() and get_scheme(target).learns:
-            path = _trained_run(target, resolve_config(config, sets, preset).seed)
+            path = _trained_run(target, resolve_config(config, sets, preset), preset)
             typer.echo(f"evaluating the run folder {path}")
         if path.is_dir():
             manifest = read_manifest(path)
@@ -217,10 +217,16 @@ def evaluate_command(
         typer.echo(f"wrote {out_dir}/metrics.csv, trajectory.csv and uds.csv")
 
 
-def _trained_run(scheme: str, seed: int) -> Path:
-    """The run folder ``uavsim train --scheme SCHEME`` writes by default, or an error
-    saying where it looked."""
+def _trained_run(scheme: str, cfg, preset: str | None) -> Path:
+    """The run folder ``uavsim train --scheme SCHEME`` writes by default (seed from the
+    config ``cfg``), or an error saying where it looked and what training it costs."""
+    from uavsim.cli.plot import cpu_time
+    from uavsim.config.loader import config_to_dict
     from uavsim.errors import UserError
+    from uavsim.runner.cost import training_seconds
+    from uavsim.schemes import get_scheme
+
+    seed = cfg.seed
 
     path = Path("runs") / f"{scheme}-s{seed}"
     if path.is_dir():
@@ -229,9 +235,13 @@ def _trained_run(scheme: str, seed: int) -> Path:
         str(p) for p in Path("runs").glob(f"{scheme}-s*") if p.name[len(scheme) + 2 :].isdigit()
     )
     found = f" (there is {', '.join(others)}: evaluate it by path)" if others else ""
+    cost = cpu_time(training_seconds(scheme, config_to_dict(get_scheme(scheme).configure(cfg))))
+    cmd = f"uavsim train --scheme {scheme} --seed {seed}"
+    cmd += f" --preset {preset}" if preset else ""
+    smoke = "" if preset == "smoke" else "; `--preset smoke` for a first look"
     raise UserError(
         f"{scheme!r} must be trained first: no run folder {path}{found}; train it with "
-        f"`uavsim train --scheme {scheme} --seed {seed}`, or evaluate a run folder by path"
+        f"`{cmd}` (about {cost}{smoke}), or evaluate a run folder by path"
     )
 
 
