@@ -226,7 +226,8 @@ def test_first_difference_names_the_key():
     a = load_config()
     assert first_difference(a, load_config()) is None
     b = load_config(overrides=["training.ppo.n_epochs=3"])
-    assert first_difference(a, b) == "training.ppo.n_epochs (10 vs 3)"
+    assert first_difference(a, b) == "training.ppo.n_epochs (run: 10, now: 3)"
+    assert first_difference(a, b, ("a", "b")) == "training.ppo.n_epochs (a: 10, b: 3)"
 
 
 def test_the_users_settings_win_over_a_schemes_defaults_but_not_its_patch(tmp_path) -> None:
