@@ -19,8 +19,8 @@ times, in one run:
   ``torch.linalg.cholesky`` + ``cholesky_solve`` on one thread.
 
 Each variant's largest deviation from the first is reported relative to max |G⁻¹H|, and
-the whole ``Simulator.step`` at B and at B = 1 gives the budget a 20× batched step would
-have to meet.
+the whole ``Simulator.step`` at B and at B = 1 (the best of whole episodes) gives the
+budget a 20× batched step would have to meet.
 
     python benchmarks/zf_solvers.py --json results/benchmarks/zf_solvers.json [--batch 64]
 """
@@ -131,13 +131,20 @@ def best_ms(fn: Callable, repeats: int, calls: int) -> float:
     return best * 1e3
 
 
-def step_ms(B: int, repeats: int, calls: int, seed: int = 0) -> float:
-    """ms per ``Simulator.step`` at batch size B (random actions, no reset on the way)."""
+def step_ms(B: int, repeats: int, seed: int = 0) -> float:
+    """ms per ``Simulator.step`` at batch size B, as the best of ``repeats`` whole episodes
+    (random actions, a reset before each; within an episode the late slots, when random
+    flight has emptied the batteries, are cheaper than the early ones)."""
     sim = Simulator(Config(), make_streams(seed, B))
-    sim.reset()
-    acts = np.random.default_rng(seed).uniform(-1.0, 1.0, (calls, B, sim.action_layout.size))
-    it = iter(np.concatenate([acts] * (repeats + 1)))
-    return best_ms(lambda: sim.step(next(it)), repeats, calls)
+    acts = np.random.default_rng(seed).uniform(-1.0, 1.0, (sim.n_slots, B, sim.action_layout.size))
+    best = float("inf")
+    for _ in range(repeats + 1):  # the first episode warms up
+        sim.reset()
+        t0 = time.perf_counter()
+        for a in acts:
+            sim.step(a)
+        best = min(best, (time.perf_counter() - t0) / sim.n_slots)
+    return best * 1e3
 
 
 def main(argv: list[str] | None = None) -> dict:
@@ -164,8 +171,8 @@ def main(argv: list[str] | None = None) -> dict:
                 "max_rel_dev": dev,
             }
         )
-    calls = max(args.calls // 4, 1)
-    single, batched = step_ms(1, args.repeats, calls), step_ms(args.batch, args.repeats, calls)
+    episodes = max(args.repeats // 2, 1)
+    single, batched = step_ms(1, episodes), step_ms(args.batch, episodes)
     result = {
         "batch": args.batch,
         "matrices": int(G.shape[0]),
