@@ -279,3 +279,13 @@ def test_evaluating_another_config_into_an_existing_folder_is_refused(tmp_path) 
     assert {p: p.read_bytes() for p in out.rglob("*") if p.is_file()} == before
     assert run(*base).exit_code == 0  # the same config re-evaluates (same numbers)
     assert (out / "eval" / "metrics.csv").read_bytes() == before[out / "eval" / "metrics.csv"]
+
+
+def test_plot_fig4a_with_a_corrupted_run_config_is_a_one_line_error(tmp_path) -> None:
+    run_dir = tmp_path / "res" / "runs" / "proposed-s0"
+    run_dir.mkdir(parents=True)
+    (run_dir / "manifest.json").write_text('{"scheme": "proposed", "seed": 0}')
+    (run_dir / "curve.csv").write_text("env_steps,mean_satisfaction\n100,0.5\n")
+    (run_dir / "config.yaml").write_text("channel: [unclosed\n")
+    res = run("plot", "fig4a", "--results", str(tmp_path / "res"), "--out", str(tmp_path / "f"))
+    assert_one_line_error(res, f"{run_dir / 'config.yaml'} is corrupted (not YAML)")

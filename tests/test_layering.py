@@ -68,3 +68,11 @@ def test_relative_and_package_imports_are_resolved() -> None:
     seen = imports(PKG / "physics" / "energy.py", text)
     assert {"uavsim.runner", "uavsim.runner.stats", "uavsim.physics.geometry"} <= seen
     assert part_of("uavsim.runner.stats") == "runner" and RANK["runner"] > RANK["physics"]
+
+
+def test_every_part_of_uavsim_has_a_layer() -> None:
+    """A new subpackage or top-level module must be given a rank, or its imports would go
+    unchecked (the check skips names it cannot rank)."""
+    parts = {p.name for p in PKG.iterdir() if (p / "__init__.py").is_file()}
+    parts |= {p.stem for p in PKG.glob("*.py") if p.name != "__init__.py"}
+    assert parts == set(RANK), parts ^ set(RANK)

@@ -123,6 +123,8 @@ def test_help_paragraphs_reflow_to_the_terminal_and_keep_each_example_line() -> 
     assert reflow_help(doc) == (
         "Title.\n\nA sentence wrapped in the source.\n\nExamples: uavsim a --x 1;\nuavsim b --y 2"
     )
+    kept = "T.\n\n\b\nline a\nline b\n\nItems:\n- one\n- two\n  indented"  # \b: as is
+    assert reflow_help(kept) == kept
     res = runner.invoke(app, ["evaluate", "--help"], env={"COLUMNS": "80"}, terminal_width=80)
     lines = [" ".join(line.split()) for line in res.output.splitlines()]
     assert "A run folder is evaluated with its own config into RUN/eval; with" in lines

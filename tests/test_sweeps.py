@@ -55,6 +55,7 @@ def test_sweep_end_to_end_and_plot(tmp_path, monkeypatch) -> None:
     assert not (tmp_path / "figures").exists()
     assert figures_dir(None, "quick") == figures_dir(Path("results/quick"), "quick")
     assert figures_dir(None, "quick") == Path("figures/quick")
+    assert figures_dir(Path("results/quick").resolve(), "quick") == Path("figures/quick")
 
 
 def tiny_sweep_args(tmp_path: Path) -> list[str]:

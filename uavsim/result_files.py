@@ -114,20 +114,42 @@ def find_training_runs(root: Path, schemes: tuple[str, ...] | None = None) -> li
     return [r for r in find_runs(root, schemes) if (r.path / "curve.csv").is_file()]
 
 
-def seed_groups(runs: list[RunRecord]) -> list[list[RunRecord]]:
-    """``runs`` of one scheme split into experiments: runs whose ``config.yaml`` agree on
-    everything but the seed are seeds of one experiment (e.g. ``runs/proposed-s0…s2``;
-    a run with its own ``--config`` is another). Largest group first, then by path."""
+def read_run_config(run_dir: Path):
+    """The resolved :class:`~uavsim.config.Config` of a run folder's ``config.yaml``."""
     import yaml
+
+    from uavsim.config.loader import ConfigError, build_config, yaml_load
+
+    path = Path(run_dir) / "config.yaml"
+    if not path.is_file():
+        raise UserError(f"{run_dir} has no config.yaml; it is not a complete run folder")
+    try:
+        return build_config(yaml_load(path.read_text()) or {})
+    except (yaml.YAMLError, UnicodeDecodeError):
+        raise UserError(f"{path} is corrupted (not YAML); retrain or restore it") from None
+    except ConfigError as exc:
+        raise UserError(f"{path} is not a config of this version ({exc})") from None
+
+
+def seed_groups(runs: list[RunRecord]) -> list[list[RunRecord]]:
+    """``runs`` of one scheme split into experiments: runs whose configs agree on
+    everything but the seed and the step budget are seeds of one experiment (e.g.
+    ``runs/proposed-s0…s2``; a run with its own ``--config`` is another). Largest group
+    first; among equal ones, the group of a default-named folder (``SCHEME-sN``)."""
+    from uavsim.config.loader import config_to_dict
 
     groups: dict[str, list[RunRecord]] = {}
     for run in runs:
-        path = run.path / "config.yaml"
-        cfg = yaml.safe_load(path.read_text()) if path.is_file() else {}
-        if isinstance(cfg, dict):
-            cfg.pop("seed", None)
-        groups.setdefault(json.dumps(cfg, sort_keys=True, default=str), []).append(run)
-    return sorted(groups.values(), key=lambda g: (-len(g), str(g[0].path)))
+        cfg = config_to_dict(read_run_config(run.path))
+        cfg.pop("seed")
+        cfg["training"].pop("total_steps")
+        groups.setdefault(json.dumps(cfg, sort_keys=True), []).append(run)
+
+    def rank(g: list[RunRecord]) -> tuple:
+        default = any(r.path.name.startswith(f"{r.scheme}-s") for r in g)
+        return (-len(g), not default, str(g[0].path))
+
+    return sorted(groups.values(), key=rank)
 
 
 def read_curve(run: RunRecord) -> pd.DataFrame:

@@ -73,7 +73,8 @@ def reflow_help(text: str | None) -> str | None:
     """A docstring's paragraphs as typer should show them: typer keeps the single line
     breaks of every paragraph after the first, which a terminal narrower than the source
     re-wraps into ragged lines. Lines are joined again, except that each command example
-    (a line starting with ``uavsim ``) keeps a line of its own."""
+    (a line starting with ``uavsim ``), list item (``- ``, ``* ``) or indented line keeps a
+    line of its own, and a ``\b`` paragraph (click's "do not re-wrap") stays as it is."""
     if not text:
         return text
     first, *rest = inspect.cleandoc(text).split("\n\n")
@@ -81,9 +82,13 @@ def reflow_help(text: str | None) -> str | None:
         first = " ".join(line.strip() for line in first.splitlines())
     paragraphs = [first]
     for para in rest:
+        if para.startswith(("\b", "\f")):
+            paragraphs.append(para)
+            continue
         lines: list[str] = []
         for line in para.split("\n"):
-            if lines and not line.startswith(("uavsim ", "\b", "\f")):
+            own = line.startswith(("uavsim ", "- ", "* ", " ", "\t"))
+            if lines and not own:
                 lines[-1] += " " + line.strip()
             else:
                 lines.append(line)
@@ -142,7 +147,7 @@ def figures_dir(results: Path | None, preset: str) -> Path:
     """Where figures go by default: figures/PRESET beside the default results/PRESET, and
     RESULTS/figures beside any other results folder, so that drawing results from
     elsewhere (e.g. ``--results /tmp/q``) never overwrites the committed figures."""
-    if results is None or results == Path("results") / preset:
+    if results is None or results.resolve() == (Path("results") / preset).resolve():
         return Path("figures") / preset
     return results / "figures"
 

@@ -170,7 +170,8 @@ def evaluate_command(
             raise UserError(f"--episodes must be at least 1 (got {episodes})")
         path = Path(target)
         if not path.is_dir() and target in scheme_names() and get_scheme(target).learns:
-            path = _trained_run(target, resolve_config(config, sets, preset), preset)
+            cfg = resolve_config(config, sets, preset)
+            path = _trained_run(target, cfg, [*_option_args(config, sets), *_preset_arg(preset)])
             typer.echo(f"evaluating the run folder {path}")
         if path.is_dir():
             manifest = read_manifest(path)
@@ -217,7 +218,19 @@ def evaluate_command(
         typer.echo(f"wrote {out_dir}/metrics.csv, trajectory.csv and uds.csv")
 
 
-def _trained_run(scheme: str, cfg, preset: str | None) -> Path:
+def _option_args(config: list[Path] | None, sets: list[str] | None) -> list[str]:
+    """The --config/--set arguments of a command, to repeat them in a suggested one."""
+    import shlex
+
+    return [*(f"--config {shlex.quote(str(c))}" for c in config or []),
+            *(f"--set {shlex.quote(s)}" for s in sets or [])]  # fmt: skip
+
+
+def _preset_arg(preset: str | None) -> list[str]:
+    return [f"--preset {preset}"] if preset else []
+
+
+def _trained_run(scheme: str, cfg, options: list[str]) -> Path:
     """The run folder ``uavsim train --scheme SCHEME`` writes by default (seed from the
     config ``cfg``), or an error saying where it looked and what training it costs."""
     from uavsim.cli.plot import cpu_time
@@ -236,9 +249,8 @@ def _trained_run(scheme: str, cfg, preset: str | None) -> Path:
     )
     found = f" (there is {', '.join(others)}: evaluate it by path)" if others else ""
     cost = cpu_time(training_seconds(scheme, config_to_dict(get_scheme(scheme).configure(cfg))))
-    cmd = f"uavsim train --scheme {scheme} --seed {seed}"
-    cmd += f" --preset {preset}" if preset else ""
-    smoke = "" if preset == "smoke" else "; `--preset smoke` for a first look"
+    cmd = " ".join([f"uavsim train --scheme {scheme} --seed {seed}", *options])
+    smoke = "" if "--preset smoke" in options else "; `--preset smoke` for a first look"
     raise UserError(
         f"{scheme!r} must be trained first: no run folder {path}{found}; train it with "
         f"`{cmd}` (about {cost}{smoke}), or evaluate a run folder by path"

@@ -13,7 +13,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 import pandas as pd
 import yaml
-from matplotlib import animation
+from matplotlib import animation, patheffects
 from matplotlib.collections import LineCollection
 from matplotlib.colors import Normalize
 from matplotlib.lines import Line2D
@@ -31,6 +31,9 @@ DPI = 100  # 700 × 620 px frames
 SATISFACTION_CMAP = "RdYlGn"
 # UAVs in colours that the urgency palette (blue, orange, red, …) does not use
 UAV_PALETTE = ("#000000", "#7d3c98", "#8c564b", "#e377c2", "#17becf", "#6b8e23", "#5f6b7a")
+
+
+OUTLINE = [patheffects.withStroke(linewidth=1.5, foreground="k")]  # white text on any bar
 
 
 def UAV_COLORS(n: int) -> str:  # noqa: N802 (used like a colormap)
@@ -192,6 +195,7 @@ def episode_animation(
             labels[n].set_position((frac - 0.02 if inside else frac + 0.02, n))
             labels[n].set_horizontalalignment("right" if inside else "left")
             labels[n].set_color("w" if inside else "k")
+            labels[n].set_path_effects(OUTLINE if inside else [])
         colours = palette[ep.urgency[i]]
         outdoor.set_facecolor(colours[~ep.indoor])
         indoor.set_facecolor(colours[ep.indoor])

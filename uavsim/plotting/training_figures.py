@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import itertools
 from pathlib import Path
 
 import matplotlib.pyplot as plt
@@ -64,7 +65,7 @@ def fig4a(root: Path, spec: FigureSpec, window: int = 10) -> plt.Figure:
     banded = False
     for scheme in FIG4A_SCHEMES:
         groups = seed_groups([r for r in runs if r.scheme == scheme])
-        for group, style in zip(groups, ("-", "--", ":", "-."), strict=False):
+        for group, style in zip(groups, itertools.cycle(("-", "--", ":", "-.")), strict=False):
             curves = [_smoothed(read_curve(r), window) for r in group]
             grid, ys = _on_grid(curves)
             end = max(end, float(grid[-1]))

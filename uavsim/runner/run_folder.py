@@ -18,10 +18,10 @@ from typing import Any
 import pandas as pd
 import yaml
 
-from uavsim.config.loader import build_config, config_hash, config_to_dict, yaml_load
+from uavsim.config.loader import config_hash, config_to_dict
 from uavsim.config.models import Config
 from uavsim.errors import UserError
-from uavsim.result_files import atomic_write_text, read_result_json
+from uavsim.result_files import atomic_write_text, read_result_json, read_run_config
 
 PACKAGES = ("uavsim", "numpy", "scipy", "torch", "stable-baselines3", "gymnasium", "pydantic")
 REPO_ROOT = Path(__file__).resolve().parents[2]
@@ -82,17 +82,6 @@ def read_manifest(run_dir: Path) -> dict[str, Any]:
     if not path.is_file():
         raise UserError(f"{run_dir} is not a run folder (no manifest.json); train one first")
     return read_result_json(path, "retrain or restore it")
-
-
-def read_run_config(run_dir: Path) -> Config:
-    path = Path(run_dir) / "config.yaml"
-    if not path.is_file():
-        raise UserError(f"{run_dir} has no config.yaml; it is not a complete run folder")
-    try:
-        data = yaml_load(path.read_text())
-    except (yaml.YAMLError, UnicodeDecodeError):
-        raise UserError(f"{path} is corrupted (not YAML); retrain or restore it") from None
-    return build_config(data or {})
 
 
 def trained_steps(run_dir: Path) -> int | None:
