@@ -249,6 +249,10 @@ def test_the_users_settings_win_over_a_schemes_defaults_but_not_its_patch(tmp_pa
     )
     with pytest.raises(ConfigError, match=r"^beamforming\.method: scheme residual-sat fixes"):
         residual.load_config(overrides=["beamforming.method=zf"])
+    # a run called proposed (or ddpg) is the paper's ZF water-filling, not another beamformer
+    for name in ("proposed", "ddpg"):
+        with pytest.raises(ConfigError, match=rf"^beamforming\.method: scheme {name} fixes"):
+            get_scheme(name).load_config(overrides=["beamforming.method=zf-sat"])
     # a sweep point is a user setting too: the residual-tuning study varies the lr
     from uavsim.runner.sweep import load_sweep, sweep_specs
 

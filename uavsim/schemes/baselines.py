@@ -13,6 +13,9 @@ register(
     Scheme(
         "proposed",
         "PPO steers the UAVs and adjusts the association; ZF beams with water-filling.",
+        # the default beamformer, fixed so that a run called proposed is the paper's
+        # (another beamformer is another scheme: equal-bf, pure-ppo, proposed-sat)
+        patch={"beamforming": {"method": "zf-wf"}},
         algo="ppo",
     )
 )
@@ -32,6 +35,7 @@ register(
     Scheme(
         "ddpg",
         "DDPG in place of PPO, same action and ZF water-filling.",
+        patch={"beamforming": {"method": "zf-wf"}},
         algo="ddpg",
     )
 )
