@@ -220,6 +220,17 @@ def test_only_the_newest_three_checkpoints_are_kept(tmp_path) -> None:
     ]
 
 
+def test_resume_takes_the_newest_of_several_readable_checkpoints(tmp_path) -> None:
+    run_dir = tmp_path / "run"
+    assert tiny_train(run_dir, 80).exit_code == 0  # checkpoints at 40, 60 and 80
+    assert len(list((run_dir / "checkpoints").glob("step_*.zip"))) == 3
+    (run_dir / "model.zip").unlink()  # as if killed after the last checkpoint
+    res = tiny_train(run_dir, 120, "--resume")
+    assert res.exit_code == 0, res.output
+    assert f"resuming {run_dir} from step 80" in " ".join(res.output.split())
+    assert pd.read_csv(run_dir / "curve.csv")["env_steps"].tolist() == [20, 40, 60, 80, 100, 120]
+
+
 def test_corrupted_newest_checkpoint_resumes_from_the_one_before(tmp_path) -> None:
     run_dir = tmp_path / "run"
     assert tiny_train(run_dir, 40).exit_code == 0

@@ -76,3 +76,15 @@ def test_every_part_of_uavsim_has_a_layer() -> None:
     parts = {p.name for p in PKG.iterdir() if (p / "__init__.py").is_file()}
     parts |= {p.stem for p in PKG.glob("*.py") if p.name != "__init__.py"}
     assert parts == set(RANK), parts ^ set(RANK)
+
+
+def test_plotting_never_simulates() -> None:
+    """plotting draws from result files: of the simulator it may use only the Layout type
+    (``scenario show``), and every figure's drawing function lives in uavsim.plotting
+    (the registry imports them by name, which the import check cannot see)."""
+    from uavsim.plotting.registry import FIGURES
+
+    for path in (PKG / "plotting").rglob("*.py"):
+        sim = {m for m in imports(path) if m.startswith("uavsim.sim")}
+        assert sim <= {"uavsim.sim.layout", "uavsim.sim.layout.Layout"}, (path.name, sim)
+    assert all(f.draw_with.startswith("uavsim.plotting.") for f in FIGURES)

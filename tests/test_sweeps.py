@@ -209,10 +209,10 @@ def test_same_sweep_twice_gives_byte_identical_csvs(tmp_path) -> None:
         res = runner.invoke(app, args)
         assert res.exit_code == 0, res.output
         sweeps = tmp_path / name / "sweeps"
-        csvs.append(
-            b"".join((sweeps / f).read_bytes() for f in ("uav-count.csv", "uav-count.summary.csv"))
-        )
-    assert csvs[0] == csvs[1]  # the summary's bootstrap is seeded too
+        tables = sorted(sweeps.glob("uav-count.*"))  # .csv, .summary.csv, .paired.csv, .json
+        assert len(tables) == 4
+        csvs.append(b"".join(f.read_bytes() for f in tables))
+    assert csvs[0] == csvs[1]  # the summary's and paired table's bootstraps are seeded too
     assert b"uav-count/proposed/x1-s0" in csvs[0]
 
 

@@ -117,8 +117,10 @@ def test_evaluating_fixed_twice_gives_identical_csvs(tmp_path) -> None:
     for out in (a, b):
         res = invoke("evaluate", "fixed", *TINY, "--episodes", "3", "--out", str(out))
         assert res.exit_code == 0, res.output
-    for name in ("metrics.csv", "trajectory.csv"):
-        assert (a / "eval" / name).read_bytes() == (b / "eval" / name).read_bytes()
+    names = sorted(p.name for p in (a / "eval").iterdir())
+    assert {"metrics.csv", "trajectory.csv", "uds.csv", "summary.json"} <= set(names)
+    for name in names:  # every file evaluation writes
+        assert (a / "eval" / name).read_bytes() == (b / "eval" / name).read_bytes(), name
     m = pd.read_csv(a / "eval" / "metrics.csv")
     assert (m["viol_boundary"] == 0).all() and (m["viol_obstacle"] == 0).all()
 
@@ -150,9 +152,10 @@ def test_training_twice_gives_identical_curves_and_evaluations(tmp_path) -> None
         res = invoke("train", "--scheme", "proposed", *TINY, "--steps", "80", "--out", str(out))
         assert res.exit_code == 0, res.output
         runs.append(out)
-    a, b = (pd.read_csv(r / "curve.csv").drop(columns=["wall_time_s"]) for r in runs)
-    pd.testing.assert_frame_equal(a, b)
-    for name in ("metrics.csv", "trajectory.csv"):
+    for csv in ("curve.csv", "diagnostics.csv"):  # equal but for their timing column
+        a, b = (pd.read_csv(r / csv).drop(columns=["wall_time_s"]) for r in runs)
+        pd.testing.assert_frame_equal(a, b)
+    for name in sorted(p.name for p in (runs[0] / "eval").iterdir()):
         assert (runs[0] / "eval" / name).read_bytes() == (runs[1] / "eval" / name).read_bytes()
 
 
@@ -283,3 +286,21 @@ def test_learning_curves_of_another_config_are_another_line_not_another_seed(tmp
     np.testing.assert_allclose(lines["proposed, my-run (1 seed)"].get_ydata(), 0.9)
     labels = [ln.get_label() for ln in fig4b(tmp_path, get_figure("fig4b")).axes[0].get_lines()]
     assert labels == ["seed 0 (my-run)", "seed 0 (proposed-s0)", "seed 1 (proposed-s1)"]
+
+
+def test_figures_redraw_byte_identical(tmp_path) -> None:
+    """The same result files draw the same PNG and PDF bytes (no timestamps, no
+    randomness), so a redraw of the committed figures shows as no change in git."""
+    from uavsim.plotting.registry import get_figure
+    from uavsim.plotting.style import save_figure
+    from uavsim.plotting.training_figures import fig4a, fig4b
+
+    runs = tmp_path / "runs"
+    _curve_run(runs / "proposed-s0", "proposed", 0, np.linspace(0.1, 0.5, 30))
+    _curve_run(runs / "proposed-s1", "proposed", 1, np.linspace(0.2, 0.4, 30))
+    for name, draw in (("fig4a", fig4a), ("fig4b", fig4b)):
+        paths = [save_figure(draw(tmp_path, get_figure(name)), tmp_path / d / f"{name}.png")
+                 for d in ("a", "b")]  # fmt: skip
+        assert [p.suffix for p in paths[0]] == [".png", ".pdf"]
+        for a, b in zip(*paths, strict=True):
+            assert a.read_bytes() == b.read_bytes(), a.name
