@@ -63,7 +63,9 @@ def assert_finite_episode(cfg: Config, seed: int, n_scenarios: int = 2) -> None:
 def assert_finite_csvs(out_dir) -> None:
     metrics = pd.read_csv(out_dir / "metrics.csv")
     traj = pd.read_csv(out_dir / "trajectory.csv")
-    for frame, name in ((metrics, "metrics"), (traj, "trajectory")):
+    uds = pd.read_csv(out_dir / "uds.csv")
+    assert len(traj) and len(uds)
+    for frame, name in ((metrics, "metrics"), (traj, "trajectory"), (uds, "uds")):
         num = frame.select_dtypes("number")
         assert not np.isinf(num.to_numpy()).any(), name
         for col in num.columns:
@@ -224,6 +226,17 @@ def test_extreme_parameters_with_a_ud_under_a_uav(extreme: str, method: str) -> 
 @pytest.mark.parametrize("extreme", list(EXTREMES), ids=list(EXTREMES))
 def test_extreme_parameters_full_episode(extreme: str) -> None:
     assert_finite_episode(load_config(overrides=[*EXTREMES[extreme], "scene.duration=20"]), 0)
+
+
+@pytest.mark.parametrize("scheme", ["fixed", "heuristic"])
+@pytest.mark.parametrize("extreme", list(EXTREMES), ids=list(EXTREMES))
+def test_controllers_write_finite_csvs_at_every_extreme(extreme, scheme, tmp_path) -> None:
+    sch = get_scheme(scheme)
+    cfg = sch.load_config(overrides=[*EXTREMES[extreme], "scene.duration=20"])
+    with warnings.catch_warnings():
+        warnings.simplefilter("error", RuntimeWarning)
+        result = evaluate_controller(cfg, sch.controller(cfg), episodes=2)
+    assert_finite_csvs(write_evaluation(result, cfg, tmp_path, scheme))
 
 
 @pytest.mark.parametrize("scheme", ["proposed", "pure-ppo", "ddpg"])
