@@ -161,7 +161,7 @@ def test_reproduce_dry_run_counts_runs() -> None:
 
 def test_ray_backend_matches_local_backend(tmp_path) -> None:
     pytest.importorskip("ray")
-    sweep = write_sweep(tmp_path / "uav-count.yaml", GOOD.replace("[fixed, proposed]", "[fixed]"))
+    sweep = write_sweep(tmp_path / "uav-count.yaml", GOOD)  # fixed, and proposed trained
     tables = {}
     for backend in ("local", "ray"):
         res = runner.invoke(
@@ -179,8 +179,10 @@ def test_ray_backend_matches_local_backend(tmp_path) -> None:
             ],
         )
         assert res.exit_code == 0, res.output
-        tables[backend] = (tmp_path / backend / "sweeps" / "uav-count.csv").read_bytes()
-    assert tables["local"] == tables["ray"]
+        root = tmp_path / backend / "sweeps"
+        files = sorted(root.glob("uav-count.*")) + sorted(root.glob("uav-count/**/eval/*"))
+        tables[backend] = {str(f.relative_to(root)): f.read_bytes() for f in files}
+    assert len(tables["local"]) > 4 and tables["local"] == tables["ray"]
 
 
 def test_ray_without_a_cluster_is_a_one_line_error(tmp_path) -> None:
