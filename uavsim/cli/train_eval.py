@@ -79,10 +79,7 @@ def train_command(
         cfg = sch.load_config(config or [], extra or [], preset)
         run_dir = out or Path("runs") / f"{sch.name}-s{cfg.seed}"
         again = [
-            "uavsim", "train", "--scheme", scheme,
-            *(["--preset", preset] if preset else []),
-            *(a for c in config or [] for a in ("--config", str(c))),
-            *(a for s in sets or [] for a in ("--set", s)),
+            "uavsim", "train", "--scheme", scheme, *_config_args(preset, config, sets),
             *(["--steps", str(steps)] if steps is not None else []),
             *(["--seed", str(seed)] if seed is not None else []),
             *(["--out", str(out)] if out is not None else []),
@@ -171,7 +168,7 @@ def evaluate_command(
         path = Path(target)
         if not path.is_dir() and target in scheme_names() and get_scheme(target).learns:
             cfg = resolve_config(config, sets, preset)
-            path = _trained_run(target, cfg, [*_option_args(config, sets), *_preset_arg(preset)])
+            path = _trained_run(target, cfg, _config_args(preset, config, sets))
             typer.echo(f"evaluating the run folder {path}")
         if path.is_dir():
             manifest = read_manifest(path)
@@ -218,21 +215,19 @@ def evaluate_command(
         typer.echo(f"wrote {out_dir}/metrics.csv, trajectory.csv and uds.csv")
 
 
-def _option_args(config: list[Path] | None, sets: list[str] | None) -> list[str]:
-    """The --config/--set arguments of a command, to repeat them in a suggested one."""
-    import shlex
-
-    return [*(f"--config {shlex.quote(str(c))}" for c in config or []),
-            *(f"--set {shlex.quote(s)}" for s in sets or [])]  # fmt: skip
-
-
-def _preset_arg(preset: str | None) -> list[str]:
-    return [f"--preset {preset}"] if preset else []
+def _config_args(
+    preset: str | None, config: list[Path] | None, sets: list[str] | None
+) -> list[str]:
+    """The --preset/--config/--set arguments of a command, to repeat in a suggested one."""
+    return [*(["--preset", preset] if preset else []),
+            *(a for c in config or [] for a in ("--config", str(c))),
+            *(a for s in sets or [] for a in ("--set", s))]  # fmt: skip
 
 
 def _trained_run(scheme: str, cfg, options: list[str]) -> Path:
     """The run folder ``uavsim train --scheme SCHEME`` writes by default (seed from the
-    config ``cfg``), or an error saying where it looked and what training it costs."""
+    config ``cfg``; ``options`` the command's :func:`_config_args`), or an error saying
+    where it looked and what training it costs."""
     from uavsim.cli.plot import cpu_time
     from uavsim.config.loader import config_to_dict
     from uavsim.errors import UserError
@@ -249,8 +244,8 @@ def _trained_run(scheme: str, cfg, options: list[str]) -> Path:
     )
     found = f" (there is {', '.join(others)}: evaluate it by path)" if others else ""
     cost = cpu_time(training_seconds(scheme, config_to_dict(get_scheme(scheme).configure(cfg))))
-    cmd = " ".join([f"uavsim train --scheme {scheme} --seed {seed}", *options])
-    smoke = "" if "--preset smoke" in options else "; `--preset smoke` for a first look"
+    cmd = shlex.join(["uavsim", "train", "--scheme", scheme, "--seed", str(seed), *options])
+    smoke = "" if options[:2] == ["--preset", "smoke"] else "; `--preset smoke` for a first look"
     raise UserError(
         f"{scheme!r} must be trained first: no run folder {path}{found}; train it with "
         f"`{cmd}` (about {cost}{smoke}), or evaluate a run folder by path"
