@@ -35,7 +35,7 @@ def greedy_association(
         cand = np.where(rejected, -np.inf, s)
         best = np.argmax(cand, axis=-2)  # (..., K), each UD's best UAV not yet rejecting it
         can = free & (cand.max(-2) > -np.inf)
-        if not np.any(can):
+        if not can.any():
             break
         pool = held | ((uav == best[..., None, :]) & can[..., None, :])  # held + proposals
         order = np.argsort(np.where(pool, neg, np.inf), axis=-1, kind="stable")
@@ -77,7 +77,7 @@ def slot_layout(serving: np.ndarray, n_uavs: int, capacity: int) -> tuple[np.nda
     K = serving.shape[-1]
     member = serving[..., None, :] == np.arange(n_uavs)[:, None]  # (..., N, K)
     order = np.argsort(~member, axis=-1, kind="stable")[..., :capacity]
-    valid = np.take_along_axis(member, order, axis=-1)
+    valid = np.arange(order.shape[-1]) < member.sum(-1)[..., None]  # members sort first
     if capacity > K:
         pad = capacity - K
         order = np.concatenate([order, np.zeros((*order.shape[:-1], pad), dtype=order.dtype)], -1)

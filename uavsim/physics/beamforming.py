@@ -68,7 +68,7 @@ def water_filling_bisection(
         s = total(mid)
         level = np.where(done, level, mid)
         done = done | (np.abs(s - P) <= tol * P)
-        if np.all(done):
+        if done.all():
             break
         over = (s > P) & ~done
         under = (s <= P) & ~done
@@ -283,7 +283,7 @@ def zf_satisfaction(
     powered = satisfaction_power(n_over_g, p_max, snr_needed) > 0
     mask2 = mask & powered
     redo = np.any(mask2 != mask, axis=-1)  # only matrices that lost a UD need a new ZF
-    if np.any(redo):
+    if redo.any():
         W_dir, gain = W_dir.copy(), gain.copy()
         W_dir[redo], gain[redo] = zf_precoder(H[redo], mask2[redo], regularization)
     n_over_g = np.where(gain > 0, noise_power / np.maximum(gain, _TINY), np.inf)

@@ -144,7 +144,7 @@ def _segment_rect_depth(ax, ay, ex, ey, lo, hi, rect: np.ndarray) -> np.ndarray:
     t_in = np.maximum(np.maximum(lo_x, lo_y), lo)
     t_out = np.minimum(np.minimum(hi_x, hi_y), hi)
     inside = t_in <= t_out
-    if not np.any(inside):  # the common case: no chord meets a rectangle
+    if not inside.any():  # the common case: no chord meets a rectangle
         return np.zeros_like(x0)
     with np.errstate(divide="ignore", invalid="ignore"):
         cands = [-x0 / dx, -y0 / dy]
@@ -212,7 +212,7 @@ def _slab(a: np.ndarray, d: np.ndarray, half: np.ndarray) -> tuple[np.ndarray, n
         t2 = (half - a) / d
     lo, hi = np.minimum(t1, t2), np.maximum(t1, t2)
     flat = np.abs(d) < _EPS
-    if np.any(flat):  # rare: a segment parallel to this axis is inside for all t, or never
+    if flat.any():  # rare: a segment parallel to this axis is inside for all t, or never
         inside = np.abs(a) < half
         lo = np.where(flat, np.where(inside, -np.inf, np.inf), lo)
         hi = np.where(flat, np.where(inside, np.inf, -np.inf), hi)
@@ -237,7 +237,7 @@ def _segment_hits_rect(
     t_out = np.minimum(np.minimum(hi_x, hi_y), 1.0)
     hit = t_in < t_out
     degenerate = (np.abs(ex) < _EPS) & (np.abs(ey) < _EPS)
-    if np.any(degenerate):  # a zero-length segment inside the open rectangle is a hit
+    if degenerate.any():  # a zero-length segment inside the open rectangle is a hit
         inside_point = (np.abs(ax) < w) & (np.abs(ay) < h)
         hit = np.where(degenerate, inside_point, hit)
     return hit

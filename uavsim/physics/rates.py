@@ -52,5 +52,6 @@ def beam_slot_sinr(
     spectrum) or 0. Returns (..., K_n); padded slots get whatever their zero beam gives.
     """
     rx = received_power(H_slots, W)  # (..., K_n, K_n)
-    own_beam = np.broadcast_to(np.arange(rx.shape[-1]), rx.shape[:-1])
-    return downlink_sinr(rx, own_beam, noise_power, rx_other)
+    signal = np.diagonal(rx, axis1=-2, axis2=-1)  # = downlink_sinr with slot s → beam s
+    interference = np.maximum(rx.sum(-1) - signal, 0.0) + rx_other
+    return signal / (interference + noise_power)

@@ -87,12 +87,12 @@ class Violations(NamedTuple):
     @property
     def obstacle(self) -> np.ndarray:
         """(B, N) bool, inside some obstacle volume."""
-        return np.any(self.cyl_depth > 0, axis=-1) | np.any(self.rect_depth > 0, axis=-1)
+        return (self.cyl_depth > 0).any(-1) | (self.rect_depth > 0).any(-1)
 
     @property
     def collision(self) -> np.ndarray:
         """(B, N) bool, closer than d_min to another flying UAV."""
-        return np.any(self.pair_close, axis=-1)
+        return self.pair_close.any(-1)
 
     @property
     def violating(self) -> np.ndarray:

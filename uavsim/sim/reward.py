@@ -65,8 +65,8 @@ def compute_reward(
     elsewhere; shaping (B,) the boundary shaping term, already weighted."""
     u = cfg.distance_unit
     v = violations
-    iu = np.triu(np.ones(v.pair_dist.shape[-2:], dtype=bool), k=1)
-    close = v.pair_close & iu
+    n = v.pair_dist.shape[-1]
+    close = v.pair_close & (np.arange(n)[:, None] < np.arange(n))  # each pair once (n < n')
     proximity = np.where(close, np.exp(-v.pair_dist / v.d_min), 0.0)
     return RewardTerms(
         satisfaction=sat.mean(-1),

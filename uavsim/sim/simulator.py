@@ -148,6 +148,7 @@ class Simulator:
         self._b_3d = np.arange(self.B)[:, None, None]
         self._k_row = np.arange(self.K)[None, :]
         self._not_self = ~np.eye(self.N, dtype=bool)
+        self._class_onehot = np.eye(len(self.lam))  # row c: the one-hot of urgency class c
         self._boxes: np.ndarray | None = None  # footprint boxes of the current episode
 
     @property
@@ -223,7 +224,7 @@ class Simulator:
             ],
             axis=-1,
         )
-        onehot = np.eye(len(self.lam))[st.urgency]
+        onehot = self._class_onehot[st.urgency]
         ud = np.concatenate(
             [
                 st.ud / np.array([s.x_max, s.y_max]),
@@ -398,6 +399,7 @@ class Simulator:
         """The batched info dict of :meth:`step` (leading axis B everywhere)."""
         st, serving, v = self.state, service.serving, violations
         served = serving >= 0
+        boundary, obstacle, collision = v.boundary, v.obstacle, v.collision
         srv_blocked = links.blocked[self._b_col, np.maximum(serving, 0), self._k_row]
         return {
             "reward_terms": terms._asdict(),
@@ -407,11 +409,11 @@ class Simulator:
             "urgency": st.urgency.copy(),
             "blocked_served": (srv_blocked & served).sum(-1),
             "violations": {
-                "boundary": v.boundary.sum(-1),
-                "obstacle": v.obstacle.sum(-1),
-                "collision": v.collision.sum(-1),
+                "boundary": boundary.sum(-1),
+                "obstacle": obstacle.sum(-1),
+                "collision": collision.sum(-1),
             },
-            "violating_uavs": v.violating.sum(-1),
+            "violating_uavs": (boundary | obstacle | collision).sum(-1),  # = v.violating
             "energy_j": energy.energy,
             "failed": energy.failed,
             "new_failures": energy.newly_failed.sum(-1),
