@@ -90,20 +90,25 @@ def segment_obstacle_depths(
     lo = np.minimum(p0[..., :2], p1[..., :2])[..., :, None, :]  # (..., N, 1, 2)
     hi = np.maximum(p0[..., :2], p1[..., :2])[..., :, None, :]
     b = boxes[..., None, :, :]  # (..., 1, O, 4)
-    near = (lo < b[..., 2:]) & (hi > b[..., :2])
-    if not near.all(-1).any():  # the common case: no chord's box meets a footprint's box
-        return (
-            np.zeros((*p0.shape[:-1], cylinders.shape[-2])),
-            np.zeros((*p0.shape[:-1], rects.shape[-2])),
-        )
-    t_lo, t_hi = _below_interval(p0[..., 2], p1[..., 2], h_obs)  # (..., N)
-    ax, ay = p0[..., 0], p0[..., 1]
-    ex, ey = p1[..., 0] - ax, p1[..., 1] - ay
-    lo, hi = t_lo[..., None], t_hi[..., None]  # (..., N, 1) against obstacles
-    return (
-        _segment_circle_depth(ax, ay, ex, ey, lo, hi, cylinders),
-        _segment_rect_depth(ax, ay, ex, ey, lo, hi, rects),
-    )
+    rows = ((lo < b[..., 2:]) & (hi > b[..., :2])).all(-1).any(-1)  # (..., N)
+    cyl_depth = np.zeros((*p0.shape[:-1], cylinders.shape[-2]))
+    rect_depth = np.zeros((*p0.shape[:-1], rects.shape[-2]))
+    if not rows.any():  # the common case: no chord's box meets a footprint's box
+        return cyl_depth, rect_depth
+    # only chords whose box meets some footprint's box can enter one: compute those
+    # (each depth is elementwise in chord and obstacle, so the subset changes no bit)
+    sel = np.nonzero(rows)
+    lead = p0.shape[:-1]
+    c = np.broadcast_to(cylinders[..., None, :, :], (*lead, *cylinders.shape[-2:]))[sel]
+    r = np.broadcast_to(rects[..., None, :, :], (*lead, *rects.shape[-2:]))[sel]
+    a0, a1 = p0[sel][:, None], p1[sel][:, None]  # (M, 1, 3): M chords, one per row
+    t_lo, t_hi = _below_interval(a0[..., 2], a1[..., 2], h_obs)  # (M, 1)
+    ax, ay = a0[..., 0], a0[..., 1]
+    ex, ey = a1[..., 0] - ax, a1[..., 1] - ay
+    lo, hi = t_lo[..., None], t_hi[..., None]  # (M, 1, 1) against obstacles
+    cyl_depth[sel] = _segment_circle_depth(ax, ay, ex, ey, lo, hi, c)[:, 0]
+    rect_depth[sel] = _segment_rect_depth(ax, ay, ex, ey, lo, hi, r)[:, 0]
+    return cyl_depth, rect_depth
 
 
 def footprint_boxes(cylinders: np.ndarray, rects: np.ndarray) -> np.ndarray:
@@ -144,20 +149,24 @@ def _segment_rect_depth(ax, ay, ex, ey, lo, hi, rect: np.ndarray) -> np.ndarray:
     t_in = np.maximum(np.maximum(lo_x, lo_y), lo)
     t_out = np.minimum(np.minimum(hi_x, hi_y), hi)
     inside = t_in <= t_out
+    depth = np.zeros(inside.shape)
     if not inside.any():  # the common case: no chord meets a rectangle
-        return np.zeros_like(x0)
+        return depth
+    # the few (chord, rectangle) pairs that meet, as flat arrays (elementwise: same bits)
+    x0, y0, lo_c, hi_c = (np.broadcast_to(v, inside.shape)[inside] for v in (x0, y0, t_in, t_out))
+    w, h, dx, dy = (np.broadcast_to(v, inside.shape)[inside] for v in (w, h, dx, dy))
     with np.errstate(divide="ignore", invalid="ignore"):
         cands = [-x0 / dx, -y0 / dy]
         for s1 in (1.0, -1.0):
             for s2 in (1.0, -1.0):  # w − s1·x = h − s2·y
                 cands.append((w - h - s1 * x0 + s2 * y0) / (s1 * dx - s2 * dy))
     best = np.zeros_like(x0)
-    lo_c, hi_c = np.where(inside, t_in, 0.0), np.where(inside, t_out, 0.0)
     for t in (lo_c, hi_c, *cands):
-        t = np.minimum(np.maximum(np.nan_to_num(t, nan=0.0, posinf=0.0, neginf=0.0), lo_c), hi_c)
+        t = np.minimum(np.maximum(np.where(np.isfinite(t), t, 0.0), lo_c), hi_c)  # nan, ±inf → 0
         d = np.minimum(w - np.abs(x0 + t * dx), h - np.abs(y0 + t * dy))
         best = np.maximum(best, d)
-    return np.where(inside, np.maximum(best, 0.0), 0.0)
+    depth[inside] = np.maximum(best, 0.0)
+    return depth
 
 
 def min_pair_distance(p0: np.ndarray, p1: np.ndarray) -> np.ndarray:
