@@ -97,6 +97,26 @@ def test_path_depth_is_the_maximum_of_the_point_depth_along_the_chord(case):
     np.testing.assert_allclose(hr, pr, atol=1e-12)
 
 
+@settings(max_examples=60, deadline=None)
+@given(st.integers(0, 2**32 - 1))
+def test_each_chord_gets_the_same_bits_in_a_batch_as_alone(seed):
+    """The check computes only the chords (and chord–rectangle pairs) that can meet a
+    footprint; that choice must never change a chord's numbers, far chords included."""
+    rng = np.random.default_rng(seed)
+    B, N = 3, 4
+    p0 = rng.uniform([0.0, 0.0, 100.0], [500.0, 500.0, 140.0], (B, N, 3))
+    p1 = p0 + rng.uniform(-20.0, 20.0, (B, N, 3)) * rng.choice([0.0, 1.0], (B, N, 1))
+    cyl = np.concatenate([rng.uniform(150, 350, (B, 2, 2)), rng.uniform(10, 40, (B, 2, 1))], -1)
+    rect = np.concatenate([rng.uniform(150, 350, (B, 3, 2)), rng.uniform(5, 40, (B, 3, 2))], -1)
+    dc, dr = segment_obstacle_depths(p0, p1, cyl, rect, H_OBS)
+    for b in range(B):
+        for n in range(N):
+            c1, r1 = segment_obstacle_depths(
+                p0[b, n : n + 1], p1[b, n : n + 1], cyl[b], rect[b], H_OBS
+            )
+            assert dc[b, n].tobytes() == c1[0].tobytes() and dr[b, n].tobytes() == r1[0].tobytes()
+
+
 def test_two_uavs_crossing_paths_at_the_same_time_meet():
     p0 = np.array([[0.0, 0.0, 120.0], [10.0, 0.0, 120.0]])
     p1 = np.array([[10.0, 0.0, 120.0], [0.0, 0.0, 120.0]])  # they swap places

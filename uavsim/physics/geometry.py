@@ -135,6 +135,13 @@ def _segment_circle_depth(ax, ay, ex, ey, lo, hi, circ: np.ndarray) -> np.ndarra
     return np.where(hi >= lo, depth, 0.0)
 
 
+# (s1, s2) of the four diagonals w − s1·x = h − s2·y of a rectangle's depth, (4, 1) each
+_DIAGONAL_SIGNS = (
+    np.array([[1.0], [1.0], [-1.0], [-1.0]]),
+    np.array([[1.0], [-1.0], [1.0], [-1.0]]),
+)
+
+
 def _segment_rect_depth(ax, ay, ex, ey, lo, hi, rect: np.ndarray) -> np.ndarray:
     """Largest min(w − |x|, h − |y|) along the segment part t ∈ [lo, hi] inside the open
     rectangle. The depth is concave along the segment, so its maximum is at a break
@@ -155,17 +162,13 @@ def _segment_rect_depth(ax, ay, ex, ey, lo, hi, rect: np.ndarray) -> np.ndarray:
     # the few (chord, rectangle) pairs that meet, as flat arrays (elementwise: same bits)
     x0, y0, lo_c, hi_c = (np.broadcast_to(v, inside.shape)[inside] for v in (x0, y0, t_in, t_out))
     w, h, dx, dy = (np.broadcast_to(v, inside.shape)[inside] for v in (w, h, dx, dy))
+    s1, s2 = _DIAGONAL_SIGNS
     with np.errstate(divide="ignore", invalid="ignore"):
-        cands = [-x0 / dx, -y0 / dy]
-        for s1 in (1.0, -1.0):
-            for s2 in (1.0, -1.0):  # w − s1·x = h − s2·y
-                cands.append((w - h - s1 * x0 + s2 * y0) / (s1 * dx - s2 * dy))
-    best = np.zeros_like(x0)
-    for t in (lo_c, hi_c, *cands):
-        t = np.minimum(np.maximum(np.where(np.isfinite(t), t, 0.0), lo_c), hi_c)  # nan, ±inf → 0
-        d = np.minimum(w - np.abs(x0 + t * dx), h - np.abs(y0 + t * dy))
-        best = np.maximum(best, d)
-    depth[inside] = np.maximum(best, 0.0)
+        diag = (w - h - s1 * x0 + s2 * y0) / (s1 * dx - s2 * dy)  # (4, P)
+        t = np.concatenate([[lo_c, hi_c, -x0 / dx, -y0 / dy], diag])  # (8, P) candidates
+    t = np.minimum(np.maximum(np.where(np.isfinite(t), t, 0.0), lo_c), hi_c)  # nan, ±inf → 0
+    best = np.minimum(w - np.abs(x0 + t * dx), h - np.abs(y0 + t * dy)).max(0)
+    depth[inside] = np.where(best > 0, best, 0.0)
     return depth
 
 
