@@ -18,6 +18,7 @@ from uavsim.physics import (
     shannon_rate_mbps,
     upa_steering,
 )
+from uavsim.physics.rates import beam_slot_sinr
 
 
 def test_link_geometry_hand_case():
@@ -114,6 +115,20 @@ def test_received_power_and_sinr_hand_case():
     # Other UAVs' power (shared spectrum) adds to the interference.
     sinr = downlink_sinr(rx, np.array([0, 1]), noise_power=1.0, rx_other=np.array([1.0, 0.75]))
     np.testing.assert_allclose(sinr, [4.0 / 2.0, 9.0 / 2.0])
+
+
+def test_beam_slot_sinr_is_downlink_sinr_with_slot_s_on_beam_s():
+    # the simulator's per-slot SINR reads |H W|²'s diagonal directly; it must stay the
+    # general formula with UD s served by beam s, bit for bit, with and without rx_other
+    rng = np.random.default_rng(3)
+    H = rng.normal(size=(4, 2, 5, 8)) + 1j * rng.normal(size=(4, 2, 5, 8))
+    W = rng.normal(size=(4, 2, 8, 5)) + 1j * rng.normal(size=(4, 2, 8, 5))
+    other = rng.uniform(0.0, 2.0, (4, 2, 5))
+    own = np.broadcast_to(np.arange(5), (4, 2, 5))
+    for rx_other in (0.0, other):
+        want = downlink_sinr(received_power(H, W), own, 0.3, rx_other)
+        got = beam_slot_sinr(H, W, 0.3, rx_other)
+        assert got.tobytes() == np.ascontiguousarray(want).tobytes()
 
 
 def test_shannon_rate_hand_values():
