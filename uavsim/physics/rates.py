@@ -29,7 +29,14 @@ def downlink_sinr(
     where each UAV has its own band). Returns (..., K).
     """
     signal = np.take_along_axis(rx_own, np.maximum(slot, 0)[..., None], axis=-1)[..., 0]
-    interference = np.maximum(rx_own.sum(-1) - signal, 0.0) + rx_other
+    return _sinr(signal, rx_own.sum(-1), noise_power, rx_other)
+
+
+def _sinr(
+    signal: np.ndarray, rx_total: np.ndarray, noise_power: float, rx_other: np.ndarray | float
+) -> np.ndarray:
+    """signal / (the rest of rx_total, floored at 0, + rx_other + σ²); all (..., K) W."""
+    interference = np.maximum(rx_total - signal, 0.0) + rx_other
     return signal / (interference + noise_power)
 
 
@@ -53,5 +60,4 @@ def beam_slot_sinr(
     """
     rx = received_power(H_slots, W)  # (..., K_n, K_n)
     signal = np.diagonal(rx, axis1=-2, axis2=-1)  # = downlink_sinr with slot s → beam s
-    interference = np.maximum(rx.sum(-1) - signal, 0.0) + rx_other
-    return signal / (interference + noise_power)
+    return _sinr(signal, rx.sum(-1), noise_power, rx_other)
