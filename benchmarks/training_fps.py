@@ -1,7 +1,7 @@
 """Training throughput: the old and the new PPO rollout shape, each against its floor.
 
-Measures, in one run and one process (one torch thread), env steps per second of SB3 PPO
-training `proposed`:
+Measures, in one run and one process (one torch thread, as every training run, unless
+``--torch-threads``), env steps per second of SB3 PPO training `proposed`:
 
 - **old**: the previous default rollout shape (``--old``, n_envs × n_steps × epochs);
 - **new**: the current defaults (``experiments/default.yaml``);
@@ -139,8 +139,14 @@ def main(argv: list[str] | None = None) -> dict:
     ap.add_argument("--scan-n-envs", type=int, nargs="*", default=[])
     ap.add_argument("--repeats", type=int, default=1, help="rounds of old/new/DDPG, best kept")
     ap.add_argument("--json", type=Path, default=None)
+    ap.add_argument(
+        "--torch-threads",
+        type=int,
+        default=1,
+        help="torch threads (1: as every training run; 2 shows what the idle core would buy)",
+    )
     args = ap.parse_args(argv)
-    torch.set_num_threads(1)
+    torch.set_num_threads(args.torch_threads)
     base = load_config(preset=args.preset)
     cfg = get_scheme("proposed").configure(base)
     old_cfg = shaped(cfg, *(int(x) for x in args.old.split(",")))
