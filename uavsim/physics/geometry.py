@@ -160,8 +160,8 @@ def _segment_rect_depth(ax, ay, ex, ey, lo, hi, rect: np.ndarray) -> np.ndarray:
     if not inside.any():  # the common case: no chord meets a rectangle
         return depth
     # the few (chord, rectangle) pairs that meet, as flat arrays (elementwise: same bits)
-    x0, y0, lo_c, hi_c = (np.broadcast_to(v, inside.shape)[inside] for v in (x0, y0, t_in, t_out))
-    w, h, dx, dy = (np.broadcast_to(v, inside.shape)[inside] for v in (w, h, dx, dy))
+    pairs = np.stack(np.broadcast_arrays(x0, y0, t_in, t_out, w, h, dx, dy))[:, inside]
+    x0, y0, lo_c, hi_c, w, h, dx, dy = pairs
     s1, s2 = _DIAGONAL_SIGNS
     with np.errstate(divide="ignore", invalid="ignore"):
         diag = (w - h - s1 * x0 + s2 * y0) / (s1 * dx - s2 * dy)  # (4, P)
