@@ -91,14 +91,14 @@ def segment_obstacle_depths(
     hi = np.maximum(p0[..., :2], p1[..., :2])[..., :, None, :]
     b = boxes[..., None, :, :]  # (..., 1, O, 4)
     rows = ((lo < b[..., 2:]) & (hi > b[..., :2])).all(-1).any(-1)  # (..., N)
-    cyl_depth = np.zeros((*p0.shape[:-1], cylinders.shape[-2]))
-    rect_depth = np.zeros((*p0.shape[:-1], rects.shape[-2]))
+    lead = p0.shape[:-1]
+    cyl_depth = np.zeros((*lead, cylinders.shape[-2]))
+    rect_depth = np.zeros((*lead, rects.shape[-2]))
     if not rows.any():  # the common case: no chord's box meets a footprint's box
         return cyl_depth, rect_depth
     # only chords whose box meets some footprint's box can enter one: compute those
     # (each depth is elementwise in chord and obstacle, so the subset changes no bit)
     sel = np.nonzero(rows)
-    lead = p0.shape[:-1]
     c = np.broadcast_to(cylinders[..., None, :, :], (*lead, *cylinders.shape[-2:]))[sel]
     r = np.broadcast_to(rects[..., None, :, :], (*lead, *rects.shape[-2:]))[sel]
     a0, a1 = p0[sel][:, None], p1[sel][:, None]  # (M, 1, 3): M chords, one per row

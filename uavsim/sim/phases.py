@@ -97,4 +97,9 @@ class Violations(NamedTuple):
     @property
     def violating(self) -> np.ndarray:
         """(B, N) bool, any of the three."""
-        return self.boundary | self.obstacle | self.collision
+        return self.kinds()["violating"]
+
+    def kinds(self) -> dict[str, np.ndarray]:
+        """Each kind's (B, N) bool and ``violating``, any of them, each computed once."""
+        k = {"boundary": self.boundary, "obstacle": self.obstacle, "collision": self.collision}
+        return k | {"violating": k["boundary"] | k["obstacle"] | k["collision"]}

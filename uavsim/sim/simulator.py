@@ -397,9 +397,9 @@ class Simulator:
         terms: RewardTerms,
     ) -> dict:
         """The batched info dict of :meth:`step` (leading axis B everywhere)."""
-        st, serving, v = self.state, service.serving, violations
+        st, serving = self.state, service.serving
         served = serving >= 0
-        boundary, obstacle, collision = v.boundary, v.obstacle, v.collision
+        kinds = violations.kinds()
         srv_blocked = links.blocked[self._b_col, np.maximum(serving, 0), self._k_row]
         return {
             "reward_terms": terms._asdict(),
@@ -408,12 +408,8 @@ class Simulator:
             "serving": serving,
             "urgency": st.urgency.copy(),
             "blocked_served": (srv_blocked & served).sum(-1),
-            "violations": {
-                "boundary": boundary.sum(-1),
-                "obstacle": obstacle.sum(-1),
-                "collision": collision.sum(-1),
-            },
-            "violating_uavs": (boundary | obstacle | collision).sum(-1),  # = v.violating
+            "violations": {k: kinds[k].sum(-1) for k in ("boundary", "obstacle", "collision")},
+            "violating_uavs": kinds["violating"].sum(-1),
             "energy_j": energy.energy,
             "failed": energy.failed,
             "new_failures": energy.newly_failed.sum(-1),
