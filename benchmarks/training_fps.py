@@ -146,6 +146,8 @@ def main(argv: list[str] | None = None) -> dict:
         help="torch threads (1: as every training run; 2 shows what the idle core would buy)",
     )
     args = ap.parse_args(argv)
+    if args.torch_threads < 1:
+        ap.error(f"--torch-threads must be at least 1 (got {args.torch_threads})")
     torch.set_num_threads(args.torch_threads)
     base = load_config(preset=args.preset)
     cfg = get_scheme("proposed").configure(base)
