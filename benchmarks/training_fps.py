@@ -9,13 +9,16 @@ Measures, in one run and one process (one torch thread, as every training run, u
   ``fps / floor_fps`` is the share of training time the simulator leaves to learning;
 - **DDPG** at ``utd_ratio`` 1 (the paper preset) and its zero-cost floor;
 - optionally (``--scan-n-envs``) PPO at several n_envs with the rollout size of the new
-  setting kept (n_steps = rollout / n_envs), for the scaling figure.
+  setting kept (n_steps = rollout / n_envs), for the scaling figure;
+- optionally (``--scan-epochs``) the new rollout shape at other epoch counts, each with
+  its floor and its speedup over old: what fewer epochs would buy (SPEC §7 leaves the
+  epochs open; whether they learn as well is the study ``experiments/studies/ppo-epochs.yaml``).
 
     python benchmarks/training_fps.py --json results/benchmarks/training_fps.json \\
-        [--steps N] [--scan-n-envs 8 16 32 64 128]
+        [--steps N] [--scan-n-envs 8 16 32 64 128] [--scan-epochs 5 3]
 
 The JSON holds {"old": {n_envs, n_steps, n_epochs, fps, floor_fps}, "new": {…},
-"speedup": new.fps / old.fps, "ddpg": {…}, "scan": [...], "meta": {…}}.
+"speedup": new.fps / old.fps, "ddpg": {…}, "scan": [...], "epochs": [...], "meta": {…}}.
 """
 
 from __future__ import annotations
@@ -39,32 +42,44 @@ OLD_SHAPE = (8, 256, 10)  # n_envs, n_steps, n_epochs: the default before issue 
 
 
 class ZeroCostVecEnv(VecEnv):
-    """Same spaces and episode length as the real env; every step costs nothing."""
+    """Same spaces and episode length as the real env; every step costs nothing.
 
-    def __init__(self, like: UAVNetworkVecEnv):
+    Observations and rewards cycle through a small table drawn once (standard normal), so
+    the learner sees data of the real env's kind: with all-zero data every gradient and
+    Adam moment is exactly 0, and torch's CPU sqrt of zeros runs ~14× slower than of
+    ordinary values (0.62 against 0.044 ms over the policy's 215 K Adam moments), which
+    made the floor ~15 % slower than the learner on real data."""
+
+    TABLE = 16  # rows of the table the steps cycle through
+
+    def __init__(self, like: UAVNetworkVecEnv, seed: int = 0):
         self.render_mode = None
         super().__init__(like.num_envs, like.observation_space, like.action_space)
         self.sim = like.sim  # build_model reads the action and observation layouts from it
         self.T = like.sim.n_slots
         self.t = 0
-        self.obs = np.zeros((self.num_envs, *self.observation_space.shape), np.float32)
+        rng = np.random.default_rng(seed)
+        shape = (self.TABLE, self.num_envs)
+        self.obs = rng.standard_normal((*shape, *self.observation_space.shape), np.float32)
+        self.rewards = rng.standard_normal(shape, np.float32)
 
     def reset(self):
         self.t = 0
-        return self.obs
+        return self.obs[0]
 
     def step_async(self, actions):
         pass
 
     def step_wait(self):
         self.t += 1
+        row = self.t % self.TABLE
         done = self.t >= self.T
         infos = [{"reward": 0.0, "violating_uavs": 0} for _ in range(self.num_envs)]
         if done:
             for i in infos:
-                i["terminal_observation"] = self.obs[0]
+                i["terminal_observation"] = self.obs[row, 0]
             self.t = 0
-        return self.obs, np.zeros(self.num_envs, np.float32), np.full(self.num_envs, done), infos
+        return self.obs[row], self.rewards[row], np.full(self.num_envs, done), infos
 
     def close(self):
         pass
@@ -137,6 +152,9 @@ def main(argv: list[str] | None = None) -> dict:
     )
     ap.add_argument("--ddpg-steps", type=int, default=None, help="timed steps of DDPG")
     ap.add_argument("--scan-n-envs", type=int, nargs="*", default=[])
+    ap.add_argument(
+        "--scan-epochs", type=int, nargs="*", default=[], help="epoch counts at the new shape"
+    )
     ap.add_argument("--repeats", type=int, default=1, help="rounds of old/new/DDPG, best kept")
     ap.add_argument("--json", type=Path, default=None)
     ap.add_argument(
@@ -148,6 +166,8 @@ def main(argv: list[str] | None = None) -> dict:
     args = ap.parse_args(argv)
     if args.torch_threads < 1:
         ap.error(f"--torch-threads must be at least 1 (got {args.torch_threads})")
+    if any(e < 1 for e in args.scan_epochs):
+        ap.error(f"--scan-epochs must be at least 1 (got {args.scan_epochs})")
     torch.set_num_threads(args.torch_threads)
     base = load_config(preset=args.preset)
     cfg = get_scheme("proposed").configure(base)
@@ -162,9 +182,15 @@ def main(argv: list[str] | None = None) -> dict:
         "new": ("ppo", cfg, args.steps),
         "ddpg": ("ddpg", ddpg_cfg, args.ddpg_steps or max(args.steps // 8, 64)),
     }
+    t = cfg.training
+    for e in args.scan_epochs:
+        cases[f"epochs {e}"] = ("ppo", shaped(cfg, t.n_envs, t.ppo.n_steps, e), args.steps)
     out: dict = measure_all(cases, args.repeats)
     out["speedup"] = out["new"]["fps"] / out["old"]["fps"]
-    rollout = cfg.training.n_envs * cfg.training.ppo.n_steps
+    out["epochs"] = [out.pop(f"epochs {e}") for e in args.scan_epochs]
+    for r in out["epochs"]:
+        r["speedup"] = r["fps"] / out["old"]["fps"]
+    rollout = t.n_envs * t.ppo.n_steps
     out["scan"] = [
         {
             "n_envs": n,
@@ -196,6 +222,11 @@ def main(argv: list[str] | None = None) -> dict:
         f"DDPG utd 1, {r['n_envs']} envs: {r['fps']:7.0f} env steps/s, floor "
         f"{r['floor_fps']:7.0f} (ratio {r['fps_over_floor']:.2f})"
     )
+    for r in out["epochs"]:
+        print(
+            f"PPO new shape × {r['n_epochs']} epochs: {r['fps']:7.0f} env steps/s, floor "
+            f"{r['floor_fps']:7.0f} (ratio {r['fps_over_floor']:.2f}), speedup {r['speedup']:.2f}"
+        )
     for r in out["scan"]:
         print(f"  n_envs {r['n_envs']:>4}: {r['fps']:7.0f} env steps/s")
     if args.json is not None:

@@ -30,6 +30,8 @@ def test_training_fps_runs_on_the_real_and_the_zero_cost_env(tmp_path, capsys) -
             "2,20,1",
             "--scan-n-envs",
             "2",
+            "--scan-epochs",
+            "2",
             "--json",
             str(tmp_path / "fps.json"),
         ]
@@ -41,7 +43,27 @@ def test_training_fps_runs_on_the_real_and_the_zero_cost_env(tmp_path, capsys) -
             assert math.isfinite(out[case][key]) and out[case][key] > 0, (case, key)
     assert out["speedup"] == out["new"]["fps"] / out["old"]["fps"]
     assert len(out["scan"]) == 1 and out["scan"][0]["fps"] > 0
+    (row,) = out["epochs"]
+    assert row["n_epochs"] == 2 and row["speedup"] == row["fps"] / out["old"]["fps"]
     assert "speedup new/old" in capsys.readouterr().out
+
+
+def test_the_zero_cost_env_feeds_the_learner_data_with_gradients() -> None:
+    """All-zero observations and rewards give all-zero gradients (and torch's slow sqrt of
+    zeros in Adam): the floor env must give every parameter a nonzero second moment."""
+    from uavsim.config import load_config
+    from uavsim.envs.vec_env import UAVNetworkVecEnv
+    from uavsim.runner.training import build_model, reward_normalizer
+    from uavsim.schemes import get_scheme
+
+    script = load_script("training_fps")
+    cfg = get_scheme("proposed").configure(load_config(preset="smoke"))
+    venv = script.ZeroCostVecEnv(UAVNetworkVecEnv(cfg, n_envs=2, seed=0))
+    model = build_model("ppo", cfg, reward_normalizer(venv, cfg, "ppo"), None)
+    model.learn(2 * cfg.training.ppo.n_steps)
+    opt = model.policy.optimizer
+    moments = [opt.state[p]["exp_avg_sq"] for g in opt.param_groups for p in g["params"]]
+    assert moments and all(bool((m > 0).any()) for m in moments)
 
 
 def test_env_throughput_measures_every_batch_size(tmp_path) -> None:

@@ -1,0 +1,17 @@
+# Issue 9, item 4: would fewer PPO epochs buy throughput without learning less? SPEC §7
+# leaves the epochs open. `proposed` on its defaults (64 envs × 32 steps, minibatch 256,
+# linear lr) at 10 (the default), 5 and 3 epochs per update, 3 training seeds each, at its
+# plateau budget of the quick reproduction (1 M steps). The 10-epoch point is the committed
+# results/quick/runs/proposed-s{0,1,2} retrained (same config, same numbers).
+# Run: uavsim sweep experiments/studies/ppo-epochs.yaml --preset quick --results results/benchmarks
+# Throughput of each epoch count: python benchmarks/training_fps.py --scan-epochs 5 3
+label: epochs per PPO update
+points:
+  - {x: 10, set: {training.ppo.n_epochs: 10}}
+  - {x: 5, set: {training.ppo.n_epochs: 5}}
+  - {x: 3, set: {training.ppo.n_epochs: 3}}
+schemes: [proposed]
+seeds: [0, 1, 2]
+presets:
+  smoke: {points: [10, 3], seeds: [0], set: {training.n_envs: 2, training.ppo.n_steps: 40}}
+  quick: {set: {training.total_steps: 1000000}}
