@@ -169,3 +169,12 @@ def test_zf_solvers_agree_and_time_every_variant(tmp_path) -> None:
     assert len(devs) == 5 and devs[0] == 0.0 and max(devs) < 1e-9
     assert sum(out["active_sizes"].values()) == out["matrices"] == 2 * 3
     assert out["step_ms_for_target"] == pytest.approx(2 * out["step_ms"]["B=1"] / 20)
+
+
+def test_learning_curves_rebuild_the_committed_rollout_shape_study(tmp_path) -> None:
+    """From the committed run folders, the same curves and summary, byte for byte."""
+    results = BENCHMARKS.parent / "results" / "benchmarks"
+    load_script("learning_curves").main(["--study", "rollout-shape", "--out", str(tmp_path)])
+    for name in ("rollout_shape_curves.csv", "rollout_shape_summary.csv"):
+        assert (tmp_path / name).read_bytes() == (results / name).read_bytes(), name
+    assert (tmp_path / "rollout_shape.png").stat().st_size > 10_000

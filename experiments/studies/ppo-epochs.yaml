@@ -4,6 +4,7 @@
 # plateau budget of the quick reproduction (1 M steps). The 10-epoch point is the committed
 # results/quick/runs/proposed-s{0,1,2} retrained (same config, same numbers).
 # Run: uavsim sweep experiments/studies/ppo-epochs.yaml --preset quick --results results/benchmarks
+# The learning curves and the figure: python benchmarks/learning_curves.py --study ppo-epochs
 # Throughput of each epoch count: python benchmarks/training_fps.py --scan-epochs 5 3
 label: epochs per PPO update
 points:

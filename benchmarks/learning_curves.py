@@ -1,12 +1,15 @@
-"""Learning curves of the rollout-shape study (issue 9, item 4), from its run folders.
+"""Learning curves of issue 9's training-default studies, from their run folders.
 
-    uavsim sweep experiments/studies/rollout-shape.yaml --preset quick --results results/benchmarks
-    python benchmarks/rollout_shape.py [--results results/benchmarks]
+    uavsim sweep experiments/studies/STUDY.yaml --preset quick --results results/benchmarks
+    python benchmarks/learning_curves.py --study STUDY [--results results/benchmarks] [--out DIR]
 
-Writes ``rollout_shape_curves.csv`` (every run's curve.csv with its shape and seed) and
-``rollout_shape.png`` (episode satisfaction against env steps and against wall-clock
-time, mean over seeds and the seeds' range, trailing 20 K-step average) next to the
-study's CSV. Nothing is trained here.
+STUDY is ``rollout-shape`` (8 envs × 256 steps against 64 × 32) or ``ppo-epochs`` (10, 5
+and 3 epochs per update). Writes ``STUDY_curves.csv`` (every run's curve.csv with its
+point and seed), ``STUDY_summary.csv`` (per point, the last 20 % of the budget over seeds,
+and the wall-clock time) and ``STUDY.png`` (episode satisfaction against env steps and
+against wall-clock time, mean over seeds and the seeds' range, trailing 20 K-step
+average), with ``-`` as ``_`` in the names, into ``--out`` (default: the results folder).
+Nothing is trained here.
 """
 
 from __future__ import annotations
@@ -18,32 +21,45 @@ import numpy as np
 import pandas as pd
 
 REPO = Path(__file__).resolve().parents[1]
-STUDY = "rollout-shape"
 WINDOW = 20_000  # env steps of the trailing moving average (shapes log at other rates)
+# per study: the column its x is, the legend label of each point, the figure's title
+STUDIES: dict[str, tuple[str, dict[int, str], str]] = {
+    "rollout-shape": (
+        "n_envs",
+        {8: "old: 8 envs × 256 steps", 64: "new: 64 envs × 32 steps"},
+        "rollout shape at the same budget",
+    ),
+    "ppo-epochs": (
+        "n_epochs",
+        {10: "10 epochs (default)", 5: "5 epochs", 3: "3 epochs"},
+        "epochs per update at the same budget",
+    ),
+}
 
 
-def collect(results: Path) -> pd.DataFrame:
-    sweep = pd.read_csv(results / "sweeps" / f"{STUDY}.csv")
+def collect(results: Path, study: str) -> pd.DataFrame:
+    column = STUDIES[study][0]
+    sweep = pd.read_csv(results / "sweeps" / f"{study}.csv")
     parts = []
     for row in sweep.itertuples():
         run = (results / "sweeps" / row.run_dir).resolve()
         curve = pd.read_csv(run / "curve.csv")
         curve.insert(0, "seed", int(row.seed))
-        curve.insert(0, "n_envs", int(row.x))
+        curve.insert(0, column, int(row.x))
         parts.append(curve)
     return pd.concat(parts, ignore_index=True)
 
 
-def summary(curves: pd.DataFrame) -> pd.DataFrame:
-    """Per shape: the last 20 % of the budget, mean over seeds (and their min, max)."""
+def summary(curves: pd.DataFrame, column: str) -> pd.DataFrame:
+    """Per point: the last 20 % of the budget, mean over seeds (and their min, max)."""
     out = []
-    for n, g in curves.groupby("n_envs"):
+    for n, g in curves.groupby(column, sort=False):
         last = g[g.env_steps > 0.8 * g.env_steps.max()]
         per_seed = last.groupby("seed")["mean_satisfaction"].mean()
         wall = g.groupby("seed")["wall_time_s"].max()
         out.append(
             {
-                "n_envs": n,
+                column: n,
                 "late_satisfaction": per_seed.mean(),
                 "late_min": per_seed.min(),
                 "late_max": per_seed.max(),
@@ -54,15 +70,16 @@ def summary(curves: pd.DataFrame) -> pd.DataFrame:
     return pd.DataFrame(out)
 
 
-def draw(curves: pd.DataFrame, out: Path) -> None:
+def draw(curves: pd.DataFrame, study: str, out: Path) -> None:
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
+    column, labels, title = STUDIES[study]
     fig, axes = plt.subplots(1, 2, figsize=(9.5, 3.6), sharey=True)
-    for n, g in curves.groupby("n_envs"):
-        label = {8: "old: 8 envs × 256 steps", 64: "new: 64 envs × 32 steps"}.get(n, f"{n} envs")
+    for n, g in curves.groupby(column, sort=False):
+        label = labels.get(n, f"{column} {n}")
         smooth = []
         for _, s in g.groupby("seed"):
             s = s.sort_values("env_steps")
@@ -80,8 +97,7 @@ def draw(curves: pd.DataFrame, out: Path) -> None:
     axes[0].set_ylabel("episode mean satisfaction")
     axes[0].legend(fontsize=8, loc="lower right")
     fig.suptitle(
-        f"proposed: rollout shape at the same budget (mean and range over seeds, "
-        f"trailing {WINDOW // 1000} K-step average)",
+        f"proposed: {title} (mean and range over seeds, trailing {WINDOW // 1000} K-step average)",
         fontsize=9,
     )
     fig.tight_layout()
@@ -91,13 +107,17 @@ def draw(curves: pd.DataFrame, out: Path) -> None:
 
 def main(argv: list[str] | None = None) -> pd.DataFrame:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--study", choices=sorted(STUDIES), default="rollout-shape")
     ap.add_argument("--results", type=Path, default=REPO / "results" / "benchmarks")
+    ap.add_argument("--out", type=Path, default=None, help="default: the results folder")
     args = ap.parse_args(argv)
-    curves = collect(args.results)
-    curves.to_csv(args.results / "rollout_shape_curves.csv", index=False)
-    table = summary(curves)
-    table.to_csv(args.results / "rollout_shape_summary.csv", index=False, float_format="%.4f")
-    draw(curves, args.results / "rollout_shape.png")
+    out = args.out or args.results
+    stem = args.study.replace("-", "_")
+    curves = collect(args.results, args.study)
+    curves.to_csv(out / f"{stem}_curves.csv", index=False)
+    table = summary(curves, STUDIES[args.study][0])
+    table.to_csv(out / f"{stem}_summary.csv", index=False, float_format="%.4f")
+    draw(curves, args.study, out / f"{stem}.png")
     print(table.to_string(index=False))
     return table
 
