@@ -50,12 +50,21 @@ def markdown(env: dict, train: dict) -> str:
             f"| {name} default: {shape} | {r['fps']:,.0f} | {r['floor_fps']:,.0f} | "
             f"{r['fps_over_floor']:.2f} |"
         )
+    new = train["new"]
+    for r in train.get("epochs", []):  # what fewer epochs would buy (not a default)
+        shape = f"{new['n_envs']} envs × {new['n_steps']} steps × {r['n_epochs']} epochs"
+        lines.append(
+            f"| not a default: {shape} | {r['fps']:,.0f} | {r['floor_fps']:,.0f} | "
+            f"{r['fps_over_floor']:.2f} |"
+        )
     d = train["ddpg"]
     lines.append(
         f"| DDPG, utd 1, {d['n_envs']} envs | {d['fps']:,.0f} | {d['floor_fps']:,.0f} | "
         f"{d['fps_over_floor']:.2f} |"
     )
-    lines += ["", f"Speedup of the new PPO default over the old: {train['speedup']:.2f}×."]
+    lines += ["", f"Speedup of the new PPO default over the old: {train['speedup']:.2f}×"]
+    fewer = [f"{r['speedup']:.2f}× at {r['n_epochs']} epochs" for r in train.get("epochs", [])]
+    lines[-1] += f" ({', '.join(fewer)})." if fewer else "."
     return "\n".join(lines)
 
 
