@@ -6,7 +6,10 @@
 STUDY is ``rollout-shape`` (8 envs × 256 steps against 64 × 32) or ``ppo-epochs`` (10, 5
 and 3 epochs per update). Writes ``STUDY_curves.csv`` (every run's curve.csv with its
 point and seed), ``STUDY_summary.csv`` (per point, the last 20 % of the budget over seeds,
-and the wall-clock time) and ``STUDY.png`` (episode satisfaction against env steps and
+and the wall-clock time), ``STUDY_paired.csv`` (per point, the final evaluation's
+satisfaction, UAV failures and boundary violations against the study's reference point,
+paired over the same seeds' evaluation episodes, with the 95 % interval of
+``uavsim.runner.stats``) and ``STUDY.png`` (episode satisfaction against env steps and
 against wall-clock time, mean over seeds and the seeds' range, trailing 20 K-step
 average), with ``-`` as ``_`` in the names, into ``--out`` (default: the results folder).
 Nothing is trained here.
@@ -22,7 +25,8 @@ import pandas as pd
 
 REPO = Path(__file__).resolve().parents[1]
 WINDOW = 20_000  # env steps of the trailing moving average (shapes log at other rates)
-# per study: the column its x is, the legend label of each point, the figure's title
+# per study: the column its x is, the legend label of each point (the first is the
+# reference of the paired table), the figure's title
 STUDIES: dict[str, tuple[str, dict[int, str], str]] = {
     "rollout-shape": (
         "n_envs",
@@ -67,6 +71,40 @@ def summary(curves: pd.DataFrame, column: str) -> pd.DataFrame:
                 "seeds": len(per_seed),
             }
         )
+    return pd.DataFrame(out)
+
+
+def paired(results: Path, study: str) -> pd.DataFrame:
+    """Per point, its final evaluation minus the reference point's, paired over the same
+    evaluation episodes of the same training seeds (the policies differ; the episodes,
+    seeded alike, do not)."""
+    from uavsim.runner.stats import paired_difference, score_matrix
+
+    column, labels, _ = STUDIES[study]
+    sweep = pd.read_csv(results / "sweeps" / f"{study}.csv")
+    parts = []
+    for row in sweep.itertuples():
+        m = pd.read_csv(results / "sweeps" / row.run_dir / "eval" / "metrics.csv")
+        parts.append(m.assign(seed=int(row.seed), x=int(row.x)))
+    evals = pd.concat(parts, ignore_index=True)
+    ref = next(iter(labels))
+    out = []
+    for metric in ("mean_satisfaction", "uav_failures", "viol_boundary"):
+        base = score_matrix(evals[evals.x == ref], metric)
+        for x in [x for x in labels if x != ref and x in set(evals.x)]:
+            d = paired_difference(score_matrix(evals[evals.x == x], metric), base)
+            out.append(
+                {
+                    column: x,
+                    "reference": ref,
+                    "metric": metric,
+                    "difference": d.value,
+                    "ci_low": d.low,
+                    "ci_high": d.high,
+                    "seeds": d.n_seeds,
+                    "episodes": d.n_episodes,
+                }
+            )
     return pd.DataFrame(out)
 
 
@@ -118,7 +156,10 @@ def main(argv: list[str] | None = None) -> pd.DataFrame:
     table = summary(curves, STUDIES[args.study][0])
     table.to_csv(out / f"{stem}_summary.csv", index=False, float_format="%.4f")
     draw(curves, args.study, out / f"{stem}.png")
+    diffs = paired(args.results, args.study)
+    diffs.to_csv(out / f"{stem}_paired.csv", index=False, float_format="%.4f")
     print(table.to_string(index=False))
+    print(diffs.to_string(index=False))
     return table
 
 

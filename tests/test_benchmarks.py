@@ -171,10 +171,19 @@ def test_zf_solvers_agree_and_time_every_variant(tmp_path) -> None:
     assert out["step_ms_for_target"] == pytest.approx(2 * out["step_ms"]["B=1"] / 20)
 
 
-def test_learning_curves_rebuild_the_committed_rollout_shape_study(tmp_path) -> None:
-    """From the committed run folders, the same curves and summary, byte for byte."""
+@pytest.mark.parametrize("study", ["rollout-shape", "ppo-epochs"])
+def test_learning_curves_rebuild_the_committed_study_files(tmp_path, study) -> None:
+    """From the committed run folders, the same curves, summary and paired table, byte for
+    byte; each paired interval holds its difference."""
     results = BENCHMARKS.parent / "results" / "benchmarks"
-    load_script("learning_curves").main(["--study", "rollout-shape", "--out", str(tmp_path)])
-    for name in ("rollout_shape_curves.csv", "rollout_shape_summary.csv"):
+    stem = study.replace("-", "_")
+    load_script("learning_curves").main(["--study", study, "--out", str(tmp_path)])
+    for part in ("curves", "summary", "paired"):
+        name = f"{stem}_{part}.csv"
         assert (tmp_path / name).read_bytes() == (results / name).read_bytes(), name
-    assert (tmp_path / "rollout_shape.png").stat().st_size > 10_000
+    assert (tmp_path / f"{stem}.png").stat().st_size > 10_000
+    import pandas as pd
+
+    paired = pd.read_csv(tmp_path / f"{stem}_paired.csv")
+    assert len(paired) and (paired.ci_low <= paired.difference).all()
+    assert (paired.difference <= paired.ci_high).all() and (paired.seeds == 3).all()
