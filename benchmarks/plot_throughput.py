@@ -74,7 +74,7 @@ def draw(env: dict, train: dict, out: Path) -> None:
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    fig, (a, b) = plt.subplots(1, 2, figsize=(9.5, 3.6))
+    fig, (a, b) = plt.subplots(1, 2, figsize=(12, 3.6))
     rows = env["rows"]
     batched = rows[1:]
     a.loglog(
@@ -113,10 +113,19 @@ def draw(env: dict, train: dict, out: Path) -> None:
             mfc="none",
             label=f"{name}: zero-cost env floor",
         )
+    for r, marker in zip(train.get("epochs", []), "^v<>", strict=False):
+        new = train["new"]
+        b.plot(
+            new["n_envs"],
+            r["fps"],
+            marker,
+            ms=8,
+            label=f"{new['n_envs']}×{new['n_steps']}, {r['n_epochs']} epochs (not a default)",
+        )
     b.set_xlabel("envs per rollout n_envs")
     b.set_ylabel("training env steps/s")
     b.set_title("PPO training throughput (proposed)")
-    b.legend(fontsize=7, loc="best")
+    b.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0))  # off the data
     fig.suptitle(env.get("meta", {}).get("machine", ""), fontsize=8, y=0.02)
     fig.tight_layout()
     out.parent.mkdir(parents=True, exist_ok=True)
