@@ -3,13 +3,14 @@
     uavsim sweep experiments/studies/STUDY.yaml --preset quick --results results/benchmarks
     python benchmarks/learning_curves.py --study STUDY [--results results/benchmarks] [--out DIR]
 
-STUDY is ``rollout-shape`` (8 envs × 256 steps against 64 × 32) or ``ppo-epochs`` (10, 5
-and 3 epochs per update). Writes ``STUDY_curves.csv`` (every run's curve.csv with its
-point and seed), ``STUDY_summary.csv`` (per point, the last 20 % of the budget over seeds,
-and the wall-clock time), ``STUDY_paired.csv`` (per point, the final evaluation's
-satisfaction, UAV failures and boundary violations against the study's reference point,
-paired over the same seeds' evaluation episodes, with the 95 % interval of
-``uavsim.runner.stats``) and ``STUDY.png`` (episode satisfaction against env steps and
+STUDY is ``rollout-shape`` (8 envs × 256 steps against 64 × 32), ``ppo-epochs`` (10, 5
+and 3 epochs per update) or ``ppo-epochs-plateau`` (3 epochs to 2 M steps). Writes
+``STUDY_curves.csv`` (every run's curve.csv with its point and seed),
+``STUDY_summary.csv`` (per point, the last 20 % of the budget over seeds, and the
+wall-clock time), ``STUDY_paired.csv`` (studies of several points: per point, the final
+evaluation's satisfaction, UAV failures and boundary violations against the study's
+reference point, paired over the same seeds' evaluation episodes, with the 95 % interval
+of ``uavsim.runner.stats``) and ``STUDY.png`` (episode satisfaction against env steps and
 against wall-clock time, mean over seeds and the seeds' range, trailing 20 K-step
 average), with ``-`` as ``_`` in the names, into ``--out`` (default: the results folder).
 Nothing is trained here.
@@ -37,6 +38,11 @@ STUDIES: dict[str, tuple[str, dict[int, str], str]] = {
         "n_epochs",
         {10: "10 epochs (default)", 5: "5 epochs", 3: "3 epochs"},
         "epochs per update at the same budget",
+    ),
+    "ppo-epochs-plateau": (
+        "n_epochs",
+        {3: "3 epochs, to 2 M steps"},
+        "3 epochs per update, to its plateau",
     ),
 }
 
@@ -156,10 +162,11 @@ def main(argv: list[str] | None = None) -> pd.DataFrame:
     table = summary(curves, STUDIES[args.study][0])
     table.to_csv(out / f"{stem}_summary.csv", index=False, float_format="%.4f")
     draw(curves, args.study, out / f"{stem}.png")
-    diffs = paired(args.results, args.study)
-    diffs.to_csv(out / f"{stem}_paired.csv", index=False, float_format="%.4f")
     print(table.to_string(index=False))
-    print(diffs.to_string(index=False))
+    if len(STUDIES[args.study][1]) > 1:  # a single-point study has nothing to pair
+        diffs = paired(args.results, args.study)
+        diffs.to_csv(out / f"{stem}_paired.csv", index=False, float_format="%.4f")
+        print(diffs.to_string(index=False))
     return table
 
 
