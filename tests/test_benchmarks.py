@@ -187,3 +187,23 @@ def test_learning_curves_rebuild_the_committed_study_files(tmp_path, study) -> N
     paired = pd.read_csv(tmp_path / f"{stem}_paired.csv")
     assert len(paired) and (paired.ci_low <= paired.difference).all()
     assert (paired.difference <= paired.ci_high).all() and (paired.seeds == 3).all()
+
+
+def test_the_dry_run_prices_ppo_epochs_as_measured() -> None:
+    """epoch_factor reproduces, within 5 %, the time per step of each epoch count that
+    training_fps.json measured, and within 10 % the training wall-time ratio of 3 to 10
+    epochs in the committed ppo-epochs study."""
+    import pandas as pd
+
+    from uavsim.runner.cost import PPO_RATE_EPOCHS, epoch_factor
+
+    results = BENCHMARKS.parent / "results" / "benchmarks"
+    train = json.loads((results / "training_fps.json").read_text())
+    ref = train["new"]
+    assert ref["n_epochs"] == PPO_RATE_EPOCHS and epoch_factor(PPO_RATE_EPOCHS) == 1.0
+    assert train["epochs"]
+    for r in train["epochs"]:
+        measured = ref["fps"] / r["fps"]
+        assert epoch_factor(r["n_epochs"]) == pytest.approx(measured, rel=0.05), r
+    wall = pd.read_csv(results / "ppo_epochs_summary.csv").set_index("n_epochs")["wall_time_s"]
+    assert epoch_factor(3) == pytest.approx(wall[3] / wall[10], rel=0.10)

@@ -25,6 +25,14 @@ SCHEME_STEPS_PER_CPU_SECOND = {
 # ratio (fitted to the runs at UTD 0.25 and 0.05: 300 and 1,200 steps/s)
 DDPG_SECONDS_PER_STEP = 2.1e-4
 DDPG_SECONDS_PER_UPDATE = 1.25e-2
+# PPO's CPU time per env step: a part that the epochs do not change (the simulator, the
+# rollout) and a part per epoch of the update, fitted to `proposed`'s flat MLP at 64 envs ×
+# 32 steps by benchmarks/training_fps.py --scan-epochs 5 3 (results/benchmarks/
+# training_fps.json: 0.354, 0.258 and 0.222 ms per step at 10, 5 and 3 epochs). The rate of
+# the `ppo` class is measured at PPO_RATE_EPOCHS (every committed run) and scaled by it.
+PPO_SECONDS_PER_STEP_FIXED = 1.66e-4
+PPO_SECONDS_PER_STEP_EPOCH = 1.88e-5
+PPO_RATE_EPOCHS = 10
 EVAL_SLOTS_PER_CPU_SECOND = 2000.0  # evaluation: batched episodes, slots of all episodes
 RUN_OVERHEAD_S = 2.0  # start-up, files
 
@@ -44,12 +52,20 @@ def rate_class(scheme: str, config: dict) -> str:
     return "ppo"
 
 
+def epoch_factor(n_epochs: int) -> float:
+    """CPU time per PPO env step at ``n_epochs`` over that at PPO_RATE_EPOCHS."""
+    fixed, per_epoch = PPO_SECONDS_PER_STEP_FIXED, PPO_SECONDS_PER_STEP_EPOCH
+    return (fixed + per_epoch * n_epochs) / (fixed + per_epoch * PPO_RATE_EPOCHS)
+
+
 def assumed_rate(scheme: str, config: dict) -> float:
     """Training env steps per CPU second assumed for ``scheme`` under ``config``."""
     key = rate_class(scheme, config)
     if key == "ddpg":
         utd = config["training"]["ddpg"]["utd_ratio"]
         return 1.0 / (DDPG_SECONDS_PER_STEP + utd * DDPG_SECONDS_PER_UPDATE)
+    if key == "ppo":  # the flat MLP whose epochs were measured (other classes: at 10)
+        return STEPS_PER_CPU_SECOND["ppo"] / epoch_factor(config["training"]["ppo"]["n_epochs"])
     return SCHEME_STEPS_PER_CPU_SECOND.get(key) or STEPS_PER_CPU_SECOND[key]
 
 
