@@ -42,7 +42,7 @@ STUDIES: dict[str, tuple[str, dict[int, str], str]] = {
     "ppo-epochs-plateau": (
         "n_epochs",
         {3: "3 epochs, to 2 M steps"},
-        "3 epochs per update, to its plateau",
+        "3 epochs per update, to 2 M steps",
     ),
 }
 

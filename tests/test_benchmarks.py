@@ -171,22 +171,26 @@ def test_zf_solvers_agree_and_time_every_variant(tmp_path) -> None:
     assert out["step_ms_for_target"] == pytest.approx(2 * out["step_ms"]["B=1"] / 20)
 
 
-@pytest.mark.parametrize("study", ["rollout-shape", "ppo-epochs"])
+@pytest.mark.parametrize("study", ["rollout-shape", "ppo-epochs", "ppo-epochs-plateau"])
 def test_learning_curves_rebuild_the_committed_study_files(tmp_path, study) -> None:
-    """From the committed run folders, the same curves, summary and paired table, byte for
-    byte; each paired interval holds its difference."""
+    """From the committed run folders, the same curves, summary and (studies of several
+    points) paired table, byte for byte; each paired interval holds its difference."""
+    import pandas as pd
+
     results = BENCHMARKS.parent / "results" / "benchmarks"
     stem = study.replace("-", "_")
-    load_script("learning_curves").main(["--study", study, "--out", str(tmp_path)])
-    for part in ("curves", "summary", "paired"):
+    script = load_script("learning_curves")
+    script.main(["--study", study, "--out", str(tmp_path)])
+    pairs = len(script.STUDIES[study][1]) > 1
+    for part in ("curves", "summary", "paired")[: 3 if pairs else 2]:
         name = f"{stem}_{part}.csv"
         assert (tmp_path / name).read_bytes() == (results / name).read_bytes(), name
     assert (tmp_path / f"{stem}.png").stat().st_size > 10_000
-    import pandas as pd
-
-    paired = pd.read_csv(tmp_path / f"{stem}_paired.csv")
-    assert len(paired) and (paired.ci_low <= paired.difference).all()
-    assert (paired.difference <= paired.ci_high).all() and (paired.seeds == 3).all()
+    assert (tmp_path / f"{stem}_paired.csv").is_file() == pairs
+    if pairs:
+        paired = pd.read_csv(tmp_path / f"{stem}_paired.csv")
+        assert len(paired) and (paired.ci_low <= paired.difference).all()
+        assert (paired.difference <= paired.ci_high).all() and (paired.seeds == 3).all()
 
 
 def test_the_dry_run_prices_ppo_epochs_as_measured() -> None:
