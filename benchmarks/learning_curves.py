@@ -127,6 +127,7 @@ def draw(curves: pd.DataFrame, study: str, out: Path) -> None:
     import matplotlib.pyplot as plt
 
     column, labels, title = STUDIES[study]
+    scale, unit = (1e6, "10⁶") if curves["env_steps"].max() > 1.5e6 else (1e3, "10³")
     fig, axes = plt.subplots(1, 2, figsize=(9.5, 3.6), sharey=True)
     for n, g in curves.groupby(column, sort=False):
         label = labels.get(n, f"{column} {n}")
@@ -139,10 +140,10 @@ def draw(curves: pd.DataFrame, study: str, out: Path) -> None:
         grid = np.linspace(0, min(x[-1] for x, _, _ in smooth), 200)
         ys = np.array([np.interp(grid, x, y) for x, _, y in smooth])
         walls = np.array([np.interp(grid, x, w) for x, w, _ in smooth]).mean(0)
-        for ax, xs in ((axes[0], grid / 1e3), (axes[1], walls / 60)):
+        for ax, xs in ((axes[0], grid / scale), (axes[1], walls / 60)):
             line = ax.plot(xs, ys.mean(0), label=f"{label} ({len(smooth)} seeds)")[0]
             ax.fill_between(xs, ys.min(0), ys.max(0), color=line.get_color(), alpha=0.2)
-    axes[0].set_xlabel("env steps (×10³)")
+    axes[0].set_xlabel(f"env steps (×{unit})")
     axes[1].set_xlabel("wall-clock minutes (one worker of two)")
     axes[0].set_ylabel("episode mean satisfaction")
     axes[0].legend(fontsize=8, loc="lower right")

@@ -171,7 +171,9 @@ def test_zf_solvers_agree_and_time_every_variant(tmp_path) -> None:
     assert out["step_ms_for_target"] == pytest.approx(2 * out["step_ms"]["B=1"] / 20)
 
 
-@pytest.mark.parametrize("study", ["rollout-shape", "ppo-epochs", "ppo-epochs-plateau"])
+@pytest.mark.parametrize(
+    "study", ["rollout-shape", "ppo-epochs", "ppo-epochs-plateau", "ppo-epochs-4m"]
+)
 def test_learning_curves_rebuild_the_committed_study_files(tmp_path, study) -> None:
     """From the committed run folders, the same curves, summary and (studies of several
     points) paired table, byte for byte; each paired interval holds its difference."""
