@@ -90,20 +90,17 @@ def paired(results: Path, study: str) -> pd.DataFrame:
     """Per point, its final evaluation minus the reference point's, paired over the same
     evaluation episodes of the same training seeds (the policies differ; the episodes,
     seeded alike, do not)."""
+    from uavsim.runner.episodes import sweep_episodes
     from uavsim.runner.stats import paired_difference, score_matrix
 
     column, labels, _ = STUDIES[study]
-    sweep = pd.read_csv(results / "sweeps" / f"{study}.csv")
-    parts = []
-    for row in sweep.itertuples():
-        m = pd.read_csv(results / "sweeps" / row.run_dir / "eval" / "metrics.csv")
-        parts.append(m.assign(seed=int(row.seed), x=int(row.x)))
-    evals = pd.concat(parts, ignore_index=True)
+    evals = sweep_episodes(results / "sweeps" / f"{study}.csv")
     ref = next(iter(labels))
+    others = [x for x in labels if x != ref and x in set(evals.x)]
     out = []
     for metric in ("mean_satisfaction", "uav_failures", "viol_boundary"):
         base = score_matrix(evals[evals.x == ref], metric)
-        for x in [x for x in labels if x != ref and x in set(evals.x)]:
+        for x in others:
             d = paired_difference(score_matrix(evals[evals.x == x], metric), base)
             out.append(
                 {

@@ -96,32 +96,19 @@ def draw(env: dict, train: dict, out: Path) -> None:
             "o-",
             label="PPO, fixed rollout size",
         )
+
+    def mark(x: float, y: float, marker: str, label: str, **style) -> None:
+        b.plot(x, y, marker, ms=8, label=label, **style)
+
     for name, marker in (("old", "s"), ("new", "D")):
         r = train[name]
-        b.plot(
-            r["n_envs"],
-            r["fps"],
-            marker,
-            ms=8,
-            label=f"{name} default ({r['n_envs']}×{r['n_steps']}, {r['n_epochs']} epochs)",
-        )
-        b.plot(
-            r["n_envs"],
-            r["floor_fps"],
-            marker,
-            ms=8,
-            mfc="none",
-            label=f"{name}: zero-cost env floor",
-        )
+        shape = f"{r['n_envs']}×{r['n_steps']}, {r['n_epochs']} epochs"
+        mark(r["n_envs"], r["fps"], marker, f"{name} default ({shape})")
+        mark(r["n_envs"], r["floor_fps"], marker, f"{name}: zero-cost env floor", mfc="none")
+    new = train["new"]
     for r, marker in zip(train.get("epochs", []), "^v<>", strict=False):
-        new = train["new"]
-        b.plot(
-            new["n_envs"],
-            r["fps"],
-            marker,
-            ms=8,
-            label=f"{new['n_envs']}×{new['n_steps']}, {r['n_epochs']} epochs (not a default)",
-        )
+        shape = f"{new['n_envs']}×{new['n_steps']}, {r['n_epochs']} epochs"
+        mark(new["n_envs"], r["fps"], marker, f"{shape} (not a default)")
     b.set_xlabel("envs per rollout n_envs")
     b.set_ylabel("training env steps/s")
     b.set_title("PPO training throughput (proposed)")
