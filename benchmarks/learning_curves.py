@@ -159,7 +159,14 @@ def main(argv: list[str] | None = None) -> pd.DataFrame:
     ap.add_argument("--results", type=Path, default=REPO / "results" / "benchmarks")
     ap.add_argument("--out", type=Path, default=None, help="default: the results folder")
     args = ap.parse_args(argv)
+    sweep_csv = args.results / "sweeps" / f"{args.study}.csv"
+    if not sweep_csv.is_file():
+        ap.error(
+            f"no {sweep_csv}; run: uavsim sweep experiments/studies/{args.study}.yaml "
+            f"--preset quick --results {args.results}"
+        )
     out = args.out or args.results
+    out.mkdir(parents=True, exist_ok=True)
     stem = args.study.replace("-", "_")
     curves = collect(args.results, args.study)
     curves.to_csv(out / f"{stem}_curves.csv", index=False)

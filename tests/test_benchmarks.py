@@ -213,3 +213,11 @@ def test_the_dry_run_prices_ppo_epochs_as_measured() -> None:
         assert epoch_factor(r["n_epochs"]) == pytest.approx(measured, rel=0.05), r
     wall = pd.read_csv(results / "ppo_epochs_summary.csv").set_index("n_epochs")["wall_time_s"]
     assert epoch_factor(3) == pytest.approx(wall[3] / wall[10], rel=0.10)
+
+
+def test_learning_curves_without_the_study_says_which_sweep_to_run(tmp_path, capsys) -> None:
+    with pytest.raises(SystemExit) as exc:
+        load_script("learning_curves").main(["--study", "ppo-epochs", "--results", str(tmp_path)])
+    assert exc.value.code == 2 and not any(tmp_path.iterdir())
+    err = capsys.readouterr().err.strip().splitlines()[-1]
+    assert "uavsim sweep experiments/studies/ppo-epochs.yaml" in err
