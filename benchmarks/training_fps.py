@@ -48,7 +48,8 @@ class ZeroCostVecEnv(VecEnv):
     the learner sees data of the real env's kind: with all-zero data every gradient and
     Adam moment is exactly 0, and torch's CPU sqrt of zeros runs ~14× slower than of
     ordinary values (0.62 against 0.044 ms over the policy's 215 K Adam moments), which
-    made the floor ~15 % slower than the learner on real data."""
+    put the floor ~12 % too low (results/benchmarks/training_fps.json: 4,100 steps/s at the
+    new default before, 4,624 after)."""
 
     TABLE = 16  # rows of the table the steps cycle through
 
