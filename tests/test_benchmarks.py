@@ -221,3 +221,20 @@ def test_learning_curves_without_the_study_says_which_sweep_to_run(tmp_path, cap
     assert exc.value.code == 2 and not any(tmp_path.iterdir())
     err = capsys.readouterr().err.strip().splitlines()[-1]
     assert "uavsim sweep experiments/studies/ppo-epochs.yaml" in err
+
+
+def test_peak_rss_measures_a_training_run_in_a_child_process(tmp_path) -> None:
+    """The peak RSS comes from the CLI's own process (a smoke run imports torch, so it is
+    well above 100 MB), not from this test process, and is written with its budget."""
+    path = tmp_path / "rss.json"
+    out = load_script("peak_rss").main(["--steps", "64", "--preset", "smoke", "--json", str(path)])
+    assert json.loads(path.read_text()) == out
+    assert 100 < out["peak_rss_mb"] < out["budget_mb"] == 1024
+    assert out["command"].startswith("uavsim train --scheme proposed --steps 64")
+
+
+def test_readme_quotes_the_committed_peak_rss() -> None:
+    readme = (BENCHMARKS.parent / "README.md").read_text()
+    rss = json.loads((BENCHMARKS.parent / "results/benchmarks/peak_rss.json").read_text())
+    assert f"peaks at {rss['peak_rss_mb']:.0f} MB resident" in readme
+    assert rss["peak_rss_mb"] < rss["budget_mb"]
