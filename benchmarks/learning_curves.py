@@ -3,8 +3,8 @@
     uavsim sweep experiments/studies/STUDY.yaml --preset quick --results results/benchmarks
     python benchmarks/learning_curves.py --study STUDY [--results results/benchmarks] [--out DIR]
 
-STUDY is ``rollout-shape`` (8 envs × 256 steps against 64 × 32), ``ppo-epochs`` (10, 5
-and 3 epochs per update), ``ppo-epochs-plateau`` or ``ppo-epochs-4m`` (3 epochs to 2 or
+STUDY is ``rollout-shape`` (8 envs × 256 steps against 64 × 32), ``ppo-epochs`` (10, 5,
+3, 2 and 1 epochs per update), ``ppo-epochs-plateau`` or ``ppo-epochs-4m`` (3 epochs to 2 or
 4 M steps). Writes
 ``STUDY_curves.csv`` (every run's curve.csv with its point and seed),
 ``STUDY_summary.csv`` (per point, the last 20 % of the budget over seeds, and the
@@ -37,7 +37,7 @@ STUDIES: dict[str, tuple[str, dict[int, str], str]] = {
     ),
     "ppo-epochs": (
         "n_epochs",
-        {10: "10 epochs (default)", 5: "5 epochs", 3: "3 epochs"},
+        {10: "10 epochs (default)", 5: "5 epochs", 3: "3 epochs", 2: "2 epochs", 1: "1 epoch"},
         "epochs per update at the same budget",
     ),
     "ppo-epochs-plateau": (

@@ -25,6 +25,10 @@ def load(results: Path) -> tuple[dict, dict]:
     return env, train
 
 
+def epochs(n: int) -> str:
+    return f"{n} epoch" if n == 1 else f"{n} epochs"
+
+
 def markdown(env: dict, train: dict) -> str:
     """The two README tables (env scaling, training throughput)."""
     rows = env["rows"]
@@ -45,14 +49,14 @@ def markdown(env: dict, train: dict) -> str:
     ]
     for name in ("old", "new"):
         r = train[name]
-        shape = f"{r['n_envs']} envs × {r['n_steps']} steps × {r['n_epochs']} epochs"
+        shape = f"{r['n_envs']} envs × {r['n_steps']} steps × {epochs(r['n_epochs'])}"
         lines.append(
             f"| {name} default: {shape} | {r['fps']:,.0f} | {r['floor_fps']:,.0f} | "
             f"{r['fps_over_floor']:.2f} |"
         )
     new = train["new"]
     for r in train.get("epochs", []):  # what fewer epochs would buy (not a default)
-        shape = f"{new['n_envs']} envs × {new['n_steps']} steps × {r['n_epochs']} epochs"
+        shape = f"{new['n_envs']} envs × {new['n_steps']} steps × {epochs(r['n_epochs'])}"
         lines.append(
             f"| not a default: {shape} | {r['fps']:,.0f} | {r['floor_fps']:,.0f} | "
             f"{r['fps_over_floor']:.2f} |"
@@ -63,7 +67,7 @@ def markdown(env: dict, train: dict) -> str:
         f"{d['fps_over_floor']:.2f} |"
     )
     lines += ["", f"Speedup of the new PPO default over the old: {train['speedup']:.2f}×"]
-    fewer = [f"{r['speedup']:.2f}× at {r['n_epochs']} epochs" for r in train.get("epochs", [])]
+    fewer = [f"{r['speedup']:.2f}× at {epochs(r['n_epochs'])}" for r in train.get("epochs", [])]
     lines[-1] += f" ({', '.join(fewer)})." if fewer else "."
     return "\n".join(lines)
 
@@ -102,12 +106,12 @@ def draw(env: dict, train: dict, out: Path) -> None:
 
     for name, marker in (("old", "s"), ("new", "D")):
         r = train[name]
-        shape = f"{r['n_envs']}×{r['n_steps']}, {r['n_epochs']} epochs"
+        shape = f"{r['n_envs']}×{r['n_steps']}, {epochs(r['n_epochs'])}"
         mark(r["n_envs"], r["fps"], marker, f"{name} default ({shape})")
         mark(r["n_envs"], r["floor_fps"], marker, f"{name}: zero-cost env floor", mfc="none")
     new = train["new"]
     for r, marker in zip(train.get("epochs", []), "^v<>", strict=False):
-        shape = f"{new['n_envs']}×{new['n_steps']}, {r['n_epochs']} epochs"
+        shape = f"{new['n_envs']}×{new['n_steps']}, {epochs(r['n_epochs'])}"
         mark(new["n_envs"], r["fps"], marker, f"{shape} (not a default)")
     b.set_xlabel("envs per rollout n_envs")
     b.set_ylabel("training env steps/s")
