@@ -21,7 +21,7 @@ from uavsim.config.models import Config
 from uavsim.physics.geometry import cylinder_signed_distance, rect_signed_distance
 from uavsim.schemes.base import Controller
 from uavsim.sim.layout import seeded_layout
-from uavsim.sim.simulator import Simulator, new_stream
+from uavsim.sim.simulator import SimState, Simulator, new_stream
 
 EVAL_ENTROPY = 2**40
 # uds.csv, one row per (recorded episode, slot, UD): what `uavsim animate` draws
@@ -56,104 +56,125 @@ def evaluate_controller(
 ) -> EvalResult:
     """Run ``episodes`` evaluation episodes at once (one batched simulator);
     ``progress(slots_done, slots)`` is called after every slot. ``streams`` (one per
-    episode) replaces the evaluation streams, e.g. by training episodes."""
+    episode) replaces the evaluation streams, e.g. by training episodes. The first
+    ``trajectory_episodes`` episodes are recorded slot by slot (UAVs and UDs)."""
     sim = Simulator(cfg, streams or eval_streams(episodes, first_episode))
     obs = sim.reset()
     controller.reset(sim)
-    B, K, T = sim.B, sim.K, sim.n_slots
-    n_cls = len(sim.lam)
-    sat_sum = np.zeros(B)
-    cls_sum = np.zeros((B, n_cls))
-    cls_cnt = np.zeros((B, n_cls))
-    served = np.zeros(B)
-    blocked = np.zeros(B)
-    ret = np.zeros(B)
-    viol = {k: np.zeros(B) for k in ("boundary", "obstacle", "collision")}
-    reassoc = np.zeros(B)
-    first_fail = np.full(B, np.nan)
-    gap_start, gap_late = np.full(B, np.nan), []
+    tally = _EpisodeTally(sim.B, len(sim.lam))
     traj: list[dict] = []
     ud_rows: list[dict[str, np.ndarray]] = []
-    n_traj = min(trajectory_episodes, B)
-    for t in range(T):
+    recorded = range(first_episode, first_episode + min(trajectory_episodes, sim.B))
+    for t in range(sim.n_slots):
         obs, reward, _, info = sim.step(controller.act(obs, sim))
         if progress:
-            progress(t + 1, T)
-        sat = info["satisfaction"]
-        sat_sum += sat.sum(-1)
-        onehot = np.eye(n_cls)[info["urgency"]]  # (B, K, C)
-        cls_sum += np.einsum("bk,bkc->bc", sat, onehot)
-        cls_cnt += onehot.sum(1)
-        n_served = (info["serving"] >= 0).sum(-1)
-        served += n_served
-        blocked += info["blocked_served"]
-        ret += reward
-        for k in viol:
-            viol[k] += info["violations"][k]
-        reassoc += info["reassociations"]
-        any_fail = info["failed"].any(-1)
-        first_fail = np.where(np.isnan(first_fail) & any_fail, t + 1, first_fail)
-        st = sim.state
-        if t == 0:
-            gap_start = holder_gap(st)
-        elif t + 1 > T / 2:
-            gap_late.append(holder_gap(st))
-        for b in range(n_traj):
-            for n in range(sim.N):
-                traj.append(
-                    {
-                        "episode": first_episode + b,
-                        "slot": t + 1,
-                        "uav": n,
-                        "x": st.q[b, n, 0],
-                        "y": st.q[b, n, 1],
-                        "z": st.q[b, n, 2],
-                        "speed": info["speed"][b, n],
-                        "energy_j": info["energy_j"][b, n],
-                        "failed": bool(info["failed"][b, n]),
-                        "served_uds": int((info["serving"][b] == n).sum()),
-                    }
-                )
-            ud_rows.append(
-                {
-                    "episode": np.full(K, first_episode + b),
-                    "slot": np.full(K, t + 1),
-                    "ud": np.arange(K),
-                    "x": st.ud[b, :, 0].round(2),
-                    "y": st.ud[b, :, 1].round(2),
-                    "indoor": st.ud_obstacle[b] >= 0,
-                    "urgency": info["urgency"][b],
-                    "serving": info["serving"][b],  # −1: not served
-                    "satisfaction": sat[b].round(4),
-                }
-            )
-    st = sim.state
-    with np.errstate(invalid="ignore", divide="ignore"):
-        per_class = np.where(cls_cnt > 0, cls_sum / np.maximum(cls_cnt, 1), np.nan)
-    rows = {
-        "episode": np.arange(first_episode, first_episode + B),
-        "mean_satisfaction": sat_sum / (K * T),
-        "s_total": sat_sum,
-        "return": ret,
-        **{f"sat_{c.name}": per_class[:, i] for i, c in enumerate(cfg.users.classes)},
-        "served_fraction": served / (K * T),
-        "blocked_fraction": blocked / np.maximum(served, 1),
-        "viol_boundary": viol["boundary"],
-        "viol_obstacle": viol["obstacle"],
-        "viol_collision": viol["collision"],
-        "energy_used_j": (cfg.energy.battery_j - st.energy).sum(-1),
-        "uav_failures": st.failed.sum(-1),
-        "first_failure_slot": first_fail,
-        "reassociations": reassoc,
-        **approach_columns(gap_start, np.array(gap_late).reshape(-1, B).T),
-    }
+            progress(t + 1, sim.n_slots)
+        tally.add(t, sim, reward, info)
+        for b, episode in enumerate(recorded):
+            traj.extend(_uav_records(episode, t + 1, sim.state, info, b))
+            ud_rows.append(_ud_record(episode, t + 1, sim.state, info, b))
     uds = pd.DataFrame(
         {c: np.concatenate([r[c] for r in ud_rows]) if ud_rows else [] for c in UD_COLUMNS}
     )
-    return EvalResult(pd.DataFrame(rows), pd.DataFrame(traj), uds)
+    metrics = pd.DataFrame(tally.rows(cfg, sim, first_episode))
+    return EvalResult(metrics, pd.DataFrame(traj), uds)
 
 
-def holder_gap(st) -> np.ndarray:
+class _EpisodeTally:
+    """Per-episode sums over the slots of a batch of B episodes, and the metrics row of
+    each episode at the end (:meth:`rows`). C urgency classes."""
+
+    VIOLATIONS = ("boundary", "obstacle", "collision")
+
+    def __init__(self, B: int, n_cls: int) -> None:
+        self.eye = np.eye(n_cls)
+        self.sat_sum, self.served, self.blocked = np.zeros(B), np.zeros(B), np.zeros(B)
+        self.cls_sum, self.cls_cnt = np.zeros((B, n_cls)), np.zeros((B, n_cls))
+        self.ret, self.reassoc = np.zeros(B), np.zeros(B)
+        self.viol = {k: np.zeros(B) for k in self.VIOLATIONS}
+        self.first_fail = np.full(B, np.nan)
+        self.gap_start, self.gap_late = np.full(B, np.nan), []
+
+    def add(self, t: int, sim: Simulator, reward: np.ndarray, info: dict) -> None:
+        """Slot t (0-based) of every episode: its info and reward (B,)."""
+        sat = info["satisfaction"]
+        self.sat_sum += sat.sum(-1)
+        onehot = self.eye[info["urgency"]]  # (B, K, C)
+        self.cls_sum += np.einsum("bk,bkc->bc", sat, onehot)
+        self.cls_cnt += onehot.sum(1)
+        self.served += (info["serving"] >= 0).sum(-1)
+        self.blocked += info["blocked_served"]
+        self.ret += reward
+        for k in self.viol:
+            self.viol[k] += info["violations"][k]
+        self.reassoc += info["reassociations"]
+        any_fail = info["failed"].any(-1)
+        self.first_fail = np.where(np.isnan(self.first_fail) & any_fail, t + 1, self.first_fail)
+        if t == 0:
+            self.gap_start = holder_gap(sim.state)
+        elif t + 1 > sim.n_slots / 2:
+            self.gap_late.append(holder_gap(sim.state))
+
+    def rows(self, cfg: Config, sim: Simulator, first_episode: int) -> dict[str, np.ndarray]:
+        """The metrics columns, one entry per episode (metrics.csv)."""
+        B, K, T, st = sim.B, sim.K, sim.n_slots, sim.state
+        with np.errstate(invalid="ignore", divide="ignore"):
+            per_class = np.where(
+                self.cls_cnt > 0, self.cls_sum / np.maximum(self.cls_cnt, 1), np.nan
+            )
+        return {
+            "episode": np.arange(first_episode, first_episode + B),
+            "mean_satisfaction": self.sat_sum / (K * T),
+            "s_total": self.sat_sum,
+            "return": self.ret,
+            **{f"sat_{c.name}": per_class[:, i] for i, c in enumerate(cfg.users.classes)},
+            "served_fraction": self.served / (K * T),
+            "blocked_fraction": self.blocked / np.maximum(self.served, 1),
+            **{f"viol_{k}": self.viol[k] for k in self.VIOLATIONS},
+            "energy_used_j": (cfg.energy.battery_j - st.energy).sum(-1),
+            "uav_failures": st.failed.sum(-1),
+            "first_failure_slot": self.first_fail,
+            "reassociations": self.reassoc,
+            **approach_columns(self.gap_start, np.array(self.gap_late).reshape(-1, B).T),
+        }
+
+
+def _uav_records(episode: int, slot: int, st: SimState, info: dict, b: int) -> list[dict]:
+    """trajectory.csv rows of scenario b's UAVs at the end of ``slot`` (1-based)."""
+    return [
+        {
+            "episode": episode,
+            "slot": slot,
+            "uav": n,
+            "x": st.q[b, n, 0],
+            "y": st.q[b, n, 1],
+            "z": st.q[b, n, 2],
+            "speed": info["speed"][b, n],
+            "energy_j": info["energy_j"][b, n],
+            "failed": bool(info["failed"][b, n]),
+            "served_uds": int((info["serving"][b] == n).sum()),
+        }
+        for n in range(st.q.shape[1])
+    ]
+
+
+def _ud_record(episode: int, slot: int, st: SimState, info: dict, b: int) -> dict[str, np.ndarray]:
+    """uds.csv columns of scenario b's K UDs at the end of ``slot`` (1-based)."""
+    K = st.ud.shape[1]
+    return {
+        "episode": np.full(K, episode),
+        "slot": np.full(K, slot),
+        "ud": np.arange(K),
+        "x": st.ud[b, :, 0].round(2),
+        "y": st.ud[b, :, 1].round(2),
+        "indoor": st.ud_obstacle[b] >= 0,
+        "urgency": info["urgency"][b],
+        "serving": info["serving"][b],  # −1: not served
+        "satisfaction": info["satisfaction"][b].round(4),
+    }
+
+
+def holder_gap(st: SimState) -> np.ndarray:
     """(B,) mean over the obstacles that hold a UD of the horizontal distance (m) from the
     nearest live UAV to the obstacle's footprint (0 inside it); NaN without such an
     obstacle or without a live UAV."""
