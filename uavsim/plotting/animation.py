@@ -118,43 +118,115 @@ def episode_animation(
     satisfaction), the batteries and an altitude strip; one frame per ``every`` slots
     (the last slot always gets one)."""
     apply_style()
-    s, T, N = ep.cfg.scene, len(ep.slots), ep.q.shape[1]
-    classes = [c.name for c in ep.cfg.users.classes]
+    N = ep.q.shape[1]
     fig = plt.figure(figsize=(7.0, 6.2), dpi=DPI)
     gs = fig.add_gridspec(2, 2, width_ratios=[2.3, 1], height_ratios=[3, 1.1])
     right = gs[0, 1].subgridspec(2, 1, height_ratios=[max(N, 2), 5])
     top, alt = fig.add_subplot(gs[0, 0]), fig.add_subplot(gs[1, :])
     bat, key = fig.add_subplot(right[0]), fig.add_subplot(right[1])
-    key.axis("off")
+    palette = np.array(
+        [URGENCY_COLORS[i % len(URGENCY_COLORS)] for i in range(len(ep.cfg.users.classes))]
+    )
+    panels = [_TopView(fig, top, ep, palette), _Batteries(bat, ep)]
+    _draw_key(key, ep, palette)
+    panels.append(_AltitudeStrip(alt, ep))
+    title = fig.suptitle("")
 
-    # top view: static obstacles and area, UDs recoloured by urgency each slot
-    if ep.layout.get("cylinders") is not None:
-        _draw_obstacles_2d(top, ep.layout)
-    top.add_patch(plt.Rectangle((0, 0), s.x_max, s.y_max, fill=False, ec="k", lw=0.6, ls="--"))
-    top.set(xlim=(0, s.x_max), ylim=(0, s.y_max), aspect="equal", xlabel="x (m)", ylabel="y (m)")
-    palette = np.array([URGENCY_COLORS[i % len(URGENCY_COLORS)] for i in range(len(classes))])
-    outdoor = top.scatter(*ep.ud_xy[~ep.indoor].T, s=14, zorder=3, ec="none")
-    indoor = top.scatter(*ep.ud_xy[ep.indoor].T, s=16, marker="s", ec="k", lw=0.4, zorder=3)
-    norm, cmap = Normalize(0.0, 1.0), plt.get_cmap(SATISFACTION_CMAP)
-    links = LineCollection([], lw=0.8, zorder=2)
-    top.add_collection(links)
-    fig.colorbar(
-        plt.cm.ScalarMappable(norm=norm, cmap=cmap), ax=top, fraction=0.04, pad=0.02,
-        label="satisfaction of the served UD (link colour)",
-    )  # fmt: skip
-    uavs = [
-        top.plot([], [], marker="^", ms=9, mec="w", mew=0.6, color=UAV_COLORS(n), zorder=5)[0]
-        for n in range(N)
-    ]
-    names = [top.text(0, 0, f" {n}", fontsize=7, weight="bold", zorder=6) for n in range(N)]
-    trails = [top.plot([], [], lw=1.0, color=UAV_COLORS(n), alpha=0.8)[0] for n in range(N)]
+    def draw(i: int) -> list:
+        failed = ep.failed[i]
+        title.set_text(
+            f"{ep.scheme}, evaluation episode {ep.episode}: slot {ep.slots[i]}/{ep.slots[-1]} "
+            f"({ep.slots[i] * ep.cfg.scene.dt:.0f} s), mean satisfaction "
+            f"{ep.satisfaction[i].mean():.2f}, {int(failed.sum())} of {N} UAVs failed"
+        )
+        return [artist for panel in panels for artist in panel.update(i)]
 
-    # batteries: one bar per UAV, the share of the battery left
-    battery = ep.cfg.energy.battery_j
-    bars = bat.barh(np.arange(N), np.zeros(N), color=[UAV_COLORS(n) for n in range(N)])
-    labels = [bat.text(0.02, n, "", va="center", fontsize=7) for n in range(N)]
-    bat.set(xlim=(0, 1), ylim=(N - 0.5, -0.5), yticks=np.arange(N), title="battery left")
-    bat.set_yticklabels([f"UAV {n}" for n in range(N)])
+    fig.subplots_adjust(left=0.08, right=0.97, top=0.93, bottom=0.08, wspace=0.35, hspace=0.35)
+    T = len(ep.slots)
+    frames = sorted({*range(0, T, every), T - 1})
+    anim = animation.FuncAnimation(fig, draw, frames=frames, interval=1000 / fps, blit=False)
+    return fig, anim
+
+
+class _TopView:
+    """The area from above: obstacles, UDs recoloured by urgency each slot, serving links
+    coloured by the served UD's satisfaction, and each UAV with its trail."""
+
+    def __init__(self, fig: plt.Figure, ax: plt.Axes, ep: Episode, palette: np.ndarray) -> None:
+        s, N = ep.cfg.scene, ep.q.shape[1]
+        self.ep, self.palette = ep, palette
+        if ep.layout.get("cylinders") is not None:
+            _draw_obstacles_2d(ax, ep.layout)
+        ax.add_patch(plt.Rectangle((0, 0), s.x_max, s.y_max, fill=False, ec="k", lw=0.6, ls="--"))
+        ax.set(xlim=(0, s.x_max), ylim=(0, s.y_max), aspect="equal", xlabel="x (m)", ylabel="y (m)")
+        self.outdoor = ax.scatter(*ep.ud_xy[~ep.indoor].T, s=14, zorder=3, ec="none")
+        self.indoor = ax.scatter(*ep.ud_xy[ep.indoor].T, s=16, marker="s", ec="k", lw=0.4, zorder=3)
+        self.norm, self.cmap = Normalize(0.0, 1.0), plt.get_cmap(SATISFACTION_CMAP)
+        self.links = LineCollection([], lw=0.8, zorder=2)
+        ax.add_collection(self.links)
+        fig.colorbar(
+            plt.cm.ScalarMappable(norm=self.norm, cmap=self.cmap), ax=ax, fraction=0.04, pad=0.02,
+            label="satisfaction of the served UD (link colour)",
+        )  # fmt: skip
+        self.uavs = [
+            ax.plot([], [], marker="^", ms=9, mec="w", mew=0.6, color=UAV_COLORS(n), zorder=5)[0]
+            for n in range(N)
+        ]
+        self.names = [ax.text(0, 0, f" {n}", fontsize=7, weight="bold", zorder=6) for n in range(N)]
+        self.trails = [ax.plot([], [], lw=1.0, color=UAV_COLORS(n), alpha=0.8)[0] for n in range(N)]
+
+    def update(self, i: int) -> list:
+        ep, q, failed = self.ep, self.ep.q[i], self.ep.failed[i]
+        for n, (uav, name, trail) in enumerate(
+            zip(self.uavs, self.names, self.trails, strict=True)
+        ):
+            uav.set_data([q[n, 0]], [q[n, 1]])
+            name.set_position((q[n, 0], q[n, 1]))
+            uav.set_marker("x" if failed[n] else "^")
+            uav.set_color("0.3" if failed[n] else UAV_COLORS(n))
+            uav.set_markeredgecolor("0.3" if failed[n] else "w")
+            uav.set_markeredgewidth(2.0 if failed[n] else 0.6)
+            lo = max(0, i - TRAIL_SLOTS)
+            trail.set_data(ep.q[lo : i + 1, n, 0], ep.q[lo : i + 1, n, 1])
+        colours = self.palette[ep.urgency[i]]
+        self.outdoor.set_facecolor(colours[~ep.indoor])
+        self.indoor.set_facecolor(colours[ep.indoor])
+        served = np.flatnonzero(ep.serving[i] >= 0)
+        self.links.set_segments([np.stack([ep.ud_xy[k], q[ep.serving[i, k], :2]]) for k in served])
+        self.links.set_color(self.cmap(self.norm(ep.satisfaction[i, served])))
+        return [*self.uavs, *self.names, *self.trails, self.outdoor, self.indoor, self.links]
+
+
+class _Batteries:
+    """One bar per UAV: the share of its battery left, or "failed"."""
+
+    def __init__(self, ax: plt.Axes, ep: Episode) -> None:
+        N = ep.q.shape[1]
+        self.ep = ep
+        self.bars = ax.barh(np.arange(N), np.zeros(N), color=[UAV_COLORS(n) for n in range(N)])
+        self.labels = [ax.text(0.02, n, "", va="center", fontsize=7) for n in range(N)]
+        ax.set(xlim=(0, 1), ylim=(N - 0.5, -0.5), yticks=np.arange(N), title="battery left")
+        ax.set_yticklabels([f"UAV {n}" for n in range(N)])
+
+    def update(self, i: int) -> list:
+        battery, failed = self.ep.cfg.energy.battery_j, self.ep.failed[i]
+        for n, (bar, label) in enumerate(zip(self.bars, self.labels, strict=True)):
+            frac = float(np.clip(self.ep.energy[i, n] / battery, 0.0, 1.0))
+            bar.set_width(frac)
+            bar.set_color("0.6" if failed[n] else UAV_COLORS(n))
+            label.set_text("failed" if failed[n] else f"{100 * frac:.0f} %")
+            inside = frac > 0.75  # a long bar holds its label, in white; else beside it
+            label.set_position((frac - 0.02 if inside else frac + 0.02, n))
+            label.set_horizontalalignment("right" if inside else "left")
+            label.set_color("w" if inside else "k")
+            label.set_path_effects(OUTLINE if inside else [])
+        return [*self.bars, *self.labels]
+
+
+def _draw_key(ax: plt.Axes, ep: Episode, palette: np.ndarray) -> None:
+    """The legend panel: UD urgency colours, indoor UDs, UAVs and failed UAVs."""
+    ax.axis("off")
+    classes = [c.name for c in ep.cfg.users.classes]
     handles = [
         Line2D([], [], ls="", marker="o", color=palette[i], label=f"UD, {name} urgency")
         for i, name in enumerate(classes)
@@ -164,56 +236,29 @@ def episode_animation(
         Line2D([], [], ls="", marker="^", mfc="w", mec="k", label="UAV"),
         Line2D([], [], ls="", marker="x", color="0.3", mew=2.0, label="failed UAV"),
     ]
-    key.legend(handles=handles, loc="center", frameon=False)
+    ax.legend(handles=handles, loc="center", frameon=False)
 
-    # altitude strip over the whole episode
-    alt.axhline(ep.cfg.obstacles.h_obs, color="0.5", ls="--", lw=0.8)
-    alt.text(ep.slots[0], ep.cfg.obstacles.h_obs, " obstacle tops", va="bottom", fontsize=7)
-    alt.set(xlim=(0, ep.slots[-1]), ylim=(s.h_min, s.h_max), xlabel="slot", ylabel="z (m)")
-    alt.xaxis.set_major_locator(MaxNLocator(integer=True))
-    heights = [alt.plot([], [], color=UAV_COLORS(n), lw=1.0)[0] for n in range(N)]
-    now = alt.axvline(ep.slots[0], color="k", lw=0.6)
-    title = fig.suptitle("")
 
-    def draw(i: int) -> list:
-        q, failed = ep.q[i], ep.failed[i]
-        for n in range(N):
-            uavs[n].set_data([q[n, 0]], [q[n, 1]])
-            names[n].set_position((q[n, 0], q[n, 1]))
-            uavs[n].set_marker("x" if failed[n] else "^")
-            uavs[n].set_color("0.3" if failed[n] else UAV_COLORS(n))
-            uavs[n].set_markeredgecolor("0.3" if failed[n] else "w")
-            uavs[n].set_markeredgewidth(2.0 if failed[n] else 0.6)
-            lo = max(0, i - TRAIL_SLOTS)
-            trails[n].set_data(ep.q[lo : i + 1, n, 0], ep.q[lo : i + 1, n, 1])
-            heights[n].set_data(ep.slots[: i + 1], ep.q[: i + 1, n, 2])
-            frac = float(np.clip(ep.energy[i, n] / battery, 0.0, 1.0))
-            bars[n].set_width(frac)
-            bars[n].set_color("0.6" if failed[n] else UAV_COLORS(n))
-            labels[n].set_text("failed" if failed[n] else f"{100 * frac:.0f} %")
-            inside = frac > 0.75  # a long bar holds its label, in white; else beside it
-            labels[n].set_position((frac - 0.02 if inside else frac + 0.02, n))
-            labels[n].set_horizontalalignment("right" if inside else "left")
-            labels[n].set_color("w" if inside else "k")
-            labels[n].set_path_effects(OUTLINE if inside else [])
-        colours = palette[ep.urgency[i]]
-        outdoor.set_facecolor(colours[~ep.indoor])
-        indoor.set_facecolor(colours[ep.indoor])
-        served = np.flatnonzero(ep.serving[i] >= 0)
-        links.set_segments([np.stack([ep.ud_xy[k], q[ep.serving[i, k], :2]]) for k in served])
-        links.set_color(cmap(norm(ep.satisfaction[i, served])))
-        now.set_xdata([ep.slots[i], ep.slots[i]])
-        title.set_text(
-            f"{ep.scheme}, evaluation episode {ep.episode}: slot {ep.slots[i]}/{ep.slots[-1]} "
-            f"({ep.slots[i] * s.dt:.0f} s), mean satisfaction {ep.satisfaction[i].mean():.2f}, "
-            f"{int(failed.sum())} of {N} UAVs failed"
-        )
-        return [*uavs, *names, *trails, *heights, *bars, *labels, outdoor, indoor, links, now]
+class _AltitudeStrip:
+    """Every UAV's altitude over the episode so far, the obstacle tops and a time cursor."""
 
-    fig.subplots_adjust(left=0.08, right=0.97, top=0.93, bottom=0.08, wspace=0.35, hspace=0.35)
-    frames = sorted({*range(0, T, every), T - 1})
-    anim = animation.FuncAnimation(fig, draw, frames=frames, interval=1000 / fps, blit=False)
-    return fig, anim
+    def __init__(self, ax: plt.Axes, ep: Episode) -> None:
+        s, h_obs = ep.cfg.scene, ep.cfg.obstacles.h_obs
+        self.ep = ep
+        ax.axhline(h_obs, color="0.5", ls="--", lw=0.8)
+        ax.text(ep.slots[0], h_obs, " obstacle tops", va="bottom", fontsize=7)
+        ax.set(xlim=(0, ep.slots[-1]), ylim=(s.h_min, s.h_max), xlabel="slot", ylabel="z (m)")
+        ax.xaxis.set_major_locator(MaxNLocator(integer=True))
+        self.heights = [
+            ax.plot([], [], color=UAV_COLORS(n), lw=1.0)[0] for n in range(ep.q.shape[1])
+        ]
+        self.now = ax.axvline(ep.slots[0], color="k", lw=0.6)
+
+    def update(self, i: int) -> list:
+        for n, line in enumerate(self.heights):
+            line.set_data(self.ep.slots[: i + 1], self.ep.q[: i + 1, n, 2])
+        self.now.set_xdata([self.ep.slots[i], self.ep.slots[i]])
+        return [*self.heights, self.now]
 
 
 def movie_writer(out: Path, fps: int) -> animation.AbstractMovieWriter:
