@@ -14,6 +14,7 @@ from uavsim.errors import UserError
 from uavsim.plotting.registry import FigureSpec
 from uavsim.plotting.style import COLUMN_WIDTH_IN, SCHEME_COLORS, URGENCY_COLORS, apply_style
 from uavsim.result_files import (
+    RunRecord,
     find_training_runs,
     read_curve,
     read_layout,
@@ -167,12 +168,31 @@ def fig11(
     scheme's first training seed: obstacles as solids, UDs coloured by urgency (squares
     indoors), start ○ and end × marks. The ``optional`` schemes (the best learned scheme
     beyond the paper) get a column of their own when their runs exist."""
-    from matplotlib.lines import Line2D
-    from matplotlib.patches import Rectangle
+    runs = _first_seed_runs(root / "runs", schemes, optional)
+    schemes = (*schemes, *(s for s in optional if s in runs))
+    cols = len(schemes)
+    apply_style()
+    fig = plt.figure(figsize=(cols * COLUMN_WIDTH_IN, 2 * COLUMN_WIDTH_IN * 1.0))
+    names: list[str] = []
+    for col, scheme in enumerate(schemes):
+        ax3 = fig.add_subplot(2, cols, col + 1, projection="3d")
+        ax2 = fig.add_subplot(2, cols, col + 1 + cols)
+        classes = _trajectory_column(ax3, ax2, scheme, runs[scheme], episode)
+        names = names or classes
+    fig.legend(handles=_fig11_keys(names), loc="lower center", ncol=3, frameon=False, fontsize=6)
+    fig.suptitle(
+        f"{spec.title} (episode {episode}; the UAV starts are drawn anew for each episode)",
+        fontsize=8,
+    )
+    fig.subplots_adjust(bottom=0.1, top=0.93, hspace=0.12)
+    return fig
 
-    runs_root = root / "runs"
-    # the first training seed of each scheme's main experiment (its largest seed group;
-    # not an evaluation under another config)
+
+def _first_seed_runs(
+    runs_root: Path, schemes: tuple[str, ...], optional: tuple[str, ...]
+) -> dict[str, RunRecord]:
+    """The first training seed's run of each scheme's main experiment (its largest seed
+    group; not an evaluation under another config); each of ``schemes`` must have one."""
     found = find_training_runs(runs_root, (*schemes, *optional))
     runs = {
         s: seed_groups([r for r in found if r.scheme == s])[0][0] for s in {r.scheme for r in found}
@@ -182,64 +202,70 @@ def fig11(
         raise UserError(
             f"no evaluated run of {missing} under {runs_root}; train and evaluate first"
         )
-    schemes = (*schemes, *(s for s in optional if s in runs))
-    cols = len(schemes)
-    apply_style()
-    fig = plt.figure(figsize=(cols * COLUMN_WIDTH_IN, 2 * COLUMN_WIDTH_IN * 1.0))
-    names: list[str] = []
-    for col, scheme in enumerate(schemes):
-        run = runs[scheme]
-        layout = read_layout(run)
-        traj = read_result_csv(
-            run.path / "eval" / "trajectory.csv", ["episode", "slot", "uav", "x", "y", "z"]
-        )
-        traj = traj[traj["episode"] == episode]
-        if traj.empty:
-            raise UserError(f"{run.path}/eval/trajectory.csv has no episode {episode}")
-        ud = np.array(layout["ud_xy"])
-        indoor = np.array(layout["ud_obstacle"]) >= 0
-        urgency = np.array(layout["urgency"])
-        names = names or _urgency_names(run.path, int(urgency.max()) + 1)
-        colors = np.array([URGENCY_COLORS[u % len(URGENCY_COLORS)] for u in urgency])
-        xmax, ymax = layout["area"]
-        pad = 0.04 * max(xmax, ymax)  # trajectories and end marks on the box stay visible
-        ax3 = fig.add_subplot(2, cols, col + 1, projection="3d")
-        _draw_obstacles_3d(ax3, layout)
-        ax3.scatter(ud[:, 0], ud[:, 1], 0, c=colors, s=6, depthshade=False)
-        ax2 = fig.add_subplot(2, cols, col + 1 + cols)
-        _draw_obstacles_2d(ax2, layout)
-        ax2.add_patch(Rectangle((0, 0), xmax, ymax, fill=False, ec="k", lw=0.6, ls="--"))
-        ax2.scatter(ud[~indoor, 0], ud[~indoor, 1], c=colors[~indoor], s=8, zorder=3)
-        ax2.scatter(
-            ud[indoor, 0], ud[indoor, 1], c=colors[indoor], s=12, marker="s", ec="k", lw=0.4,
-            zorder=3,
-        )  # fmt: skip
-        for n, g in traj.groupby("uav"):
-            g = g.sort_values("slot")
-            color = plt.get_cmap("tab10")(int(n))
-            x, y, z = g["x"].to_numpy(), g["y"].to_numpy(), g["z"].to_numpy()
-            ax3.plot(x, y, z, color=color, lw=1.0, label=f"UAV {n}")
-            ax3.scatter(x[0], y[0], z[0], color=color, marker="o", s=14)
-            ax3.scatter(x[-1], y[-1], z[-1], color=color, marker="x", s=18)
-            ax2.plot(x, y, color=color, lw=1.0, clip_on=False)
-            ax2.scatter(x[0], y[0], color=color, marker="o", s=14, zorder=4, clip_on=False)
-            ax2.scatter(x[-1], y[-1], color=color, marker="x", s=18, zorder=4, clip_on=False)
-        ax3.set_xlim(-pad, xmax + pad)
-        ax3.set_ylim(-pad, ymax + pad)
-        ax3.set_zlim(0, layout["altitude"][1] * 1.05)
-        ax3.set_xlabel("x (m)", labelpad=-6)
-        ax3.set_ylabel("y (m)", labelpad=-6)
-        ax3.set_zlabel("z (m)", labelpad=-6)
-        ax3.tick_params(pad=-3)
-        ax3.set_title(f"{scheme}: 3-D trajectories")
-        ax3.legend(loc="upper left", fontsize=6)
-        ax2.set_xlim(-pad, xmax + pad)
-        ax2.set_ylim(-pad, ymax + pad)
-        ax2.set_aspect("equal")
-        ax2.set_xlabel("x (m)")
-        ax2.set_ylabel("y (m)")
-        ax2.set_title(f"{scheme}: top view (dashed: the flight area)")
-    keys = [
+    return runs
+
+
+def _trajectory_column(ax3, ax2, scheme: str, run: RunRecord, episode: int) -> list[str]:
+    """Fig. 11's column of one scheme: the 3-D trajectories over the obstacle solids (ax3)
+    and the top view (ax2) of evaluation episode ``episode``. Returns the run's urgency
+    class names."""
+    from matplotlib.patches import Rectangle
+
+    layout = read_layout(run)
+    traj = read_result_csv(
+        run.path / "eval" / "trajectory.csv", ["episode", "slot", "uav", "x", "y", "z"]
+    )
+    traj = traj[traj["episode"] == episode]
+    if traj.empty:
+        raise UserError(f"{run.path}/eval/trajectory.csv has no episode {episode}")
+    ud = np.array(layout["ud_xy"])
+    indoor = np.array(layout["ud_obstacle"]) >= 0
+    urgency = np.array(layout["urgency"])
+    colors = np.array([URGENCY_COLORS[u % len(URGENCY_COLORS)] for u in urgency])
+    xmax, ymax = layout["area"]
+    pad = 0.04 * max(xmax, ymax)  # trajectories and end marks on the box stay visible
+    _draw_obstacles_3d(ax3, layout)
+    ax3.scatter(ud[:, 0], ud[:, 1], 0, c=colors, s=6, depthshade=False)
+    _draw_obstacles_2d(ax2, layout)
+    ax2.add_patch(Rectangle((0, 0), xmax, ymax, fill=False, ec="k", lw=0.6, ls="--"))
+    ax2.scatter(ud[~indoor, 0], ud[~indoor, 1], c=colors[~indoor], s=8, zorder=3)
+    ax2.scatter(
+        ud[indoor, 0], ud[indoor, 1], c=colors[indoor], s=12, marker="s", ec="k", lw=0.4,
+        zorder=3,
+    )  # fmt: skip
+    for n, g in traj.groupby("uav"):
+        g = g.sort_values("slot")
+        color = plt.get_cmap("tab10")(int(n))
+        x, y, z = g["x"].to_numpy(), g["y"].to_numpy(), g["z"].to_numpy()
+        ax3.plot(x, y, z, color=color, lw=1.0, label=f"UAV {n}")
+        ax3.scatter(x[0], y[0], z[0], color=color, marker="o", s=14)
+        ax3.scatter(x[-1], y[-1], z[-1], color=color, marker="x", s=18)
+        ax2.plot(x, y, color=color, lw=1.0, clip_on=False)
+        ax2.scatter(x[0], y[0], color=color, marker="o", s=14, zorder=4, clip_on=False)
+        ax2.scatter(x[-1], y[-1], color=color, marker="x", s=18, zorder=4, clip_on=False)
+    ax3.set_xlim(-pad, xmax + pad)
+    ax3.set_ylim(-pad, ymax + pad)
+    ax3.set_zlim(0, layout["altitude"][1] * 1.05)
+    ax3.set_xlabel("x (m)", labelpad=-6)
+    ax3.set_ylabel("y (m)", labelpad=-6)
+    ax3.set_zlabel("z (m)", labelpad=-6)
+    ax3.tick_params(pad=-3)
+    ax3.set_title(f"{scheme}: 3-D trajectories")
+    ax3.legend(loc="upper left", fontsize=6)
+    ax2.set_xlim(-pad, xmax + pad)
+    ax2.set_ylim(-pad, ymax + pad)
+    ax2.set_aspect("equal")
+    ax2.set_xlabel("x (m)")
+    ax2.set_ylabel("y (m)")
+    ax2.set_title(f"{scheme}: top view (dashed: the flight area)")
+    return _urgency_names(run.path, int(urgency.max()) + 1)
+
+
+def _fig11_keys(names: list[str]) -> list:
+    """Fig. 11's shared legend: UD urgency colours, indoor squares, UAV start and end."""
+    from matplotlib.lines import Line2D
+
+    return [
         Line2D([], [], ls="", marker="o", ms=4, color=URGENCY_COLORS[i % len(URGENCY_COLORS)],
                label=f"UD, {name} urgency (at the start)")
         for i, name in enumerate(names)
@@ -248,10 +274,3 @@ def fig11(
         Line2D([], [], ls="", marker="o", ms=4, color="k", label="UAV start"),
         Line2D([], [], ls="", marker="x", ms=4, color="k", label="UAV end"),
     ]  # fmt: skip
-    fig.legend(handles=keys, loc="lower center", ncol=3, frameon=False, fontsize=6)
-    fig.suptitle(
-        f"{spec.title} (episode {episode}; the UAV starts are drawn anew for each episode)",
-        fontsize=8,
-    )
-    fig.subplots_adjust(bottom=0.1, top=0.93, hspace=0.12)
-    return fig
