@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import shlex
 from pathlib import Path
-from typing import Annotated
+from typing import TYPE_CHECKING, Annotated
 
 import typer
 
@@ -18,6 +18,12 @@ from uavsim.cli.common import (
     user_errors,
 )
 from uavsim.cli.progress import slot_progress, training_progress
+
+if TYPE_CHECKING:  # the CLI imports the simulation stack only when a command runs
+    from uavsim.config.models import Config
+    from uavsim.schemes.base import Controller, Scheme
+
+    EvalTarget = tuple[Scheme, Config, Controller, Path]
 
 
 def train_command(
@@ -156,11 +162,8 @@ def evaluate_command(
     uavsim evaluate runs/proposed-s0 --set channel.p_max_dbm=35 --out runs/proposed-s0-p35
     """
     with user_errors():
-        from uavsim.config.loader import config_to_dict, first_difference, load_config
         from uavsim.errors import UserError
         from uavsim.runner.evaluation import evaluate_controller, write_evaluation
-        from uavsim.runner.run_folder import read_manifest, read_run_config, write_manifest
-        from uavsim.runner.training import check_policy_fits, scheme_controller
         from uavsim.schemes import get_scheme, scheme_names
 
         if episodes is not None and episodes < 1:
@@ -171,37 +174,9 @@ def evaluate_command(
             path = _trained_run(target, cfg, _config_args(preset, config, sets))
             typer.echo(f"evaluating the run folder {path}")
         if path.is_dir():
-            manifest = read_manifest(path)
-            sch = get_scheme(manifest["scheme"])
-            cfg = read_run_config(path)
-            if config or sets or preset:
-                new = load_config(
-                    config or [],
-                    sets or [],
-                    preset=preset,
-                    base=config_to_dict(cfg),
-                    scheme=(sch.name, {}, sch.patch),
-                )
-                if new != cfg and out is None:
-                    raise UserError(
-                        "evaluating a run folder under a changed config "
-                        f"({first_difference(cfg, new)}) needs --out DIR, "
-                        f"so {path}/eval (its own evaluation) is kept"
-                    )
-                cfg = new
-            controller = scheme_controller(sch, cfg, path)
-            check_policy_fits(controller, cfg)
-            run_dir = out or path
-            if out is not None:
-                _refuse_other_config(run_dir, cfg)
-                write_manifest(run_dir, cfg, sch.name, {"algo": sch.algo, "policy": str(path)})
+            sch, cfg, controller, run_dir = _run_folder_target(path, config, sets, preset, out)
         elif target in scheme_names():
-            sch = get_scheme(target)
-            cfg = sch.load_config(config or [], sets or [], preset)
-            run_dir = out or Path("runs") / f"{sch.name}-s{cfg.seed}"
-            _refuse_other_config(run_dir, cfg)
-            write_manifest(run_dir, cfg, sch.name, {"algo": None})
-            controller = sch.controller(cfg)
+            sch, cfg, controller, run_dir = _untrained_target(target, config, sets, preset, out)
         elif "/" in target or path.suffix or path.exists():
             raise UserError(f"no run folder at {target}; train one with `uavsim train --out`")
         else:
@@ -213,6 +188,59 @@ def evaluate_command(
         write_evaluation(res, cfg, out_dir, sch.name)
         _print_summary(sch.name, res.summary())
         typer.echo(f"wrote {out_dir}/metrics.csv, trajectory.csv and uds.csv")
+
+
+def _run_folder_target(
+    path: Path, config: list[Path] | None, sets: list[str] | None, preset: str | None,
+    out: Path | None,
+) -> EvalTarget:  # fmt: skip
+    """(scheme, config, controller, run folder) to evaluate a trained run folder: under its
+    own config into itself, or under a changed config into --out (which must be given)."""
+    from uavsim.config.loader import config_to_dict, first_difference, load_config
+    from uavsim.errors import UserError
+    from uavsim.runner.run_folder import read_manifest, read_run_config, write_manifest
+    from uavsim.runner.training import check_policy_fits, scheme_controller
+    from uavsim.schemes import get_scheme
+
+    sch = get_scheme(read_manifest(path)["scheme"])
+    cfg = read_run_config(path)
+    if config or sets or preset:
+        new = load_config(
+            config or [],
+            sets or [],
+            preset=preset,
+            base=config_to_dict(cfg),
+            scheme=(sch.name, {}, sch.patch),
+        )
+        if new != cfg and out is None:
+            raise UserError(
+                "evaluating a run folder under a changed config "
+                f"({first_difference(cfg, new)}) needs --out DIR, "
+                f"so {path}/eval (its own evaluation) is kept"
+            )
+        cfg = new
+    controller = scheme_controller(sch, cfg, path)
+    check_policy_fits(controller, cfg)
+    if out is not None:
+        _refuse_other_config(out, cfg)
+        write_manifest(out, cfg, sch.name, {"algo": sch.algo, "policy": str(path)})
+    return sch, cfg, controller, out or path
+
+
+def _untrained_target(
+    name: str, config: list[Path] | None, sets: list[str] | None, preset: str | None,
+    out: Path | None,
+) -> EvalTarget:  # fmt: skip
+    """(scheme, config, controller, run folder) to evaluate a scheme without training."""
+    from uavsim.runner.run_folder import write_manifest
+    from uavsim.schemes import get_scheme
+
+    sch = get_scheme(name)
+    cfg = sch.load_config(config or [], sets or [], preset)
+    run_dir = out or Path("runs") / f"{sch.name}-s{cfg.seed}"
+    _refuse_other_config(run_dir, cfg)
+    write_manifest(run_dir, cfg, sch.name, {"algo": None})
+    return sch, cfg, sch.controller(cfg), run_dir
 
 
 def _config_args(
