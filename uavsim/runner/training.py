@@ -443,31 +443,24 @@ def train(
     ):  # fmt: skip
         return run_dir  # finished: the model, curve and checkpoints stay as they are
     if tensorboard:
-        try:
-            import tensorboard as _tb  # noqa: F401
-        except ImportError:
-            raise UserError(
-                "--tensorboard needs the tensorboard package: pip install tensorboard"
-            ) from None
+        _require_tensorboard()
     torch.set_num_threads(1)
     base = scheme.training_env(
         UAVNetworkVecEnv(cfg, n_envs=cfg.training.n_envs, seed=cfg.seed), cfg
     )
-    rows: list[dict] = []
     found = load_checkpoint(scheme.algo, run_dir, base) if resume else None
     announce_start(run_dir, resume, found[1] if found else None)
     if found:
         model, steps = found
         model.num_timesteps = steps
-        curve = run_dir / "curve.csv"
-        if curve.is_file():
-            rows = [r for r in pd.read_csv(curve).to_dict("records") if r["env_steps"] <= steps]
+        rows = _curve_rows_until(run_dir / "curve.csv", steps)
     else:
         run_dir.mkdir(parents=True, exist_ok=True)
         write_manifest(run_dir, cfg, scheme.name, {"algo": scheme.algo, **(extra_manifest or {})})
         tb = run_dir / "tb" if tensorboard else None
         venv = reward_normalizer(base, cfg, scheme.algo)
         model = build_model(scheme.algo, cfg, venv, tb, scheme.network)
+        rows = []
     logger = RunLogger(run_dir, cfg, rows, progress or (lambda steps, sat: None))
     remaining = max(0, total - model.num_timesteps)
     if remaining:
@@ -488,6 +481,23 @@ def train(
     tmp.replace(run_dir / "model.zip")
     atomic_write_text(run_dir / "model.json", json.dumps({"steps": int(model.num_timesteps)}))
     return run_dir
+
+
+def _require_tensorboard() -> None:
+    try:
+        import tensorboard as _tb  # noqa: F401
+    except ImportError:
+        raise UserError(
+            "--tensorboard needs the tensorboard package: pip install tensorboard"
+        ) from None
+
+
+def _curve_rows_until(curve: Path, steps: int) -> list[dict]:
+    """The rows of a resumed run's curve.csv up to its checkpoint's step (later rows are
+    trained again)."""
+    if not curve.is_file():
+        return []
+    return [r for r in pd.read_csv(curve).to_dict("records") if r["env_steps"] <= steps]
 
 
 def check_policy_fits(controller, cfg: Config) -> None:
