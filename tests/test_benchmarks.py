@@ -5,6 +5,7 @@ from __future__ import annotations
 import importlib.util
 import json
 import math
+import re
 from pathlib import Path
 
 import pytest
@@ -238,3 +239,22 @@ def test_readme_quotes_the_committed_peak_rss() -> None:
     rss = json.loads((BENCHMARKS.parent / "results/benchmarks/peak_rss.json").read_text())
     assert f"peaks at {rss['peak_rss_mb']:.0f} MB resident" in readme
     assert rss["peak_rss_mb"] < rss["budget_mb"]
+
+
+def test_plot_throughput_draws_the_figure_from_the_committed_files(tmp_path, capsys) -> None:
+    out = tmp_path / "throughput.png"
+    text = load_script("plot_throughput").main(["--out", str(out), "--markdown"])
+    assert out.stat().st_size > 10_000 and text.strip() in capsys.readouterr().out
+
+
+def test_every_benchmark_script_runs_in_this_file() -> None:
+    """Each script in benchmarks/ is a Python module whose main(argv) a test here calls,
+    so none can rot unnoticed (a shell script cannot be called that way)."""
+    scripts = {p.stem for p in BENCHMARKS.iterdir() if p.is_file() and p.suffix != ".md"}
+    assert all((BENCHMARKS / f"{s}.py").is_file() for s in scripts), scripts
+    called = set()
+    for test in Path(__file__).read_text().split("\ndef test_")[1:]:
+        called |= set(re.findall(r'load_script\("(\w+)"\)\.main\(', test))
+        if "script.main(" in test:  # script = load_script("…") … script.main(…)
+            called |= set(re.findall(r'script = load_script\("(\w+)"\)', test))
+    assert scripts <= called, f"benchmark scripts whose main() no test calls: {scripts - called}"
