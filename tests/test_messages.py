@@ -60,9 +60,9 @@ def test_evaluate_a_scheme_name_finds_its_run_folder_and_configs_name_the_key(
     monkeypatch.chdir(tmp_path)
     msg = one_line_error(["evaluate", "proposed"])
     assert "no run folder runs/proposed-s0" in msg and "uavsim train --scheme proposed" in msg
-    assert "(about 94 CPU-seconds; `--preset smoke` for a first look)" in msg  # 200 K / 2200
+    assert "(about 91 CPU-seconds; `--preset smoke` for a first look)" in msg  # 200 K / 2200
     msg = one_line_error(["evaluate", "proposed", "--preset", "smoke"])
-    assert "`uavsim train --scheme proposed --seed 0 --preset smoke` (about 3 CPU-seconds)" in msg
+    assert "`uavsim train --scheme proposed --seed 0 --preset smoke` (about 1 CPU-second)" in msg
     train = ["train", "--scheme", "proposed", *TINY, "--steps", "40", "--no-evaluate"]
     assert runner.invoke(app, train).exit_code == 0  # → runs/proposed-s0
     res = runner.invoke(app, ["evaluate", "proposed", "--episodes", "1"])

@@ -20,7 +20,10 @@ def cpu_time(seconds: float) -> str:
     """E.g. "3.3 CPU-hours", "50 CPU-minutes", "22 CPU-seconds"."""
     if seconds >= 3600:
         return f"{seconds / 3600:.1f} CPU-hours"
-    return f"{seconds / 60:.0f} CPU-minutes" if seconds >= 120 else f"{seconds:.0f} CPU-seconds"
+    if seconds >= 120:
+        return f"{seconds / 60:.0f} CPU-minutes"
+    n = max(round(seconds), 1)
+    return f"{n} CPU-second" if n == 1 else f"{n} CPU-seconds"
 
 
 def missing_sweep_hint(figure: str, sweep: str, root: Path, preset: str) -> str:

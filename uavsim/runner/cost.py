@@ -35,7 +35,13 @@ PPO_SECONDS_PER_STEP_FIXED = 1.60e-4
 PPO_SECONDS_PER_STEP_EPOCH = 2.22e-5
 PPO_RATE_EPOCHS = 10
 EVAL_SLOTS_PER_CPU_SECOND = 2000.0  # evaluation: batched episodes, slots of all episodes
-RUN_OVERHEAD_S = 2.0  # start-up, files
+# Fixed CPU seconds per run (folder, config, files; a worker imports torch once) and per
+# training (env, model, checkpoints), measured on the idle 2-core machine of the README:
+# training `proposed` for 2,048 steps took 0.88 CPU-s against 0.93 at its rate, and the
+# whole smoke reproduction (62 runs, plus three processes' imports, figures and claims)
+# 49 CPU-s against 48 by this model. They were 2 and 3 s, which put smoke at 4× its cost.
+RUN_OVERHEAD_S = 0.5
+TRAINING_OVERHEAD_S = 0.5
 
 
 def rate_class(scheme: str, config: dict) -> str:
@@ -72,7 +78,7 @@ def assumed_rate(scheme: str, config: dict) -> float:
 
 def training_seconds(scheme: str, config: dict) -> float:
     """Rough CPU seconds to train ``scheme`` under ``config`` (a resolved config dict)."""
-    return config["training"]["total_steps"] / assumed_rate(scheme, config) + 3.0
+    return config["training"]["total_steps"] / assumed_rate(scheme, config) + TRAINING_OVERHEAD_S
 
 
 def run_seconds(spec: RunSpec) -> float:
