@@ -19,6 +19,8 @@ import tempfile
 import time
 from pathlib import Path
 
+from uavsim.result_files import atomic_write_text
+
 BUDGET_MB = 1024.0
 
 
@@ -66,8 +68,7 @@ def main(argv: list[str] | None = None) -> dict:
         f"{BUDGET_MB:.0f} MB budget), {out['wall_s']:.0f} s"
     )
     if args.json:
-        args.json.parent.mkdir(parents=True, exist_ok=True)
-        args.json.write_text(json.dumps(out, indent=2) + "\n")
+        atomic_write_text(args.json, json.dumps(out, indent=2) + "\n")
     return out
 
 

@@ -25,6 +25,7 @@ import numpy as np
 import pandas as pd
 
 from uavsim.config.loader import config_to_dict
+from uavsim.result_files import atomic_write_text
 from uavsim.runner.cost import assumed_rate, rate_class
 from uavsim.runner.run_folder import read_run_config
 
@@ -96,8 +97,7 @@ def main(argv: list[str] | None = None) -> dict:
         )
     out = {"classes": summary, "roots": [str(p) for p in args.results]}
     if args.json:
-        args.json.parent.mkdir(parents=True, exist_ok=True)
-        args.json.write_text(json.dumps(out, indent=2) + "\n")
+        atomic_write_text(args.json, json.dumps(out, indent=2) + "\n")
     return out
 
 

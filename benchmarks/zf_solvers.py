@@ -38,6 +38,7 @@ import numpy as np
 
 from uavsim.config import Config
 from uavsim.physics.beamforming import _add_to_diagonal, _inverse_of_leading_blocks
+from uavsim.result_files import atomic_write_text
 from uavsim.sim.simulator import Simulator, make_streams
 
 FACTOR_ONLY = "Cholesky factor only, padded"  # a lower bound: no G⁻¹H to compare
@@ -196,8 +197,7 @@ def main(argv: list[str] | None = None) -> dict:
         f"{TARGET_RATIO:.0f}× needs ≤ {result['step_ms_for_target']:.3f} ms per batched step"
     )
     if args.json:
-        args.json.parent.mkdir(parents=True, exist_ok=True)
-        args.json.write_text(json.dumps(result, indent=2) + "\n")
+        atomic_write_text(args.json, json.dumps(result, indent=2) + "\n")
     return result
 
 
