@@ -21,7 +21,7 @@ from uavsim.config.models import Config
 from uavsim.physics.geometry import cylinder_signed_distance, rect_signed_distance
 from uavsim.schemes.base import Controller
 from uavsim.sim.layout import seeded_layout
-from uavsim.sim.simulator import SimState, Simulator, new_stream
+from uavsim.sim.simulator import VIOLATION_KINDS, SimState, Simulator, new_stream
 
 EVAL_ENTROPY = 2**40
 # uds.csv, one row per (recorded episode, slot, UD): what `uavsim animate` draws
@@ -84,14 +84,12 @@ class _EpisodeTally:
     """Per-episode sums over the slots of a batch of B episodes, and the metrics row of
     each episode at the end (:meth:`rows`). C urgency classes."""
 
-    VIOLATIONS = ("boundary", "obstacle", "collision")
-
     def __init__(self, B: int, n_cls: int) -> None:
         self.eye = np.eye(n_cls)
         self.sat_sum, self.served, self.blocked = np.zeros(B), np.zeros(B), np.zeros(B)
         self.cls_sum, self.cls_cnt = np.zeros((B, n_cls)), np.zeros((B, n_cls))
         self.ret, self.reassoc = np.zeros(B), np.zeros(B)
-        self.viol = {k: np.zeros(B) for k in self.VIOLATIONS}
+        self.viol = {k: np.zeros(B) for k in VIOLATION_KINDS}
         self.first_fail = np.full(B, np.nan)
         self.gap_start, self.gap_late = np.full(B, np.nan), []
 
@@ -130,7 +128,7 @@ class _EpisodeTally:
             **{f"sat_{c.name}": per_class[:, i] for i, c in enumerate(cfg.users.classes)},
             "served_fraction": self.served / (K * T),
             "blocked_fraction": self.blocked / np.maximum(self.served, 1),
-            **{f"viol_{k}": self.viol[k] for k in self.VIOLATIONS},
+            **{f"viol_{k}": self.viol[k] for k in VIOLATION_KINDS},
             "energy_used_j": (cfg.energy.battery_j - st.energy).sum(-1),
             "uav_failures": st.failed.sum(-1),
             "first_failure_slot": self.first_fail,

@@ -80,6 +80,7 @@ class ActionLayout:
 # Per-UAV observation features: position (3, box-normalised), velocity (3, /v_max),
 # residual energy (1, /battery), alive (1).
 UAV_FEATURES = 8
+VIOLATION_KINDS = ("boundary", "obstacle", "collision")  # info["violations"], in this order
 
 
 class ObsLayout(NamedTuple):
@@ -408,7 +409,7 @@ class Simulator:
             "serving": serving,
             "urgency": st.urgency.copy(),
             "blocked_served": (srv_blocked & served).sum(-1),
-            "violations": {k: kinds[k].sum(-1) for k in ("boundary", "obstacle", "collision")},
+            "violations": {k: kinds[k].sum(-1) for k in VIOLATION_KINDS},
             "violating_uavs": kinds["violating"].sum(-1),
             "energy_j": energy.energy,
             "failed": energy.failed,
