@@ -41,10 +41,11 @@ def measure(steps: int, preset: str | None) -> dict:
         start = time.perf_counter()
         res = subprocess.run([sys.executable, "-c", _WRAPPER, *cli], capture_output=True, text=True)
         wall = time.perf_counter() - start
-    if res.returncode != 0:
-        raise SystemExit(f"uavsim {' '.join(args)} failed:\n{res.stderr.strip()}")
-    peak_kb = int(res.stdout.strip().splitlines()[-1])  # kB on Linux
     shown = [a if not a.endswith("/run") else "TMP/run" for a in args]
+    if res.returncode != 0:  # the CLI's own one-line error, e.g. an unknown preset
+        reason = (res.stderr.strip().splitlines() or ["no message"])[-1]
+        raise ValueError(f"uavsim {' '.join(shown)} failed: {reason}")
+    peak_kb = int(res.stdout.strip().splitlines()[-1])  # kB on Linux
     return {
         "command": "uavsim " + " ".join(shown),
         "steps": steps,
@@ -61,7 +62,12 @@ def main(argv: list[str] | None = None) -> dict:
     ap.add_argument("--preset", default=None, help="config preset (default: the defaults)")
     ap.add_argument("--json", type=Path, default=None, help="write the result here")
     args = ap.parse_args(argv)
-    out = measure(args.steps, args.preset)
+    if args.steps < 1:
+        ap.error(f"--steps must be at least 1 (got {args.steps})")
+    try:
+        out = measure(args.steps, args.preset)
+    except ValueError as exc:
+        ap.error(str(exc))
     verdict = "under" if out["peak_rss_mb"] < BUDGET_MB else "OVER"
     print(
         f"{out['command']}: peak RSS {out['peak_rss_mb']:.0f} MB ({verdict} the "

@@ -259,3 +259,16 @@ def test_every_benchmark_script_runs_in_this_file() -> None:
         if "script.main(" in test:  # script = load_script("…") … script.main(…)
             called |= set(re.findall(r'script = load_script\("(\w+)"\)', test))
     assert scripts <= called, f"benchmark scripts whose main() no test calls: {scripts - called}"
+
+
+@pytest.mark.parametrize(
+    ("argv", "reason"),
+    [(["--steps", "0"], "--steps must be at least 1"), (["--preset", "nope"], "unknown preset")],
+)
+def test_peak_rss_rejects_bad_input_in_one_line(tmp_path, capsys, argv, reason) -> None:
+    path = tmp_path / "rss.json"
+    with pytest.raises(SystemExit) as exc:
+        load_script("peak_rss").main([*argv, "--json", str(path)])
+    assert exc.value.code == 2 and not path.exists()
+    err = capsys.readouterr().err.strip().splitlines()
+    assert ": error: " in err[-1] and reason in err[-1]
