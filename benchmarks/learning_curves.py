@@ -4,8 +4,8 @@
     python benchmarks/learning_curves.py --study STUDY [--results results/benchmarks] [--out DIR]
 
 STUDY is ``rollout-shape`` (8 envs × 256 steps against 64 × 32), ``ppo-epochs`` (10, 5,
-3, 2 and 1 epochs per update), ``ppo-epochs-plateau``, ``ppo-epochs-4m`` or
-``ppo-epochs-8m`` (3 epochs to 2, 4 or 8 M steps). Writes
+3, 2 and 1 epochs per update), ``ppo-epochs-plateau``, ``ppo-epochs-4m``,
+``ppo-epochs-8m`` or ``ppo-epochs-16m`` (3 epochs to 2, 4, 8 or 16 M steps). Writes
 ``STUDY_curves.csv`` (every run's curve.csv with its point and seed),
 ``STUDY_summary.csv`` (per point, the last 20 % of the budget over seeds, and the
 wall-clock time), ``STUDY_paired.csv`` (studies of several points: per point, the final
@@ -54,6 +54,11 @@ STUDIES: dict[str, tuple[str, dict[int, str], str]] = {
         "n_epochs",
         {3: "3 epochs, to 8 M steps"},
         "3 epochs per update, to 8 M steps",
+    ),
+    "ppo-epochs-16m": (
+        "n_epochs",
+        {3: "3 epochs, to 16 M steps"},
+        "3 epochs per update, to 16 M steps",
     ),
 }
 
