@@ -28,6 +28,7 @@ import numpy as np
 
 from uavsim.config import Config
 from uavsim.envs import UAVNetworkEnv, UAVNetworkVecEnv
+from uavsim.result_files import atomic_write_text
 
 BATCH_SIZES = (1, 8, 64)
 
@@ -152,7 +153,7 @@ def main(argv: list[str] | None = None) -> None:
             "steps": args.steps,
             "repeats": args.repeats,
         }
-        args.json.write_text(json.dumps({"meta": meta, "rows": rows}, indent=2) + "\n")
+        atomic_write_text(args.json, json.dumps({"meta": meta, "rows": rows}, indent=2) + "\n")
 
 
 if __name__ == "__main__":

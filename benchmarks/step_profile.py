@@ -25,6 +25,7 @@ from pathlib import Path
 import numpy as np
 
 from uavsim.config import Config
+from uavsim.result_files import atomic_write_text
 from uavsim.sim.simulator import Simulator, make_streams
 
 # phase label → Simulator method (in the order step() calls them)
@@ -153,9 +154,9 @@ def main(argv: list[str] | None = None) -> None:
             "machine": f"{platform.machine()}, {platform.python_version()}, numpy {np.__version__}",
             "rows": rows,
         }
-        args.json.write_text(json.dumps(runs, indent=2) + "\n")
+        atomic_write_text(args.json, json.dumps(runs, indent=2) + "\n")
         if args.md is not None:
-            args.md.write_text(render_markdown(runs))
+            atomic_write_text(args.md, render_markdown(runs))
 
 
 if __name__ == "__main__":

@@ -35,6 +35,7 @@ from stable_baselines3.common.vec_env import VecEnv
 
 from uavsim.config import Config, load_config
 from uavsim.envs.vec_env import UAVNetworkVecEnv
+from uavsim.result_files import atomic_write_text
 from uavsim.runner.training import build_model, reward_normalizer
 from uavsim.schemes import get_scheme
 
@@ -96,6 +97,10 @@ class ZeroCostVecEnv(VecEnv):
 
     def env_is_wrapped(self, wrapper_class, indices=None):
         return [False] * self.num_envs
+
+
+def epochs(n: int) -> str:
+    return f"{n} epoch" if n == 1 else f"{n} epochs"
 
 
 def shaped(cfg: Config, n_envs: int, n_steps: int, n_epochs: int) -> Config:
@@ -213,7 +218,7 @@ def main(argv: list[str] | None = None) -> dict:
     for name in ("old", "new"):
         r = out[name]
         print(
-            f"PPO {name}: {r['n_envs']} envs × {r['n_steps']} steps × {r['n_epochs']} epochs: "
+            f"PPO {name}: {r['n_envs']} envs × {r['n_steps']} steps × {epochs(r['n_epochs'])}: "
             f"{r['fps']:7.0f} env steps/s, floor {r['floor_fps']:7.0f} "
             f"(ratio {r['fps_over_floor']:.2f}, goal ≥ 0.75)"
         )
@@ -225,13 +230,13 @@ def main(argv: list[str] | None = None) -> dict:
     )
     for r in out["epochs"]:
         print(
-            f"PPO new shape × {r['n_epochs']} epochs: {r['fps']:7.0f} env steps/s, floor "
+            f"PPO new shape × {epochs(r['n_epochs'])}: {r['fps']:7.0f} env steps/s, floor "
             f"{r['floor_fps']:7.0f} (ratio {r['fps_over_floor']:.2f}), speedup {r['speedup']:.2f}"
         )
     for r in out["scan"]:
         print(f"  n_envs {r['n_envs']:>4}: {r['fps']:7.0f} env steps/s")
     if args.json is not None:
-        args.json.write_text(json.dumps(out, indent=2) + "\n")
+        atomic_write_text(args.json, json.dumps(out, indent=2) + "\n")
     return out
 
 

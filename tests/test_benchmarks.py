@@ -46,7 +46,9 @@ def test_training_fps_runs_on_the_real_and_the_zero_cost_env(tmp_path, capsys) -
     assert len(out["scan"]) == 1 and out["scan"][0]["fps"] > 0
     (row,) = out["epochs"]
     assert row["n_epochs"] == 2 and row["speedup"] == row["fps"] / out["old"]["fps"]
-    assert "speedup new/old" in capsys.readouterr().out
+    printed = capsys.readouterr().out
+    assert "speedup new/old" in printed
+    assert "× 1 epoch: " in printed and "1 epochs" not in printed  # the old shape's one epoch
 
 
 def test_the_zero_cost_env_feeds_the_learner_data_with_gradients() -> None:
