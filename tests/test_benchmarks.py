@@ -274,3 +274,50 @@ def test_peak_rss_rejects_bad_input_in_one_line(tmp_path, capsys, argv, reason) 
     assert exc.value.code == 2 and not path.exists()
     err = capsys.readouterr().err.strip().splitlines()
     assert ": error: " in err[-1] and reason in err[-1]
+
+
+def test_energy_gap_splits_the_lead_into_positioning_and_energy(tmp_path, capsys) -> None:
+    """With a battery that runs out mid-episode (hovering `fixed` UAVs fail; the
+    heuristic, which plans its energy, does not), the 'own' evaluation is `uavsim
+    evaluate`'s, the unlimited one never fails, and total = positioning + energy."""
+    import pandas as pd
+    from typer.testing import CliRunner
+
+    from uavsim.cli.main import app
+
+    sets = ["--set", "scene.duration=30", "--set", "energy.battery_j=3000"]
+    for scheme in ("heuristic", "fixed"):
+        res = CliRunner().invoke(app, [
+            "evaluate", scheme, "--preset", "smoke", "--episodes", "2",
+            "--out", str(tmp_path / scheme), *sets,
+        ])  # fmt: skip
+        assert res.exit_code == 0, res.output
+    out = load_script("energy_gap").main([
+        "--episodes", "2", "--out", str(tmp_path / "gap"),
+        "--scheme", f"heuristic={tmp_path / 'heuristic'}",
+        "--scheme", f"fixed={tmp_path / 'fixed'},{tmp_path / 'fixed'}",
+    ])  # fmt: skip
+    tab = out[""].set_index(["scheme", "battery"])
+    for scheme in ("heuristic", "fixed"):
+        own = pd.read_csv(tmp_path / scheme / "eval" / "metrics.csv")
+        assert tab.loc[(scheme, "own"), "mean_satisfaction"] == pytest.approx(
+            own.mean_satisfaction.mean(), abs=1e-9
+        )
+        assert tab.loc[(scheme, "unlimited"), "uav_failures"] == 0
+    assert tab.loc[("fixed", "own"), "uav_failures"] == 3  # 3 kJ last fewer than 30 slots
+    slots = out["_slots"]
+    unlimited = slots[slots.battery == "unlimited"]
+    assert len(unlimited) == 2 * 30 and (unlimited.live_uavs == 3).all()
+    assert slots[slots.battery == "own"].live_uavs.min() < 3
+    (row,) = out["_split"].itertuples()
+    own_gap = tab.loc[("heuristic", "own")] - tab.loc[("fixed", "own")]
+    assert row.total == pytest.approx(own_gap.mean_satisfaction, abs=1e-12)
+    assert row.total == pytest.approx(row.positioning + row.energy, abs=1e-12)
+    assert row.seeds == 1 and row.episodes == 2
+    for name in ("total", "positioning", "energy"):
+        assert getattr(row, f"{name}_low") <= getattr(row, name) <= getattr(row, f"{name}_high")
+    assert (tmp_path / "gap" / "energy_gap.png").stat().st_size > 10_000
+    assert "heuristic − fixed: total" in capsys.readouterr().out
+    with pytest.raises(SystemExit) as exc:
+        load_script("energy_gap").main(["--scheme", f"fixed={tmp_path / 'fixed'}"])
+    assert exc.value.code == 2 and "--reference 'heuristic'" in capsys.readouterr().err

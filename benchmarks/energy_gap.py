@@ -1,0 +1,227 @@
+"""Where a scheme's gap to the heuristic lies: positioning and service, or staying alive.
+
+    python benchmarks/energy_gap.py [--episodes 20] [--out results/benchmarks]
+        [--scheme LABEL=RUN[,RUN…]]… [--reference LABEL]
+
+Each scheme (one run folder per training seed, learning-free schemes too) is evaluated
+twice over the same evaluation episodes: under its run's own config, and with an
+unlimited battery (``energy.battery_j`` = 1e9 J, so no UAV ever fails; a learned policy
+then sees E/E_UAV ≈ 1 all episode). Against the reference scheme (default
+``heuristic``), the gap splits into
+
+- *positioning*: reference − scheme, both with the unlimited battery, and
+- *energy*: the rest, (reference − scheme) − positioning, what the batteries cost the
+  scheme beyond what they cost the reference,
+
+each paired over the same episodes with the 95 % interval of ``uavsim.runner.stats``.
+Without ``--scheme`` it evaluates the committed runs: ``heuristic``, ``plan-search``,
+``proposed`` at its 1 M-step plateau with 10 epochs (``results/quick/runs``), ``proposed``
+with 3 epochs to 8 M steps (the ``ppo-epochs-8m`` study, whose models are not committed:
+``uavsim sweep experiments/studies/ppo-epochs-8m.yaml --preset quick --results
+results/benchmarks`` retrains them bit for bit), ``random`` and ``fixed``.
+
+Writes into ``--out``: ``energy_gap.csv`` (per scheme and battery: mean satisfaction with
+its interval, UAV failures, first failure slot, violations), ``energy_gap_split.csv`` (per
+scheme: total gap, positioning, energy, with intervals), ``energy_gap_slots.csv`` (per
+scheme, battery and slot: mean satisfaction and live UAVs over seeds and episodes) and
+``energy_gap.png``. Nothing is trained here.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+import pandas as pd
+
+from uavsim.config.loader import config_to_dict, load_config
+from uavsim.errors import UserError
+from uavsim.runner.evaluation import evaluate_controller
+from uavsim.runner.run_folder import atomic_write_csv, read_manifest, read_run_config
+from uavsim.runner.stats import estimate, mean_interval, score_matrix
+from uavsim.runner.training import check_policy_fits, scheme_controller
+from uavsim.schemes import get_scheme
+
+REPO = Path(__file__).resolve().parents[1]
+UNLIMITED_J = 1e9  # no UAV drains this in an episode (the default battery is 60 kJ)
+BATTERIES = ("own", "unlimited")
+QUICK = "results/quick/runs"
+EPOCHS_8M = "results/benchmarks/sweeps/ppo-epochs-8m/proposed"
+DEFAULT_SCHEMES = {
+    "heuristic": [f"{QUICK}/heuristic-s0"],
+    "plan-search": [f"{QUICK}/plan-search-s{s}" for s in range(3)],
+    "proposed, 10 epochs, 1 M": [f"{QUICK}/proposed-s{s}" for s in range(3)],
+    "proposed, 3 epochs, 8 M": [f"{EPOCHS_8M}/x3-s{s}" for s in range(3)],
+    "random": [f"{QUICK}/random-s0"],
+    "fixed": [f"{QUICK}/fixed-s0"],
+}
+METRICS = ("mean_satisfaction", "uav_failures", "viol_boundary", "viol_obstacle")
+
+
+def run_config(run: Path, battery: str):
+    """(scheme, config) of a run folder, with the unlimited battery if asked."""
+    sch = get_scheme(read_manifest(run)["scheme"])
+    cfg = read_run_config(run)
+    if battery == "unlimited":
+        sets = [f"energy.battery_j={UNLIMITED_J}"]
+        cfg = load_config([], sets, base=config_to_dict(cfg), scheme=(sch.name, {}, sch.patch))
+    return sch, cfg
+
+
+def evaluate_run(run: Path, battery: str, episodes: int) -> tuple[pd.DataFrame, pd.DataFrame]:
+    """Per-episode metrics and per-(episode, slot) satisfaction and live UAVs of one run."""
+    sch, cfg = run_config(run, battery)
+    controller = scheme_controller(sch, cfg, run)
+    check_policy_fits(controller, cfg)
+    res = evaluate_controller(cfg, controller, episodes, trajectory_episodes=episodes)
+    sat = res.uds.groupby(["episode", "slot"], as_index=False)["satisfaction"].mean()
+    traj = res.trajectory.assign(live_uavs=~res.trajectory.failed.astype(bool))
+    alive = traj.groupby(["episode", "slot"], as_index=False)["live_uavs"].sum()
+    return res.metrics, sat.merge(alive, on=["episode", "slot"], validate="one_to_one")
+
+
+def evaluate_all(schemes: dict[str, list[Path]], episodes: int) -> tuple[pd.DataFrame, ...]:
+    metrics, slots = [], []
+    jobs = [(label, seed, run) for label, runs in schemes.items() for seed, run in enumerate(runs)]
+    for i, (label, seed, run) in enumerate(jobs, 1):
+        for battery in BATTERIES:
+            m, s = evaluate_run(run, battery, episodes)
+            keys = {"scheme": label, "battery": battery, "seed": seed}
+            metrics.append(m.drop(columns="scheme", errors="ignore").assign(**keys))
+            slots.append(s.assign(**keys))
+            print(
+                f"[{i}/{len(jobs)}] {label} s{seed} {battery} battery: mean satisfaction "
+                f"{m.mean_satisfaction.mean():.3f}, UAV failures {m.uav_failures.mean():.2f}",
+                flush=True,
+            )
+    return pd.concat(metrics, ignore_index=True), pd.concat(slots, ignore_index=True)
+
+
+def cells(metrics: pd.DataFrame, label: str, metric: str = "mean_satisfaction"):
+    g = metrics[metrics.scheme == label]
+    return [score_matrix(g[g.battery == b], metric) for b in BATTERIES]
+
+
+def table(metrics: pd.DataFrame) -> pd.DataFrame:
+    rows = []
+    for (label, battery), g in metrics.groupby(["scheme", "battery"], sort=False):
+        e = mean_interval(score_matrix(g, "mean_satisfaction"))
+        rows.append(
+            {
+                "scheme": label,
+                "battery": battery,
+                "seeds": e.n_seeds,
+                "episodes": e.n_episodes,
+                "mean_satisfaction": e.value,
+                "ci_low": e.low,
+                "ci_high": e.high,
+                **{m: g[m].mean() for m in METRICS[1:]},
+                "first_failure_slot": g.first_failure_slot.mean(),
+            }
+        )
+    return pd.DataFrame(rows)
+
+
+def split(metrics: pd.DataFrame, reference: str) -> pd.DataFrame:
+    """Per scheme: the reference's lead, with the unlimited battery, and the rest."""
+    ref_own, ref_unl = cells(metrics, reference)
+    parts = {
+        "total": lambda m: m[..., 2] - m[..., 0],
+        "positioning": lambda m: m[..., 3] - m[..., 1],
+        "energy": lambda m: (m[..., 2] - m[..., 0]) - (m[..., 3] - m[..., 1]),
+    }
+    rows = []
+    for label in metrics.scheme.unique():
+        if label == reference:
+            continue
+        own, unl = cells(metrics, label)
+        row: dict = {"scheme": label, "reference": reference}
+        for name, combine in parts.items():
+            e = estimate([own, unl, ref_own, ref_unl], combine)
+            row |= {name: e.value, f"{name}_low": e.low, f"{name}_high": e.high}
+        rows.append(row | {"seeds": e.n_seeds, "episodes": e.n_episodes})
+    return pd.DataFrame(rows)
+
+
+def per_slot(slots: pd.DataFrame) -> pd.DataFrame:
+    keys = ["scheme", "battery", "slot"]
+    return slots.groupby(keys, sort=False, as_index=False)[["satisfaction", "live_uavs"]].mean()
+
+
+def plot(curves: pd.DataFrame, reference: str, out: Path) -> None:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, (a, b) = plt.subplots(1, 2, figsize=(11, 4.2))
+    palette = plt.rcParams["axes.prop_cycle"].by_key()["color"]
+    colours = dict(zip(curves.scheme.unique(), palette, strict=False))
+    for (label, battery), g in curves.groupby(["scheme", "battery"], sort=False):
+        style = {"color": colours[label], "lw": 2.0 if label == reference else 1.3}
+        ls = "-" if battery == "own" else ":"
+        a.plot(g.slot, g.satisfaction, ls=ls, label=f"{label} ({battery} battery)", **style)
+        if battery == "own":
+            b.plot(g.slot, g.live_uavs, label=label, **style)
+    a.set_xlabel("slot")
+    a.set_ylabel("mean satisfaction over UDs, seeds and episodes")
+    a.set_title("satisfaction per slot (dotted: unlimited battery)")
+    a.legend(fontsize=6.5, loc="lower left")
+    b.set_xlabel("slot")
+    b.set_ylabel("live UAVs (own battery)")
+    b.set_title("UAVs alive per slot")
+    b.legend(fontsize=7, loc="lower left")
+    fig.tight_layout()
+    fig.savefig(out, dpi=130, metadata={"Software": None})
+    plt.close(fig)
+
+
+def parse_scheme(text: str) -> tuple[str, list[Path]]:
+    label, sep, runs = text.partition("=")
+    if not sep or not label or not runs:
+        raise argparse.ArgumentTypeError(f"expected LABEL=RUN[,RUN…], got {text!r}")
+    return label, [Path(r) for r in runs.split(",")]
+
+
+def main(argv: list[str] | None = None) -> dict[str, pd.DataFrame]:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--episodes", type=int, default=20)
+    ap.add_argument("--scheme", type=parse_scheme, action="append", metavar="LABEL=RUN[,RUN…]")
+    ap.add_argument("--reference", default="heuristic", help="the label the gaps are against")
+    ap.add_argument("--out", type=Path, default=REPO / "results" / "benchmarks")
+    args = ap.parse_args(argv)
+    if args.episodes < 1:
+        ap.error(f"--episodes must be at least 1 (got {args.episodes})")
+    schemes = dict(args.scheme) if args.scheme else {
+        k: [REPO / r for r in v] for k, v in DEFAULT_SCHEMES.items()
+    }  # fmt: skip
+    if args.reference not in schemes:
+        ap.error(f"--reference {args.reference!r} is not a --scheme label: {sorted(schemes)}")
+    missing = [
+        str(r) for runs in schemes.values() for r in runs if not (r / "config.yaml").is_file()
+    ]
+    if missing:
+        ap.error(f"no run folder at {missing[0]}: train or sweep it first (see this script's doc)")
+    try:
+        metrics, slots = evaluate_all(schemes, args.episodes)
+    except UserError as e:  # e.g. a sweep run without its (uncommitted) model.zip
+        print(f"error: {e}", file=sys.stderr)
+        raise SystemExit(2) from None
+    out = {"": table(metrics), "_split": split(metrics, args.reference), "_slots": per_slot(slots)}
+    args.out.mkdir(parents=True, exist_ok=True)
+    for suffix, df in out.items():
+        atomic_write_csv(df, args.out / f"energy_gap{suffix}.csv")
+    plot(out["_slots"], args.reference, args.out / "energy_gap.png")
+    for r in out["_split"].itertuples():
+        print(
+            f"{args.reference} − {r.scheme}: total {r.total:+.3f} [{r.total_low:+.3f}, "
+            f"{r.total_high:+.3f}] = positioning {r.positioning:+.3f} [{r.positioning_low:+.3f}, "
+            f"{r.positioning_high:+.3f}] + energy {r.energy:+.3f} [{r.energy_low:+.3f}, "
+            f"{r.energy_high:+.3f}]"
+        )
+    return out
+
+
+if __name__ == "__main__":
+    main()
