@@ -18,7 +18,7 @@ presets:
   # against 0.531 mean satisfaction): the sweeps compare schemes at that budget.
   # residual-sat runs in --preset paper only: at 150 K steps × 3 seeds it stayed within
   # ±0.002 of heuristic-sat at all 30 sweep points and with shared spectrum (commit
-  # 22e58ad), for 2.3 CPU-h.
+  # 22e58ad), for 1.9 CPU-h (--dry-run).
   quick:
     schemes: [proposed, plan-search, fixed, heuristic, heuristic-sat, random]
     seeds: [0, 1, 2]

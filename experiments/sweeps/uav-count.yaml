@@ -15,7 +15,7 @@ presets:
   # plateau (criterion +0.023 at the default point against < 0.01 at 1 M steps, and 0.484
   # against 0.531 mean satisfaction): the sweeps compare schemes at that budget.
   # residual-sat runs in --preset paper only: at 150 K steps × 3 seeds it stayed within
-  # ±0.002 of heuristic-sat at all 30 sweep points (commit 22e58ad), for 2.3 CPU-h.
+  # ±0.002 of heuristic-sat at all 30 sweep points (commit 22e58ad), for 1.9 CPU-h (--dry-run).
   quick:
     schemes: [proposed, plan-search, pure-ppo, ddpg, equal-bf, fixed, heuristic, heuristic-sat, random]
     seeds: [0, 1, 2]
