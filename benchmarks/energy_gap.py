@@ -24,7 +24,8 @@ Writes into ``--out``: ``energy_gap.csv`` (per scheme and battery: mean satisfac
 its interval, UAV failures, first failure slot, violations), ``energy_gap_split.csv`` (per
 scheme: total gap, positioning, energy, with intervals), ``energy_gap_slots.csv`` (per
 scheme, battery and slot: mean satisfaction and live UAVs over seeds and episodes) and
-``energy_gap.png``. Nothing is trained here.
+``energy_gap.png`` (``--plot-only`` redraws it from the slots CSV). Nothing is trained
+here.
 """
 
 from __future__ import annotations
@@ -160,18 +161,16 @@ def plot(curves: pd.DataFrame, reference: str, out: Path) -> None:
     colours = dict(zip(curves.scheme.unique(), palette, strict=False))
     for (label, battery), g in curves.groupby(["scheme", "battery"], sort=False):
         style = {"color": colours[label], "lw": 2.0 if label == reference else 1.3}
-        ls = "-" if battery == "own" else ":"
-        a.plot(g.slot, g.satisfaction, ls=ls, label=f"{label} ({battery} battery)", **style)
+        a.plot(g.slot, g.satisfaction, ls="-" if battery == "own" else ":", **style)
         if battery == "own":
             b.plot(g.slot, g.live_uavs, label=label, **style)
     a.set_xlabel("slot")
     a.set_ylabel("mean satisfaction over UDs, seeds and episodes")
-    a.set_title("satisfaction per slot (dotted: unlimited battery)")
-    a.legend(fontsize=6.5, loc="lower left")
+    a.set_title("satisfaction per slot (solid: own battery, dotted: unlimited)", fontsize=10)
     b.set_xlabel("slot")
     b.set_ylabel("live UAVs (own battery)")
-    b.set_title("UAVs alive per slot")
-    b.legend(fontsize=7, loc="lower left")
+    b.set_title("UAVs alive per slot", fontsize=10)
+    b.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0))  # off the data
     fig.tight_layout()
     fig.savefig(out, dpi=130, metadata={"Software": None})
     plt.close(fig)
@@ -190,7 +189,16 @@ def main(argv: list[str] | None = None) -> dict[str, pd.DataFrame]:
     ap.add_argument("--scheme", type=parse_scheme, action="append", metavar="LABEL=RUN[,RUN…]")
     ap.add_argument("--reference", default="heuristic", help="the label the gaps are against")
     ap.add_argument("--out", type=Path, default=REPO / "results" / "benchmarks")
+    ap.add_argument(
+        "--plot-only", action="store_true", help="redraw the figure from --out's slots CSV"
+    )
     args = ap.parse_args(argv)
+    if args.plot_only:
+        slots_csv = args.out / "energy_gap_slots.csv"
+        if not slots_csv.is_file():
+            ap.error(f"no {slots_csv}: run this script without --plot-only first")
+        plot(pd.read_csv(slots_csv), args.reference, args.out / "energy_gap.png")
+        return {"_slots": pd.read_csv(slots_csv)}
     if args.episodes < 1:
         ap.error(f"--episodes must be at least 1 (got {args.episodes})")
     schemes = dict(args.scheme) if args.scheme else {

@@ -318,6 +318,9 @@ def test_energy_gap_splits_the_lead_into_positioning_and_energy(tmp_path, capsys
         assert getattr(row, f"{name}_low") <= getattr(row, name) <= getattr(row, f"{name}_high")
     assert (tmp_path / "gap" / "energy_gap.png").stat().st_size > 10_000
     assert "heuristic − fixed: total" in capsys.readouterr().out
+    (tmp_path / "gap" / "energy_gap.png").unlink()
+    load_script("energy_gap").main(["--plot-only", "--out", str(tmp_path / "gap")])
+    assert (tmp_path / "gap" / "energy_gap.png").stat().st_size > 10_000  # from the CSV
     with pytest.raises(SystemExit) as exc:
         load_script("energy_gap").main(["--scheme", f"fixed={tmp_path / 'fixed'}"])
     assert exc.value.code == 2 and "--reference 'heuristic'" in capsys.readouterr().err
