@@ -324,3 +324,28 @@ def test_energy_gap_splits_the_lead_into_positioning_and_energy(tmp_path, capsys
     with pytest.raises(SystemExit) as exc:
         load_script("energy_gap").main(["--scheme", f"fixed={tmp_path / 'fixed'}"])
     assert exc.value.code == 2 and "--reference 'heuristic'" in capsys.readouterr().err
+
+
+def test_the_committed_energy_gap_matches_the_runs_and_the_docs() -> None:
+    """energy_gap.csv's own-battery means are the committed evaluations of the same run
+    folders, and the README and docs/model.md quote its split."""
+    import numpy as np
+    import pandas as pd
+
+    repo = BENCHMARKS.parent
+    results = repo / "results" / "benchmarks"
+    script = load_script("energy_gap")
+    tab = pd.read_csv(results / "energy_gap.csv").set_index(["scheme", "battery"])
+    for label, runs in script.DEFAULT_SCHEMES.items():
+        evals = [pd.read_csv(repo / r / "eval" / "metrics.csv") for r in runs]
+        mean = np.mean([e.mean_satisfaction.mean() for e in evals])
+        assert tab.loc[(label, "own"), "mean_satisfaction"] == pytest.approx(mean, abs=1e-9)
+        assert tab.loc[(label, "unlimited"), "uav_failures"] == 0
+    split = pd.read_csv(results / "energy_gap_split.csv").set_index("scheme")
+    readme = " ".join((repo / "README.md").read_text().split())
+    docs = " ".join((repo / "docs" / "model.md").read_text().split())
+    r = split.loc["proposed, 3 epochs, 8 M"]
+    for part in ("total", "positioning", "energy"):
+        quoted = f"{r[part]:.3f} [{r[part + '_low']:.3f}, {r[part + '_high']:.3f}]"
+        assert quoted in readme, quoted
+        assert f"+{quoted.replace(' [', ' [+').replace(', ', ', +')}" in docs, quoted

@@ -581,3 +581,32 @@ def test_scheme_set_changes_only_its_scheme(tmp_path) -> None:
     assert pop == {"fixed": 4, "plan-search": 3}  # 4: the smoke preset's
     with pytest.raises(UserError, match="plan-search"):  # a misspelt scheme: did you mean
         load_sweep(str(write_sweep(tmp_path / "b.yaml", text + preset % "plan-serch")))
+
+
+def test_reading_the_commit_never_writes_the_git_index(tmp_path) -> None:
+    """Every manifest asks git for the commit and a dirty flag. A plain `git status`
+    refreshes and rewrites the index under .git/index.lock, which a run killed mid-call
+    leaves behind, blocking the user's next commit; git_commit must leave the index as is
+    (and work while another git process holds the lock)."""
+    import os
+    import subprocess
+
+    from uavsim.runner.run_folder import git_commit
+
+    def git(*args: str) -> None:
+        subprocess.run(["git", *args], cwd=tmp_path, check=True, capture_output=True)
+
+    code = tmp_path / "uavsim" / "code.py"
+    code.parent.mkdir()
+    code.write_text("0\n")
+    git("init", "-q")
+    git("add", ".")
+    git("-c", "user.name=t", "-c", "user.email=t@t", "commit", "-qm", "init")
+    index = tmp_path / ".git" / "index"
+    before = index.read_bytes()
+    later = code.stat().st_mtime + 5
+    os.utime(code, (later, later))  # same content, new stat: a plain status rewrites
+    assert git_commit(tmp_path)["dirty"] is False
+    assert index.read_bytes() == before
+    (tmp_path / ".git" / "index.lock").write_text("")  # another git process at work
+    assert git_commit(tmp_path)["dirty"] is False

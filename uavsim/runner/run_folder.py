@@ -39,9 +39,13 @@ def git_commit(root: Path = REPO_ROOT) -> dict[str, Any]:
     """The commit of the code at ``root`` and whether its code or configs differ from it."""
 
     def git(*args: str) -> str:
+        # --no-optional-locks: status must not rewrite the index (taking .git/index.lock),
+        # or a run killed mid-call (Ctrl-C, a killed sweep, the timeout) leaves a stale
+        # lock that blocks the user's next commit
         return subprocess.run(
-            ["git", *args], cwd=root, capture_output=True, text=True, timeout=10
-        ).stdout.strip()
+            ["git", "--no-optional-locks", *args],
+            cwd=root, capture_output=True, text=True, timeout=10,
+        ).stdout.strip()  # fmt: skip
 
     try:
         commit = git("rev-parse", "HEAD")
