@@ -17,7 +17,6 @@ from __future__ import annotations
 import argparse
 import json
 import platform
-import subprocess
 import time
 from collections.abc import Callable
 from pathlib import Path
@@ -26,6 +25,7 @@ import numpy as np
 
 from uavsim.config import Config
 from uavsim.result_files import atomic_write_text
+from uavsim.runner.run_folder import git_commit
 from uavsim.sim.simulator import Simulator, make_streams
 
 # phase label → Simulator method (in the order step() calls them)
@@ -85,16 +85,11 @@ def profile(B: int, n_steps: int, repeats: int, seed: int = 0) -> dict:
 
 
 def _git_commit() -> str:
-    try:
-        out = subprocess.run(
-            ["git", "rev-parse", "--short", "HEAD"], capture_output=True, text=True, check=True
-        )
-        dirty = subprocess.run(
-            ["git", "status", "--porcelain", "uavsim"], capture_output=True, text=True, check=True
-        ).stdout.strip()
-        return out.stdout.strip() + ("+dirty" if dirty else "")
-    except (OSError, subprocess.CalledProcessError):
+    """The short commit of the package's repository, "+dirty" if its code differs."""
+    git = git_commit()
+    if not git["commit"]:
         return "unknown"
+    return git["commit"][:7] + ("+dirty" if git["dirty"] else "")
 
 
 def render_markdown(runs: dict) -> str:
