@@ -21,7 +21,8 @@ with 3 epochs to 8 M steps (the ``ppo-epochs-8m`` study, whose models are not co
 results/benchmarks`` retrains them bit for bit), ``random`` and ``fixed``.
 
 Writes into ``--out``: ``energy_gap.csv`` (per scheme and battery: mean satisfaction with
-its interval, UAV failures, first failure slot, violations), ``energy_gap_split.csv`` (per
+its interval, UAV failures, first failure slot, violations, and the mean speed and power
+of the UAVs while they serve), ``energy_gap_split.csv`` (per
 scheme: total gap, positioning, energy, with intervals), ``energy_gap_slots.csv`` (per
 scheme, battery and slot: mean satisfaction and live UAVs over seeds and episodes) and
 ``energy_gap.png`` (``--plot-only`` redraws it from the slots CSV). Nothing is trained
@@ -45,7 +46,7 @@ from uavsim.runner.training import check_policy_fits, scheme_controller
 from uavsim.schemes import get_scheme
 
 REPO = Path(__file__).resolve().parents[1]
-UNLIMITED_J = 1e9  # no UAV drains this in an episode (the default battery is 60 kJ)
+UNLIMITED_J = 1e9  # no UAV drains this in an episode (the default is 20 kJ)
 BATTERIES = ("own", "unlimited")
 QUICK = "results/quick/runs"
 EPOCHS_8M = "results/benchmarks/sweeps/ppo-epochs-8m/proposed"
@@ -77,9 +78,21 @@ def evaluate_run(run: Path, battery: str, episodes: int) -> tuple[pd.DataFrame, 
     check_policy_fits(controller, cfg)
     res = evaluate_controller(cfg, controller, episodes, trajectory_episodes=episodes)
     sat = res.uds.groupby(["episode", "slot"], as_index=False)["satisfaction"].mean()
-    traj = res.trajectory.assign(live_uavs=~res.trajectory.failed.astype(bool))
+    traj = res.trajectory.sort_values(["episode", "uav", "slot"])
+    before = traj.groupby(["episode", "uav"]).energy_j.shift(fill_value=cfg.energy.battery_j)
+    traj = traj.assign(live_uavs=~traj.failed.astype(bool), spent_j=before - traj.energy_j)
     alive = traj.groupby(["episode", "slot"], as_index=False)["live_uavs"].sum()
-    return res.metrics, sat.merge(alive, on=["episode", "slot"], validate="one_to_one")
+    flying = traj[traj.live_uavs].groupby("episode")  # the slots a UAV serves in
+    per_episode = pd.DataFrame(
+        {
+            "live_uav_slots": flying.size(),
+            "live_uav_s": flying.size() * cfg.scene.dt,
+            "live_spent_j": flying.spent_j.sum(),
+            "speed_sum": flying.speed.sum(),
+        }
+    ).reset_index()
+    metrics = res.metrics.merge(per_episode, on="episode", how="left", validate="one_to_one")
+    return metrics, sat.merge(alive, on=["episode", "slot"], validate="one_to_one")
 
 
 def evaluate_all(schemes: dict[str, list[Path]], episodes: int) -> tuple[pd.DataFrame, ...]:
@@ -119,6 +132,10 @@ def table(metrics: pd.DataFrame) -> pd.DataFrame:
                 "ci_high": e.high,
                 **{m: g[m].mean() for m in METRICS[1:]},
                 "first_failure_slot": g.first_failure_slot.mean(),
+                # over the slots a UAV serves in (not the one it fails in): its
+                # slot-end speed, and the power it draws (energy spent per second)
+                "mean_speed_mps": g.speed_sum.sum() / g.live_uav_slots.sum(),
+                "mean_power_w": g.live_spent_j.sum() / g.live_uav_s.sum(),
             }
         )
     return pd.DataFrame(rows)

@@ -284,6 +284,7 @@ def test_energy_gap_splits_the_lead_into_positioning_and_energy(tmp_path, capsys
     from typer.testing import CliRunner
 
     from uavsim.cli.main import app
+    from uavsim.physics.energy import propulsion_power
 
     sets = ["--set", "scene.duration=30", "--set", "energy.battery_j=3000"]
     for scheme in ("heuristic", "fixed"):
@@ -305,6 +306,11 @@ def test_energy_gap_splits_the_lead_into_positioning_and_energy(tmp_path, capsys
         )
         assert tab.loc[(scheme, "unlimited"), "uav_failures"] == 0
     assert tab.loc[("fixed", "own"), "uav_failures"] == 3  # 3 kJ last fewer than 30 slots
+    hover_w = float(propulsion_power(0.0))  # fixed UAVs hover while they serve
+    for battery in ("own", "unlimited"):
+        assert tab.loc[("fixed", battery), "mean_speed_mps"] == 0
+        assert tab.loc[("fixed", battery), "mean_power_w"] == pytest.approx(hover_w, rel=1e-9)
+    assert 0 < tab.loc[("heuristic", "own"), "mean_power_w"] < hover_w  # it cruises
     slots = out["_slots"]
     unlimited = slots[slots.battery == "unlimited"]
     assert len(unlimited) == 2 * 30 and (unlimited.live_uavs == 3).all()
