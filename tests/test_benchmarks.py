@@ -347,6 +347,14 @@ def test_the_committed_energy_gap_matches_the_runs_and_the_docs() -> None:
         mean = np.mean([e.mean_satisfaction.mean() for e in evals])
         assert tab.loc[(label, "own"), "mean_satisfaction"] == pytest.approx(mean, abs=1e-9)
         assert tab.loc[(label, "unlimited"), "uav_failures"] == 0
+    # the energy budget: 20 kJ over 200 slots allow a mean draw of 100 W; above it a UAV
+    # runs dry by slot battery / power, so the first failure comes no later
+    own = tab.xs("own", level="battery")
+    budget_w = 20_000 / 200
+    assert (own[own.uav_failures == 0].mean_power_w <= budget_w).all()
+    failing = own[own.uav_failures == 3]
+    assert len(failing) == 4 and (failing.mean_power_w > budget_w).all()
+    assert (failing.first_failure_slot <= 20_000 / failing.mean_power_w + 1).all()
     split = pd.read_csv(results / "energy_gap_split.csv").set_index("scheme")
     readme = " ".join((repo / "README.md").read_text().split())
     docs = " ".join((repo / "docs" / "model.md").read_text().split())
