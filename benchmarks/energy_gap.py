@@ -16,9 +16,10 @@ then sees E/E_UAV ≈ 1 all episode). Against the reference scheme (default
 each paired over the same episodes with the 95 % interval of ``uavsim.runner.stats``.
 Without ``--scheme`` it evaluates the committed runs: ``heuristic``, ``plan-search``,
 ``proposed`` at its 1 M-step plateau with 10 epochs (``results/quick/runs``), ``proposed``
-with 3 epochs to 8 M steps (the ``ppo-epochs-8m`` study, whose models are not committed:
-``uavsim sweep experiments/studies/ppo-epochs-8m.yaml --preset quick --results
-results/benchmarks`` retrains them bit for bit), ``random`` and ``fixed``.
+with 3 epochs to 8 and 16 M steps (the ``ppo-epochs-8m`` and ``ppo-epochs-16m``
+studies, whose models are not committed: ``uavsim sweep
+experiments/studies/ppo-epochs-8m.yaml --preset quick --results results/benchmarks``, and
+the same for 16m, retrain them bit for bit), ``random`` and ``fixed``.
 
 Writes into ``--out``: ``energy_gap.csv`` (per scheme and battery: mean satisfaction with
 its interval, UAV failures, first failure slot, violations, and the mean speed and power
@@ -50,11 +51,13 @@ UNLIMITED_J = 1e9  # no UAV drains this in an episode (the default is 20 kJ)
 BATTERIES = ("own", "unlimited")
 QUICK = "results/quick/runs"
 EPOCHS_8M = "results/benchmarks/sweeps/ppo-epochs-8m/proposed"
+EPOCHS_16M = "results/benchmarks/sweeps/ppo-epochs-16m/proposed"
 DEFAULT_SCHEMES = {
     "heuristic": [f"{QUICK}/heuristic-s0"],
     "plan-search": [f"{QUICK}/plan-search-s{s}" for s in range(3)],
     "proposed, 10 epochs, 1 M": [f"{QUICK}/proposed-s{s}" for s in range(3)],
     "proposed, 3 epochs, 8 M": [f"{EPOCHS_8M}/x3-s{s}" for s in range(3)],
+    "proposed, 3 epochs, 16 M": [f"{EPOCHS_16M}/x3-s{s}" for s in range(2)],
     "random": [f"{QUICK}/random-s0"],
     "fixed": [f"{QUICK}/fixed-s0"],
 }
