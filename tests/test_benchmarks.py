@@ -176,7 +176,14 @@ def test_zf_solvers_agree_and_time_every_variant(tmp_path) -> None:
 
 @pytest.mark.parametrize(
     "study",
-    ["rollout-shape", "ppo-epochs", "ppo-epochs-plateau", "ppo-epochs-4m", "ppo-epochs-8m"],
+    [
+        "rollout-shape",
+        "ppo-epochs",
+        "ppo-epochs-plateau",
+        "ppo-epochs-4m",
+        "ppo-epochs-8m",
+        "ppo-epochs-16m",
+    ],
 )
 def test_learning_curves_rebuild_the_committed_study_files(tmp_path, study) -> None:
     """From the committed run folders, the same curves, summary and (studies of several
