@@ -1,11 +1,13 @@
-"""Learning curves of issue 9's training-default studies, from their run folders.
+"""Learning curves of the PPO training studies (issue 9's defaults, the discount) from runs.
 
     uavsim sweep experiments/studies/STUDY.yaml --preset quick --results results/benchmarks
     python benchmarks/learning_curves.py --study STUDY [--results results/benchmarks] [--out DIR]
 
 STUDY is ``rollout-shape`` (8 envs × 256 steps against 64 × 32), ``ppo-epochs`` (10, 5,
 3, 2 and 1 epochs per update), ``ppo-epochs-plateau``, ``ppo-epochs-4m``,
-``ppo-epochs-8m`` or ``ppo-epochs-16m`` (3 epochs to 2, 4, 8 or 16 M steps). Writes
+``ppo-epochs-8m``, ``ppo-epochs-16m`` (3 epochs to 2, 4, 8 or 16 M steps) or
+``ppo-gamma`` (the discount γ at 3 epochs; its paired table adds the first failure slot
+and the energy used). Writes
 ``STUDY_curves.csv`` (every run's curve.csv with its point and seed),
 ``STUDY_summary.csv`` (per point, the last 20 % of the budget over seeds, and the
 wall-clock time), ``STUDY_paired.csv`` (studies of several points: per point, the final
@@ -60,7 +62,14 @@ STUDIES: dict[str, tuple[str, dict[int, str], str]] = {
         {3: "3 epochs, to 16 M steps"},
         "3 epochs per update, to 16 M steps",
     ),
+    "ppo-gamma": (
+        "gamma",
+        {0.99: "γ 0.99 (SPEC)", 0.995: "γ 0.995", 0.999: "γ 0.999"},
+        "discount γ at 3 epochs per update",
+    ),
 }
+# metrics paired beyond satisfaction, failures and boundary violations, per study
+EXTRA_METRICS: dict[str, tuple[str, ...]] = {"ppo-gamma": ("first_failure_slot", "energy_used_j")}
 
 
 def collect(results: Path, study: str) -> pd.DataFrame:
@@ -71,7 +80,7 @@ def collect(results: Path, study: str) -> pd.DataFrame:
         run = (results / "sweeps" / row.run_dir).resolve()
         curve = pd.read_csv(run / "curve.csv")
         curve.insert(0, "seed", int(row.seed))
-        curve.insert(0, column, int(row.x))
+        curve.insert(0, column, row.x)  # as the sweep CSV has it (int or float)
         parts.append(curve)
     return pd.concat(parts, ignore_index=True)
 
@@ -108,7 +117,12 @@ def paired(results: Path, study: str) -> pd.DataFrame:
     ref = next(iter(labels))
     others = [x for x in labels if x != ref and x in set(evals.x)]
     out = []
-    for metric in ("mean_satisfaction", "uav_failures", "viol_boundary"):
+    for metric in (
+        "mean_satisfaction",
+        "uav_failures",
+        "viol_boundary",
+        *EXTRA_METRICS.get(study, ()),
+    ):
         base = score_matrix(evals[evals.x == ref], metric)
         for x in others:
             d = paired_difference(score_matrix(evals[evals.x == x], metric), base)
