@@ -6,8 +6,8 @@
 STUDY is ``rollout-shape`` (8 envs × 256 steps against 64 × 32), ``ppo-epochs`` (10, 5,
 3, 2 and 1 epochs per update), ``ppo-epochs-plateau``, ``ppo-epochs-4m``,
 ``ppo-epochs-8m``, ``ppo-epochs-16m`` (3 epochs to 2, 4, 8 or 16 M steps) or
-``ppo-gamma`` (the discount γ at 3 epochs; its paired table adds the first failure slot
-and the energy used). Writes
+``ppo-gamma`` (the discount γ at 3 epochs; its paired table adds the first failure
+slot). Writes
 ``STUDY_curves.csv`` (every run's curve.csv with its point and seed),
 ``STUDY_summary.csv`` (per point, the last 20 % of the budget over seeds, and the
 wall-clock time), ``STUDY_paired.csv`` (studies of several points: per point, the final
@@ -69,7 +69,7 @@ STUDIES: dict[str, tuple[str, dict[int, str], str]] = {
     ),
 }
 # metrics paired beyond satisfaction, failures and boundary violations, per study
-EXTRA_METRICS: dict[str, tuple[str, ...]] = {"ppo-gamma": ("first_failure_slot", "energy_used_j")}
+EXTRA_METRICS: dict[str, tuple[str, ...]] = {"ppo-gamma": ("first_failure_slot",)}
 
 
 def collect(results: Path, study: str) -> pd.DataFrame:
