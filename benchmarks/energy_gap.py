@@ -38,13 +38,11 @@ from pathlib import Path
 
 import pandas as pd
 
-from uavsim.config.loader import config_to_dict, load_config
 from uavsim.errors import UserError
 from uavsim.runner.evaluation import evaluate_controller
-from uavsim.runner.run_folder import atomic_write_csv, read_manifest, read_run_config
+from uavsim.runner.run_folder import atomic_write_csv
 from uavsim.runner.stats import estimate, mean_interval, score_matrix
-from uavsim.runner.training import check_policy_fits, scheme_controller
-from uavsim.schemes import get_scheme
+from uavsim.runner.training import check_policy_fits, run_folder_config, scheme_controller
 
 REPO = Path(__file__).resolve().parents[1]
 UNLIMITED_J = 1e9  # no UAV drains this in an episode (the default is 20 kJ)
@@ -64,19 +62,10 @@ DEFAULT_SCHEMES = {
 METRICS = ("mean_satisfaction", "uav_failures", "viol_boundary", "viol_obstacle")
 
 
-def run_config(run: Path, battery: str):
-    """(scheme, config) of a run folder, with the unlimited battery if asked."""
-    sch = get_scheme(read_manifest(run)["scheme"])
-    cfg = read_run_config(run)
-    if battery == "unlimited":
-        sets = [f"energy.battery_j={UNLIMITED_J}"]
-        cfg = load_config([], sets, base=config_to_dict(cfg), scheme=(sch.name, {}, sch.patch))
-    return sch, cfg
-
-
 def evaluate_run(run: Path, battery: str, episodes: int) -> tuple[pd.DataFrame, pd.DataFrame]:
     """Per-episode metrics and per-(episode, slot) satisfaction and live UAVs of one run."""
-    sch, cfg = run_config(run, battery)
+    sets = [f"energy.battery_j={UNLIMITED_J}"] if battery == "unlimited" else []
+    sch, cfg = run_folder_config(run, sets=sets)
     controller = scheme_controller(sch, cfg, run)
     check_policy_fits(controller, cfg)
     res = evaluate_controller(cfg, controller, episodes, trajectory_episodes=episodes)
@@ -217,8 +206,9 @@ def main(argv: list[str] | None = None) -> dict[str, pd.DataFrame]:
         slots_csv = args.out / "energy_gap_slots.csv"
         if not slots_csv.is_file():
             ap.error(f"no {slots_csv}: run this script without --plot-only first")
-        plot(pd.read_csv(slots_csv), args.reference, args.out / "energy_gap.png")
-        return {"_slots": pd.read_csv(slots_csv)}
+        slots = pd.read_csv(slots_csv)
+        plot(slots, args.reference, args.out / "energy_gap.png")
+        return {"_slots": slots}
     if args.episodes < 1:
         ap.error(f"--episodes must be at least 1 (got {args.episodes})")
     schemes = dict(args.scheme) if args.scheme else {

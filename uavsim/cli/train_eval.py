@@ -196,29 +196,20 @@ def _run_folder_target(
 ) -> EvalTarget:  # fmt: skip
     """(scheme, config, controller, run folder) to evaluate a trained run folder: under its
     own config into itself, or under a changed config into --out (which must be given)."""
-    from uavsim.config.loader import config_to_dict, first_difference, load_config
+    from uavsim.config.loader import first_difference
     from uavsim.errors import UserError
-    from uavsim.runner.run_folder import read_manifest, read_run_config, write_manifest
-    from uavsim.runner.training import check_policy_fits, scheme_controller
-    from uavsim.schemes import get_scheme
+    from uavsim.runner.run_folder import read_run_config, write_manifest
+    from uavsim.runner.training import check_policy_fits, run_folder_config, scheme_controller
 
-    sch = get_scheme(read_manifest(path)["scheme"])
-    cfg = read_run_config(path)
-    if config or sets or preset:
-        new = load_config(
-            config or [],
-            sets or [],
-            preset=preset,
-            base=config_to_dict(cfg),
-            scheme=(sch.name, {}, sch.patch),
-        )
-        if new != cfg and out is None:
+    sch, cfg = run_folder_config(path, config, sets, preset)
+    if (config or sets or preset) and out is None:
+        own = read_run_config(path)
+        if cfg != own:
             raise UserError(
                 "evaluating a run folder under a changed config "
-                f"({first_difference(cfg, new)}) needs --out DIR, "
+                f"({first_difference(own, cfg)}) needs --out DIR, "
                 f"so {path}/eval (its own evaluation) is kept"
             )
-        cfg = new
     controller = scheme_controller(sch, cfg, path)
     check_policy_fits(controller, cfg)
     if out is not None:

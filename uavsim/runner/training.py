@@ -500,6 +500,32 @@ def _curve_rows_until(curve: Path, steps: int) -> list[dict]:
     return [r for r in pd.read_csv(curve).to_dict("records") if r["env_steps"] <= steps]
 
 
+def run_folder_config(
+    run_dir: Path,
+    files: list[Path] | None = None,
+    sets: list[str] | None = None,
+    preset: str | None = None,
+) -> tuple[Scheme, Config]:
+    """A run folder's scheme and its own config, with ``files``, ``sets`` (``--set``
+    overrides) and ``preset`` layered over that config (the scheme's fixed keys still
+    win), e.g. to evaluate a trained policy under another assumption."""
+    from uavsim.config.loader import config_to_dict, load_config
+    from uavsim.runner.run_folder import read_manifest, read_run_config
+    from uavsim.schemes import get_scheme
+
+    scheme = get_scheme(read_manifest(run_dir)["scheme"])
+    cfg = read_run_config(run_dir)
+    if files or sets or preset:
+        cfg = load_config(
+            files or [],
+            sets or [],
+            preset=preset,
+            base=config_to_dict(cfg),
+            scheme=(scheme.name, {}, scheme.patch),
+        )
+    return scheme, cfg
+
+
 def check_policy_fits(controller, cfg: Config) -> None:
     """A trained policy evaluated under ``cfg`` must see the observation and produce the
     action it was trained with (N, K, the association and beam parts fix both)."""
