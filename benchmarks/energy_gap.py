@@ -59,6 +59,10 @@ DEFAULT_SCHEMES = {
     "random": [f"{QUICK}/random-s0"],
     "fixed": [f"{QUICK}/fixed-s0"],
 }
+RETRAIN = (
+    "retrain a study's with `uavsim sweep experiments/studies/STUDY.yaml --preset quick "
+    "--results results/benchmarks`"
+)
 METRICS = ("mean_satisfaction", "uav_failures", "viol_boundary", "viol_obstacle")
 
 
@@ -216,15 +220,16 @@ def main(argv: list[str] | None = None) -> dict[str, pd.DataFrame]:
     }  # fmt: skip
     if args.reference not in schemes:
         ap.error(f"--reference {args.reference!r} is not a --scheme label: {sorted(schemes)}")
-    missing = [
-        str(r) for runs in schemes.values() for r in runs if not (r / "config.yaml").is_file()
-    ]
+    runs = [r for rs in schemes.values() for r in rs]
+    missing = [str(r) for r in runs if not (r / "config.yaml").is_file()]
     if missing:
         ap.error(f"no run folder at {missing[0]}: train or sweep it first (see this script's doc)")
     try:
+        for run in runs:  # every policy loads before minutes of evaluation are spent
+            scheme_controller(*run_folder_config(run), run)
         metrics, slots = evaluate_all(schemes, args.episodes)
     except UserError as e:  # e.g. a sweep run without its (uncommitted) model.zip
-        print(f"error: {e}", file=sys.stderr)
+        print(f"error: {e} (sweep runs keep no model: {RETRAIN})", file=sys.stderr)
         raise SystemExit(2) from None
     out = {"": table(metrics), "_split": split(metrics, args.reference), "_slots": per_slot(slots)}
     args.out.mkdir(parents=True, exist_ok=True)

@@ -6,6 +6,7 @@ import importlib.util
 import json
 import math
 import re
+import shutil
 from pathlib import Path
 
 import pytest
@@ -338,6 +339,18 @@ def test_energy_gap_splits_the_lead_into_positioning_and_energy(tmp_path, capsys
     with pytest.raises(SystemExit) as exc:
         load_script("energy_gap").main(["--scheme", f"fixed={tmp_path / 'fixed'}"])
     assert exc.value.code == 2 and "--reference 'heuristic'" in capsys.readouterr().err
+    # a learned run without its model (sweep runs commit none) stops before evaluating
+    untrained = tmp_path / "untrained"
+    shutil.copytree(tmp_path / "fixed", untrained)
+    manifest = json.loads((untrained / "manifest.json").read_text())
+    (untrained / "manifest.json").write_text(json.dumps(manifest | {"scheme": "proposed"}))
+    argv = ["--out", str(tmp_path / "none"), "--scheme", f"heuristic={tmp_path / 'heuristic'}"]
+    with pytest.raises(SystemExit) as exc:
+        load_script("energy_gap").main([*argv, "--scheme", f"proposed={untrained}"])
+    captured = capsys.readouterr()
+    assert exc.value.code == 2 and "has no model.zip" in captured.err
+    assert "uavsim sweep experiments/studies/" in captured.err
+    assert "[1/" not in captured.out and not (tmp_path / "none").exists()
 
 
 def test_the_committed_energy_gap_matches_the_runs_and_the_docs() -> None:
