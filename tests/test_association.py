@@ -9,7 +9,7 @@ from hypothesis import strategies as st
 from hypothesis.extra import numpy as hnp
 
 from uavsim.physics import greedy_association, slot_layout
-from uavsim.physics.association import greedy_association_reference
+from uavsim.physics.association import _best_uav, greedy_association_reference
 
 
 def literal_greedy(scores, capacity, available=None):
@@ -171,3 +171,16 @@ def test_greedy_reference_docstring_example(capacity):
     s = np.array([[4.0, 3.0], [2.0, 1.0]])
     expected = [0, 0] if capacity == 2 else [0, 1]
     np.testing.assert_array_equal(greedy_association_reference(s, capacity), expected)
+
+
+@given(
+    hnp.arrays(
+        np.float64,
+        hnp.array_shapes(min_dims=2, max_dims=4, max_side=6),
+        elements=st.sampled_from([-np.inf, 0.0, 1.0, 2.0]),  # many ties
+    )
+)
+def test_each_uds_best_uav_is_numpys_argmax_ties_included(cand):
+    best, top = _best_uav(cand)
+    np.testing.assert_array_equal(best, np.argmax(cand, axis=-2))
+    np.testing.assert_array_equal(top, cand.max(-2))

@@ -32,20 +32,42 @@ def greedy_association(
     neg = -s  # ascending sort key: best score first
     for _ in range(N * K + 1):  # each round rejects ≥ 1 pair or ends
         free = ~held.any(-2)  # (..., K)
-        cand = np.where(rejected, -np.inf, s)
-        best = np.argmax(cand, axis=-2)  # (..., K), each UD's best UAV not yet rejecting it
-        can = free & (cand.max(-2) > -np.inf)
+        best, best_score = _best_uav(np.where(rejected, -np.inf, s))  # not yet rejecting
+        can = free & (best_score > -np.inf)
         if not can.any():
             break
         pool = held | ((uav == best[..., None, :]) & can[..., None, :])  # held + proposals
-        order = np.argsort(np.where(pool, neg, np.inf), axis=-1, kind="stable")
-        top = np.zeros_like(pool)
-        np.put_along_axis(top, order[..., :capacity], True, axis=-1)
-        keep = pool & top
+        over = pool.sum(-1) > capacity  # (..., N): only these UAVs must reject some UDs
+        keep = _top_by_score(pool, neg, over, capacity) if over.any() else pool
         rejected |= pool & ~keep
         held = keep
-    served = held.any(-2)
-    return np.where(served, np.argmax(held, axis=-2), -1)
+    return np.where(held.any(-2), (held * uav).sum(-2), -1)  # one held pair per served UD
+
+
+def _best_uav(cand: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Each UD's best-scored UAV and its score, ties to the lower index (np.argmax over
+    axis −2, by N − 1 comparisons of (..., K) rows: cheaper for the few UAVs there are).
+    cand: (..., N, K). Returns ((..., K) int, (..., K) float)."""
+    best = np.zeros(cand.shape[:-2] + cand.shape[-1:], dtype=np.intp)
+    top = cand[..., 0, :]
+    for n in range(1, cand.shape[-2]):
+        better = cand[..., n, :] > top
+        best[better] = n
+        top = np.where(better, cand[..., n, :], top)
+    return best, top
+
+
+def _top_by_score(pool: np.ndarray, neg: np.ndarray, over: np.ndarray, capacity: int) -> np.ndarray:
+    """pool (..., N, K) with each over-capacity row (``over`` (..., N)) cut to its
+    ``capacity`` best-scored UDs (ties to the lower index); the other rows unchanged."""
+    rows = np.nonzero(over)
+    sub = pool[rows]  # (M, K)
+    order = np.argsort(np.where(sub, neg[rows], np.inf), axis=-1, kind="stable")
+    top = np.zeros_like(sub)
+    np.put_along_axis(top, order[:, :capacity], True, axis=-1)
+    keep = pool.copy()
+    keep[rows] = sub & top
+    return keep
 
 
 def greedy_association_reference(
