@@ -9,7 +9,10 @@ phases (action clipping, urgency update, state commit).
     python benchmarks/step_profile.py --label after [--json F] [--md F] [--steps N]
 
 ``--json`` merges this run's rows under ``--label`` into F (other labels are kept), and
-``--md`` renders every label of F as one markdown table per batch size.
+``--md`` renders every label of F as one markdown table per batch size. With
+``--keep-best``, a label measured again at the same commit keeps, per batch size, the
+faster of its stored and its new row: this VM's speed drifts by ~5–10 % over minutes, so
+"before" and "after" are compared by the best of several passes run alternately.
 """
 
 from __future__ import annotations
@@ -92,6 +95,21 @@ def _git_commit() -> str:
     return git["commit"][:7] + ("+dirty" if git["dirty"] else "")
 
 
+def merge_label(old: dict | None, new: dict, keep_best: bool) -> dict:
+    """The stored measurement of one label after this run: ``new``, or with ``keep_best``
+    and the same commit, the faster row of the two per batch size (``passes`` counts
+    the runs merged)."""
+    if not keep_best or old is None or old["commit"] != new["commit"]:
+        return new | {"passes": 1}
+    rows = {r["B"]: r for r in old["rows"]}
+    for r in new["rows"]:
+        kept = rows.get(r["B"])
+        if kept is None or r["ms_per_call"]["total"] < kept["ms_per_call"]["total"]:
+            rows[r["B"]] = r
+    passes = old.get("passes", 1) + 1
+    return new | {"rows": sorted(rows.values(), key=lambda r: r["B"]), "passes": passes}
+
+
 def render_markdown(runs: dict) -> str:
     """One table per batch size: ms per call and share of the step, per label."""
     labels = list(runs)
@@ -106,7 +124,9 @@ def render_markdown(runs: dict) -> str:
     ]
     for label in labels:
         r = runs[label]
-        lines.append(f"- **{label}**: commit {r['commit']}, {r['machine']}")
+        passes = r.get("passes", 1)
+        best = f", best of {passes} passes" if passes > 1 else ""
+        lines.append(f"- **{label}**: commit {r['commit']}, {r['machine']}{best}")
     sizes = [r["B"] for r in runs[labels[0]]["rows"]]
     for B in (b for b in sizes if all(any(x["B"] == b for x in runs[la]["rows"]) for la in labels)):
         lines += ["", f"## B = {B}", ""]
@@ -135,6 +155,11 @@ def main(argv: list[str] | None = None) -> None:
     ap.add_argument("--batch-sizes", type=int, nargs="+", default=list(BATCH_SIZES))
     ap.add_argument("--json", type=Path, default=None, help="merge the rows into this file")
     ap.add_argument("--md", type=Path, default=None, help="render every label of --json here")
+    ap.add_argument(
+        "--keep-best",
+        action="store_true",
+        help="keep the faster of the stored and the new row per batch size (same commit)",
+    )
     args = ap.parse_args(argv)
     rows = [profile(B, args.steps, args.repeats) for B in args.batch_sizes]
     for r in rows:
@@ -144,11 +169,12 @@ def main(argv: list[str] | None = None) -> None:
             print(f"  {phase:<24}{ms[phase]:8.3f} ms {100 * ms[phase] / ms['total']:5.1f} %")
     if args.json is not None:
         runs = json.loads(args.json.read_text()) if args.json.is_file() else {}
-        runs[args.label] = {
+        this = {
             "commit": _git_commit(),
             "machine": f"{platform.machine()}, {platform.python_version()}, numpy {np.__version__}",
             "rows": rows,
         }
+        runs[args.label] = merge_label(runs.get(args.label), this, args.keep_best)
         atomic_write_text(args.json, json.dumps(runs, indent=2) + "\n")
         if args.md is not None:
             atomic_write_text(args.md, render_markdown(runs))

@@ -124,6 +124,28 @@ def test_step_profile_times_every_phase_and_renders_markdown(tmp_path) -> None:
     assert sum(ms[p] for p in [*script.PHASES, "rest of step"]) == pytest.approx(ms["total"])
     text = md.read_text()
     assert "## B = 2" in text and "| beams |" in text and "before ms/call" in text
+    argv = ["--label", "after", "--steps", "3", "--repeats", "1", "--batch-sizes", "2"]
+    script.main([*argv, "--json", str(js), "--md", str(md), "--keep-best"])
+    again = json.loads(js.read_text())["after"]
+    assert again["passes"] == 2 and [r["B"] for r in again["rows"]] == [1, 2]
+    assert "after**: commit" in md.read_text() and "best of 2 passes" in md.read_text()
+
+
+def test_step_profile_keeps_the_faster_row_of_each_batch_size_only_when_asked() -> None:
+    merge = load_script("step_profile").merge_label
+
+    def run(commit: str, **totals: float) -> dict:
+        rows = [{"B": int(b[1:]), "ms_per_call": {"total": t}} for b, t in totals.items()]
+        return {"commit": commit, "machine": "m", "rows": rows}
+
+    def totals(r: dict) -> dict:
+        return {row["B"]: row["ms_per_call"]["total"] for row in r["rows"]}
+
+    old = run("abc", b1=1.0, b8=2.5)
+    assert totals(merge(old, run("abc", b1=1.2, b8=2.0), True)) == {1: 1.0, 8: 2.0}
+    assert merge(merge(old, run("abc", b1=2.0), True), run("abc", b1=2.0), True)["passes"] == 3
+    assert totals(merge(old, run("abc", b1=1.2), False)) == {1: 1.2}  # replaced
+    assert totals(merge(old, run("def", b1=1.2), True)) == {1: 1.2}  # other code: replaced
 
 
 def test_readme_performance_tables_come_from_the_committed_benchmark_files() -> None:
