@@ -16,7 +16,12 @@ times, in one run:
 - **Gauss–Jordan over the batch axis**: elimination without pivoting (G is Hermitian
   positive definite), one vectorised numpy pass per pivot;
 - **Cholesky in torch** (a compiled-kernel reference, outside the numpy physics layer):
-  ``torch.linalg.cholesky`` + ``cholesky_solve`` on one thread.
+  ``torch.linalg.cholesky`` + ``cholesky_solve`` on one thread;
+- **in numba** (compiled references too, for the question whether the physics layer
+  should allow compiled kernels; numba is a dev dependency, not one of the package):
+  a loop over the matrices calling LAPACK's ``np.linalg.solve`` on each active block,
+  and a Cholesky factor and two substitutions per block written out in the loop (no
+  per-call overhead at all: the floor of a compiled solve).
 
 Each variant's largest deviation from the first is reported relative to max |G⁻¹H|, and
 the whole ``Simulator.step`` at B and at B = 1 (the best of whole episodes) gives the
@@ -92,6 +97,56 @@ def gauss_jordan(G: np.ndarray, Hm: np.ndarray) -> np.ndarray:
     return aug[:, :, K:]
 
 
+def numba_kernels() -> tuple[Callable, Callable]:
+    """(LAPACK solve per block, written-out Cholesky per block), both compiled by numba:
+    f(G (M, K, K), Hm (M, K, R), counts (M,)) → G⁻¹Hm on each active block, zeros elsewhere."""
+    import numba
+
+    @numba.njit(cache=False)
+    def lapack_per_block(G, Hm, counts):
+        out = np.zeros_like(Hm)
+        for m in range(G.shape[0]):
+            c = counts[m]
+            if c:
+                a = np.ascontiguousarray(G[m, :c, :c])
+                out[m, :c] = np.linalg.solve(a, np.ascontiguousarray(Hm[m, :c]))
+        return out
+
+    @numba.njit(cache=False)
+    def cholesky_per_block(G, Hm, counts):
+        M, K, R = Hm.shape
+        out = np.zeros_like(Hm)
+        L = np.zeros((K, K), dtype=np.complex128)
+        y = np.zeros((K, R), dtype=np.complex128)
+        for m in range(M):
+            c = counts[m]
+            for j in range(c):  # G = L Lᴴ, column by column
+                d = G[m, j, j].real
+                for k in range(j):
+                    d -= L[j, k].real ** 2 + L[j, k].imag ** 2
+                L[j, j] = np.sqrt(d)
+                for i in range(j + 1, c):
+                    t = G[m, i, j]
+                    for k in range(j):
+                        t -= L[i, k] * np.conj(L[j, k])
+                    L[i, j] = t / L[j, j].real
+            for i in range(c):  # L y = Hm
+                for r in range(R):
+                    t = Hm[m, i, r]
+                    for k in range(i):
+                        t -= L[i, k] * y[k, r]
+                    y[i, r] = t / L[i, i].real
+            for i in range(c - 1, -1, -1):  # Lᴴ x = y
+                for r in range(R):
+                    t = y[i, r]
+                    for k in range(i + 1, c):
+                        t -= np.conj(L[k, i]) * out[m, k, r]
+                    out[m, i, r] = t / L[i, i].real
+        return out
+
+    return lapack_per_block, cholesky_per_block
+
+
 def variants(G: np.ndarray, Hm: np.ndarray, counts: np.ndarray) -> dict[str, Callable]:
     """Each way of computing G⁻¹Hm (M, K, N_r), zero rows outside the active blocks."""
     import torch
@@ -110,6 +165,7 @@ def variants(G: np.ndarray, Hm: np.ndarray, counts: np.ndarray) -> dict[str, Cal
         L = torch.linalg.cholesky(torch.from_numpy(Gp))
         return torch.cholesky_solve(torch.from_numpy(Hm), L).numpy()
 
+    lapack_per_block, cholesky_per_block = numba_kernels()
     return {
         "inverse per size (zf_precoder)": lambda: _inverse_of_leading_blocks(G, counts) @ Hm,
         "solve per size": solve_per_size,
@@ -117,6 +173,8 @@ def variants(G: np.ndarray, Hm: np.ndarray, counts: np.ndarray) -> dict[str, Cal
         FACTOR_ONLY: lambda: np.linalg.cholesky(Gp),
         "Gauss-Jordan over the batch axis": lambda: gauss_jordan(Gp, Hm),
         "Cholesky in torch (1 thread)": torch_cholesky,
+        "LAPACK solve per matrix in numba": lambda: lapack_per_block(G, Hm, counts),
+        "Cholesky per matrix in numba (written out)": lambda: cholesky_per_block(G, Hm, counts),
     }
 
 
@@ -155,6 +213,10 @@ def main(argv: list[str] | None = None) -> dict:
     ap.add_argument("--repeats", type=int, default=5)
     ap.add_argument("--json", type=Path)
     args = ap.parse_args(argv)
+    try:
+        import numba
+    except ImportError:
+        ap.error("numba times the compiled references: pip install -e '.[dev]'")
     import torch
 
     torch.set_num_threads(1)
@@ -183,7 +245,7 @@ def main(argv: list[str] | None = None) -> dict:
         "step_ms_for_target": args.batch * single / TARGET_RATIO,
         "meta": {
             "machine": f"{platform.machine()}, Python {platform.python_version()}, "
-            f"numpy {np.__version__}, torch {torch.__version__}",
+            f"numpy {np.__version__}, torch {torch.__version__}, numba {numba.__version__}",
             "calls": args.calls,
             "repeats": args.repeats,
         },

@@ -183,16 +183,17 @@ def test_the_dry_run_cost_model_matches_the_committed_runs_rates() -> None:
 
 def test_zf_solvers_agree_and_time_every_variant(tmp_path) -> None:
     """Every way of solving the zero-forcing systems gives zf_precoder's G⁻¹H (the
-    vectorised elimination and torch's Cholesky included), and each one is timed."""
+    vectorised elimination, torch's Cholesky and the numba kernels included), and each
+    one is timed."""
     path = tmp_path / "zf.json"
     out = load_script("zf_solvers").main(
         ["--batch", "2", "--calls", "2", "--repeats", "1", "--json", str(path)]
     )
     assert json.loads(path.read_text()) == json.loads(json.dumps(out))
     rows = {r["variant"]: r for r in out["variants"]}
-    assert len(rows) == 6 and all(r["ms_per_call"] > 0 for r in rows.values())
+    assert len(rows) == 8 and all(r["ms_per_call"] > 0 for r in rows.values())
     devs = [r["max_rel_dev"] for r in rows.values() if r["max_rel_dev"] is not None]
-    assert len(devs) == 5 and devs[0] == 0.0 and max(devs) < 1e-9
+    assert len(devs) == 7 and devs[0] == 0.0 and max(devs) < 1e-9
     assert sum(out["active_sizes"].values()) == out["matrices"] == 2 * 3
     assert out["step_ms_for_target"] == pytest.approx(2 * out["step_ms"]["B=1"] / 20)
 
