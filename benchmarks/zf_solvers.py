@@ -253,7 +253,7 @@ def main(argv: list[str] | None = None) -> dict:
     print(f"B = {args.batch}: {G.shape[0]} Gram matrices, active sizes {result['active_sizes']}")
     for r in rows:
         dev = "–" if r["max_rel_dev"] is None else f"{r['max_rel_dev']:.1e}"
-        print(f"  {r['variant']:<34} {r['ms_per_call']:7.3f} ms   max rel. deviation {dev}")
+        print(f"  {r['variant']:<44} {r['ms_per_call']:7.3f} ms   max rel. deviation {dev}")
     print(
         f"step: {single:.3f} ms at B = 1, {batched:.3f} ms at B = {args.batch}; "
         f"{TARGET_RATIO:.0f}× needs ≤ {result['step_ms_for_target']:.3f} ms per batched step"
