@@ -2,14 +2,15 @@
 # was still rising at 8 M steps (ppo-epochs-8m.yaml, criterion +0.006 to +0.020, 0.667
 # [0.631, 0.702] against heuristic's 0.821). Does doubling the budget again close the gap,
 # or plateau? A pilot of 2 seeds (the CPU of one session: about 2.4 CPU-h), new runs (the
-# linear lr decays over the budget).
+# linear lr decays over the budget); seed 2 was added in a later session (about 1.2 CPU-h),
+# so that the plateau budget of the next regeneration rests on 3 seeds.
 # Run: uavsim sweep experiments/studies/ppo-epochs-16m.yaml --preset quick --results results/benchmarks --workers 2
 # The learning curves and the figure: python benchmarks/learning_curves.py --study ppo-epochs-16m
 label: epochs per PPO update
 points:
   - {x: 3, set: {training.ppo.n_epochs: 3}}
 schemes: [proposed]
-seeds: [0, 1]
+seeds: [0, 1, 2]
 presets:
   smoke: {seeds: [0], set: {training.n_envs: 2, training.ppo.n_steps: 40}}
   quick: {set: {training.total_steps: 16000000}}
