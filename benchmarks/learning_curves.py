@@ -7,7 +7,8 @@ STUDY is ``rollout-shape`` (8 envs × 256 steps against 64 × 32), ``ppo-epochs`
 3, 2 and 1 epochs per update), ``ppo-epochs-plateau``, ``ppo-epochs-4m``,
 ``ppo-epochs-8m``, ``ppo-epochs-16m`` (3 epochs to 2, 4, 8 or 16 M steps) or
 ``ppo-gamma`` (the discount γ at 3 epochs; its paired table adds the first failure
-slot). Writes
+slot) or ``energy-shaping`` (the weight of the potential-based energy shaping at 3
+epochs; its paired table adds the first failure slot and the energy used). Writes
 ``STUDY_curves.csv`` (every run's curve.csv with its point and seed),
 ``STUDY_summary.csv`` (per point, the last 20 % of the budget over seeds, and the
 wall-clock time), ``STUDY_paired.csv`` (studies of several points: per point, the final
@@ -67,9 +68,17 @@ STUDIES: dict[str, tuple[str, dict[int, str], str]] = {
         {0.99: "γ 0.99 (SPEC)", 0.995: "γ 0.995", 0.999: "γ 0.999"},
         "discount γ at 3 epochs per update",
     ),
+    "energy-shaping": (
+        "energy_shaping",
+        {0: "no energy shaping", 5: "energy shaping w = 5", 20: "energy shaping w = 20"},
+        "potential-based energy shaping at 3 epochs per update",
+    ),
 }
 # metrics paired beyond satisfaction, failures and boundary violations, per study
-EXTRA_METRICS: dict[str, tuple[str, ...]] = {"ppo-gamma": ("first_failure_slot",)}
+EXTRA_METRICS: dict[str, tuple[str, ...]] = {
+    "ppo-gamma": ("first_failure_slot",),
+    "energy-shaping": ("first_failure_slot", "energy_used_j"),
+}
 
 
 def collect(results: Path, study: str) -> pd.DataFrame:

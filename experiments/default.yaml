@@ -84,6 +84,7 @@ reward:
   shaping: 0.5        # potential-based shaping near the box faces, F = γΦ(s') − Φ(s) (0: off)
   shaping_margin: 20.0 # m, band along each face (at most a quarter of the box side)
   shaping_gamma: 0.99 # γ of the shaping; set it to the learner's discount
+  energy_shaping: 0.0 # potential-based shaping on each UAV's energy shortfall, same γ (0: off; beyond the paper)
 
 action:
   motion: true             # false: UAVs stay where they start (fixed scheme)

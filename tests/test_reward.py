@@ -143,3 +143,40 @@ def test_boundary_shaping_is_the_potential_difference_kept_in_the_state():
         signed = t["satisfaction"] + t["bonus"] + t["shaping"]
         signed -= t["flat"] + t["boundary"] + t["cylinder"] + t["rectangle"] + t["collision"]
         assert reward == pytest.approx(signed) and t["satisfaction"] > 0
+
+
+def test_energy_potential_by_hand():
+    """Need at P_min = 100 W for 150 slots of 1 s: 15 kJ of a 20 kJ battery. Shortfalls:
+    none at 16 kJ, 3/20 at 12 kJ, and 1 for a failed UAV."""
+    from uavsim.sim.reward import energy_potential
+
+    energy = np.array([[16e3, 12e3, 0.0]])
+    failed = np.array([[False, False, True]])
+    phi = energy_potential(energy, failed, 150, 100.0, 1.0, 20e3)
+    assert phi == pytest.approx([-1.15])
+    assert energy_potential(energy, failed, 0, 100.0, 1.0, 20e3) == pytest.approx([-1.0])
+
+
+def test_energy_shaping_telescopes_and_prices_a_failure_when_it_happens():
+    """Two hovering UAVs (138 W, above the 97.7 W of the max-endurance speed) with 1.5 kJ
+    for 20 slots: each starts short of the 1.95 kJ that 20 slots at P_min need, falls
+    further short every slot, and fails in slot 11. With γ = 1 the energy terms of the
+    episode sum to −Φ_E(s₀); the failure slot's term is negative, the term after it 0,
+    and the episode's other reward terms are those of the run without the shaping."""
+    base = ["scene.duration=20", "energy.battery_j=1500", "reward.shaping_gamma=1"]
+    env = _fixed_env([*base, "reward.energy_shaping=1"])
+    off = _fixed_env(base)
+    assert env.sim.p_min_w == pytest.approx(97.7, abs=0.05)
+    phi0 = env.sim.state.phi_energy[0]
+    assert phi0 == pytest.approx(-2 * (20 * env.sim.p_min_w - 1500) / 1500)
+    zero = np.zeros(env.action_space.shape, dtype=np.float32)
+    on_steps = [env.step(zero) for _ in range(20)]
+    off_steps = [off.step(zero) for _ in range(20)]
+    terms = [info["reward_terms"]["energy"] for *_, info in on_steps]
+    assert sum(terms) == pytest.approx(-phi0)
+    fail = next(t for t, (*_, info) in enumerate(on_steps) if info["failed"].all())
+    assert fail == 10 and terms[fail] < 0 and terms[fail + 1] == 0.0
+    assert all(t < 0 for t in terms[:fail])  # each hovering slot falls further short
+    for (_, r_on, *_, i_on), (_, r_off, *_, i_off) in zip(on_steps, off_steps, strict=True):
+        assert i_off["reward_terms"]["energy"] == 0.0
+        assert r_on == pytest.approx(r_off + i_on["reward_terms"]["energy"])

@@ -182,6 +182,8 @@ class RewardConfig(_Strict):
     shaping: NonNegFloat = 0.5  # weight of potential-based boundary shaping (0: off)
     shaping_margin: PosFloat = 20.0  # m, band along the box faces where Φ < 0
     shaping_gamma: Annotated[float, Field(gt=0, le=1)] = 0.99  # γ of F = γΦ(s') − Φ(s)
+    # weight of the potential-based energy shaping (beyond the paper; 0: off), same γ
+    energy_shaping: NonNegFloat = 0.0
 
 
 class ActionConfig(_Strict):

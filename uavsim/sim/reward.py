@@ -20,6 +20,7 @@ class RewardTerms(NamedTuple):
     collision: np.ndarray  # (B,) κ4 Σ_{n<n'} exp(−d/d_min)[d < d_min]
     bonus: np.ndarray  # (B,) κ5/κ6 Σ exp(−gap/d_safe)
     shaping: np.ndarray  # (B,) potential-based boundary shaping γΦ(s') − Φ(s)
+    energy: np.ndarray  # (B,) potential-based energy shaping γΦ_E(s') − Φ_E(s)
 
     @property
     def total(self) -> np.ndarray:
@@ -32,6 +33,7 @@ class RewardTerms(NamedTuple):
             - self.collision
             + self.bonus
             + self.shaping
+            + self.energy
         )
 
 
@@ -52,6 +54,28 @@ def boundary_potential(
     return -np.where(live, per_uav, 0.0).sum(-1)
 
 
+def energy_potential(
+    energy: np.ndarray,
+    failed: np.ndarray,
+    slots_left: int,
+    p_min_w: float,
+    dt: float,
+    battery_j: float,
+) -> np.ndarray:
+    """Φ_E(s) = −Σ_n shortfall_n ≤ 0 (beyond the paper): a live UAV's shortfall is how far
+    its energy E_n lies below what the remaining slots need at the least propulsion power,
+    max(0, P_min·δt·slots_left − E_n)/E_battery (clipped at 1); a failed UAV's is 1, the
+    largest, so a failure costs the rest of its potential at once and nothing after.
+
+    As shaping F = γΦ_E(s′) − Φ_E(s) it prices, in the slot it happens, power drawn above
+    the budget that lasting to T allows, which the reward otherwise shows only ~150 slots
+    later as lost satisfaction; being potential-based, it leaves the optimal policy as is.
+    energy, failed: (B, N) J and bool. Returns (B,).
+    """
+    short = np.maximum(p_min_w * dt * slots_left - energy, 0.0) / battery_j
+    return -np.where(failed, 1.0, np.minimum(short, 1.0)).sum(-1)
+
+
 def compute_reward(
     cfg: RewardConfig,
     sat: np.ndarray,
@@ -59,10 +83,12 @@ def compute_reward(
     bonus_cyl: np.ndarray,
     bonus_rect: np.ndarray,
     shaping: np.ndarray | None = None,
+    energy_shaping: np.ndarray | None = None,
 ) -> RewardTerms:
     """sat (B, K) per-UD satisfaction; ``violations`` of the slot (distances in m);
     bonus_cyl (B, N, I), bonus_rect (B, N, J) exp(−gap/d_safe) of eligible pairs, 0
-    elsewhere; shaping (B,) the boundary shaping term, already weighted."""
+    elsewhere; shaping, energy_shaping (B,) the boundary and energy shaping terms,
+    already weighted (None: off)."""
     u = cfg.distance_unit
     v = violations
     n = v.pair_dist.shape[-1]
@@ -77,4 +103,5 @@ def compute_reward(
         collision=cfg.kappa4 * proximity.sum((-2, -1)),
         bonus=cfg.kappa5 * bonus_cyl.sum((-2, -1)) + cfg.kappa6 * bonus_rect.sum((-2, -1)),
         shaping=np.zeros(sat.shape[:-1]) if shaping is None else shaping,
+        energy=np.zeros(sat.shape[:-1]) if energy_shaping is None else energy_shaping,
     )

@@ -29,7 +29,7 @@ from uavsim.physics.beamforming import (
     zf_water_filling,
 )
 from uavsim.physics.channel import draw_fading_streams, link_geometry, slot_links
-from uavsim.physics.energy import climb_power, propulsion_power
+from uavsim.physics.energy import climb_power, energy_optimal_speed, propulsion_power
 from uavsim.physics.geometry import (
     cylinder_signed_distance,
     footprint_boxes,
@@ -51,7 +51,7 @@ from uavsim.sim.layout import (
 )
 from uavsim.sim.params import channel_model, channel_params, propulsion_params
 from uavsim.sim.phases import Beams, Energy, Links, Motion, Service, SlotNoise, Violations
-from uavsim.sim.reward import RewardTerms, boundary_potential, compute_reward
+from uavsim.sim.reward import RewardTerms, boundary_potential, compute_reward, energy_potential
 
 
 def new_stream(seq: np.random.SeedSequence) -> np.random.Generator:
@@ -113,6 +113,7 @@ class SimState:
     sat: np.ndarray  # (B, K) satisfaction of the last slot
     serving: np.ndarray  # (B, K) serving UAV of the last slot, −1
     phi: np.ndarray  # (B,) boundary shaping potential Φ of the current state
+    phi_energy: np.ndarray  # (B,) energy shaping potential Φ_E of the current state
     battery: float  # J, the episode's battery (energy.battery_j unless a curriculum sets it)
 
 
@@ -134,6 +135,10 @@ class Simulator:
         # ``channel.model``: gains, rows and fading of every link (the heuristic uses it too)
         self.channel = channel_model(cfg)
         self.prop = propulsion_params(cfg)
+        # the least propulsion power (at the max-endurance speed), W: the energy shaping's
+        self.p_min_w = float(
+            propulsion_power(energy_optimal_speed(self.prop, cfg.kinematics.v_max), self.prop)
+        )
         cls = cfg.users.classes
         self.lam = np.array([k.lam for k in cls])
         self.target = np.array([k.target_mbps for k in cls])
@@ -207,6 +212,9 @@ class Simulator:
             sat=np.zeros((B, K)),
             serving=-np.ones((B, K), dtype=int),
             phi=boundary_potential(starts, self.lo, self.hi, self.cfg.reward.shaping_margin, live),
+            phi_energy=self._energy_potential(
+                np.full((B, N), self.battery_j), ~live, self.n_slots, self.battery_j
+            ),
         )
         return self.observe()
 
@@ -271,13 +279,13 @@ class Simulator:
         beams = self._beams(serving, links, H_srv, H_all, energy.alive, act)
         service = self._rates(serving, beams)
         violations = self._violations(motion, energy)
-        terms, phi = self._reward(motion, energy, service, violations)
+        terms, phi, phi_energy = self._reward(motion, energy, service, violations)
         info = self._info(motion, energy, links, service, violations, terms)
         urgency = np.where(noise.switch, noise.redraw, st.urgency)
         st.t += 1
         st.q, st.v, st.energy, st.failed = motion.q, motion.v, energy.energy, energy.failed
         st.rate, st.sat, st.serving, st.urgency = service.rate, service.sat, serving, urgency
-        st.phi = phi
+        st.phi, st.phi_energy = phi, phi_energy
         done = st.t >= self.n_slots
         return self.observe(), terms.total, done, info
 
@@ -375,8 +383,8 @@ class Simulator:
 
     def _reward(
         self, motion: Motion, energy: Energy, service: Service, violations: Violations
-    ) -> tuple[RewardTerms, np.ndarray]:
-        """The reward terms (SPEC §6) and the new shaping potential Φ(s′) (B,)."""
+    ) -> tuple[RewardTerms, np.ndarray, np.ndarray]:
+        """The reward terms (SPEC §6) and the new shaping potentials Φ(s′), Φ_E(s′) (B,)."""
         st, r = self.state, self.cfg.reward
         bonus_cyl, bonus_rect = self._approach_bonus(motion.q, service.serving, energy.alive)
         terminal = st.t + 1 >= self.n_slots
@@ -385,8 +393,28 @@ class Simulator:
         else:
             phi = boundary_potential(motion.q, self.lo, self.hi, r.shaping_margin, energy.alive)
         shaping = r.shaping * (r.shaping_gamma * phi - st.phi) if r.shaping else None
-        terms = compute_reward(r, service.sat, violations, bonus_cyl, bonus_rect, shaping)
-        return terms, phi
+        phi_e = np.zeros(self.B)
+        if r.energy_shaping and not terminal:
+            slots_left = self.n_slots - (st.t + 1)
+            phi_e = self._energy_potential(energy.energy, energy.failed, slots_left, st.battery)
+        e_shaping = (
+            r.energy_shaping * (r.shaping_gamma * phi_e - st.phi_energy)
+            if r.energy_shaping
+            else None
+        )
+        terms = compute_reward(
+            r, service.sat, violations, bonus_cyl, bonus_rect, shaping, e_shaping
+        )
+        return terms, phi, phi_e
+
+    def _energy_potential(
+        self, energy: np.ndarray, failed: np.ndarray, slots_left: int, battery_j: float
+    ) -> np.ndarray:
+        """Φ_E (B,) of :func:`energy_potential` (0 when the energy shaping is off)."""
+        if not self.cfg.reward.energy_shaping:
+            return np.zeros(self.B)
+        dt = self.cfg.scene.dt
+        return energy_potential(energy, failed, slots_left, self.p_min_w, dt, battery_j)
 
     def _info(
         self,
