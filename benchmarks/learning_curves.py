@@ -8,7 +8,7 @@ STUDY is ``rollout-shape`` (8 envs × 256 steps against 64 × 32), ``ppo-epochs`
 ``ppo-epochs-8m``, ``ppo-epochs-16m`` (3 epochs to 2, 4, 8 or 16 M steps) or
 ``ppo-gamma`` (the discount γ at 3 epochs; its paired table adds the first failure
 slot) or ``energy-shaping`` (the weight of the potential-based energy shaping at 3
-epochs; its paired table adds the first failure slot and the energy used). Writes
+epochs; its paired table adds the first failure slot too). Writes
 ``STUDY_curves.csv`` (every run's curve.csv with its point and seed),
 ``STUDY_summary.csv`` (per point, the last 20 % of the budget over seeds, and the
 wall-clock time), ``STUDY_paired.csv`` (studies of several points: per point, the final
@@ -77,7 +77,7 @@ STUDIES: dict[str, tuple[str, dict[int, str], str]] = {
 # metrics paired beyond satisfaction, failures and boundary violations, per study
 EXTRA_METRICS: dict[str, tuple[str, ...]] = {
     "ppo-gamma": ("first_failure_slot",),
-    "energy-shaping": ("first_failure_slot", "energy_used_j"),
+    "energy-shaping": ("first_failure_slot",),
 }
 
 

@@ -208,6 +208,7 @@ def test_zf_solvers_agree_and_time_every_variant(tmp_path) -> None:
         "ppo-epochs-8m",
         "ppo-epochs-16m",
         "ppo-gamma",
+        "energy-shaping",
     ],
 )
 def test_learning_curves_rebuild_the_committed_study_files(tmp_path, study) -> None:
