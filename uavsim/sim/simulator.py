@@ -135,9 +135,14 @@ class Simulator:
         # ``channel.model``: gains, rows and fading of every link (the heuristic uses it too)
         self.channel = channel_model(cfg)
         self.prop = propulsion_params(cfg)
-        # the least propulsion power (at the max-endurance speed), W: the energy shaping's
-        self.p_min_w = float(
-            propulsion_power(energy_optimal_speed(self.prop, cfg.kinematics.v_max), self.prop)
+        # the least propulsion power (at the max-endurance speed), W: only the energy
+        # shaping uses it, so its 40,001-speed grid search is skipped when that is off
+        self.p_min_w = (
+            float(
+                propulsion_power(energy_optimal_speed(self.prop, cfg.kinematics.v_max), self.prop)
+            )
+            if cfg.reward.energy_shaping
+            else float("nan")
         )
         cls = cfg.users.classes
         self.lam = np.array([k.lam for k in cls])
@@ -393,10 +398,12 @@ class Simulator:
         else:
             phi = boundary_potential(motion.q, self.lo, self.hi, r.shaping_margin, energy.alive)
         shaping = r.shaping * (r.shaping_gamma * phi - st.phi) if r.shaping else None
-        phi_e = np.zeros(self.B)
-        if r.energy_shaping and not terminal:
-            slots_left = self.n_slots - (st.t + 1)
-            phi_e = self._energy_potential(energy.energy, energy.failed, slots_left, st.battery)
+        slots_left = self.n_slots - (st.t + 1)
+        phi_e = (  # Φ_E(terminal) = 0 too
+            np.zeros(self.B)
+            if terminal
+            else self._energy_potential(energy.energy, energy.failed, slots_left, st.battery)
+        )
         e_shaping = (
             r.energy_shaping * (r.shaping_gamma * phi_e - st.phi_energy)
             if r.energy_shaping
