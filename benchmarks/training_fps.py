@@ -131,18 +131,22 @@ def describe(algo: str, cfg: Config) -> dict:
     return row | {"utd_ratio": t.ddpg.utd_ratio}
 
 
-def measure_all(cases: dict[str, tuple[str, Config, int]], repeats: int) -> dict[str, dict]:
-    """fps and floor fps of every case, the best of ``repeats`` rounds in which the cases
-    take turns (so a slow spell of the machine hits every case alike)."""
-    best = {name: {"fps": 0.0, "floor_fps": 0.0} for name in cases}
-    for _ in range(repeats):
-        for name, (algo, cfg, steps) in cases.items():
-            for key, zero in (("fps", False), ("floor_fps", True)):
+def measure_all(cases: dict[str, tuple[str, Config, int, bool]], repeats: int) -> dict[str, dict]:
+    """fps (and, where asked, floor fps) of every case (algo, config, steps, with_floor):
+    the best of ``repeats`` rounds in which the cases take turns, so a slow spell of the
+    machine hits every case alike (the n_envs scan included)."""
+    best = {name: {"fps": 0.0} | ({"floor_fps": 0.0} if c[3] else {}) for name, c in cases.items()}
+    for i in range(repeats):
+        for name, (algo, cfg, steps, _) in cases.items():
+            print(f"  round {i + 1}/{repeats}: {name}", flush=True)
+            for key in best[name]:
+                zero = key == "floor_fps"
                 best[name][key] = max(best[name][key], fps(algo, cfg, steps, zero_cost=zero))
     out = {}
-    for name, (algo, cfg, _) in cases.items():
+    for name, (algo, cfg, _, with_floor) in cases.items():
         row = describe(algo, cfg) | best[name]
-        row["fps_over_floor"] = row["fps"] / row["floor_fps"]
+        if with_floor:
+            row["fps_over_floor"] = row["fps"] / row["floor_fps"]
         out[name] = row
     return out
 
@@ -161,7 +165,9 @@ def main(argv: list[str] | None = None) -> dict:
     ap.add_argument(
         "--scan-epochs", type=int, nargs="*", default=[], help="epoch counts at the new shape"
     )
-    ap.add_argument("--repeats", type=int, default=1, help="rounds of old/new/DDPG, best kept")
+    ap.add_argument(
+        "--repeats", type=int, default=1, help="rounds of every case (scans included), best kept"
+    )
     ap.add_argument("--json", type=Path, default=None)
     ap.add_argument(
         "--torch-threads",
@@ -184,31 +190,23 @@ def main(argv: list[str] | None = None) -> dict:
         update={"training": ddpg_cfg.training.model_copy(update={"ddpg": d})}
     )
     cases = {
-        "old": ("ppo", old_cfg, args.steps),
-        "new": ("ppo", cfg, args.steps),
-        "ddpg": ("ddpg", ddpg_cfg, args.ddpg_steps or max(args.steps // 8, 64)),
+        "old": ("ppo", old_cfg, args.steps, True),
+        "new": ("ppo", cfg, args.steps, True),
+        "ddpg": ("ddpg", ddpg_cfg, args.ddpg_steps or max(args.steps // 8, 64), True),
     }
     t = cfg.training
     for e in args.scan_epochs:
-        cases[f"epochs {e}"] = ("ppo", shaped(cfg, t.n_envs, t.ppo.n_steps, e), args.steps)
+        cases[f"epochs {e}"] = ("ppo", shaped(cfg, t.n_envs, t.ppo.n_steps, e), args.steps, True)
+    rollout = t.n_envs * t.ppo.n_steps  # the scan keeps the new rollout size
+    for n in args.scan_n_envs:
+        scan_cfg = shaped(cfg, n, max(rollout // n, 8), t.ppo.n_epochs)
+        cases[f"n_envs {n}"] = ("ppo", scan_cfg, args.steps, False)
     out: dict = measure_all(cases, args.repeats)
     out["speedup"] = out["new"]["fps"] / out["old"]["fps"]
     out["epochs"] = [out.pop(f"epochs {e}") for e in args.scan_epochs]
     for r in out["epochs"]:
         r["speedup"] = r["fps"] / out["old"]["fps"]
-    rollout = t.n_envs * t.ppo.n_steps
-    out["scan"] = [
-        {
-            "n_envs": n,
-            "fps": fps(
-                "ppo",
-                shaped(cfg, n, max(rollout // n, 8), cfg.training.ppo.n_epochs),
-                args.steps,
-                False,
-            ),
-        }
-        for n in args.scan_n_envs
-    ]
+    out["scan"] = [{"n_envs": n, "fps": out.pop(f"n_envs {n}")["fps"]} for n in args.scan_n_envs]
     out["meta"] = {
         "steps": args.steps,
         "repeats": args.repeats,
