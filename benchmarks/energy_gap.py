@@ -1,7 +1,7 @@
 """Where a scheme's gap to the heuristic lies: positioning and service, or staying alive.
 
     python benchmarks/energy_gap.py [--episodes 20] [--out results/benchmarks]
-        [--scheme LABEL=RUN[,RUN…]]… [--reference LABEL]
+        [--scheme LABEL=RUN[,RUN…]]… [--reference LABEL] [--only LABEL]…
 
 Each scheme (one run folder per training seed, learning-free schemes too) is evaluated
 twice over the same evaluation episodes: under its run's own config, and with an
@@ -27,7 +27,9 @@ of the UAVs while they serve), ``energy_gap_split.csv`` (per
 scheme: total gap, positioning, energy, with intervals), ``energy_gap_slots.csv`` (per
 scheme, battery and slot: mean satisfaction and live UAVs over seeds and episodes) and
 ``energy_gap.png`` (``--plot-only`` redraws it from the slots CSV). Nothing is trained
-here.
+here. ``--only LABEL`` (repeatable) evaluates only those schemes and the reference and
+replaces their rows in ``--out``'s CSVs, keeping every other row: a scheme retrained later
+is added without the models of the others (sweep runs commit none).
 """
 
 from __future__ import annotations
@@ -55,7 +57,7 @@ DEFAULT_SCHEMES = {
     "plan-search": [f"{QUICK}/plan-search-s{s}" for s in range(3)],
     "proposed, 10 epochs, 1 M": [f"{QUICK}/proposed-s{s}" for s in range(3)],
     "proposed, 3 epochs, 8 M": [f"{EPOCHS_8M}/x3-s{s}" for s in range(3)],
-    "proposed, 3 epochs, 16 M": [f"{EPOCHS_16M}/x3-s{s}" for s in range(2)],
+    "proposed, 3 epochs, 16 M": [f"{EPOCHS_16M}/x3-s{s}" for s in range(3)],
     "random": [f"{QUICK}/random-s0"],
     "fixed": [f"{QUICK}/fixed-s0"],
 }
@@ -196,6 +198,16 @@ def parse_scheme(text: str) -> tuple[str, list[Path]]:
     return label, [Path(r) for r in runs.split(",")]
 
 
+def merge(old: pd.DataFrame, new: pd.DataFrame) -> pd.DataFrame:
+    """``old`` with the rows of ``new``'s schemes replaced in place (new schemes appended);
+    the reference's rows come back identical, since evaluation is deterministic."""
+    labels = list(dict.fromkeys([*old.scheme, *new.scheme]))
+    kept = old[~old.scheme.isin(set(new.scheme))]
+    both = pd.concat([kept, new], ignore_index=True)
+    order = both.scheme.map({label: i for i, label in enumerate(labels)})
+    return both.iloc[order.argsort(kind="stable")].reset_index(drop=True)
+
+
 def main(argv: list[str] | None = None) -> dict[str, pd.DataFrame]:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--episodes", type=int, default=20)
@@ -204,6 +216,12 @@ def main(argv: list[str] | None = None) -> dict[str, pd.DataFrame]:
     ap.add_argument("--out", type=Path, default=REPO / "results" / "benchmarks")
     ap.add_argument(
         "--plot-only", action="store_true", help="redraw the figure from --out's slots CSV"
+    )
+    ap.add_argument(
+        "--only",
+        action="append",
+        metavar="LABEL",
+        help="evaluate only this scheme (and the reference); update its rows in --out's CSVs",
     )
     args = ap.parse_args(argv)
     if args.plot_only:
@@ -220,6 +238,13 @@ def main(argv: list[str] | None = None) -> dict[str, pd.DataFrame]:
     }  # fmt: skip
     if args.reference not in schemes:
         ap.error(f"--reference {args.reference!r} is not a --scheme label: {sorted(schemes)}")
+    if args.only:
+        unknown = [label for label in args.only if label not in schemes]
+        if unknown:
+            ap.error(f"--only {unknown[0]!r} is not a scheme label: {sorted(schemes)}")
+        if not all((args.out / f"energy_gap{x}.csv").is_file() for x in ("", "_split", "_slots")):
+            ap.error(f"--only updates the CSVs in {args.out}: run without --only first")
+        schemes = {k: v for k, v in schemes.items() if k in {args.reference, *args.only}}
     runs = [r for rs in schemes.values() for r in rs]
     missing = [str(r) for r in runs if not (r / "config.yaml").is_file()]
     if missing:
@@ -232,6 +257,8 @@ def main(argv: list[str] | None = None) -> dict[str, pd.DataFrame]:
         print(f"error: {e} (sweep runs keep no model: {RETRAIN})", file=sys.stderr)
         raise SystemExit(2) from None
     out = {"": table(metrics), "_split": split(metrics, args.reference), "_slots": per_slot(slots)}
+    if args.only:
+        out = {x: merge(pd.read_csv(args.out / f"energy_gap{x}.csv"), df) for x, df in out.items()}
     args.out.mkdir(parents=True, exist_ok=True)
     for suffix, df in out.items():
         atomic_write_csv(df, args.out / f"energy_gap{suffix}.csv")

@@ -357,6 +357,23 @@ def test_energy_gap_splits_the_lead_into_positioning_and_energy(tmp_path, capsys
         assert getattr(row, f"{name}_low") <= getattr(row, name) <= getattr(row, f"{name}_high")
     assert (tmp_path / "gap" / "energy_gap.png").stat().st_size > 10_000
     assert "heuristic − fixed: total" in capsys.readouterr().out
+    # --only re-evaluates one scheme (and the reference) and keeps every other row
+    gap = tmp_path / "gap"
+    before = {p.name: p.read_bytes() for p in gap.glob("*.csv")}
+    runs = [f"heuristic={tmp_path / 'heuristic'}", f"fixed={tmp_path / 'fixed'}"]
+    only = ["--episodes", "2", "--out", str(gap), "--only", "again"]
+    load_script("energy_gap").main([
+        *only, *(a for r in runs for a in ("--scheme", r)),
+        "--scheme", f"again={tmp_path / 'fixed'}",
+    ])  # fmt: skip
+    for name, text in before.items():  # the old rows unchanged, the new scheme appended
+        lines = (gap / name).read_bytes().splitlines(keepends=True)
+        assert b"".join(lines[: len(text.splitlines())]) == text, name
+    split = pd.read_csv(gap / "energy_gap_split.csv").set_index("scheme")
+    assert split.loc["again"].total == pytest.approx(split.loc["fixed"].total, abs=1e-12)
+    with pytest.raises(SystemExit) as exc:
+        load_script("energy_gap").main([*only[:-1], "nope", "--scheme", runs[0]])
+    assert exc.value.code == 2 and "--only 'nope' is not a scheme label" in capsys.readouterr().err
     (tmp_path / "gap" / "energy_gap.png").unlink()
     load_script("energy_gap").main(["--plot-only", "--out", str(tmp_path / "gap")])
     assert (tmp_path / "gap" / "energy_gap.png").stat().st_size > 10_000  # from the CSV

@@ -610,3 +610,44 @@ def test_reading_the_commit_never_writes_the_git_index(tmp_path) -> None:
     assert index.read_bytes() == before
     (tmp_path / ".git" / "index.lock").write_text("")  # another git process at work
     assert git_commit(tmp_path)["dirty"] is False
+
+
+def test_runs_training_now_are_reported_between_their_ends(tmp_path) -> None:
+    """An hour-long run must not leave a sweep silent: the runs whose curve.csv is being
+    written are reported with their steps, until their evaluation is written."""
+    import time
+
+    from uavsim.runner.sweep_run import SweepRun
+    from uavsim.runner.tasks import Heartbeat, Progress, RunSpec, in_flight
+
+    spec = RunSpec("proposed", tmp_path / "r", {"training": {"total_steps": 16_000_000}})
+    assert in_flight([spec], 0.0) == []  # not started
+    spec.run_dir.mkdir()
+    (spec.run_dir / "curve.csv").write_text("env_steps,episode,mean_satisfaction\n")
+    assert in_flight([spec], 0.0) == []  # no episode yet
+    (spec.run_dir / "curve.csv").write_text(
+        "env_steps,episode,mean_satisfaction\n12800,1,0.25\n1280000,100,0.5\n"
+    )
+    now = Progress(spec, 1_280_000, 16_000_000, 0.5)
+    assert in_flight([spec], 0.0) == [now]
+    assert in_flight([spec], time.time() + 60) == []  # not written since the batch began
+    reports: list[list[Progress]] = []
+    with Heartbeat([spec], reports.append, every=0.01):
+        time.sleep(0.3)  # the curve was written before the heartbeat started: silent
+        (spec.run_dir / "curve.csv").touch()
+        time.sleep(0.3)
+    assert reports and all(r == [now] for r in reports)
+    count = len(reports)
+    time.sleep(0.05)
+    assert len(reports) == count  # the thread stopped with the block
+    (spec.run_dir / "eval").mkdir()
+    (spec.run_dir / "eval" / "summary.json").write_text("{}")
+    assert in_flight([spec], 0.0) == []  # finished
+
+    sweep = write_sweep(tmp_path / "uav-count.yaml", GOOD)
+    run = SweepRun.of_sweep(str(sweep), "smoke", tmp_path / "res", TINY_SETS[1::2])
+    run.progress_every = 0.01
+    lines: list[str] = []
+    run.run(echo=lines.append)
+    running = [line for line in lines if line.startswith("  running uav-count proposed s0 x=")]
+    assert running and all(" of 40 steps, mean satisfaction " in line for line in running)

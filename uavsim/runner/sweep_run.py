@@ -35,7 +35,7 @@ from uavsim.runner.sweep import (
     write_sweep_csv,
     write_sweep_meta,
 )
-from uavsim.runner.tasks import Backend, RunSpec, is_done, read_summary, run_all
+from uavsim.runner.tasks import Backend, Progress, RunSpec, is_done, read_summary, run_all
 
 DEFAULT = "default"  # the part name of the default-scenario runs
 
@@ -78,12 +78,20 @@ def figure_order(stem: str, sweep: SweepFile) -> tuple[int, str]:
     return (int(fig[3:]) if fig[3:].isdigit() else 99, stem)
 
 
+def steps_text(n: int) -> str:
+    """Env steps for a progress line: 640, 200 K, 1.23 M, 16 M."""
+    if n >= 1_000_000:
+        return f"{n / 1e6:.3g} M"
+    return f"{n / 1e3:.3g} K" if n >= 10_000 else str(n)
+
+
 @dataclass
 class SweepRun:
     preset: str
     results: Path
     default: list[RunSpec] = field(default_factory=list)
     sweeps: dict[str, tuple[SweepFile, list[RunSpec]]] = field(default_factory=dict)
+    progress_every: float = 300.0  # seconds between the lines of the runs training now
     _episodes: dict[Path, pd.DataFrame] = field(default_factory=dict, repr=False)
 
     @classmethod
@@ -227,7 +235,19 @@ class SweepRun:
         for spec in unique:  # copies of runs finished before this batch started
             if spec.run_dir in copies and is_done(spec):
                 fill_copies(spec)
-        run_all(unique, workers, done, backend, ray_address)
+
+        def running(rows: list[Progress]) -> None:
+            for r in rows:
+                echo(
+                    f"  running {r.spec.label}: {steps_text(r.env_steps)} of "
+                    f"{steps_text(r.total_steps)} steps, mean satisfaction "
+                    f"{r.mean_satisfaction:.3f} ({time.perf_counter() - t0:.0f} s)"
+                )
+
+        run_all(
+            unique, workers, done, backend, ray_address,
+            on_progress=running, progress_every=self.progress_every,
+        )  # fmt: skip
         for stem in self.sweeps:
             csv = self._csv(stem)
             tables = ", ".join(str(csv.with_suffix(s)) for s in (".summary.csv", ".paired.csv"))

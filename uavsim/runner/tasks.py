@@ -8,7 +8,10 @@ simply started again.
 
 from __future__ import annotations
 
+import contextlib
 import os
+import threading
+import time
 from collections.abc import Callable, Iterator, Sequence
 from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
 from dataclasses import dataclass
@@ -91,6 +94,69 @@ def execute(spec: RunSpec) -> dict[str, Any]:
     return read_summary(spec)
 
 
+@dataclass(frozen=True)
+class Progress:
+    """How far an unfinished run's training has got: the last row of its curve.csv."""
+
+    spec: RunSpec
+    env_steps: int
+    total_steps: int
+    mean_satisfaction: float
+
+
+def in_flight(specs: Sequence[RunSpec], since: float) -> list[Progress]:
+    """The unfinished specs whose curve.csv was written at or after ``since`` (a
+    ``time.time()``), i.e. those training now, on any backend whose run folders this
+    process sees. Cheap: one stat per spec, and the last line of the curves written."""
+    out = []
+    for spec in specs:
+        curve = spec.run_dir / "curve.csv"
+        try:
+            if curve.stat().st_mtime < since or (spec.run_dir / "eval" / "summary.json").exists():
+                continue
+            header, *rows = curve.read_text().splitlines()
+        except (OSError, ValueError):  # not started yet, or no row yet
+            continue
+        if not rows:
+            continue
+        last = dict(zip(header.split(","), rows[-1].split(","), strict=False))
+        try:
+            steps, sat = int(last["env_steps"]), float(last["mean_satisfaction"])
+        except (KeyError, ValueError):
+            continue
+        total = int(spec.config.get("training", {}).get("total_steps", 0))
+        out.append(Progress(spec, steps, total, sat))
+    return out
+
+
+class Heartbeat:
+    """Calls ``report(in_flight(specs, start))`` every ``every`` seconds on a daemon
+    thread while the block runs, so that a batch of hour-long runs is not silent between
+    their ends (nothing is reported while no run has written a curve)."""
+
+    def __init__(
+        self, specs: Sequence[RunSpec], report: Callable[[list[Progress]], None], every: float
+    ):
+        self.specs, self.report, self.every = list(specs), report, every
+        self._stop = threading.Event()
+        self._thread = threading.Thread(target=self._beat, daemon=True)
+
+    def _beat(self) -> None:
+        start = time.time()
+        while not self._stop.wait(self.every):
+            rows = in_flight(self.specs, start)
+            if rows:
+                self.report(rows)
+
+    def __enter__(self) -> Heartbeat:
+        self._thread.start()
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self._stop.set()
+        self._thread.join()
+
+
 def _init_worker() -> None:
     import torch
 
@@ -108,6 +174,8 @@ def run_all(
     backend: Backend = "local",
     address: str | None = None,
     retries: int = 2,
+    on_progress: Callable[[list[Progress]], None] | None = None,
+    progress_every: float = 300.0,
 ) -> list[dict[str, Any]]:
     """Execute every spec (finished ones are skipped) and return their summaries in order.
 
@@ -117,7 +185,9 @@ def run_all(
     retries on a local Ray runtime (``address=None``) or a cluster (``"auto"``, or
     HEAD:6379); run folders must then be on storage every node sees. ``on_done`` is
     called in this process for every finished spec, in completion order. A failed run
-    does not lose the others: the failures are raised together at the end."""
+    does not lose the others: the failures are raised together at the end.
+    ``on_progress``, if given, gets the :class:`Progress` of the runs training now every
+    ``progress_every`` seconds (:class:`Heartbeat`)."""
     results: dict[int, dict[str, Any]] = {}
     failures: list[str] = []
     todo = [i for i, s in enumerate(specs) if not is_done(s)]
@@ -141,8 +211,10 @@ def run_all(
         outcomes = ((i, lambda s=specs[i]: execute(s)) for i in todo)
     else:
         outcomes = _pool(specs, todo, workers)
-    for i, result in outcomes:
-        collect(i, result)
+    beat = Heartbeat([specs[i] for i in todo], on_progress, progress_every) if on_progress else None
+    with beat or contextlib.nullcontext():
+        for i, result in outcomes:
+            collect(i, result)
     _raise_failures(failures)
     return [results[i] for i in range(len(specs))]
 
