@@ -28,10 +28,11 @@ DDPG_SECONDS_PER_UPDATE = 1.25e-2
 # PPO's CPU time per env step: a part that the epochs do not change (the simulator, the
 # rollout) and a part per epoch of the update, fitted to `proposed`'s flat MLP at 64 envs ×
 # 32 steps by benchmarks/training_fps.py --scan-epochs 5 3 2 1 (results/benchmarks/
-# training_fps.json: 0.380, 0.276, 0.226, 0.208 and 0.177 ms per step at 10, 5, 3, 2 and 1
-# epochs, each within 3 % of the fit). The rate of the `ppo` class is measured at
-# PPO_RATE_EPOCHS (every committed run) and scaled by it.
-PPO_SECONDS_PER_STEP_FIXED = 1.60e-4
+# training_fps.json: 0.378, 0.253, 0.212, 0.197 and 0.180 ms per step at 10, 5, 3, 2 and 1
+# epochs, each within 4 % of the least-squares fit; the run before measured 0.380, 0.276,
+# 0.226, 0.208 and 0.177). The rate of the `ppo` class is measured at PPO_RATE_EPOCHS
+# (every committed run) and scaled by it.
+PPO_SECONDS_PER_STEP_FIXED = 1.51e-4
 PPO_SECONDS_PER_STEP_EPOCH = 2.22e-5
 PPO_RATE_EPOCHS = 10
 EVAL_SLOTS_PER_CPU_SECOND = 2000.0  # evaluation: batched episodes, slots of all episodes
