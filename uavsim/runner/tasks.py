@@ -107,25 +107,24 @@ class Progress:
 def in_flight(specs: Sequence[RunSpec], since: float) -> list[Progress]:
     """The unfinished specs whose curve.csv was written at or after ``since`` (a
     ``time.time()``), i.e. those training now, on any backend whose run folders this
-    process sees. Cheap: one stat per spec, and the last line of the curves written."""
+    process sees. Cheap: one stat per spec, and a read of the curves written since."""
+    from uavsim.errors import UserError
+    from uavsim.result_files import read_result_csv
+
     out = []
     for spec in specs:
         curve = spec.run_dir / "curve.csv"
         try:
             if curve.stat().st_mtime < since or (spec.run_dir / "eval" / "summary.json").exists():
                 continue
-            header, *rows = curve.read_text().splitlines()
-        except (OSError, ValueError):  # not started yet, or no row yet
+            rows = read_result_csv(curve, ["env_steps", "mean_satisfaction"])
+        except (OSError, UserError):  # not started yet, or cut
             continue
-        if not rows:
+        if rows.empty:  # no episode yet
             continue
-        last = dict(zip(header.split(","), rows[-1].split(","), strict=False))
-        try:
-            steps, sat = int(last["env_steps"]), float(last["mean_satisfaction"])
-        except (KeyError, ValueError):
-            continue
+        last = rows.iloc[-1]
         total = int(spec.config.get("training", {}).get("total_steps", 0))
-        out.append(Progress(spec, steps, total, sat))
+        out.append(Progress(spec, int(last.env_steps), total, float(last.mean_satisfaction)))
     return out
 
 
