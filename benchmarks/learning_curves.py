@@ -7,8 +7,10 @@ STUDY is ``rollout-shape`` (8 envs × 256 steps against 64 × 32), ``ppo-epochs`
 3, 2 and 1 epochs per update), ``ppo-epochs-plateau``, ``ppo-epochs-4m``,
 ``ppo-epochs-8m``, ``ppo-epochs-16m`` (3 epochs to 2, 4, 8 or 16 M steps) or
 ``ppo-gamma`` (the discount γ at 3 epochs; its paired table adds the first failure
-slot) or ``energy-shaping`` (the weight of the potential-based energy shaping at 3
-epochs; its paired table adds the first failure slot too). Writes
+slot), ``energy-shaping`` (the weight of the potential-based energy shaping at 3
+epochs; its paired table adds the first failure slot too), or ``residual-epochs`` and
+``shared-sat-epochs`` (10 against 3 epochs for those schemes; the other studies train
+``proposed``). Writes
 ``STUDY_curves.csv`` (every run's curve.csv with its point and seed),
 ``STUDY_summary.csv`` (per point, the last 20 % of the budget over seeds, and the
 wall-clock time), ``STUDY_paired.csv`` (studies of several points: per point, the final
@@ -72,6 +74,16 @@ STUDIES: dict[str, tuple[str, dict[int, str], str]] = {
         "energy_shaping",
         {0: "no energy shaping", 5: "energy shaping w = 5", 20: "energy shaping w = 20"},
         "potential-based energy shaping at 3 epochs per update",
+    ),
+    "residual-epochs": (
+        "n_epochs",
+        {10: "10 epochs (default)", 3: "3 epochs"},
+        "epochs per update at the same budget",
+    ),
+    "shared-sat-epochs": (
+        "n_epochs",
+        {10: "10 epochs (default)", 3: "3 epochs"},
+        "epochs per update at the same budget",
     ),
 }
 # metrics paired beyond satisfaction, failures and boundary violations, per study
@@ -150,7 +162,7 @@ def paired(results: Path, study: str) -> pd.DataFrame:
     return pd.DataFrame(out)
 
 
-def draw(curves: pd.DataFrame, study: str, out: Path) -> None:
+def draw(curves: pd.DataFrame, study: str, scheme: str, out: Path) -> None:
     import matplotlib
 
     matplotlib.use("Agg")
@@ -178,7 +190,7 @@ def draw(curves: pd.DataFrame, study: str, out: Path) -> None:
     axes[0].set_ylabel("episode mean satisfaction")
     axes[0].legend(fontsize=8, loc="lower right")
     fig.suptitle(
-        f"proposed: {title} (mean and range over seeds, trailing {WINDOW // 1000} K-step average)",
+        f"{scheme}: {title} (mean and range over seeds, trailing {WINDOW // 1000} K-step average)",
         fontsize=9,
     )
     fig.tight_layout()
@@ -205,7 +217,8 @@ def main(argv: list[str] | None = None) -> pd.DataFrame:
     curves.to_csv(out / f"{stem}_curves.csv", index=False)
     table = summary(curves, STUDIES[args.study][0])
     table.to_csv(out / f"{stem}_summary.csv", index=False, float_format="%.4f")
-    draw(curves, args.study, out / f"{stem}.png")
+    schemes = pd.read_csv(sweep_csv)["scheme"].unique()
+    draw(curves, args.study, ", ".join(schemes), out / f"{stem}.png")
     print(table.to_string(index=False))
     if len(STUDIES[args.study][1]) > 1:  # a single-point study has nothing to pair
         diffs = paired(args.results, args.study)

@@ -209,6 +209,8 @@ def test_zf_solvers_agree_and_time_every_variant(tmp_path) -> None:
         "ppo-epochs-16m",
         "ppo-gamma",
         "energy-shaping",
+        "residual-epochs",
+        "shared-sat-epochs",
     ],
 )
 def test_learning_curves_rebuild_the_committed_study_files(tmp_path, study) -> None:
@@ -235,7 +237,8 @@ def test_learning_curves_rebuild_the_committed_study_files(tmp_path, study) -> N
 def test_the_dry_run_prices_ppo_epochs_as_measured() -> None:
     """epoch_factor reproduces, within 5 %, the time per step of each epoch count that
     training_fps.json measured, and within 10 % the training wall-time ratio of 3 to 10
-    epochs in the committed ppo-epochs study."""
+    epochs in the committed ppo-epochs study; for shared-sat and residual-sat, the ratio
+    of their epoch studies (which their shares are computed from)."""
     import pandas as pd
 
     from uavsim.runner.cost import PPO_RATE_EPOCHS, epoch_factor
@@ -250,6 +253,9 @@ def test_the_dry_run_prices_ppo_epochs_as_measured() -> None:
         assert epoch_factor(r["n_epochs"]) == pytest.approx(measured, rel=0.05), r
     wall = pd.read_csv(results / "ppo_epochs_summary.csv").set_index("n_epochs")["wall_time_s"]
     assert epoch_factor(3) == pytest.approx(wall[3] / wall[10], rel=0.10)
+    for study, cls in (("shared_sat_epochs", "shared-sat"), ("residual_epochs", "residual-sat")):
+        wall = pd.read_csv(results / f"{study}_summary.csv").set_index("n_epochs")["wall_time_s"]
+        assert epoch_factor(3, cls) == pytest.approx(wall[3] / wall[10], rel=0.02), study
 
 
 def test_learning_curves_without_the_study_says_which_sweep_to_run(tmp_path, capsys) -> None:

@@ -80,6 +80,9 @@ def test_training_is_deterministic_and_resumes_to_the_same_plan(tmp_path):
     assert json.loads((tmp_path / "c" / "plan.json").read_text())["generations"] == 1
     train(scheme, cfg2, tmp_path / "c", resume=True)
     assert (tmp_path / "c" / "plan.json").read_text() == plan
+    resumes = json.loads((tmp_path / "c" / "manifest.json").read_text())["resumes"]
+    assert [r["from_step"] for r in resumes] == [80]
+    assert "resumes" not in json.loads((tmp_path / "a" / "manifest.json").read_text())
     with pytest.raises(UserError, match="already holds a trained model"):
         train(scheme, cfg2, tmp_path / "a")
     # the checks every learner shares: a finished run resumes to itself; another config

@@ -94,6 +94,9 @@ def test_resume_continues_the_step_count(tmp_path) -> None:
     curve = pd.read_csv(run / "curve.csv")
     assert curve["env_steps"].tolist() == [20, 40, 60, 80]
     assert curve["episode"].tolist() == [1, 2, 3, 4]
+    # the manifest says the run was resumed, where and by what (it is not bit-exact)
+    (resumed,) = json.loads((run / "manifest.json").read_text())["resumes"]
+    assert resumed["from_step"] == 40 and set(resumed) == {"from_step", "command", "git"}
 
 
 def test_resume_of_a_finished_run_changes_nothing(tmp_path) -> None:
@@ -110,6 +113,8 @@ def test_resume_of_a_finished_run_changes_nothing(tmp_path) -> None:
     assert invoke(*args, "--steps", "80", "--resume").exit_code == 0
     assert pd.read_csv(run / "curve.csv")["env_steps"].tolist() == [20, 40, 60, 80]
     assert json.loads((run / "model.json").read_text()) == {"steps": 80}
+    resumes = json.loads((run / "manifest.json").read_text())["resumes"]
+    assert [r["from_step"] for r in resumes] == [40]  # "nothing to do" recorded nothing
 
 
 def test_evaluating_fixed_twice_gives_identical_csvs(tmp_path) -> None:

@@ -35,6 +35,23 @@ DDPG_SECONDS_PER_UPDATE = 1.25e-2
 PPO_SECONDS_PER_STEP_FIXED = 1.51e-4
 PPO_SECONDS_PER_STEP_EPOCH = 2.22e-5
 PPO_RATE_EPOCHS = 10
+# Per PPO rate class: the share of its CPU time per step at PPO_RATE_EPOCHS that each
+# epoch costs. The flat MLP's from the fit above; shared-sat's and residual-sat's from
+# the wall times of their 3- and 10-epoch studies (results/benchmarks/
+# shared_sat_epochs_summary.csv: 378 against 909 s per run; residual_epochs_summary.csv:
+# 299 against 468 s), share = (1 − t₃/t₁₀)/7. Not measured: proposed-shared's per-uav
+# class (priced as shared-sat, the same per-UAV actor) and pure-ppo (as the flat MLP).
+# plan-search makes no gradient updates.
+_FLAT_SHARE = PPO_SECONDS_PER_STEP_EPOCH / (
+    PPO_SECONDS_PER_STEP_FIXED + PPO_SECONDS_PER_STEP_EPOCH * PPO_RATE_EPOCHS
+)
+EPOCH_SHARE = {
+    "ppo": _FLAT_SHARE,
+    "pure-ppo": _FLAT_SHARE,
+    "shared-sat": 0.0834,
+    "per-uav": 0.0834,
+    "residual-sat": 0.0514,
+}
 EVAL_SLOTS_PER_CPU_SECOND = 2000.0  # evaluation: batched episodes, slots of all episodes
 # Fixed CPU seconds per run (folder, config, files; a worker imports torch once) and per
 # training (env, model, checkpoints), measured on the idle 2-core machine of the README:
@@ -60,10 +77,10 @@ def rate_class(scheme: str, config: dict) -> str:
     return "ppo"
 
 
-def epoch_factor(n_epochs: int) -> float:
-    """CPU time per PPO env step at ``n_epochs`` over that at PPO_RATE_EPOCHS."""
-    fixed, per_epoch = PPO_SECONDS_PER_STEP_FIXED, PPO_SECONDS_PER_STEP_EPOCH
-    return (fixed + per_epoch * n_epochs) / (fixed + per_epoch * PPO_RATE_EPOCHS)
+def epoch_factor(n_epochs: int, rate_class: str = "ppo") -> float:
+    """CPU time per PPO env step at ``n_epochs`` over that at PPO_RATE_EPOCHS, for one of
+    the PPO rate classes of EPOCH_SHARE."""
+    return 1.0 - EPOCH_SHARE[rate_class] * (PPO_RATE_EPOCHS - n_epochs)
 
 
 def assumed_rate(scheme: str, config: dict) -> float:
@@ -72,9 +89,10 @@ def assumed_rate(scheme: str, config: dict) -> float:
     if key == "ddpg":
         utd = config["training"]["ddpg"]["utd_ratio"]
         return 1.0 / (DDPG_SECONDS_PER_STEP + utd * DDPG_SECONDS_PER_UPDATE)
-    if key == "ppo":  # the flat MLP whose epochs were measured (other classes: at 10)
-        return STEPS_PER_CPU_SECOND["ppo"] / epoch_factor(config["training"]["ppo"]["n_epochs"])
-    return SCHEME_STEPS_PER_CPU_SECOND.get(key) or STEPS_PER_CPU_SECOND[key]
+    rate = SCHEME_STEPS_PER_CPU_SECOND.get(key) or STEPS_PER_CPU_SECOND[key]
+    if key not in EPOCH_SHARE:  # no gradient updates
+        return rate
+    return rate / epoch_factor(config["training"]["ppo"]["n_epochs"], key)
 
 
 def training_seconds(scheme: str, config: dict) -> float:

@@ -28,6 +28,7 @@ from uavsim.runner.run_folder import (
     atomic_write_csv,
     atomic_write_text,
     check_training_folder,
+    record_resume,
     write_manifest,
 )
 from uavsim.schemes.base import Scheme
@@ -133,6 +134,7 @@ def train_plan_search(
     found = resume and ckpt.is_file()
     if found:
         es, rows, diag = pickle.loads(ckpt.read_bytes())
+        record_resume(run_dir, es.countiter * generation_steps(cfg))
     announce_start(run_dir, resume, es.countiter * generation_steps(cfg) if found else None)
     if not found:
         run_dir.mkdir(parents=True, exist_ok=True)

@@ -1,7 +1,8 @@
 """Run folders: everything needed to reproduce a run, written atomically.
 
 A run folder holds ``config.yaml`` (resolved), ``manifest.json`` (scheme, seed, command,
-git commit, package versions), ``curve.csv`` (learning curve), ``checkpoints/`` and
+git commit, package versions, and ``resumes``: each resume's step, command and commit),
+``curve.csv`` (learning curve), ``checkpoints/`` and
 ``model.zip``; evaluation adds ``eval/metrics.csv`` and ``eval/trajectory.csv``.
 """
 
@@ -73,12 +74,29 @@ def write_manifest(run_dir: Path, cfg: Config, scheme: str, extra: dict[str, Any
         "scheme": scheme,
         "seed": cfg.seed,
         "config_hash": config_hash(cfg),
-        "command": " ".join(["uavsim", *sys.argv[1:]]) if sys.argv else "",
+        "command": _command(),
         "git": git_commit(),
         "packages": package_versions(),
         **extra,
     }
     atomic_write_text(run_dir / "manifest.json", json.dumps(manifest, indent=2, sort_keys=True))
+
+
+def record_resume(run_dir: Path, from_step: int) -> None:
+    """Append this resume to the manifest's ``resumes`` list (step, command, commit).
+
+    An SB3 run resumed from a checkpoint collects a new rollout where the uninterrupted
+    run would have updated on its own, so it goes on statistically like the uninterrupted
+    run, not bit for bit: such a folder does not reproduce by its command. (A plan-search
+    resume draws what the uninterrupted search would have; it is recorded all the same.)"""
+    manifest = read_manifest(run_dir)
+    entry = {"from_step": int(from_step), "command": _command(), "git": git_commit()}
+    manifest["resumes"] = [*manifest.get("resumes", []), entry]
+    atomic_write_text(run_dir / "manifest.json", json.dumps(manifest, indent=2, sort_keys=True))
+
+
+def _command() -> str:
+    return " ".join(["uavsim", *sys.argv[1:]]) if sys.argv else ""
 
 
 def read_manifest(run_dir: Path) -> dict[str, Any]:

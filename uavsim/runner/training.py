@@ -39,6 +39,7 @@ from uavsim.runner.run_folder import (
     atomic_write_csv,
     atomic_write_text,
     check_training_folder,
+    record_resume,
     write_manifest,
 )
 from uavsim.schemes.base import NetworkFactory, PolicySpec, Scheme
@@ -453,6 +454,7 @@ def train(
     if found:
         model, steps = found
         model.num_timesteps = steps
+        record_resume(run_dir, steps)
         rows = _curve_rows_until(run_dir / "curve.csv", steps)
     else:
         run_dir.mkdir(parents=True, exist_ok=True)
