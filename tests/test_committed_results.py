@@ -46,3 +46,32 @@ def test_a_committed_run_re_evaluates_to_its_committed_files(run: str, tmp_path:
             "alter results, regenerate them (`uavsim reproduce --preset quick`); if not, "
             "it changed the simulator's numbers"
         )
+
+
+RESULTS = RUNS.parents[1]
+# the run folders that results are computed from (results/quick/studies is an archive of
+# runs from before the regeneration, with a README on how each was made; smoke is scratch)
+COMMITTED = ("quick/runs", "quick/sweeps", "benchmarks/sweeps")
+
+
+def _committed(name: str) -> list[Path]:
+    return sorted(p for part in COMMITTED for p in (RESULTS / part).rglob(name))
+
+
+def test_every_committed_run_comes_from_a_clean_commit_in_one_go() -> None:
+    """Same seed and config give the same numbers only for a run made by its command from
+    a clean commit and trained without interruption: an SB3 run resumed from a checkpoint
+    collects a fresh rollout where the uninterrupted run would have updated, and goes on
+    only statistically alike. A resume is in the manifest (``resumes``); folders from
+    before that show it in diagnostics.csv, whose rows come at one step spacing (one per
+    update, or per DDPG log interval) except the last, which a resume breaks."""
+    manifests = _committed("manifest.json")
+    assert len(manifests) > 100
+    for path in manifests:
+        m = read_manifest(path.parent)
+        assert m["git"]["dirty"] is False, f"{path}: made from a dirty tree; rerun it"
+        assert not m.get("resumes"), f"{path}: resumed at {m['resumes']}; retrain it in one go"
+    for path in _committed("diagnostics.csv"):
+        steps = np.array([int(line.split(",")[0]) for line in path.read_text().splitlines()[1:]])
+        gaps = set(np.diff(steps[:-1]).tolist())
+        assert len(gaps) <= 1, f"{path}: rows at spacings {sorted(gaps)}: resumed; retrain it"
