@@ -61,6 +61,7 @@ def test_sigint_saves_a_checkpoint_and_the_printed_command_resumes(tmp_path: Pat
     res = runner.invoke(app, cmd[1:])
     assert res.exit_code == 0, res.output
     assert f"resuming {run} from step {steps}" in res.output
+    assert "statistically, not bit for bit" in " ".join(res.output.split())
     assert json.loads((run / "model.json").read_text())["steps"] >= STEPS
     after = pd.read_csv(run / "curve.csv")
     kept = before[before["env_steps"] <= steps]

@@ -135,7 +135,8 @@ def train_plan_search(
     if found:
         es, rows, diag = pickle.loads(ckpt.read_bytes())
         record_resume(run_dir, es.countiter * generation_steps(cfg))
-    announce_start(run_dir, resume, es.countiter * generation_steps(cfg) if found else None)
+    from_step = es.countiter * generation_steps(cfg) if found else None
+    announce_start(run_dir, resume, from_step, bit_exact=True)
     if not found:
         run_dir.mkdir(parents=True, exist_ok=True)
         write_manifest(run_dir, cfg, scheme.name, {"algo": "cma", **(extra_manifest or {})})

@@ -167,11 +167,23 @@ def check_training_folder(
     return done is not None and done >= target_steps
 
 
-def announce_start(run_dir: Path, resume: bool, from_step: int | None) -> None:
-    """Tell stderr where training starts: "resuming RUN from step N", or, when a resume
-    finds a non-empty folder without a checkpoint, that it starts from step 0."""
+def announce_start(
+    run_dir: Path, resume: bool, from_step: int | None, *, bit_exact: bool = False
+) -> None:
+    """Tell stderr where training starts: "resuming RUN from step N" (and, unless the
+    learner resumes ``bit_exact``, that the run now matches its command statistically
+    only), or, when a resume finds a non-empty folder without a checkpoint, that it
+    starts from step 0."""
     if from_step is not None:
-        print(f"resuming {run_dir} from step {from_step}", file=sys.stderr, flush=True)
+        note = (
+            ""
+            if bit_exact
+            else (
+                " (recorded in its manifest: from here it matches an uninterrupted run "
+                "statistically, not bit for bit)"
+            )
+        )
+        print(f"resuming {run_dir} from step {from_step}{note}", file=sys.stderr, flush=True)
     elif resume and run_dir.is_dir() and any(run_dir.iterdir()):
         print(
             f"no checkpoint in {run_dir / 'checkpoints'} to resume from; training from step 0",
