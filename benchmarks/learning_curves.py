@@ -8,9 +8,10 @@ STUDY is ``rollout-shape`` (8 envs × 256 steps against 64 × 32), ``ppo-epochs`
 ``ppo-epochs-8m``, ``ppo-epochs-16m`` (3 epochs to 2, 4, 8 or 16 M steps) or
 ``ppo-gamma`` (the discount γ at 3 epochs; its paired table adds the first failure
 slot), ``energy-shaping`` (the weight of the potential-based energy shaping at 3
-epochs; its paired table adds the first failure slot too), or ``residual-epochs`` and
-``shared-sat-epochs`` (10 against 3 epochs for those schemes; the other studies train
-``proposed``). Writes
+epochs; its paired table adds the first failure slot too), ``residual-epochs`` and
+``shared-sat-epochs`` (10 against 3 epochs for those schemes), or ``baselines-epochs``
+(the same for proposed-sat, proposed-shared and pure-ppo: its tables have a scheme
+column, one block per scheme); the other studies train ``proposed``. Writes
 ``STUDY_curves.csv`` (every run's curve.csv with its point and seed),
 ``STUDY_summary.csv`` (per point, the last 20 % of the budget over seeds, and the
 wall-clock time), ``STUDY_paired.csv`` (studies of several points: per point, the final
@@ -85,6 +86,11 @@ STUDIES: dict[str, tuple[str, dict[int, str], str]] = {
         {10: "10 epochs (default)", 3: "3 epochs"},
         "epochs per update at the same budget",
     ),
+    "baselines-epochs": (
+        "n_epochs",
+        {10: "10 epochs (default)", 3: "3 epochs"},
+        "epochs per update at the same budget",
+    ),
 }
 # metrics paired beyond satisfaction, failures and boundary violations, per study
 EXTRA_METRICS: dict[str, tuple[str, ...]] = {
@@ -102,12 +108,17 @@ def collect(results: Path, study: str) -> pd.DataFrame:
         curve = pd.read_csv(run / "curve.csv")
         curve.insert(0, "seed", int(row.seed))
         curve.insert(0, column, row.x)  # as the sweep CSV has it (int or float)
+        if sweep["scheme"].nunique() > 1:  # a study of several schemes: per scheme
+            curve.insert(0, "scheme", row.scheme)
         parts.append(curve)
     return pd.concat(parts, ignore_index=True)
 
 
 def summary(curves: pd.DataFrame, column: str) -> pd.DataFrame:
-    """Per point: the last 20 % of the budget, mean over seeds (and their min, max)."""
+    """Per point: the last 20 % of the budget, mean over seeds (and their min, max); per
+    scheme and point when the curves have a scheme column."""
+    if "scheme" in curves:
+        return _per_scheme(curves, lambda g: summary(g, column))
     out = []
     for n, g in curves.groupby(column, sort=False):
         last = g[g.env_steps > 0.8 * g.env_steps.max()]
@@ -131,10 +142,27 @@ def paired(results: Path, study: str) -> pd.DataFrame:
     evaluation episodes of the same training seeds (the policies differ; the episodes,
     seeded alike, do not)."""
     from uavsim.runner.episodes import sweep_episodes
+
+    evals = sweep_episodes(results / "sweeps" / f"{study}.csv")
+    if evals["scheme"].nunique() > 1:
+        return _per_scheme(evals, lambda g: _paired(g, study))
+    return _paired(evals, study)
+
+
+def _per_scheme(df: pd.DataFrame, table) -> pd.DataFrame:
+    """``table`` of each scheme's rows (without the scheme column), stacked, scheme first."""
+    parts = [
+        table(g.drop(columns="scheme")).assign(scheme=name)
+        for name, g in df.groupby("scheme", sort=False)
+    ]
+    out = pd.concat(parts, ignore_index=True)
+    return out[["scheme", *[c for c in out.columns if c != "scheme"]]]
+
+
+def _paired(evals: pd.DataFrame, study: str) -> pd.DataFrame:
     from uavsim.runner.stats import paired_difference, score_matrix
 
     column, labels, _ = STUDIES[study]
-    evals = sweep_episodes(results / "sweeps" / f"{study}.csv")
     ref = next(iter(labels))
     others = [x for x in labels if x != ref and x in set(evals.x)]
     out = []
@@ -171,8 +199,10 @@ def draw(curves: pd.DataFrame, study: str, scheme: str, out: Path) -> None:
     column, labels, title = STUDIES[study]
     scale, unit = (1e6, "10⁶") if curves["env_steps"].max() > 1.5e6 else (1e3, "10³")
     fig, axes = plt.subplots(1, 2, figsize=(9.5, 3.6), sharey=True)
-    for n, g in curves.groupby(column, sort=False):
-        label = labels.get(n, f"{column} {n}")
+    keys = ["scheme", column] if "scheme" in curves else [column]
+    for key, g in curves.groupby(keys, sort=False):
+        *which, n = key  # which: [the scheme] in a study of several
+        label = ", ".join([*which, labels.get(n, f"{column} {n}")])
         smooth = []
         for _, s in g.groupby("seed"):
             s = s.sort_values("env_steps")
@@ -188,7 +218,7 @@ def draw(curves: pd.DataFrame, study: str, scheme: str, out: Path) -> None:
     axes[0].set_xlabel(f"env steps (×{unit})")
     axes[1].set_xlabel("wall-clock minutes (one worker of two)")
     axes[0].set_ylabel("episode mean satisfaction")
-    axes[0].legend(fontsize=8, loc="lower right")
+    axes[0].legend(fontsize=8, loc="center right" if "scheme" in curves else "lower right")
     fig.suptitle(
         f"{scheme}: {title} (mean and range over seeds, trailing {WINDOW // 1000} K-step average)",
         fontsize=9,

@@ -211,6 +211,7 @@ def test_zf_solvers_agree_and_time_every_variant(tmp_path) -> None:
         "energy-shaping",
         "residual-epochs",
         "shared-sat-epochs",
+        "baselines-epochs",
     ],
 )
 def test_learning_curves_rebuild_the_committed_study_files(tmp_path, study) -> None:
