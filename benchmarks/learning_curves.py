@@ -76,20 +76,13 @@ STUDIES: dict[str, tuple[str, dict[int, str], str]] = {
         {0: "no energy shaping", 5: "energy shaping w = 5", 20: "energy shaping w = 20"},
         "potential-based energy shaping at 3 epochs per update",
     ),
-    "residual-epochs": (
-        "n_epochs",
-        {10: "10 epochs (default)", 3: "3 epochs"},
-        "epochs per update at the same budget",
-    ),
-    "shared-sat-epochs": (
-        "n_epochs",
-        {10: "10 epochs (default)", 3: "3 epochs"},
-        "epochs per update at the same budget",
-    ),
-    "baselines-epochs": (
-        "n_epochs",
-        {10: "10 epochs (default)", 3: "3 epochs"},
-        "epochs per update at the same budget",
+    **dict.fromkeys(
+        ("residual-epochs", "shared-sat-epochs", "baselines-epochs"),
+        (
+            "n_epochs",
+            {10: "10 epochs (default)", 3: "3 epochs"},
+            "epochs per update at the same budget",
+        ),
     ),
 }
 # metrics paired beyond satisfaction, failures and boundary violations, per study
@@ -99,9 +92,9 @@ EXTRA_METRICS: dict[str, tuple[str, ...]] = {
 }
 
 
-def collect(results: Path, study: str) -> pd.DataFrame:
+def collect(results: Path, sweep: pd.DataFrame, study: str) -> pd.DataFrame:
+    """Every run's curve.csv of the sweep table ``sweep`` (its CSV, read once by main)."""
     column = STUDIES[study][0]
-    sweep = pd.read_csv(results / "sweeps" / f"{study}.csv")
     parts = []
     for row in sweep.itertuples():
         run = (results / "sweeps" / row.run_dir).resolve()
@@ -243,12 +236,12 @@ def main(argv: list[str] | None = None) -> pd.DataFrame:
     out = args.out or args.results
     out.mkdir(parents=True, exist_ok=True)
     stem = args.study.replace("-", "_")
-    curves = collect(args.results, args.study)
+    sweep = pd.read_csv(sweep_csv)
+    curves = collect(args.results, sweep, args.study)
     curves.to_csv(out / f"{stem}_curves.csv", index=False)
     table = summary(curves, STUDIES[args.study][0])
     table.to_csv(out / f"{stem}_summary.csv", index=False, float_format="%.4f")
-    schemes = pd.read_csv(sweep_csv)["scheme"].unique()
-    draw(curves, args.study, ", ".join(schemes), out / f"{stem}.png")
+    draw(curves, args.study, ", ".join(sweep["scheme"].unique()), out / f"{stem}.png")
     print(table.to_string(index=False))
     if len(STUDIES[args.study][1]) > 1:  # a single-point study has nothing to pair
         diffs = paired(args.results, args.study)

@@ -18,6 +18,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from uavsim.result_files import read_result_csv
 from uavsim.runner.evaluation import evaluate_controller, write_evaluation
 from uavsim.runner.run_folder import read_manifest, read_run_config
 from uavsim.runner.training import scheme_controller
@@ -72,6 +73,6 @@ def test_every_committed_run_comes_from_a_clean_commit_in_one_go() -> None:
         assert m["git"]["dirty"] is False, f"{path}: made from a dirty tree; rerun it"
         assert not m.get("resumes"), f"{path}: resumed at {m['resumes']}; retrain it in one go"
     for path in _committed("diagnostics.csv"):
-        steps = np.array([int(line.split(",")[0]) for line in path.read_text().splitlines()[1:]])
+        steps = read_result_csv(path, ["env_steps"])["env_steps"].to_numpy()
         gaps = set(np.diff(steps[:-1]).tolist())
         assert len(gaps) <= 1, f"{path}: rows at spacings {sorted(gaps)}: resumed; retrain it"

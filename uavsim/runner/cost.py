@@ -45,11 +45,12 @@ PPO_RATE_EPOCHS = 10
 _FLAT_SHARE = PPO_SECONDS_PER_STEP_EPOCH / (
     PPO_SECONDS_PER_STEP_FIXED + PPO_SECONDS_PER_STEP_EPOCH * PPO_RATE_EPOCHS
 )
+_PER_UAV_SHARE = 0.0834
 EPOCH_SHARE = {
     "ppo": _FLAT_SHARE,
     "pure-ppo": _FLAT_SHARE,
-    "shared-sat": 0.0834,
-    "per-uav": 0.0834,
+    "shared-sat": _PER_UAV_SHARE,
+    "per-uav": _PER_UAV_SHARE,
     "residual-sat": 0.0514,
 }
 EVAL_SLOTS_PER_CPU_SECOND = 2000.0  # evaluation: batched episodes, slots of all episodes

@@ -132,10 +132,11 @@ def train_plan_search(
     rows: list[dict] = []
     diag: list[dict] = []
     found = resume and ckpt.is_file()
+    from_step = None
     if found:
         es, rows, diag = pickle.loads(ckpt.read_bytes())
-        record_resume(run_dir, es.countiter * generation_steps(cfg))
-    from_step = es.countiter * generation_steps(cfg) if found else None
+        from_step = es.countiter * generation_steps(cfg)
+        record_resume(run_dir, from_step)
     announce_start(run_dir, resume, from_step, bit_exact=True)
     if not found:
         run_dir.mkdir(parents=True, exist_ok=True)

@@ -79,6 +79,10 @@ def write_manifest(run_dir: Path, cfg: Config, scheme: str, extra: dict[str, Any
         "packages": package_versions(),
         **extra,
     }
+    _write_manifest_file(run_dir, manifest)
+
+
+def _write_manifest_file(run_dir: Path, manifest: dict[str, Any]) -> None:
     atomic_write_text(run_dir / "manifest.json", json.dumps(manifest, indent=2, sort_keys=True))
 
 
@@ -92,7 +96,7 @@ def record_resume(run_dir: Path, from_step: int) -> None:
     manifest = read_manifest(run_dir)
     entry = {"from_step": int(from_step), "command": _command(), "git": git_commit()}
     manifest["resumes"] = [*manifest.get("resumes", []), entry]
-    atomic_write_text(run_dir / "manifest.json", json.dumps(manifest, indent=2, sort_keys=True))
+    _write_manifest_file(run_dir, manifest)
 
 
 def _command() -> str:
