@@ -104,6 +104,24 @@ def test_sweep_resumes_after_an_interrupt(tmp_path, monkeypatch) -> None:
     assert (kept["mean_satisfaction"] == kept["mean_satisfaction_old"]).all()
 
 
+def test_a_sweep_names_the_runs_that_were_resumed_from_a_checkpoint(tmp_path) -> None:
+    """A resumed run matches its command only statistically; the sweep says which ones
+    (a committed results folder must not take them), and says nothing without one."""
+    args = tiny_sweep_args(tmp_path)
+    res = runner.invoke(app, args)
+    assert res.exit_code == 0, res.output
+    assert "resumed from a checkpoint" not in res.output
+    manifests = sorted((tmp_path / "res").rglob("manifest.json"))
+    path = manifests[1]
+    manifest = json.loads(path.read_text())
+    manifest["resumes"] = [{"from_step": 20, "command": "uavsim sweep …", "git": {}}]
+    path.write_text(json.dumps(manifest))
+    res = runner.invoke(app, args)
+    assert res.exit_code == 0, res.output
+    assert "note: 1 run(s) resumed from a checkpoint" in res.output
+    assert str(path.parent) in res.output
+
+
 def test_a_failing_run_does_not_lose_the_others(tmp_path, monkeypatch) -> None:
     import uavsim.runner.tasks as tasks
 

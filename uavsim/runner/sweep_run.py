@@ -25,7 +25,12 @@ from uavsim.errors import UserError
 from uavsim.runner.cost import Cost
 from uavsim.runner.episodes import common_episodes, run_episodes, summarize
 from uavsim.runner.reproduce import default_specs, paired_table, write_table
-from uavsim.runner.run_folder import atomic_write_csv, atomic_write_text, git_commit
+from uavsim.runner.run_folder import (
+    atomic_write_csv,
+    atomic_write_text,
+    git_commit,
+    read_manifest,
+)
 from uavsim.runner.sweep import (
     SweepFile,
     load_sweep,
@@ -55,6 +60,25 @@ def committed_folder(path: Path) -> bool:
     except (OSError, subprocess.SubprocessError):
         return False
     return out.returncode == 0 and bool(out.stdout.strip())
+
+
+def resumed_runs(specs: Sequence[RunSpec]) -> list[Path]:
+    """The finished run folders among ``specs`` whose manifest records a resume."""
+    return [
+        s.run_dir
+        for s in specs
+        if (s.run_dir / "manifest.json").is_file() and read_manifest(s.run_dir).get("resumes")
+    ]
+
+
+def resumed_note(folders: Sequence[Path]) -> str:
+    """What a sweep says at its end about runs that were resumed from a checkpoint."""
+    listed = ", ".join(str(f) for f in folders[:5]) + (" …" if len(folders) > 5 else "")
+    return (
+        f"note: {len(folders)} run(s) resumed from a checkpoint (their manifest's `resumes`): "
+        "they match an uninterrupted run statistically, not bit for bit; for bit-exact "
+        f"results (a committed results folder needs them) delete and rerun: {listed}"
+    )
 
 
 def copy_run(src: RunSpec, dst: RunSpec) -> None:
@@ -248,6 +272,8 @@ class SweepRun:
             unique, workers, done, backend, ray_address,
             on_progress=running, progress_every=self.progress_every,
         )  # fmt: skip
+        if resumed := resumed_runs(unique):
+            echo(resumed_note(resumed))
         for stem in self.sweeps:
             csv = self._csv(stem)
             tables = ", ".join(str(csv.with_suffix(s)) for s in (".summary.csv", ".paired.csv"))
