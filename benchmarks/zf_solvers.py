@@ -27,6 +27,12 @@ Each variant's largest deviation from the first is reported relative to max |G�
 the whole ``Simulator.step`` at B and at B = 1 (the best of whole episodes) gives the
 budget a 20× batched step would have to meet.
 
+Beyond the solve, the **whole beams phase compiled**: one numba kernel computes each UAV's
+zero-forcing water-filling beams from its rows (Gram matrix, Cholesky factor, both
+substitutions, unit columns, gains, exact water-filling), checked against
+``zf_water_filling``, timed beside it, and put into the simulator in place of its beams
+(``step_ms_compiled_beams``): what compiling the largest phase alone would buy.
+
     python benchmarks/zf_solvers.py --json results/benchmarks/zf_solvers.json [--batch 64]
 """
 
@@ -74,6 +80,22 @@ def slot_systems(
     delta = 1e-10 * np.real(np.diagonal(G, axis1=-2, axis2=-1)).sum(-1) / np.maximum(counts, 1)
     _add_to_diagonal(G, np.where(prefix, delta[:, None], 0.0))
     return G, Hm, counts
+
+
+def slot_beam_inputs(
+    B: int, slot: int = 50, seed: int = 0
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """(H_slots (B, N, K, N_r), valid (B, N, K), p_max (B, N) W) that ``Simulator.beams``
+    receives in slot ``slot`` of B scenarios (the slot of :func:`slot_systems`)."""
+    sim = Simulator(Config(), make_streams(seed, B))
+    sim.reset()
+    grabbed = []
+    beams = sim.beams
+    sim.beams = lambda *a, **k: grabbed.append(a[:3]) or beams(*a, **k)
+    rng = np.random.default_rng(seed)
+    for _ in range(slot):
+        sim.step(rng.uniform(-1.0, 1.0, (B, sim.action_layout.size)))
+    return grabbed[-1]
 
 
 def _padded(G: np.ndarray, counts: np.ndarray) -> np.ndarray:
@@ -147,6 +169,101 @@ def numba_kernels() -> tuple[Callable, Callable]:
     return lapack_per_block, cholesky_per_block
 
 
+def numba_zf_water_filling() -> Callable:
+    """``zf_water_filling`` (exact water-filling) as one numba kernel over the batch:
+    f(H (M, K, R), valid (M, K), p_max (M,), σ², regularization) → W (M, R, K)."""
+    import numba
+
+    @numba.njit(cache=False)
+    def kernel(H, valid, p_max, noise, reg):
+        M, K, R = H.shape
+        W = np.zeros((M, R, K), dtype=np.complex128)
+        idx = np.empty(K, dtype=np.int64)
+        L = np.empty((K, K), dtype=np.complex128)
+        X = np.empty((K, R), dtype=np.complex128)
+        n = np.empty(K)
+        for m in range(M):
+            c = 0
+            for k in range(K):
+                if valid[m, k]:
+                    idx[c] = k
+                    c += 1
+            if c == 0 or p_max[m] <= 0.0:
+                continue
+            trace = 0.0
+            for i in range(c):  # G = H Hᴴ (lower half), then + δI
+                for j in range(i + 1):
+                    t = 0j
+                    for r in range(R):
+                        t += H[m, idx[i], r] * np.conj(H[m, idx[j], r])
+                    L[i, j] = t
+                trace += L[i, i].real
+            for i in range(c):
+                L[i, i] += reg * trace / c
+            for j in range(c):  # Cholesky G = L Lᴴ in place
+                d = L[j, j].real
+                for k in range(j):
+                    d -= L[j, k].real ** 2 + L[j, k].imag ** 2
+                d = np.sqrt(d)
+                L[j, j] = d
+                for i in range(j + 1, c):
+                    t = L[i, j]
+                    for k in range(j):
+                        t -= L[i, k] * np.conj(L[j, k])
+                    L[i, j] = t / d
+            for i in range(c):  # L y = H, then Lᴴ x = y: X = G⁻¹H
+                for r in range(R):
+                    t = H[m, idx[i], r]
+                    for k in range(i):
+                        t -= L[i, k] * X[k, r]
+                    X[i, r] = t / L[i, i].real
+            for i in range(c - 1, -1, -1):
+                for r in range(R):
+                    t = X[i, r]
+                    for k in range(i + 1, c):
+                        t -= np.conj(L[k, i]) * X[k, r]
+                    X[i, r] = t / L[i, i].real
+            for i in range(c):  # unit beams w_k = conj(x_k)/‖x_k‖ and gains |h_k w_k|²
+                s = 0.0
+                for r in range(R):
+                    s += X[i, r].real ** 2 + X[i, r].imag ** 2
+                norm = np.sqrt(s)
+                proj = 0j
+                for r in range(R):
+                    X[i, r] = np.conj(X[i, r]) / norm
+                    proj += H[m, idx[i], r] * X[i, r]
+                n[i] = noise / (proj.real**2 + proj.imag**2)
+            srt = np.sort(n[:c])  # exact water-filling, the level measured from min n_k
+            cum, level = 0.0, 0.0
+            for i in range(c):
+                cum += srt[i] - srt[0]
+                trial = (p_max[m] + cum) / (i + 1)
+                if trial <= srt[i] - srt[0]:
+                    break
+                level = trial
+            for i in range(c):
+                p = level - (n[i] - srt[0])
+                if p > 0.0:
+                    for r in range(R):
+                        W[m, r, idx[i]] = X[i, r] * np.sqrt(p)
+        return W
+
+    return kernel
+
+
+def compiled_beams(kernel: Callable, noise: float, reg: float) -> Callable:
+    """A stand-in for ``Simulator.beams`` (zero-forcing water-filling only) that runs
+    ``kernel``: (H_slots (B, N, K, R), valid (B, N, K), p_max (B, N), ...) → (B, N, R, K)."""
+
+    def beams(H_slots, valid, p_max, *_args, **_kwargs):
+        B, N, K, R = H_slots.shape
+        M = B * N
+        W = kernel(H_slots.reshape(M, K, R), valid.reshape(M, K), p_max.reshape(M), noise, reg)
+        return W.reshape(B, N, R, K)
+
+    return beams
+
+
 def variants(G: np.ndarray, Hm: np.ndarray, counts: np.ndarray) -> dict[str, Callable]:
     """Each way of computing G⁻¹Hm (M, K, N_r), zero rows outside the active blocks."""
     import torch
@@ -190,11 +307,14 @@ def best_ms(fn: Callable, repeats: int, calls: int) -> float:
     return best * 1e3
 
 
-def step_ms(B: int, repeats: int, seed: int = 0) -> float:
+def step_ms(B: int, repeats: int, seed: int = 0, beams: Callable | None = None) -> float:
     """ms per ``Simulator.step`` at batch size B, as the best of ``repeats`` whole episodes
     (random actions, a reset before each; within an episode the late slots, when random
-    flight has emptied the batteries, are cheaper than the early ones)."""
+    flight has emptied the batteries, are cheaper than the early ones). ``beams`` replaces
+    the simulator's beamformer (the compiled one)."""
     sim = Simulator(Config(), make_streams(seed, B))
+    if beams is not None:
+        sim.beams = beams
     acts = np.random.default_rng(seed).uniform(-1.0, 1.0, (sim.n_slots, B, sim.action_layout.size))
     best = float("inf")
     for _ in range(repeats + 1):  # the first episode warms up
@@ -204,6 +324,32 @@ def step_ms(B: int, repeats: int, seed: int = 0) -> float:
             sim.step(a)
         best = min(best, (time.perf_counter() - t0) / sim.n_slots)
     return best * 1e3
+
+
+def beams_compiled(B: int, repeats: int, calls: int) -> dict:
+    """The beams phase of slot 50 at batch size B, by ``zf_water_filling`` and by the
+    compiled kernel: ms per call of each, the kernel's largest deviation relative to
+    max |W|, and (key ``beams``) the compiled stand-in for ``Simulator.beams``."""
+    from uavsim.physics.beamforming import zf_water_filling
+
+    cfg = Config()
+    bf, noise = cfg.beamforming, cfg.channel.noise_w
+    if (bf.method, bf.solver) != ("zf-wf", "exact"):
+        raise SystemExit("the compiled beams are the default zf-wf with exact water-filling")
+    H, valid, p_max = slot_beam_inputs(B)
+    fast = compiled_beams(numba_zf_water_filling(), noise, bf.regularization)
+
+    def numpy_beams() -> np.ndarray:
+        return zf_water_filling(H, p_max, noise, valid, bf.solver, bf.tolerance, bf.regularization)
+
+    reference = numpy_beams()
+    dev = np.abs(fast(H, valid, p_max) - reference).max() / np.abs(reference).max()
+    return {
+        "numpy_ms": best_ms(numpy_beams, repeats, calls),
+        "numba_ms": best_ms(lambda: fast(H, valid, p_max), repeats, calls),
+        "max_rel_dev": float(dev),
+        "beams": fast,
+    }
 
 
 def main(argv: list[str] | None = None) -> dict:
@@ -236,6 +382,9 @@ def main(argv: list[str] | None = None) -> dict:
         )
     episodes = max(args.repeats // 2, 1)
     single, batched = step_ms(1, episodes), step_ms(args.batch, episodes)
+    beams = beams_compiled(args.batch, args.repeats, args.calls)
+    fast = beams.pop("beams")
+    compiled = {B: step_ms(B, episodes, beams=fast) for B in (1, args.batch)}
     result = {
         "batch": args.batch,
         "matrices": int(G.shape[0]),
@@ -243,6 +392,9 @@ def main(argv: list[str] | None = None) -> dict:
         "variants": rows,
         "step_ms": {"B=1": single, f"B={args.batch}": batched},
         "step_ms_for_target": args.batch * single / TARGET_RATIO,
+        "beams": beams,
+        "step_ms_compiled_beams": {f"B={B}": ms for B, ms in compiled.items()},
+        "ratio_compiled_beams": args.batch * single / compiled[args.batch],
         "meta": {
             "machine": f"{platform.machine()}, Python {platform.python_version()}, "
             f"numpy {np.__version__}, torch {torch.__version__}, numba {numba.__version__}",
@@ -257,6 +409,12 @@ def main(argv: list[str] | None = None) -> dict:
     print(
         f"step: {single:.3f} ms at B = 1, {batched:.3f} ms at B = {args.batch}; "
         f"{TARGET_RATIO:.0f}× needs ≤ {result['step_ms_for_target']:.3f} ms per batched step"
+    )
+    print(
+        f"beams phase: {beams['numpy_ms']:.3f} ms in numpy, {beams['numba_ms']:.3f} ms compiled "
+        f"(max rel. deviation {beams['max_rel_dev']:.1e}); step with compiled beams: "
+        f"{compiled[1]:.3f} ms at B = 1, {compiled[args.batch]:.3f} ms at B = {args.batch}, "
+        f"{result['ratio_compiled_beams']:.1f}× the numpy single step"
     )
     if args.json:
         atomic_write_text(args.json, json.dumps(result, indent=2) + "\n")

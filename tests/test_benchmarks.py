@@ -9,6 +9,7 @@ import re
 import shutil
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 BENCHMARKS = Path(__file__).resolve().parents[1] / "benchmarks"
@@ -196,6 +197,31 @@ def test_zf_solvers_agree_and_time_every_variant(tmp_path) -> None:
     assert len(devs) == 7 and devs[0] == 0.0 and max(devs) < 1e-9
     assert sum(out["active_sizes"].values()) == out["matrices"] == 2 * 3
     assert out["step_ms_for_target"] == pytest.approx(2 * out["step_ms"]["B=1"] / 20)
+    beams = out["beams"]  # the whole beams phase compiled: the same beams, and timed
+    assert beams["max_rel_dev"] < 1e-9 and beams["numpy_ms"] > 0 and beams["numba_ms"] > 0
+    compiled = out["step_ms_compiled_beams"]
+    assert set(compiled) == {"B=1", "B=2"} and all(ms > 0 for ms in compiled.values())
+    assert out["ratio_compiled_beams"] == pytest.approx(2 * out["step_ms"]["B=1"] / compiled["B=2"])
+
+
+def test_compiled_beams_are_the_simulators_zero_forcing_water_filling() -> None:
+    """The numba kernel behind the compiled-beams measurement computes zf_water_filling:
+    the same beams on random rows and masks (dead UAVs, empty and full UAVs included), so
+    the step time it gives is the step of the same simulator."""
+    pytest.importorskip("numba")
+    from uavsim.physics.beamforming import zf_water_filling
+
+    zf = load_script("zf_solvers")
+    beams = zf.compiled_beams(zf.numba_zf_water_filling(), 1e-9, 1e-10)
+    rng = np.random.default_rng(3)
+    H = rng.standard_normal((5, 3, 8, 8)) + 1j * rng.standard_normal((5, 3, 8, 8))
+    valid = rng.random((5, 3, 8)) < 0.5  # at most N_r = 8 UDs per UAV, as in the simulator
+    valid[0, 0], valid[0, 1] = False, True  # an empty UAV, a full one
+    p_max = np.where(rng.random((5, 3)) < 0.2, 0.0, 1.0)
+    ref = zf_water_filling(H, p_max, 1e-9, valid)
+    W = beams(H, valid, p_max)
+    assert np.abs(W - ref).max() <= 1e-10 * np.abs(ref).max()
+    assert np.abs(ref).max() > 0 and not W[p_max == 0].any()
 
 
 @pytest.mark.parametrize(
