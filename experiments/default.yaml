@@ -89,6 +89,8 @@ reward:
 action:
   motion: true             # false: UAVs stay where they start (fixed scheme)
   motion_mode: acceleration # acceleration (a/a_max, SPEC) | velocity (tracked v_cmd/v_max)
+                           # | cruise (turn, speed, climb about level flight at V*)
+  cruise_speed_range: 0.5  # cruise: speed V*·(1 ± this); 0 fixes it at V*
   association: anchored    # anchored (gain dB + adjustment) | raw (policy only) | gain (no adjustment)
   assoc_scale_db: 10.0     # dB, ± range of the policy's association adjustment
 

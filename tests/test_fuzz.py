@@ -127,7 +127,7 @@ def overrides(draw) -> list[str]:
         "beamforming.solver": draw(st.sampled_from(["exact", "bisection"])),
         "beamforming.capacity": draw(st.sampled_from(["null", 1, ax * ay])),
         "action.motion": draw(st.booleans()),
-        "action.motion_mode": draw(st.sampled_from(["acceleration", "velocity"])),
+        "action.motion_mode": draw(st.sampled_from(["acceleration", "velocity", "cruise"])),
         "action.association": draw(st.sampled_from(["anchored", "raw", "gain"])),
         "reward.shaping": draw(st.sampled_from([0.0, 0.5])),
         "seed": draw(st.integers(0, 2**32 - 1)),

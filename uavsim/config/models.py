@@ -190,7 +190,11 @@ class ActionConfig(_Strict):
     motion: bool = True  # False: UAVs never move (the `fixed` scheme)
     # acceleration: the action is a/a_max (SPEC §2). velocity: the action is a commanded
     # velocity v/v_max that the autopilot tracks with a = (v_cmd − v)/δt, ‖a‖ ≤ a_max.
-    motion_mode: Literal["acceleration", "velocity"] = "acceleration"
+    # cruise: (turn, speed, climb) about a level flight at the energy-optimal speed V*
+    # (physics.kinematics.cruise_acceleration), tracked the same way (beyond the paper).
+    motion_mode: Literal["acceleration", "velocity", "cruise"] = "acceleration"
+    # cruise: the horizontal speed is V*·(1 + cruise_speed_range·u_speed); 0 fixes it at V*
+    cruise_speed_range: Annotated[float, Field(ge=0, le=1)] = 0.5
     association: Literal["anchored", "raw", "gain"] = "anchored"
     assoc_scale_db: PosFloat = 10.0  # ± range of the policy's score adjustment
 

@@ -82,3 +82,37 @@ def step_kinematics(
     else:
         v_start = v
     return KinematicStep(q_new, v_end, overshoot, slot_mean_speed(v_start, v_end))
+
+
+def cruise_acceleration(
+    q: np.ndarray,
+    v: np.ndarray,
+    u: np.ndarray,
+    home: np.ndarray,
+    v_cruise: float,
+    speed_range: float,
+    a_max: float,
+    v_max: float,
+    dt: float,
+) -> np.ndarray:
+    """The acceleration (..., N, 3) m/s² that a cruise command asks of the autopilot.
+
+    ``u`` (..., N, 3) in [−1, 1] is (turn, speed, climb): the horizontal heading ψ of the
+    velocity ``v`` (..., N, 3) m/s turns by u_turn·(a_max/V)·δt, the rate at which a
+    lateral acceleration a_max turns a flight at the commanded horizontal speed
+    V = v_cruise·(1 + speed_range·u_speed) m/s; the vertical speed is v_max·u_climb. A UAV
+    without horizontal speed (at rest, or stopped by a wall of the box) heads from its
+    position ``q`` (..., N, 3) m towards ``home`` (3,) m, the box's centre. The command is
+    tracked as in velocity mode, a = (v_cmd − v)/δt (projected onto ‖a‖ ≤ a_max by
+    :func:`step_kinematics`). The zero action holds a level flight at v_cruise on its
+    heading, so a policy's default is the cruise that lasts.
+    """
+    at_rest = v[..., 0] ** 2 + v[..., 1] ** 2 < 1e-12
+    to_home = home[:2] - q[..., :2]
+    heading = np.where(
+        at_rest, np.arctan2(to_home[..., 1], to_home[..., 0]), np.arctan2(v[..., 1], v[..., 0])
+    )
+    speed = v_cruise * (1.0 + speed_range * u[..., 1])
+    heading = heading + u[..., 0] * (a_max / np.maximum(speed, 1e-9)) * dt
+    v_cmd = np.stack([speed * np.cos(heading), speed * np.sin(heading), v_max * u[..., 2]], -1)
+    return (v_cmd - v) / dt
