@@ -133,3 +133,17 @@ def test_capacity_kmeans_respects_capacity():
     assert centres.shape == (3, 2)
     assert np.all(labels >= 0)
     assert np.bincount(labels, minlength=3).max() <= 9
+
+
+def test_flies_the_same_in_every_motion_mode(default_rollout):
+    """The heuristic turns its commanded velocities into actions of the configured motion
+    mode: velocity commands fly the same trajectory as its accelerations (the same
+    satisfaction to the last digit kept), and the cruise commands stay within 0.01 of it,
+    its orbits at V* fitting the cruise envelope, with no violation and no failure."""
+    fast = HeuristicParams(mc_top=8, ascent_sweeps=1)
+    base = _rollout(_configure("heuristic"), 2, fast)
+    for mode, tol in (("velocity", 1e-9), ("cruise", 0.01)):
+        r = _rollout(_configure("heuristic", {"action": {"motion_mode": mode}}), 2, fast)
+        assert r["finite"] and r["failed"] == 0
+        assert r["boundary"] == r["obstacle"] == r["collision"] == 0
+        np.testing.assert_allclose(r["sat"], base["sat"], atol=tol)

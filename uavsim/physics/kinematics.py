@@ -107,12 +107,46 @@ def cruise_acceleration(
     :func:`step_kinematics`). The zero action holds a level flight at v_cruise on its
     heading, so a policy's default is the cruise that lasts.
     """
-    at_rest = v[..., 0] ** 2 + v[..., 1] ** 2 < 1e-12
-    to_home = home[:2] - q[..., :2]
-    heading = np.where(
-        at_rest, np.arctan2(to_home[..., 1], to_home[..., 0]), np.arctan2(v[..., 1], v[..., 0])
-    )
     speed = v_cruise * (1.0 + speed_range * u[..., 1])
-    heading = heading + u[..., 0] * (a_max / np.maximum(speed, 1e-9)) * dt
+    heading = cruise_heading(q, v, home) + u[..., 0] * (a_max / np.maximum(speed, 1e-9)) * dt
     v_cmd = np.stack([speed * np.cos(heading), speed * np.sin(heading), v_max * u[..., 2]], -1)
     return (v_cmd - v) / dt
+
+
+def cruise_heading(q: np.ndarray, v: np.ndarray, home: np.ndarray) -> np.ndarray:
+    """The heading (..., N) rad that a cruise command turns from: that of the horizontal
+    velocity, or from q towards ``home`` (3,) m without horizontal speed."""
+    at_rest = v[..., 0] ** 2 + v[..., 1] ** 2 < 1e-12
+    to_home = home[:2] - q[..., :2]
+    return np.where(
+        at_rest, np.arctan2(to_home[..., 1], to_home[..., 0]), np.arctan2(v[..., 1], v[..., 0])
+    )
+
+
+def cruise_command(
+    q: np.ndarray,
+    v: np.ndarray,
+    v_des: np.ndarray,
+    home: np.ndarray,
+    v_cruise: float,
+    speed_range: float,
+    a_max: float,
+    v_max: float,
+    dt: float,
+) -> np.ndarray:
+    """The cruise action (..., N, 3) in [−1, 1] that commands the velocity ``v_des``
+    (..., N, 3) m/s: the inverse of :func:`cruise_acceleration` (same arguments) inside
+    the cruise envelope (horizontal speed within v_cruise·(1 ± speed_range), a turn of at
+    most a_max/V·δt per slot), clipped to it outside (a controller that brakes below it
+    then flies at the envelope's slowest speed)."""
+    speed = np.sqrt(v_des[..., 0] ** 2 + v_des[..., 1] ** 2)
+    u_speed = (
+        np.clip((speed / v_cruise - 1.0) / speed_range, -1.0, 1.0)
+        if speed_range > 0
+        else np.zeros_like(speed)
+    )
+    v_cmd = v_cruise * (1.0 + speed_range * u_speed)
+    turn = np.arctan2(v_des[..., 1], v_des[..., 0]) - cruise_heading(q, v, home)
+    turn = (turn + np.pi) % (2.0 * np.pi) - np.pi  # into [−π, π)
+    u_turn = turn / ((a_max / np.maximum(v_cmd, 1e-9)) * dt)
+    return np.clip(np.stack([u_turn, u_speed, v_des[..., 2] / v_max], -1), -1.0, 1.0)

@@ -55,6 +55,7 @@ from uavsim.physics.geometry import (
     rect_signed_distance,
     segment_obstacle_depths,
 )
+from uavsim.physics.kinematics import cruise_command
 from uavsim.physics.rates import beam_slot_sinr, shannon_rate_mbps
 from uavsim.physics.satisfaction import satisfaction
 from uavsim.schemes.base import Scheme, register
@@ -504,22 +505,35 @@ class HeuristicController:
 
     # -------------------------------------------------------------------- flight
     def act(self, obs: np.ndarray, sim: Simulator) -> np.ndarray:
-        """Accelerations towards the commanded velocities, (B, action_size) in [−1, 1]."""
+        """The commanded velocities as actions of the configured motion mode, (B,
+        action_size) in [−1, 1]: the accelerations towards them (SPEC), the velocities
+        themselves (``velocity``) or the cruise command that flies them (``cruise``)."""
         st, cfg = sim.state, sim.cfg
         assert st is not None
         if self.hover is None or st.t == 0:
             self._plan(sim)
         assert self.hover is not None and self.orbiting is not None
         v_des = self.desired_velocity(sim)
-        a = (v_des - st.v) / cfg.scene.dt
-        a = np.where(st.failed[..., None], 0.0, a)
         out = np.zeros((sim.B, sim.action_layout.size))
         if cfg.action.motion:
-            a_max = cfg.kinematics.a_max
-            norm = np.linalg.norm(a, axis=-1, keepdims=True)
-            a = a * np.minimum(1.0, a_max / np.maximum(norm, 1e-12))
-            out[:, sim.action_layout.motion] = (a / a_max).reshape(sim.B, -1)
+            out[:, sim.action_layout.motion] = self._motion_action(v_des, sim).reshape(sim.B, -1)
         return np.clip(out, -1.0, 1.0)
+
+    @staticmethod
+    def _motion_action(v_des: np.ndarray, sim: Simulator) -> np.ndarray:
+        """The motion action (B, N, 3) whose flight follows v_des (B, N, 3) m/s."""
+        st, cfg, kin = sim.state, sim.cfg, sim.cfg.kinematics
+        if cfg.action.motion_mode == "velocity":
+            return v_des / kin.v_max
+        if cfg.action.motion_mode == "cruise":
+            home = 0.5 * (sim.lo + sim.hi)
+            return cruise_command(
+                st.q, st.v, v_des, home, sim.v_cruise, cfg.action.cruise_speed_range,
+                kin.a_max, kin.v_max, cfg.scene.dt,
+            )  # fmt: skip
+        a = np.where(st.failed[..., None], 0.0, (v_des - st.v) / cfg.scene.dt)
+        norm = np.linalg.norm(a, axis=-1, keepdims=True)
+        return a * np.minimum(1.0, kin.a_max / np.maximum(norm, 1e-12)) / kin.a_max
 
     def desired_velocity(self, sim: Simulator) -> np.ndarray:
         """Commanded velocities (B, N, 3) m/s from the state and the plan."""
