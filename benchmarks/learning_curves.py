@@ -8,7 +8,10 @@ STUDY is ``rollout-shape`` (8 envs × 256 steps against 64 × 32), ``ppo-epochs`
 ``ppo-epochs-8m``, ``ppo-epochs-16m`` (3 epochs to 2, 4, 8 or 16 M steps) or
 ``ppo-gamma`` (the discount γ at 3 epochs; its paired table adds the first failure
 slot), ``energy-shaping`` (the weight of the potential-based energy shaping at 3
-epochs; its paired table adds the first failure slot too), ``residual-epochs`` and
+epochs; its paired table adds the first failure slot too), ``cruise-actions`` (the
+acceleration action against cruise commands about the energy-optimal speed, at 3 epochs;
+with the first failure slot as well), ``shared-sat-cruise`` (shared-sat's velocity
+command against the cruise at V*), ``residual-epochs`` and
 ``shared-sat-epochs`` (10 against 3 epochs for those schemes), or ``baselines-epochs``
 (the same for proposed-sat, proposed-shared and pure-ppo: its tables have a scheme
 column, one block per scheme); the other studies train ``proposed``. Writes
@@ -76,6 +79,16 @@ STUDIES: dict[str, tuple[str, dict[int, str], str]] = {
         {0: "no energy shaping", 5: "energy shaping w = 5", 20: "energy shaping w = 20"},
         "potential-based energy shaping at 3 epochs per update",
     ),
+    "cruise-actions": (
+        "motion_mode",
+        {0: "acceleration (SPEC)", 1: "cruise, speed V* ± 50 %", 2: "cruise at V*"},
+        "the motion action at 3 epochs per update",
+    ),
+    "shared-sat-cruise": (
+        "motion_mode",
+        {0: "velocity command (shared-sat)", 2: "cruise at V*"},
+        "shared-sat's motion action",
+    ),
     **dict.fromkeys(
         ("residual-epochs", "shared-sat-epochs", "baselines-epochs"),
         (
@@ -89,6 +102,8 @@ STUDIES: dict[str, tuple[str, dict[int, str], str]] = {
 EXTRA_METRICS: dict[str, tuple[str, ...]] = {
     "ppo-gamma": ("first_failure_slot",),
     "energy-shaping": ("first_failure_slot",),
+    "cruise-actions": ("first_failure_slot",),
+    "shared-sat-cruise": ("first_failure_slot",),
 }
 
 

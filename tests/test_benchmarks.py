@@ -235,6 +235,7 @@ def test_compiled_beams_are_the_simulators_zero_forcing_water_filling() -> None:
         "ppo-epochs-16m",
         "ppo-gamma",
         "energy-shaping",
+        "cruise-actions",
         "residual-epochs",
         "shared-sat-epochs",
         "baselines-epochs",

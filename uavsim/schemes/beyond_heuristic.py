@@ -47,7 +47,9 @@ register(
         "shared-sat",
         "Purely learned: the shared per-UAV PPO actor with velocity commands and zf-sat "
         "beams (no heuristic).",
-        patch={"action": {"motion_mode": "velocity"}, "beamforming": {"method": "zf-sat"}},
+        patch={"beamforming": {"method": "zf-sat"}},
+        # a default, not a patch: studies may give it another motion action (shared-sat-cruise)
+        defaults={"action": {"motion_mode": "velocity"}},
         algo="ppo",
         network=shared_actor_network,
     )
