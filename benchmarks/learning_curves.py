@@ -182,7 +182,10 @@ def _paired(evals: pd.DataFrame, study: str) -> pd.DataFrame:
     ):
         base = score_matrix(evals[evals.x == ref], metric)
         for x in others:
-            d = paired_difference(score_matrix(evals[evals.x == x], metric), base)
+            scores = score_matrix(evals[evals.x == x], metric)
+            if np.isnan(scores).all() or np.isnan(base).all():
+                continue  # undefined on one side (a first failure slot where none fails)
+            d = paired_difference(scores, base)
             out.append(
                 {
                     column: x,
