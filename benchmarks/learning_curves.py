@@ -11,7 +11,8 @@ slot), ``energy-shaping`` (the weight of the potential-based energy shaping at 3
 epochs; its paired table adds the first failure slot too), ``cruise-actions`` (the
 acceleration action against cruise commands about the energy-optimal speed, at 3 epochs;
 with the first failure slot as well), ``shared-sat-cruise`` (shared-sat's velocity
-command against the cruise at V*), ``residual-epochs`` and
+command against the cruise at V*), ``shared-sat-cruise-1m`` (the latter to 1 M steps),
+``residual-epochs`` and
 ``shared-sat-epochs`` (10 against 3 epochs for those schemes), or ``baselines-epochs``
 (the same for proposed-sat, proposed-shared and pure-ppo: its tables have a scheme
 column, one block per scheme); the other studies train ``proposed``. Writes
@@ -88,6 +89,11 @@ STUDIES: dict[str, tuple[str, dict[int, str], str]] = {
         "motion_mode",
         {0: "velocity command (shared-sat)", 2: "cruise at V*"},
         "shared-sat's motion action",
+    ),
+    "shared-sat-cruise-1m": (
+        "motion_mode",
+        {2: "cruise at V*, to 1 M steps"},
+        "shared-sat with the cruise at V*, to 1 M steps",
     ),
     **dict.fromkeys(
         ("residual-epochs", "shared-sat-epochs", "baselines-epochs"),
