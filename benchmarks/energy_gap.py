@@ -19,7 +19,10 @@ Without ``--scheme`` it evaluates the committed runs: ``heuristic``, ``plan-sear
 with 3 epochs to 8 and 16 M steps (the ``ppo-epochs-8m`` and ``ppo-epochs-16m``
 studies, whose models are not committed: ``uavsim sweep
 experiments/studies/ppo-epochs-8m.yaml --preset quick --results results/benchmarks``, and
-the same for 16m, retrain them bit for bit), ``random`` and ``fixed``.
+the same for 16m, retrain them bit for bit), ``shared-sat`` at its 500 K-step quick
+budget (``results/quick/runs``) and with the cruise at V* to 500 K steps (the
+``shared-sat-cruise`` study, retrained the same way),
+``random`` and ``fixed``.
 
 Writes into ``--out``: ``energy_gap.csv`` (per scheme and battery: mean satisfaction with
 its interval, UAV failures, first failure slot, violations, and the mean speed and power
@@ -52,12 +55,15 @@ BATTERIES = ("own", "unlimited")
 QUICK = "results/quick/runs"
 EPOCHS_8M = "results/benchmarks/sweeps/ppo-epochs-8m/proposed"
 EPOCHS_16M = "results/benchmarks/sweeps/ppo-epochs-16m/proposed"
+CRUISE = "results/benchmarks/sweeps/shared-sat-cruise/shared-sat"
 DEFAULT_SCHEMES = {
     "heuristic": [f"{QUICK}/heuristic-s0"],
     "plan-search": [f"{QUICK}/plan-search-s{s}" for s in range(3)],
     "proposed, 10 epochs, 1 M": [f"{QUICK}/proposed-s{s}" for s in range(3)],
     "proposed, 3 epochs, 8 M": [f"{EPOCHS_8M}/x3-s{s}" for s in range(3)],
     "proposed, 3 epochs, 16 M": [f"{EPOCHS_16M}/x3-s{s}" for s in range(3)],
+    "shared-sat, 500 K": [f"{QUICK}/shared-sat-s{s}" for s in range(3)],
+    "shared-sat, cruise at V*, 500 K": [f"{CRUISE}/x2-s{s}" for s in range(3)],
     "random": [f"{QUICK}/random-s0"],
     "fixed": [f"{QUICK}/fixed-s0"],
 }

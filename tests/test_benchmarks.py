@@ -236,6 +236,7 @@ def test_compiled_beams_are_the_simulators_zero_forcing_water_filling() -> None:
         "ppo-gamma",
         "energy-shaping",
         "cruise-actions",
+        "shared-sat-cruise",
         "residual-epochs",
         "shared-sat-epochs",
         "baselines-epochs",
@@ -449,7 +450,7 @@ def test_the_committed_energy_gap_matches_the_runs_and_the_docs() -> None:
     budget_w = 20_000 / 200
     assert (own[own.uav_failures == 0].mean_power_w <= budget_w).all()
     failing = own[own.uav_failures == 3]
-    assert len(failing) == 5 and (failing.mean_power_w > budget_w).all()
+    assert len(failing) == 6 and (failing.mean_power_w > budget_w).all()
     assert (failing.first_failure_slot <= 20_000 / failing.mean_power_w + 1).all()
     split = pd.read_csv(results / "energy_gap_split.csv").set_index("scheme")
     readme = " ".join((repo / "README.md").read_text().split())
