@@ -84,33 +84,38 @@ def step_kinematics(
     return KinematicStep(q_new, v_end, overshoot, slot_mean_speed(v_start, v_end))
 
 
+class CruiseEnvelope(NamedTuple):
+    """What a cruise command flies within (``action.motion_mode: cruise``)."""
+
+    v_cruise: float  # m/s, the horizontal speed of the zero action (V*)
+    speed_range: float  # the horizontal speed is v_cruise·(1 ± speed_range)
+    a_max: float  # m/s², the lateral acceleration of a full turn
+    v_max: float  # m/s, the vertical speed of a full climb command
+    dt: float  # s, the slot
+
+
 def cruise_acceleration(
-    q: np.ndarray,
-    v: np.ndarray,
-    u: np.ndarray,
-    home: np.ndarray,
-    v_cruise: float,
-    speed_range: float,
-    a_max: float,
-    v_max: float,
-    dt: float,
+    q: np.ndarray, v: np.ndarray, u: np.ndarray, home: np.ndarray, env: CruiseEnvelope
 ) -> np.ndarray:
     """The acceleration (..., N, 3) m/s² that a cruise command asks of the autopilot.
 
     ``u`` (..., N, 3) in [−1, 1] is (turn, speed, climb): the horizontal heading ψ of the
     velocity ``v`` (..., N, 3) m/s turns by u_turn·(a_max/V)·δt, the rate at which a
     lateral acceleration a_max turns a flight at the commanded horizontal speed
-    V = v_cruise·(1 + speed_range·u_speed) m/s; the vertical speed is v_max·u_climb. A UAV
+    V = v_cruise·(1 + speed_range·u_speed) m/s; the vertical speed is v_max·u_climb
+    (the fields of ``env``). A UAV
     without horizontal speed (at rest, or stopped by a wall of the box) heads from its
     position ``q`` (..., N, 3) m towards ``home`` (3,) m, the box's centre. The command is
     tracked as in velocity mode, a = (v_cmd − v)/δt (projected onto ‖a‖ ≤ a_max by
     :func:`step_kinematics`). The zero action holds a level flight at v_cruise on its
     heading, so a policy's default is the cruise that lasts.
     """
-    speed = v_cruise * (1.0 + speed_range * u[..., 1])
-    heading = cruise_heading(q, v, home) + u[..., 0] * (a_max / np.maximum(speed, 1e-9)) * dt
-    v_cmd = np.stack([speed * np.cos(heading), speed * np.sin(heading), v_max * u[..., 2]], -1)
-    return (v_cmd - v) / dt
+    speed = env.v_cruise * (1.0 + env.speed_range * u[..., 1])
+    turn = u[..., 0] * (env.a_max / np.maximum(speed, 1e-9)) * env.dt
+    heading = cruise_heading(q, v, home) + turn
+    climb = env.v_max * u[..., 2]
+    v_cmd = np.stack([speed * np.cos(heading), speed * np.sin(heading), climb], -1)
+    return (v_cmd - v) / env.dt
 
 
 def cruise_heading(q: np.ndarray, v: np.ndarray, home: np.ndarray) -> np.ndarray:
@@ -124,15 +129,7 @@ def cruise_heading(q: np.ndarray, v: np.ndarray, home: np.ndarray) -> np.ndarray
 
 
 def cruise_command(
-    q: np.ndarray,
-    v: np.ndarray,
-    v_des: np.ndarray,
-    home: np.ndarray,
-    v_cruise: float,
-    speed_range: float,
-    a_max: float,
-    v_max: float,
-    dt: float,
+    q: np.ndarray, v: np.ndarray, v_des: np.ndarray, home: np.ndarray, env: CruiseEnvelope
 ) -> np.ndarray:
     """The cruise action (..., N, 3) in [−1, 1] that commands the velocity ``v_des``
     (..., N, 3) m/s: the inverse of :func:`cruise_acceleration` (same arguments) inside
@@ -141,12 +138,12 @@ def cruise_command(
     then flies at the envelope's slowest speed)."""
     speed = np.sqrt(v_des[..., 0] ** 2 + v_des[..., 1] ** 2)
     u_speed = (
-        np.clip((speed / v_cruise - 1.0) / speed_range, -1.0, 1.0)
-        if speed_range > 0
+        np.clip((speed / env.v_cruise - 1.0) / env.speed_range, -1.0, 1.0)
+        if env.speed_range > 0
         else np.zeros_like(speed)
     )
-    v_cmd = v_cruise * (1.0 + speed_range * u_speed)
+    v_cmd = env.v_cruise * (1.0 + env.speed_range * u_speed)
     turn = np.arctan2(v_des[..., 1], v_des[..., 0]) - cruise_heading(q, v, home)
     turn = (turn + np.pi) % (2.0 * np.pi) - np.pi  # into [−π, π)
-    u_turn = turn / ((a_max / np.maximum(v_cmd, 1e-9)) * dt)
-    return np.clip(np.stack([u_turn, u_speed, v_des[..., 2] / v_max], -1), -1.0, 1.0)
+    u_turn = turn / ((env.a_max / np.maximum(v_cmd, 1e-9)) * env.dt)
+    return np.clip(np.stack([u_turn, u_speed, v_des[..., 2] / env.v_max], -1), -1.0, 1.0)

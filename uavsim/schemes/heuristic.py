@@ -525,12 +525,8 @@ class HeuristicController:
         st, cfg, kin = sim.state, sim.cfg, sim.cfg.kinematics
         if cfg.action.motion_mode == "velocity":
             return v_des / kin.v_max
-        if cfg.action.motion_mode == "cruise":
-            home = 0.5 * (sim.lo + sim.hi)
-            return cruise_command(
-                st.q, st.v, v_des, home, sim.v_cruise, cfg.action.cruise_speed_range,
-                kin.a_max, kin.v_max, cfg.scene.dt,
-            )  # fmt: skip
+        if sim.cruise is not None:
+            return cruise_command(st.q, st.v, v_des, 0.5 * (sim.lo + sim.hi), sim.cruise)
         a = np.where(st.failed[..., None], 0.0, (v_des - st.v) / cfg.scene.dt)
         norm = np.linalg.norm(a, axis=-1, keepdims=True)
         return a * np.minimum(1.0, kin.a_max / np.maximum(norm, 1e-12)) / kin.a_max

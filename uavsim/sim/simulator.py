@@ -38,7 +38,7 @@ from uavsim.physics.geometry import (
     rect_signed_distance,
     segment_obstacle_depths,
 )
-from uavsim.physics.kinematics import cruise_acceleration, step_kinematics
+from uavsim.physics.kinematics import CruiseEnvelope, cruise_acceleration, step_kinematics
 from uavsim.physics.rates import beam_slot_sinr, received_power, shannon_rate_mbps
 from uavsim.physics.satisfaction import satisfaction
 from uavsim.sim.allocator import keep_freed_memory
@@ -144,11 +144,13 @@ class Simulator:
             if cfg.reward.energy_shaping
             else float("nan")
         )
-        # the cruise action's speed V*, m/s (the same speed; only the cruise mode uses it)
-        self.v_cruise = (
-            energy_optimal_speed(self.prop, cfg.kinematics.v_max)
-            if cfg.action.motion_mode == "cruise"
-            else float("nan")
+        # what the cruise action flies within, about V* (None in the other motion modes)
+        kin, cruise = cfg.kinematics, cfg.action.motion_mode == "cruise"
+        v_star = energy_optimal_speed(self.prop, kin.v_max) if cruise else 0.0
+        self.cruise = (
+            CruiseEnvelope(v_star, cfg.action.cruise_speed_range, kin.a_max, kin.v_max, s.dt)
+            if cruise
+            else None
         )
         cls = cfg.users.classes
         self.lam = np.array([k.lam for k in cls])
@@ -309,11 +311,8 @@ class Simulator:
         u = act[:, self.action_layout.motion].reshape(self.B, self.N, 3)
         if cfg.action.motion_mode == "velocity":  # a = (v_cmd − v)/δt, ‖a‖ ≤ a_max below
             accel = (kin.v_max * u - st.v) / cfg.scene.dt
-        elif cfg.action.motion_mode == "cruise":
-            accel = cruise_acceleration(
-                st.q, st.v, u, 0.5 * (self.lo + self.hi), self.v_cruise,
-                cfg.action.cruise_speed_range, kin.a_max, kin.v_max, cfg.scene.dt,
-            )  # fmt: skip
+        elif self.cruise is not None:
+            accel = cruise_acceleration(st.q, st.v, u, 0.5 * (self.lo + self.hi), self.cruise)
         else:
             accel = kin.a_max * u
         ks = step_kinematics(
