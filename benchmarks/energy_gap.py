@@ -20,8 +20,9 @@ with 3 epochs to 8 and 16 M steps (the ``ppo-epochs-8m`` and ``ppo-epochs-16m``
 studies, whose models are not committed: ``uavsim sweep
 experiments/studies/ppo-epochs-8m.yaml --preset quick --results results/benchmarks``, and
 the same for 16m, retrain them bit for bit), ``shared-sat`` at its 500 K-step quick
-budget (``results/quick/runs``) and with the cruise at V* to 500 K steps (the
-``shared-sat-cruise`` study, retrained the same way),
+budget (``results/quick/runs``), with the cruise at V* to 500 K and 1 M steps (the
+``shared-sat-cruise`` and ``shared-sat-cruise-1m`` studies) and, one seed, with the
+cruise speed free within ±50 % (``shared-sat-cruise-speed``), retrained the same way,
 ``random`` and ``fixed``.
 
 Writes into ``--out``: ``energy_gap.csv`` (per scheme and battery: mean satisfaction with
@@ -56,6 +57,8 @@ QUICK = "results/quick/runs"
 EPOCHS_8M = "results/benchmarks/sweeps/ppo-epochs-8m/proposed"
 EPOCHS_16M = "results/benchmarks/sweeps/ppo-epochs-16m/proposed"
 CRUISE = "results/benchmarks/sweeps/shared-sat-cruise/shared-sat"
+CRUISE_1M = "results/benchmarks/sweeps/shared-sat-cruise-1m/shared-sat"
+CRUISE_SPEED = "results/benchmarks/sweeps/shared-sat-cruise-speed/shared-sat"
 DEFAULT_SCHEMES = {
     "heuristic": [f"{QUICK}/heuristic-s0"],
     "plan-search": [f"{QUICK}/plan-search-s{s}" for s in range(3)],
@@ -64,6 +67,8 @@ DEFAULT_SCHEMES = {
     "proposed, 3 epochs, 16 M": [f"{EPOCHS_16M}/x3-s{s}" for s in range(3)],
     "shared-sat, 500 K": [f"{QUICK}/shared-sat-s{s}" for s in range(3)],
     "shared-sat, cruise at V*, 500 K": [f"{CRUISE}/x2-s{s}" for s in range(3)],
+    "shared-sat, cruise at V*, 1 M": [f"{CRUISE_1M}/x2-s{s}" for s in range(3)],
+    "shared-sat, cruise V* ± 50 %, 500 K, 1 seed": [f"{CRUISE_SPEED}/x1-s0"],
     "random": [f"{QUICK}/random-s0"],
     "fixed": [f"{QUICK}/fixed-s0"],
 }
@@ -178,7 +183,8 @@ def plot(curves: pd.DataFrame, reference: str, out: Path) -> None:
     import matplotlib.pyplot as plt
 
     fig, (a, b) = plt.subplots(1, 2, figsize=(11, 4.2))
-    palette = plt.rcParams["axes.prop_cycle"].by_key()["color"]
+    palette = plt.rcParams["axes.prop_cycle"].by_key()["color"]  # then tab20b beyond 10
+    palette += [plt.get_cmap("tab20b")(i) for i in range(0, 20, 2)]
     colours = dict(zip(curves.scheme.unique(), palette, strict=False))
     for (label, battery), g in curves.groupby(["scheme", "battery"], sort=False):
         style = {"color": colours[label], "lw": 2.0 if label == reference else 1.3}

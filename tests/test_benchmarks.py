@@ -237,6 +237,7 @@ def test_compiled_beams_are_the_simulators_zero_forcing_water_filling() -> None:
         "energy-shaping",
         "cruise-actions",
         "shared-sat-cruise",
+        "shared-sat-cruise-1m",
         "residual-epochs",
         "shared-sat-epochs",
         "baselines-epochs",
