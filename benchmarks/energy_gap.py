@@ -21,8 +21,8 @@ studies, whose models are not committed: ``uavsim sweep
 experiments/studies/ppo-epochs-8m.yaml --preset quick --results results/benchmarks``, and
 the same for 16m, retrain them bit for bit), ``shared-sat`` at its 500 K-step quick
 budget (``results/quick/runs``), with the cruise at V* to 500 K and 1 M steps (the
-``shared-sat-cruise`` and ``shared-sat-cruise-1m`` studies) and, one seed, with the
-cruise speed free within ±50 % (``shared-sat-cruise-speed``), retrained the same way,
+``shared-sat-cruise`` and ``shared-sat-cruise-1m`` studies) and with the cruise speed
+free within ±50 % (``shared-sat-cruise-speed``), retrained the same way,
 ``random`` and ``fixed``.
 
 Writes into ``--out``: ``energy_gap.csv`` (per scheme and battery: mean satisfaction with
@@ -210,9 +210,11 @@ def parse_scheme(text: str) -> tuple[str, list[Path]]:
     return label, [Path(r) for r in runs.split(",")]
 
 
-def merge(old: pd.DataFrame, new: pd.DataFrame) -> pd.DataFrame:
-    """``old`` with the rows of ``new``'s schemes replaced in place (new schemes appended);
-    the reference's rows come back identical, since evaluation is deterministic."""
+def merge(old: pd.DataFrame, new: pd.DataFrame, known: set[str]) -> pd.DataFrame:
+    """``old`` with the rows of ``new``'s schemes replaced in place (new schemes appended)
+    and the rows of schemes no longer among the ``known`` labels dropped (a renamed
+    label); the reference's rows come back identical, since evaluation is deterministic."""
+    old = old[old.scheme.isin(known)]
     labels = list(dict.fromkeys([*old.scheme, *new.scheme]))
     kept = old[~old.scheme.isin(set(new.scheme))]
     both = pd.concat([kept, new], ignore_index=True)
@@ -256,6 +258,7 @@ def main(argv: list[str] | None = None) -> dict[str, pd.DataFrame]:
             ap.error(f"--only {unknown[0]!r} is not a scheme label: {sorted(schemes)}")
         if not all((args.out / f"energy_gap{x}.csv").is_file() for x in ("", "_split", "_slots")):
             ap.error(f"--only updates the CSVs in {args.out}: run without --only first")
+        known = set(schemes)
         schemes = {k: v for k, v in schemes.items() if k in {args.reference, *args.only}}
     runs = [r for rs in schemes.values() for r in rs]
     missing = [str(r) for r in runs if not (r / "config.yaml").is_file()]
@@ -270,7 +273,10 @@ def main(argv: list[str] | None = None) -> dict[str, pd.DataFrame]:
         raise SystemExit(2) from None
     out = {"": table(metrics), "_split": split(metrics, args.reference), "_slots": per_slot(slots)}
     if args.only:
-        out = {x: merge(pd.read_csv(args.out / f"energy_gap{x}.csv"), df) for x, df in out.items()}
+        out = {
+            x: merge(pd.read_csv(args.out / f"energy_gap{x}.csv"), df, known)
+            for x, df in out.items()
+        }
     args.out.mkdir(parents=True, exist_ok=True)
     for suffix, df in out.items():
         atomic_write_csv(df, args.out / f"energy_gap{suffix}.csv")

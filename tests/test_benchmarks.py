@@ -407,6 +407,12 @@ def test_energy_gap_splits_the_lead_into_positioning_and_energy(tmp_path, capsys
         assert b"".join(lines[: len(text.splitlines())]) == text, name
     split = pd.read_csv(gap / "energy_gap_split.csv").set_index("scheme")
     assert split.loc["again"].total == pytest.approx(split.loc["fixed"].total, abs=1e-12)
+    load_script("energy_gap").main([
+        *only, "--scheme", runs[0], "--scheme", f"again={tmp_path / 'fixed'}",
+    ])  # fmt: skip
+    split = pd.read_csv(gap / "energy_gap_split.csv")  # `fixed`, no longer a label, is gone
+    assert list(split.scheme) == ["again"]
+    assert "fixed" not in set(pd.read_csv(gap / "energy_gap.csv").scheme)
     with pytest.raises(SystemExit) as exc:
         load_script("energy_gap").main([*only[:-1], "nope", "--scheme", runs[0]])
     assert exc.value.code == 2 and "--only 'nope' is not a scheme label" in capsys.readouterr().err
