@@ -68,7 +68,7 @@ DEFAULT_SCHEMES = {
     "shared-sat, 500 K": [f"{QUICK}/shared-sat-s{s}" for s in range(3)],
     "shared-sat, cruise at V*, 500 K": [f"{CRUISE}/x2-s{s}" for s in range(3)],
     "shared-sat, cruise at V*, 1 M": [f"{CRUISE_1M}/x2-s{s}" for s in range(3)],
-    "shared-sat, cruise V* ± 50 %, 500 K, 1 seed": [f"{CRUISE_SPEED}/x1-s0"],
+    "shared-sat, cruise V* ± 50 %, 500 K": [f"{CRUISE_SPEED}/x1-s{s}" for s in range(3)],
     "random": [f"{QUICK}/random-s0"],
     "fixed": [f"{QUICK}/fixed-s0"],
 }
