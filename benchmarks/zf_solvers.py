@@ -56,20 +56,26 @@ FACTOR_ONLY = "Cholesky factor only, padded"  # a lower bound: no G⁻¹H to com
 TARGET_RATIO = 20.0  # issue 9: the batched simulator at ≥ 20× the single-env loop at B = 64
 
 
-def slot_systems(
+def slot_beam_inputs(
     B: int, slot: int = 50, seed: int = 0
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """(G (M, K, K), Hm (M, K, N_r), counts (M,)) of slot ``slot`` of B scenarios, M = B·N:
-    each UAV's regularised Gram matrix and rows, active rows first, as zf_precoder builds them."""
+    """(H_slots (B, N, K, N_r), valid (B, N, K), p_max (B, N) W) that ``Simulator.beams``
+    receives in slot ``slot`` of B scenarios (default scenario, random actions)."""
     sim = Simulator(Config(), make_streams(seed, B))
     sim.reset()
     grabbed = []
-    beams = sim._beams
-    sim._beams = lambda *a: grabbed.append(beams(*a)) or grabbed[-1]
+    beams = sim.beams
+    sim.beams = lambda *a, **k: grabbed.append(a[:3]) or beams(*a, **k)
     rng = np.random.default_rng(seed)
     for _ in range(slot):
         sim.step(rng.uniform(-1.0, 1.0, (B, sim.action_layout.size)))
-    H, valid = grabbed[-1].H_slots, grabbed[-1].valid
+    return grabbed[-1]
+
+
+def slot_systems(H: np.ndarray, valid: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """(G (M, K, K), Hm (M, K, N_r), counts (M,)) of the slot rows H (B, N, K, N_r) with
+    ``valid`` (B, N, K), M = B·N: each UAV's regularised Gram matrix and rows, active rows
+    first, as zf_precoder builds them."""
     K, Nr = H.shape[-2:]
     order = np.argsort(~valid, axis=-1, kind="stable")
     H = np.take_along_axis(H, order[..., None], axis=-2)
@@ -80,22 +86,6 @@ def slot_systems(
     delta = 1e-10 * np.real(np.diagonal(G, axis1=-2, axis2=-1)).sum(-1) / np.maximum(counts, 1)
     _add_to_diagonal(G, np.where(prefix, delta[:, None], 0.0))
     return G, Hm, counts
-
-
-def slot_beam_inputs(
-    B: int, slot: int = 50, seed: int = 0
-) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """(H_slots (B, N, K, N_r), valid (B, N, K), p_max (B, N) W) that ``Simulator.beams``
-    receives in slot ``slot`` of B scenarios (the slot of :func:`slot_systems`)."""
-    sim = Simulator(Config(), make_streams(seed, B))
-    sim.reset()
-    grabbed = []
-    beams = sim.beams
-    sim.beams = lambda *a, **k: grabbed.append(a[:3]) or beams(*a, **k)
-    rng = np.random.default_rng(seed)
-    for _ in range(slot):
-        sim.step(rng.uniform(-1.0, 1.0, (B, sim.action_layout.size)))
-    return grabbed[-1]
 
 
 def _padded(G: np.ndarray, counts: np.ndarray) -> np.ndarray:
@@ -326,18 +316,15 @@ def step_ms(B: int, repeats: int, seed: int = 0, beams: Callable | None = None) 
     return best * 1e3
 
 
-def beams_compiled(B: int, repeats: int, calls: int) -> dict:
-    """The beams phase of slot 50 at batch size B, by ``zf_water_filling`` and by the
-    compiled kernel: ms per call of each, the kernel's largest deviation relative to
-    max |W|, and (key ``beams``) the compiled stand-in for ``Simulator.beams``."""
+def beams_compiled(
+    H: np.ndarray, valid: np.ndarray, p_max: np.ndarray, fast: Callable, repeats: int, calls: int
+) -> dict:
+    """The beams phase of one slot's inputs, by ``zf_water_filling`` and by ``fast`` (the
+    compiled stand-in of :func:`compiled_beams`): ms per call of each and the compiled
+    beams' largest deviation relative to max |W|."""
     from uavsim.physics.beamforming import zf_water_filling
 
-    cfg = Config()
-    bf, noise = cfg.beamforming, cfg.channel.noise_w
-    if (bf.method, bf.solver) != ("zf-wf", "exact"):
-        raise SystemExit("the compiled beams are the default zf-wf with exact water-filling")
-    H, valid, p_max = slot_beam_inputs(B)
-    fast = compiled_beams(numba_zf_water_filling(), noise, bf.regularization)
+    bf, noise = Config().beamforming, Config().channel.noise_w
 
     def numpy_beams() -> np.ndarray:
         return zf_water_filling(H, p_max, noise, valid, bf.solver, bf.tolerance, bf.regularization)
@@ -348,7 +335,6 @@ def beams_compiled(B: int, repeats: int, calls: int) -> dict:
         "numpy_ms": best_ms(numpy_beams, repeats, calls),
         "numba_ms": best_ms(lambda: fast(H, valid, p_max), repeats, calls),
         "max_rel_dev": float(dev),
-        "beams": fast,
     }
 
 
@@ -366,7 +352,12 @@ def main(argv: list[str] | None = None) -> dict:
     import torch
 
     torch.set_num_threads(1)
-    G, Hm, counts = slot_systems(args.batch)
+    cfg = Config()
+    bf = cfg.beamforming
+    if (bf.method, bf.solver) != ("zf-wf", "exact"):
+        ap.error("the compiled beams are the default zf-wf with exact water-filling")
+    H, valid, p_max = slot_beam_inputs(args.batch)
+    G, Hm, counts = slot_systems(H, valid)
     cases = variants(G, Hm, counts)
     reference = next(iter(cases.values()))()
     scale = np.abs(reference).max()
@@ -382,9 +373,9 @@ def main(argv: list[str] | None = None) -> dict:
         )
     episodes = max(args.repeats // 2, 1)
     single, batched = step_ms(1, episodes), step_ms(args.batch, episodes)
-    beams = beams_compiled(args.batch, args.repeats, args.calls)
-    fast = beams.pop("beams")
-    compiled = {B: step_ms(B, episodes, beams=fast) for B in (1, args.batch)}
+    fast = compiled_beams(numba_zf_water_filling(), cfg.channel.noise_w, bf.regularization)
+    beams = beams_compiled(H, valid, p_max, fast, args.repeats, args.calls)
+    compiled = {B: step_ms(B, episodes, beams=fast) for B in sorted({1, args.batch})}
     result = {
         "batch": args.batch,
         "matrices": int(G.shape[0]),
