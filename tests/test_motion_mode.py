@@ -112,14 +112,14 @@ def test_cruise_command_inverts_the_cruise_acceleration() -> None:
     heading = rng.uniform(-np.pi, np.pi, 200)
     speed = rng.uniform(0.5, 15.0, 200)
     v = np.stack([speed * np.cos(heading), speed * np.sin(heading), rng.normal(0, 1, 200)], -1)
-    home, env = np.array([250.0, 250.0, 125.0]), CruiseEnvelope(V_STAR, 0.5, 5.0, 20.0, 1.0)
+    env = CruiseEnvelope(np.array([250.0, 250.0, 125.0]), V_STAR, 0.5, 5.0, 20.0, 1.0)
     new_speed = V_STAR * rng.uniform(0.5, 1.5, 200)
     turn = rng.uniform(-1.0, 1.0, 200) * 5.0 / new_speed  # within a_max/V·δt
     v_des = np.stack(
         [new_speed * np.cos(heading + turn), new_speed * np.sin(heading + turn), v[:, 2] + 1], -1
     )
-    u = cruise_command(q, v, v_des, home, env)
+    u = cruise_command(q, v, v_des, env)
     assert np.all(np.abs(u) <= 1.0 + 1e-12)
-    np.testing.assert_allclose(cruise_acceleration(q, v, u, home, env), v_des - v, atol=1e-9)
-    far = cruise_command(q, v, -10.0 * v_des, home, env)  # too fast, turning too hard
+    np.testing.assert_allclose(cruise_acceleration(q, v, u, env), v_des - v, atol=1e-9)
+    far = cruise_command(q, v, -10.0 * v_des, env)  # too fast, turning too hard
     assert np.all(np.abs(far) <= 1.0) and np.all(far[:, 1] == 1.0)

@@ -87,6 +87,7 @@ def step_kinematics(
 class CruiseEnvelope(NamedTuple):
     """What a cruise command flies within (``action.motion_mode: cruise``)."""
 
+    home: np.ndarray  # (3,) m, where a UAV without horizontal speed heads (the box centre)
     v_cruise: float  # m/s, the horizontal speed of the zero action (V*)
     speed_range: float  # the horizontal speed is v_cruise·(1 ± speed_range)
     a_max: float  # m/s², the lateral acceleration of a full turn
@@ -95,7 +96,7 @@ class CruiseEnvelope(NamedTuple):
 
 
 def cruise_acceleration(
-    q: np.ndarray, v: np.ndarray, u: np.ndarray, home: np.ndarray, env: CruiseEnvelope
+    q: np.ndarray, v: np.ndarray, u: np.ndarray, env: CruiseEnvelope
 ) -> np.ndarray:
     """The acceleration (..., N, 3) m/s² that a cruise command asks of the autopilot.
 
@@ -105,14 +106,14 @@ def cruise_acceleration(
     V = v_cruise·(1 + speed_range·u_speed) m/s; the vertical speed is v_max·u_climb
     (the fields of ``env``). A UAV
     without horizontal speed (at rest, or stopped by a wall of the box) heads from its
-    position ``q`` (..., N, 3) m towards ``home`` (3,) m, the box's centre. The command is
+    position ``q`` (..., N, 3) m towards ``env.home``, the box's centre. The command is
     tracked as in velocity mode, a = (v_cmd − v)/δt (projected onto ‖a‖ ≤ a_max by
     :func:`step_kinematics`). The zero action holds a level flight at v_cruise on its
     heading, so a policy's default is the cruise that lasts.
     """
     speed = env.v_cruise * (1.0 + env.speed_range * u[..., 1])
     turn = u[..., 0] * (env.a_max / np.maximum(speed, 1e-9)) * env.dt
-    heading = cruise_heading(q, v, home) + turn
+    heading = cruise_heading(q, v, env.home) + turn
     climb = env.v_max * u[..., 2]
     v_cmd = np.stack([speed * np.cos(heading), speed * np.sin(heading), climb], -1)
     return (v_cmd - v) / env.dt
@@ -129,7 +130,7 @@ def cruise_heading(q: np.ndarray, v: np.ndarray, home: np.ndarray) -> np.ndarray
 
 
 def cruise_command(
-    q: np.ndarray, v: np.ndarray, v_des: np.ndarray, home: np.ndarray, env: CruiseEnvelope
+    q: np.ndarray, v: np.ndarray, v_des: np.ndarray, env: CruiseEnvelope
 ) -> np.ndarray:
     """The cruise action (..., N, 3) in [−1, 1] that commands the velocity ``v_des``
     (..., N, 3) m/s: the inverse of :func:`cruise_acceleration` (same arguments) inside
@@ -143,7 +144,7 @@ def cruise_command(
         else np.zeros_like(speed)
     )
     v_cmd = env.v_cruise * (1.0 + env.speed_range * u_speed)
-    turn = np.arctan2(v_des[..., 1], v_des[..., 0]) - cruise_heading(q, v, home)
+    turn = np.arctan2(v_des[..., 1], v_des[..., 0]) - cruise_heading(q, v, env.home)
     turn = (turn + np.pi) % (2.0 * np.pi) - np.pi  # into [−π, π)
     u_turn = turn / ((env.a_max / np.maximum(v_cmd, 1e-9)) * env.dt)
     return np.clip(np.stack([u_turn, u_speed, v_des[..., 2] / env.v_max], -1), -1.0, 1.0)

@@ -526,7 +526,7 @@ class HeuristicController:
         if cfg.action.motion_mode == "velocity":
             return v_des / kin.v_max
         if sim.cruise is not None:
-            return cruise_command(st.q, st.v, v_des, 0.5 * (sim.lo + sim.hi), sim.cruise)
+            return cruise_command(st.q, st.v, v_des, sim.cruise)
         a = np.where(st.failed[..., None], 0.0, (v_des - st.v) / cfg.scene.dt)
         norm = np.linalg.norm(a, axis=-1, keepdims=True)
         return a * np.minimum(1.0, kin.a_max / np.maximum(norm, 1e-12)) / kin.a_max

@@ -135,23 +135,24 @@ class Simulator:
         # ``channel.model``: gains, rows and fading of every link (the heuristic uses it too)
         self.channel = channel_model(cfg)
         self.prop = propulsion_params(cfg)
-        # the least propulsion power (at the max-endurance speed), W: only the energy
-        # shaping uses it, so its 40,001-speed grid search is skipped when that is off
+        # the max-endurance speed V*, m/s: the energy shaping's least propulsion power and
+        # the cruise action's speed, so its 40,001-speed grid search runs only for them
+        kin, cruise = cfg.kinematics, cfg.action.motion_mode == "cruise"
+        v_star = (
+            energy_optimal_speed(self.prop, kin.v_max)
+            if cfg.reward.energy_shaping or cruise
+            else float("nan")
+        )
         self.p_min_w = (
-            float(
-                propulsion_power(energy_optimal_speed(self.prop, cfg.kinematics.v_max), self.prop)
-            )
+            float(propulsion_power(v_star, self.prop))
             if cfg.reward.energy_shaping
             else float("nan")
         )
         # what the cruise action flies within, about V* (None in the other motion modes)
-        kin, cruise = cfg.kinematics, cfg.action.motion_mode == "cruise"
-        v_star = energy_optimal_speed(self.prop, kin.v_max) if cruise else 0.0
-        self.cruise = (
-            CruiseEnvelope(v_star, cfg.action.cruise_speed_range, kin.a_max, kin.v_max, s.dt)
-            if cruise
-            else None
-        )
+        self.cruise: CruiseEnvelope | None = None
+        if cruise:
+            home, speed_range = 0.5 * (self.lo + self.hi), cfg.action.cruise_speed_range
+            self.cruise = CruiseEnvelope(home, v_star, speed_range, kin.a_max, kin.v_max, s.dt)
         cls = cfg.users.classes
         self.lam = np.array([k.lam for k in cls])
         self.target = np.array([k.target_mbps for k in cls])
@@ -312,7 +313,7 @@ class Simulator:
         if cfg.action.motion_mode == "velocity":  # a = (v_cmd − v)/δt, ‖a‖ ≤ a_max below
             accel = (kin.v_max * u - st.v) / cfg.scene.dt
         elif self.cruise is not None:
-            accel = cruise_acceleration(st.q, st.v, u, 0.5 * (self.lo + self.hi), self.cruise)
+            accel = cruise_acceleration(st.q, st.v, u, self.cruise)
         else:
             accel = kin.a_max * u
         ks = step_kinematics(
