@@ -135,7 +135,7 @@ def test_capacity_kmeans_respects_capacity():
     assert np.bincount(labels, minlength=3).max() <= 9
 
 
-def test_flies_the_same_in_every_motion_mode(default_rollout):
+def test_flies_the_same_in_every_motion_mode():
     """The heuristic turns its commanded velocities into actions of the configured motion
     mode: velocity commands fly the same trajectory as its accelerations (the same
     satisfaction to the last digit kept), and the cruise commands stay within 0.01 of it,
