@@ -1,6 +1,9 @@
 """The committed results are what today's code computes: re-evaluating a committed run
 from its own folder writes its committed evaluation files byte for byte (the CSVs carry
-10 significant digits, so a last-bit change shows only where it grows).
+10 significant digits, so a last-bit change shows only where it grows) when no network
+is in the loop, and within the stated cross-CPU tolerance when its actions come from a
+torch policy (uavsim.analysis.compare: byte for byte on the machine that made them,
+within the tolerance on any other x86-64 CPU).
 
 This is the promise behind every number in the README (a documented command regenerates
 it), and the guard for work on the simulator that must not change a bit (throughput,
@@ -18,25 +21,42 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from uavsim.analysis.compare import (
+    CROSS_CPU_TOLERANCE,
+    EVAL_FILES,
+    beyond_tolerance,
+    eval_diffs,
+)
 from uavsim.result_files import read_result_csv
 from uavsim.runner.evaluation import evaluate_controller, write_evaluation
 from uavsim.runner.run_folder import read_manifest, read_run_config
-from uavsim.runner.training import scheme_controller
+from uavsim.runner.training import scheme_controller, torch_in_the_loop
 from uavsim.schemes import get_scheme
 
 RUNS = Path(__file__).resolve().parents[1] / "results" / "quick" / "runs"
 FILES = ("metrics.csv", "trajectory.csv", "uds.csv")
 
 
-@pytest.mark.parametrize("run", ["proposed-s0", "random-s0", "heuristic-sat-s0"])
-def test_a_committed_run_re_evaluates_to_its_committed_files(run: str, tmp_path: Path) -> None:
-    folder = RUNS / run
+NO_NETWORK = ["random-s0", "heuristic-sat-s0", "plan-search-s0"]
+TORCH = ["proposed-s0", "shared-sat-s0", "ddpg-s0"]  # ddpg-s0: the largest drift measured
+
+
+def _re_evaluate(folder: Path, out: Path):
     scheme = get_scheme(read_manifest(folder)["scheme"])
     cfg = read_run_config(folder)
     episodes = len((folder / "eval" / "metrics.csv").read_text().splitlines()) - 1
     res = evaluate_controller(cfg, scheme_controller(scheme, cfg, folder), episodes)
-    write_evaluation(res, cfg, tmp_path, scheme.name)
-    for name in FILES:
+    write_evaluation(res, cfg, out, scheme.name)
+    return scheme
+
+
+@pytest.mark.parametrize("run", NO_NETWORK)
+def test_a_committed_run_without_a_network_re_evaluates_byte_for_byte(
+    run: str, tmp_path: Path
+) -> None:
+    folder = RUNS / run
+    assert not torch_in_the_loop(_re_evaluate(folder, tmp_path))
+    for name in EVAL_FILES:
         committed = (folder / "eval" / name).read_text().splitlines()
         now = (tmp_path / name).read_text().splitlines()
         pairs = zip(committed, now, strict=False)  # lengths compared below
@@ -47,6 +67,61 @@ def test_a_committed_run_re_evaluates_to_its_committed_files(run: str, tmp_path:
             "alter results, regenerate them (`uavsim reproduce --preset quick`); if not, "
             "it changed the simulator's numbers"
         )
+
+
+@pytest.mark.parametrize("run", TORCH)
+def test_a_committed_torch_run_re_evaluates_within_the_cross_cpu_tolerance(
+    run: str, tmp_path: Path
+) -> None:
+    folder = RUNS / run
+    assert torch_in_the_loop(_re_evaluate(folder, tmp_path))
+    bad = beyond_tolerance(eval_diffs(folder / "eval", tmp_path), CROSS_CPU_TOLERANCE)
+    assert not bad, (
+        f"{run}: beyond the cross-CPU tolerance on {platform.processor() or platform.machine()}"
+        f": {bad[:3]}; if the change is meant to alter results, regenerate them "
+        "(`uavsim reproduce --preset quick`); if not, it changed the simulator's numbers"
+    )
+
+
+def test_the_tolerance_catches_a_change_a_torch_run_could_hide_in(tmp_path: Path) -> None:
+    """The tolerance is not so loose that a real change passes: one more UD served in one
+    slot, or a satisfaction off in its third decimal, is beyond it."""
+    src = RUNS / "proposed-s0" / "eval"
+    for name in EVAL_FILES:
+        (tmp_path / name).write_bytes((src / name).read_bytes())
+    assert not beyond_tolerance(eval_diffs(src, tmp_path), CROSS_CPU_TOLERANCE)
+    metrics = read_result_csv(src / "metrics.csv", ["mean_satisfaction"])
+    metrics.loc[3, "mean_satisfaction"] += 1e-3
+    metrics.to_csv(tmp_path / "metrics.csv", index=False, float_format="%.10g")
+    uds = read_result_csv(src / "uds.csv", ["serving"])
+    uds.loc[100, "serving"] = (uds.loc[100, "serving"] + 1) % 3
+    uds.to_csv(tmp_path / "uds.csv", index=False, float_format="%.10g")
+    bad = {
+        (d.file, d.column) for d in beyond_tolerance(eval_diffs(src, tmp_path), CROSS_CPU_TOLERANCE)
+    }
+    assert bad == {("metrics.csv", "mean_satisfaction"), ("uds.csv", "serving")}
+
+
+def test_verify_reports_each_run_and_fails_on_a_changed_one(tmp_path: Path) -> None:
+    """`uavsim verify`: a line per run, exit 1 when one does not reproduce, exit 2 with
+    one line for a folder without an evaluation."""
+    import shutil
+
+    from typer.testing import CliRunner
+
+    from uavsim.cli.main import app
+
+    good = tmp_path / "random-s0"
+    shutil.copytree(RUNS / "random-s0", good)
+    res = CliRunner().invoke(app, ["verify", str(good), "--json", str(tmp_path / "v.json")])
+    assert res.exit_code == 0 and f"{good}: byte-identical" in res.output, res.output
+    metrics = good / "eval" / "metrics.csv"
+    metrics.write_text(metrics.read_text().replace("random,0,0.", "random,0,1.", 1))
+    res = CliRunner().invoke(app, ["verify", str(good)])
+    assert res.exit_code == 1 and "DIFFERS beyond byte-identical" in res.output, res.output
+    res = CliRunner().invoke(app, ["verify", str(tmp_path)])
+    assert res.exit_code == 2 and "no complete evaluation" in res.output
+    assert len(res.output.strip().splitlines()) == 1
 
 
 RESULTS = RUNS.parents[1]

@@ -15,12 +15,17 @@ RANK = {
     "errors": 0, "config": 0, "result_files": 0, "paper": 0,
     "physics": 1, "sim": 2, "envs": 3, "schemes": 4, "runner": 5, "cli": 6,
     "plotting": 3,  # reads result files; may draw a sim Layout for `scenario show`
+    "analysis": 1,  # reads result files only: claims, statistics, comparisons
 }  # fmt: skip
 FORBIDDEN = {
     "physics": {"gymnasium", "stable_baselines3", "matplotlib", "torch", "pandas"},
     "sim": {"gymnasium", "stable_baselines3", "matplotlib", "torch"},
     "plotting": {"gymnasium", "stable_baselines3", "torch", "uavsim.envs", "uavsim.runner"},
-}
+    "analysis": {
+        "gymnasium", "stable_baselines3", "torch", "matplotlib",
+        "uavsim.sim", "uavsim.envs", "uavsim.schemes", "uavsim.runner",
+    },
+}  # fmt: skip
 
 
 def imports(path: Path, text: str | None = None) -> set[str]:

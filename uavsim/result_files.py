@@ -26,6 +26,15 @@ os.umask(_UMASK)
 FILE_MODE = 0o666 & ~_UMASK
 
 
+SPLITS = ("test", "validation")  # evaluation episodes: reported / for decisions
+
+
+def eval_dir(run_dir: Path, split: str = "test") -> Path:
+    """Where a run's evaluation on ``split`` lives: ``RUN/eval`` for the test episodes
+    (every table, figure and claim), ``RUN/eval-validation`` for the validation ones."""
+    return Path(run_dir) / ("eval" if split == "test" else f"eval-{split}")
+
+
 def atomic_write(path: Path, write: Callable[[str], None]) -> None:
     """``write(tmp)`` fills a temporary file next to ``path``, which is then renamed onto
     ``path``: a reader, or a process killed midway, never sees a partial file."""

@@ -140,6 +140,30 @@ SetOpt = Annotated[
     ),
 ]
 
+SplitOpt = Annotated[
+    str | None,
+    typer.Option(
+        "--split",
+        metavar="SPLIT",
+        help="Evaluation episodes: test (every table, figure and claim) or validation "
+        "(tuning and study decisions); disjoint from each other and from training.",
+        show_default="test",
+    ),
+]
+
+
+def check_split(split: str | None) -> None:
+    """A one-line UserError for a split that is neither test nor validation."""
+    from uavsim.errors import UserError, did_you_mean
+    from uavsim.result_files import SPLITS
+
+    if split is not None and split not in SPLITS:
+        hint = did_you_mean(split, list(SPLITS))
+        raise UserError(
+            f"--split must be {' or '.join(SPLITS)}, not {split!r}{f' ({hint})' if hint else ''}"
+        )
+
+
 EXIT_USAGE = 2
 
 

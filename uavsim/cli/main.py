@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import typer
 
-from uavsim.cli import animate, plot, reproduce, scenario, sweep, train_eval
+from uavsim.cli import animate, plot, reproduce, scenario, sweep, train_eval, verify
 from uavsim.cli.common import Command
 
 app = typer.Typer(
@@ -26,6 +26,7 @@ app.command("reproduce", cls=Command)(reproduce.reproduce_command)
 app.command("claims", cls=Command)(reproduce.claims_command)
 app.command("sweep", cls=Command)(sweep.sweep_command)
 app.command("animate", cls=Command)(animate.animate_command)
+app.command("verify", cls=Command)(verify.verify_command)
 
 
 def main() -> None:

@@ -7,7 +7,15 @@ from typing import Annotated, Literal
 
 import typer
 
-from uavsim.cli.common import ConfigOpt, SetOpt, complete_preset, complete_sweep, user_errors
+from uavsim.cli.common import (
+    ConfigOpt,
+    SetOpt,
+    SplitOpt,
+    check_split,
+    complete_preset,
+    complete_sweep,
+    user_errors,
+)
 
 
 def run_sweep(
@@ -22,21 +30,25 @@ def run_sweep(
     files: list[Path] = (),
     dry_run: bool = False,
     allow_dirty: bool = False,
+    split: str | None = None,
 ) -> Path:
+    from uavsim.runner.sweep import table_stem
     from uavsim.runner.sweep_run import SweepRun
 
-    batch = SweepRun.of_sweep(name, preset, results, sets, files)
+    batch = SweepRun.of_sweep(name, preset, results, sets, files, split)
     ((stem, (sweep, specs)),) = batch.sweeps.items()
+    split = specs[0].split if specs else "test"
     todo, clash = batch.pending()
     if clash and not dry_run:
         batch.todo()  # raises, naming the first folder and the differing key
     cost = batch.cost(todo)
     echo(
-        f"sweep {stem} ({sweep.figure or 'CSV only'}, {preset}): {len(specs)} runs, "
+        f"sweep {stem} ({sweep.figure or 'CSV only'}, {preset}"
+        f"{', ' + split + ' episodes' if split != 'test' else ''}): {len(specs)} runs, "
         f"{len(specs) - len(todo)} already done, "
         f"about {cost.seconds / 60:.1f} CPU-minutes left"
     )
-    csv = results / "sweeps" / f"{stem}.csv"
+    csv = results / "sweeps" / f"{table_stem(stem, split)}.csv"
     if dry_run:
         for line in cost.lines(workers)[1:]:
             echo(line)
@@ -84,8 +96,13 @@ def sweep_command(
             "--allow-dirty", help="Write into a committed results folder from uncommitted code."
         ),
     ] = False,
+    split: SplitOpt = None,
 ) -> None:
     """Run every point × scheme × seed of a sweep; finished runs are skipped.
+
+    Runs are scored on the test episodes (RESULTS/sweeps/NAME.csv), or on the validation
+    episodes with --split validation or a study file's `split: validation`
+    (NAME.validation.csv): studies that decide something read validation episodes.
 
     Example: uavsim sweep uav-count --preset smoke && uavsim plot fig5 --preset smoke
     """
@@ -94,6 +111,7 @@ def sweep_command(
 
         if workers < 1:
             raise UserError("--workers must be at least 1")
+        check_split(split)
         run_sweep(
             name,
             preset,
@@ -105,4 +123,5 @@ def sweep_command(
             files=config or [],
             dry_run=dry_run,
             allow_dirty=allow_dirty,
+            split=split,
         )

@@ -12,6 +12,8 @@ from uavsim.cli.common import (
     ConfigOpt,
     PresetOpt,
     SetOpt,
+    SplitOpt,
+    check_split,
     complete_eval_target,
     complete_learning_scheme,
     resolve_config,
@@ -150,11 +152,13 @@ def evaluate_command(
             show_default="the run folder itself, or runs/SCHEME-sSEED for a scheme",
         ),
     ] = None,
+    split: SplitOpt = None,
 ) -> None:
     """Evaluate the deterministic policy over seeds disjoint from training.
 
-    A run folder is evaluated with its own config into RUN/eval; with --set/--config it
-    is evaluated under the changed config into --out (the trained policy must still fit:
+    A run folder is evaluated with its own config into RUN/eval (the test episodes) or,
+    with --split validation, into RUN/eval-validation; with --set/--config it is
+    evaluated under the changed config into --out (the trained policy must still fit:
     same N, K and action layout).
 
     Examples: uavsim evaluate runs/proposed-s0 --episodes 20;
@@ -163,11 +167,14 @@ def evaluate_command(
     """
     with user_errors():
         from uavsim.errors import UserError
+        from uavsim.result_files import eval_dir
         from uavsim.runner.evaluation import evaluate_controller, write_evaluation
         from uavsim.schemes import get_scheme, scheme_names
 
         if episodes is not None and episodes < 1:
             raise UserError(f"--episodes must be at least 1 (got {episodes})")
+        check_split(split)
+        split = split or "test"
         path = Path(target)
         if not path.is_dir() and target in scheme_names() and get_scheme(target).learns:
             cfg = resolve_config(config, sets, preset)
@@ -181,12 +188,15 @@ def evaluate_command(
             raise UserError(f"no run folder at {target}; train one with `uavsim train --out`")
         else:
             get_scheme(target)  # raises: unknown scheme, listing the known ones
-        out_dir = run_dir / "eval"
+        out_dir = eval_dir(run_dir, split)
         n = episodes or cfg.training.eval_episodes
-        with slot_progress(cfg.scene.n_slots, f"evaluate {sch.name} ({n} episodes)") as p:
-            res = evaluate_controller(cfg, controller, n, progress=p)
+        what = f"{n} {split} episodes" if split != "test" else f"{n} episodes"
+        with slot_progress(cfg.scene.n_slots, f"evaluate {sch.name} ({what})") as p:
+            res = evaluate_controller(cfg, controller, n, progress=p, split=split)
         write_evaluation(res, cfg, out_dir, sch.name)
-        _print_summary(sch.name, res.summary())
+        _print_summary(
+            sch.name + (f" ({split} episodes)" if split != "test" else ""), res.summary()
+        )
         typer.echo(f"wrote {out_dir}/metrics.csv, trajectory.csv and uds.csv")
 
 

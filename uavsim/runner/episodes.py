@@ -14,20 +14,28 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from uavsim.result_files import find_runs, read_result_csv, read_result_json
+from uavsim.result_files import eval_dir, find_runs, read_result_csv, read_result_json
 from uavsim.runner.stats import MIN_SEEDS, mean_interval, score_matrix
 
 SUMMARY_COLUMNS = ["n_seeds", "episodes", "mean", "ci_low", "ci_high"]
 
 
-def run_episodes(run_dir: Path) -> pd.DataFrame:
-    """``run_dir/eval/metrics.csv`` with the run's seed and manifest config hash."""
-    fix = f"rerun `uavsim evaluate {run_dir}`"
-    m = read_result_csv(Path(run_dir) / "eval" / "metrics.csv", ["episode"], fix)
+def run_episodes(run_dir: Path, split: str = "test") -> pd.DataFrame:
+    """The run's ``metrics.csv`` of its evaluation on ``split`` (``eval/`` for test) with
+    the run's seed and manifest config hash."""
+    folder = eval_dir(run_dir, split)
+    fix = f"rerun `uavsim evaluate {run_dir}" + ("`" if split == "test" else f" --split {split}`")
+    m = read_result_csv(folder / "metrics.csv", ["episode"], fix)
     manifest = read_result_json(Path(run_dir) / "manifest.json", fix)
     m.insert(1, "seed", int(manifest.get("seed", 0)))
     m.insert(2, "config_hash", manifest.get("config_hash"))
     return m
+
+
+def table_split(csv: Path) -> str:
+    """The evaluation split of a sweep table: ``NAME.validation.csv`` (and its
+    ``.summary.csv``, ``.paired.csv``) holds validation episodes, ``NAME.csv`` test ones."""
+    return "validation" if ".validation." in Path(csv).name else "test"
 
 
 def sweep_episodes(csv: Path) -> pd.DataFrame:
@@ -35,9 +43,10 @@ def sweep_episodes(csv: Path) -> pd.DataFrame:
     seed, config_hash, episode and every metric of ``metrics.csv``)."""
     csv = Path(csv)
     table = read_result_csv(csv, ["x", "scheme", "seed", "run_dir"])
+    split = table_split(csv)
     frames = []
     for row in table.itertuples(index=False):
-        ep = run_episodes(csv.parent / row.run_dir).drop(columns=["scheme", "seed"])
+        ep = run_episodes(csv.parent / row.run_dir, split).drop(columns=["scheme", "seed"])
         frames.append(ep.assign(x=row.x, scheme=row.scheme, seed=row.seed))
     return _concat(frames, ["x", "scheme", "seed"])
 

@@ -1,8 +1,12 @@
 """Evaluate a controller over M episodes whose seeds are disjoint from every training seed.
 
-Evaluation episode j uses stream ``SeedSequence(EVAL_ENTROPY + j)``; training seeds are
-below 2**32 (config), so the two never meet, and every scheme sees the same UAV starts,
-fading and urgency changes (common random numbers).
+Two splits of evaluation episodes: episode j of split s uses stream
+``SeedSequence(SPLIT_ENTROPY[s] + j)``. ``test`` (the default: every table, figure and
+claim) starts at 2**40, ``validation`` (every tuning and study decision) at 2**41, and a
+split holds at most ``SPLIT_EPISODES`` = 2**40 episodes, so the two never meet. Training
+streams are ``SeedSequence(seed, spawn_key=(i,))`` with seeds below 2**32 (config) and a
+spawn key, so they meet neither. Every scheme sees the same UAV starts, fading and
+urgency changes in an episode of a split (common random numbers).
 """
 
 from __future__ import annotations
@@ -18,18 +22,28 @@ import numpy as np
 import pandas as pd
 
 from uavsim.config.models import Config
+from uavsim.errors import UserError
 from uavsim.physics.geometry import cylinder_signed_distance, rect_signed_distance
+from uavsim.result_files import SPLITS
 from uavsim.schemes.base import Controller
 from uavsim.sim.layout import seeded_layout
 from uavsim.sim.simulator import VIOLATION_KINDS, SimState, Simulator, new_stream
 
-EVAL_ENTROPY = 2**40
+SPLIT_ENTROPY = {"test": 2**40, "validation": 2**41}
+SPLIT_EPISODES = 2**40  # episodes a split holds: test's end is validation's start
+EVAL_ENTROPY = SPLIT_ENTROPY["test"]
 # uds.csv, one row per (recorded episode, slot, UD): what `uavsim animate` draws
 UD_COLUMNS = ["episode", "slot", "ud", "x", "y", "indoor", "urgency", "serving", "satisfaction"]
 
 
-def eval_streams(n: int, first: int = 0) -> list[np.random.Generator]:
-    return [new_stream(np.random.SeedSequence(EVAL_ENTROPY + first + j)) for j in range(n)]
+def eval_streams(n: int, first: int = 0, split: str = "test") -> list[np.random.Generator]:
+    """The streams of episodes ``first … first+n−1`` of evaluation ``split``."""
+    if split not in SPLIT_ENTROPY:
+        raise UserError(f"unknown split {split!r}; known: {', '.join(SPLITS)}")
+    if first < 0 or first + n > SPLIT_EPISODES:
+        raise UserError(f"evaluation episodes {first}…{first + n - 1} are outside a split")
+    base = SPLIT_ENTROPY[split]
+    return [new_stream(np.random.SeedSequence(base + first + j)) for j in range(n)]
 
 
 @dataclass
@@ -53,12 +67,13 @@ def evaluate_controller(
     first_episode: int = 0,
     progress: Callable[[int, int], None] | None = None,
     streams: list[np.random.Generator] | None = None,
+    split: str = "test",
 ) -> EvalResult:
-    """Run ``episodes`` evaluation episodes at once (one batched simulator);
+    """Run ``episodes`` evaluation episodes of ``split`` at once (one batched simulator);
     ``progress(slots_done, slots)`` is called after every slot. ``streams`` (one per
     episode) replaces the evaluation streams, e.g. by training episodes. The first
     ``trajectory_episodes`` episodes are recorded slot by slot (UAVs and UDs)."""
-    sim = Simulator(cfg, streams or eval_streams(episodes, first_episode))
+    sim = Simulator(cfg, streams or eval_streams(episodes, first_episode, split))
     obs = sim.reset()
     controller.reset(sim)
     tally = _EpisodeTally(sim.B, len(sim.lam))

@@ -15,7 +15,7 @@ from __future__ import annotations
 
 import json
 from pathlib import Path
-from typing import Any
+from typing import Any, Literal
 
 import pandas as pd
 import yaml
@@ -63,6 +63,7 @@ class _Strict(BaseModel):
 
 class Point(_Strict):
     x: float
+    label: str | None = None  # what the point changes, in words (a study's x axis)
     set: dict[str, Any] = Field(default_factory=dict)
 
 
@@ -81,6 +82,7 @@ class PresetReduction(_Strict):
 
 class SweepFile(_Strict):
     figure: str | None = None  # None: a study reported as a CSV only (no paper figure)
+    title: str | None = None  # what the sweep or study asks, in words
     label: str
     key: str | None = None
     values: list[float] | None = Field(default=None, min_length=1)
@@ -89,6 +91,9 @@ class SweepFile(_Strict):
     seeds: list[int] = Field(min_length=1)
     set: dict[str, Any] = Field(default_factory=dict)
     presets: dict[str, PresetReduction] = Field(default_factory=dict)
+    # the evaluation episodes its runs are scored on: a study that decides something
+    # reads validation episodes; tables, figures and claims read test episodes
+    split: Literal["test", "validation"] = "test"
 
     @model_validator(mode="after")
     def _shape(self) -> SweepFile:
@@ -175,11 +180,12 @@ def sweep_specs(
     results: Path,
     sets: list[str] = (),
     files: list[Path] = (),
+    split: str | None = None,
 ) -> list[RunSpec]:
-    """One RunSpec per point × scheme × seed. Config layers, later ones winning: default,
-    preset, the scheme's defaults, ``files``, the sweep's ``set``, its preset ``set`` and
-    ``scheme_set`` of the scheme, the point, ``sets``, then the scheme's patch (which none
-    of them may contradict)."""
+    """One RunSpec per point × scheme × seed, evaluated on ``split`` (default: the sweep
+    file's). Config layers, later ones winning: default, preset, the scheme's defaults,
+    ``files``, the sweep's ``set``, its preset ``set`` and ``scheme_set`` of the scheme,
+    the point, ``sets``, then the scheme's patch (which none of them may contradict)."""
     points, schemes, seeds = sweep.resolved(preset)
     swept = {k for p in points for k in p.set}
     for item in sets:
@@ -208,7 +214,10 @@ def sweep_specs(
                     raise UserError(f"sweep {name}, point x={p.x:g}: {exc}") from None
                 run_dir = base_dir / scheme_name / f"x{_num(p.x)}-s{seed}"
                 tags = (("sweep", name), ("x", p.x))
-                specs.append(RunSpec(scheme_name, run_dir, config_to_dict(cfg), tags))
+                spec = RunSpec(
+                    scheme_name, run_dir, config_to_dict(cfg), tags, split or sweep.split
+                )
+                specs.append(spec)
     return specs
 
 
@@ -241,14 +250,23 @@ def write_sweep_csv(path: Path, table: pd.DataFrame) -> None:
     atomic_write_csv(table.sort_values(["x", "scheme", "seed"]), path)
 
 
-def write_sweep_meta(path: Path, name: str, sweep: SweepFile) -> None:
+def table_stem(name: str, split: str) -> str:
+    """The stem of a sweep's tables: ``NAME`` on the test episodes (``NAME.csv``,
+    ``NAME.summary.csv``, ``NAME.paired.csv``, ``NAME.json``), ``NAME.validation`` on the
+    validation episodes."""
+    return name if split == "test" else f"{name}.{split}"
+
+
+def write_sweep_meta(path: Path, name: str, sweep: SweepFile, split: str = "test") -> None:
     """``NAME.json`` next to ``NAME.csv``: what the x column is, for figures drawn from
-    the result files alone (``uavsim plot NAME`` of any sweep)."""
+    the result files alone (``uavsim plot NAME`` of any sweep), and, off the test
+    episodes, which evaluation split the tables hold."""
     meta = {
         "sweep": name,
         "figure": sweep.figure,
         "label": sweep.label,
         "key": sweep.key,
         "interval": f"95 % interval of the mean over seeds and episodes: {METHOD}",
+        **({"split": split} if split != "test" else {}),
     }
     atomic_write_text(path, json.dumps(meta, indent=2, sort_keys=True) + "\n")

@@ -37,6 +37,7 @@ from uavsim.runner.sweep import (
     sweep_names,
     sweep_specs,
     sweep_table,
+    table_stem,
     write_sweep_csv,
     write_sweep_meta,
 )
@@ -126,10 +127,12 @@ class SweepRun:
         results: Path,
         sets: Sequence[str] = (),
         files: Sequence[Path] = (),
+        split: str | None = None,
     ) -> SweepRun:
+        """The runs of one sweep file, evaluated on ``split`` (default: the file's own)."""
         preset_path(preset)  # unknown presets stop here, with the known ones listed
         stem, sweep = load_sweep(name_or_path)
-        specs = sweep_specs(stem, sweep, preset, results, list(sets), list(files))
+        specs = sweep_specs(stem, sweep, preset, results, list(sets), list(files), split)
         return cls(preset, results, sweeps={stem: (sweep, specs)})
 
     @classmethod
@@ -229,7 +232,7 @@ class SweepRun:
     ) -> pd.DataFrame | None:
         """Run every spec; returns the evaluation table of the default runs (if any)."""
         for stem, (sweep, _) in self.sweeps.items():
-            write_sweep_meta(self._csv(stem).with_suffix(".json"), stem, sweep)
+            write_sweep_meta(self._csv(stem).with_suffix(".json"), stem, sweep, self._split(stem))
         specs = self.specs
         unique, copies = self.shared()
         finished: dict[Path, dict] = {}
@@ -284,8 +287,14 @@ class SweepRun:
         echo(f"wrote {self.results}/evaluation.csv, evaluation_paired.csv and evaluation.md")
         return table
 
+    def _split(self, stem: str) -> str:
+        specs = self.sweeps[stem][1]
+        return specs[0].split if specs else "test"
+
     def _csv(self, stem: str) -> Path:
-        return self.results / "sweeps" / f"{stem}.csv"
+        """``NAME.csv``, or ``NAME.validation.csv`` for the validation episodes: the
+        suffixes of the other tables follow (``.summary.csv``, ``.paired.csv``, ``.json``)."""
+        return self.results / "sweeps" / f"{table_stem(stem, self._split(stem))}.csv"
 
     def _rewrite(self, stem: str, finished: dict[Path, dict]) -> None:
         """``NAME.csv`` (one row per finished run), ``NAME.summary.csv`` (per point and
@@ -298,7 +307,7 @@ class SweepRun:
         for i in done:
             spec = specs[i]
             if spec.run_dir not in self._episodes:
-                ep = run_episodes(spec.run_dir).assign(x=dict(spec.tags)["x"])
+                ep = run_episodes(spec.run_dir, spec.split).assign(x=dict(spec.tags)["x"])
                 self._episodes[spec.run_dir] = ep
             frames.append(self._episodes[spec.run_dir])
         episodes = pd.concat(frames, ignore_index=True)

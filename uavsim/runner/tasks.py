@@ -28,6 +28,7 @@ class RunSpec:
     run_dir: Path
     config: dict[str, Any]  # the resolved config, scheme patch already applied
     tags: tuple[tuple[str, Any], ...] = ()  # e.g. (("sweep", "uav-count"), ("value", 3))
+    split: str = "test"  # the evaluation episodes: test, or validation (studies)
 
     @property
     def label(self) -> str:
@@ -45,11 +46,22 @@ def is_done(spec: RunSpec) -> bool:
     A finished folder of another config (say the same sweep rerun with another ``--set``)
     is a UserError, raised before anything runs: its numbers must not be reported under
     the new config, and it is never overwritten."""
-    if read_summary(spec) is None:
-        return False
     from uavsim.config.loader import build_config, first_difference
     from uavsim.errors import UserError
-    from uavsim.runner.run_folder import read_run_config
+    from uavsim.runner.run_folder import MODEL_FILES, read_run_config
+
+    if read_summary(spec) is None:
+        trained = any((spec.run_dir / f).is_file() for f in MODEL_FILES)
+        if spec.split != "test" and read_summary(spec, "test") is not None and not trained:
+            from uavsim.schemes import get_scheme
+
+            if get_scheme(spec.scheme).learns:
+                raise UserError(
+                    f"{spec.run_dir} is finished but keeps no model to evaluate on the "
+                    f"{spec.split} episodes (sweep folders do not keep models); "
+                    "pass another --results folder to train it again"
+                )
+        return False
 
     diff = first_difference(read_run_config(spec.run_dir), build_config(spec.config))
     if diff is not None:
@@ -60,13 +72,17 @@ def is_done(spec: RunSpec) -> bool:
     return True
 
 
-def read_summary(spec: RunSpec) -> dict[str, Any] | None:
-    """The run's ``eval/summary.json``, or None if it is missing or unreadable (a cut
-    file is redone: evaluation is deterministic, so redoing it loses nothing)."""
+def read_summary(spec: RunSpec, split: str | None = None) -> dict[str, Any] | None:
+    """The run's ``summary.json`` of the evaluation on ``split`` (default: the spec's),
+    or None if it is missing or unreadable (a cut file is redone: evaluation is
+    deterministic, so redoing it loses nothing)."""
     import json
 
+    from uavsim.result_files import eval_dir
+
     try:
-        return json.loads((spec.run_dir / "eval" / "summary.json").read_text())
+        path = eval_dir(spec.run_dir, split or spec.split) / "summary.json"
+        return json.loads(path.read_text())
     except (OSError, UnicodeDecodeError, json.JSONDecodeError):
         return None
 
@@ -74,6 +90,7 @@ def read_summary(spec: RunSpec) -> dict[str, Any] | None:
 def execute(spec: RunSpec) -> dict[str, Any]:
     """Train (if the scheme learns and no model exists) and evaluate one run."""
     from uavsim.config.loader import build_config
+    from uavsim.result_files import eval_dir
     from uavsim.runner.evaluation import evaluate_controller, write_evaluation
     from uavsim.runner.run_folder import write_manifest
     from uavsim.runner.training import scheme_controller, train
@@ -86,11 +103,12 @@ def execute(spec: RunSpec) -> dict[str, Any]:
     extra = {k: v for k, v in spec.tags}
     if scheme.learns:
         train(scheme, cfg, spec.run_dir, resume=True, extra_manifest=extra)
-    else:
+    elif spec.split == "test" or not (spec.run_dir / "manifest.json").is_file():
+        # a validation evaluation of a finished run leaves its manifest as it is
         write_manifest(spec.run_dir, cfg, scheme.name, {"algo": None, **extra})
     controller = scheme_controller(scheme, cfg, spec.run_dir)
-    res = evaluate_controller(cfg, controller, cfg.training.eval_episodes)
-    write_evaluation(res, cfg, spec.run_dir / "eval", scheme.name)
+    res = evaluate_controller(cfg, controller, cfg.training.eval_episodes, split=spec.split)
+    write_evaluation(res, cfg, eval_dir(spec.run_dir, spec.split), scheme.name)
     return read_summary(spec)
 
 
@@ -115,7 +133,7 @@ def in_flight(specs: Sequence[RunSpec], since: float) -> list[Progress]:
     for spec in specs:
         curve = spec.run_dir / "curve.csv"
         try:
-            if curve.stat().st_mtime < since or (spec.run_dir / "eval" / "summary.json").exists():
+            if curve.stat().st_mtime < since or read_summary(spec) is not None:
                 continue
             rows = read_result_csv(curve, ["env_steps", "mean_satisfaction"])
         except (OSError, UserError):  # not started yet, or cut

@@ -569,6 +569,13 @@ class PolicyController:
         return action
 
 
+def torch_in_the_loop(scheme: Scheme) -> bool:
+    """Whether ``scheme``'s actions come from a torch network (an SB3 learner): its
+    evaluations then agree across CPUs within a tolerance, not bit for bit
+    (:mod:`uavsim.analysis.compare`)."""
+    return scheme.algo in LEARNERS
+
+
 def scheme_controller(scheme: Scheme, cfg: Config, run_dir: Path):
     """The controller that evaluates ``scheme``: its trained policy from
     ``run_dir/model.zip`` if it learns, else its own controller."""
