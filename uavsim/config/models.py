@@ -266,6 +266,9 @@ class TrainingConfig(_Strict):
     total_steps: Annotated[int, Field(ge=1)] = 200_000  # env steps, all envs together
     n_envs: Annotated[int, Field(ge=1, le=1024)] = 64  # scenarios stepped together (batched env)
     eval_episodes: Annotated[int, Field(ge=1)] = 20
+    # how a trained Gaussian policy acts in evaluation: its mean action (deterministic), or
+    # a sample of it, as in training (noise from each episode's own stream)
+    eval_policy: Literal["mean", "sample"] = "mean"
     checkpoint_every: Annotated[int, Field(ge=1)] = 20_000  # env steps
     normalize_reward: bool = True  # SB3 VecNormalize running reward scaling
     ppo: PPOConfig = PPOConfig()

@@ -556,17 +556,46 @@ def check_policy_fits(controller, cfg: Config) -> None:
 
 
 class PolicyController:
-    """A trained SB3 policy as a :class:`~uavsim.schemes.base.Controller` (deterministic)."""
+    """A trained SB3 policy as a :class:`~uavsim.schemes.base.Controller`: its mean
+    action (``policy="mean"``), or a sample of its Gaussian (``"sample"``), clipped to
+    [−1, 1] as SB3 does. The sampling noise of scenario b comes from a child of b's
+    stream's seed sequence, so it is the same for any batch, never touches the
+    scenario's own draws (common random numbers), and differs between episodes."""
 
-    def __init__(self, model: BaseAlgorithm):
+    NOISE_KEY = 0x5A  # the spawn-key entry that makes the noise stream a child
+
+    def __init__(self, model: BaseAlgorithm, policy: str = "mean"):
         self.model = model
+        self.sample = policy == "sample"
+        if self.sample and not hasattr(model.policy, "get_distribution"):
+            raise UserError(
+                f"{type(model).__name__}'s policy is deterministic: it has no action "
+                "distribution to sample (set training.eval_policy=mean)"
+            )
+        self.noise: list[np.random.Generator] = []
 
     def reset(self, sim) -> None:
-        pass
+        if self.sample:
+            seqs = [g.bit_generator.seed_seq for g in sim.rngs]
+            self.noise = [
+                np.random.default_rng(
+                    np.random.SeedSequence(s.entropy, spawn_key=(*s.spawn_key, self.NOISE_KEY))
+                )
+                for s in seqs
+            ]
 
     def act(self, obs: np.ndarray, sim) -> np.ndarray:
-        action, _ = self.model.predict(obs, deterministic=True)
-        return action
+        if not self.sample:
+            action, _ = self.model.predict(obs, deterministic=True)
+            return action
+        if len(self.noise) != len(obs):
+            self.reset(sim)
+        with torch.no_grad():
+            obs_t, _ = self.model.policy.obs_to_tensor(obs)
+            dist = self.model.policy.get_distribution(obs_t).distribution
+            mean, std = dist.mean.cpu().numpy(), dist.stddev.cpu().numpy()
+        z = np.stack([g.standard_normal(mean.shape[1]) for g in self.noise])
+        return np.clip(mean + std * z, -1.0, 1.0)
 
 
 def torch_in_the_loop(scheme: Scheme) -> bool:
@@ -586,4 +615,5 @@ def scheme_controller(scheme: Scheme, cfg: Config, run_dir: Path):
     path = Path(run_dir) / "model.zip"
     if not path.is_file():
         raise UserError(f"{run_dir} has no model.zip; finish it with `uavsim train --resume`")
-    return scheme.trained_controller(PolicyController(load_model(scheme.algo, path)), cfg)
+    policy = PolicyController(load_model(scheme.algo, path), cfg.training.eval_policy)
+    return scheme.trained_controller(policy, cfg)

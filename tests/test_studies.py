@@ -1,0 +1,32 @@
+"""The study scripts of ``studies/`` keep running: each one's ``main(argv)`` at a tiny size."""
+
+from __future__ import annotations
+
+import importlib.util
+from pathlib import Path
+
+import pandas as pd
+
+STUDIES = Path(__file__).resolve().parents[1] / "studies"
+RUNS = Path(__file__).resolve().parents[1] / "results" / "quick" / "runs"
+
+
+def load_study(name: str):
+    spec = importlib.util.spec_from_file_location(f"study_{name}", STUDIES / f"{name}.py")
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+def test_eval_modes_scores_both_modes_on_both_splits(tmp_path: Path) -> None:
+    args = ["--runs", str(RUNS), "--only", "proposed-s0", "--only", "ddpg-s0"]
+    table = load_study("eval_modes").main([*args, "--episodes", "2", "--out", str(tmp_path)])
+    episodes = pd.read_csv(tmp_path / "episodes.csv")
+    assert set(episodes["scheme"]) == {"proposed"}  # ddpg's actor has no Gaussian
+    assert len(episodes) == 2 * 2 * 2  # splits × modes × episodes
+    assert set(table["split"]) == {"validation", "test"}
+    assert set(table["chosen_on_validation"]) <= {"mean", "sample"}
+    valid = episodes[(episodes["split"] == "validation")].pivot(
+        index="episode", columns="mode", values="mean_satisfaction"
+    )
+    assert (valid["mean"] != valid["sample"]).all()
