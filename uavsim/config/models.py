@@ -262,6 +262,20 @@ class PlanSearchConfig(_Strict):
     failure_cost: Annotated[float, Field(ge=0)] = 0.05  # per failed UAV and episode
 
 
+class ImitationConfig(_Strict):
+    """The warm start of a scheme with an expert (beyond the paper): behaviour cloning of
+    the expert's actions, DAgger rounds on the states the cloned policy visits, then PPO
+    with the actor frozen until the critic has learnt the cloned policy's returns."""
+
+    rounds: Annotated[int, Field(ge=1, le=50)] = 5  # data rounds: 1 by the expert + DAgger
+    episodes: Annotated[int, Field(ge=1)] = 64  # episodes per round (in batches of n_envs)
+    epochs: Annotated[int, Field(ge=1)] = 20  # passes over the aggregated data per round
+    batch_size: Annotated[int, Field(ge=8)] = 256
+    learning_rate: PosFloat = 1e-3  # Adam's, for the cloning loss
+    log_std: float = -1.5  # the Gaussian's log std while cloning and at the start of PPO
+    critic_steps: Annotated[int, Field(ge=0)] = 100_000  # PPO env steps with the actor frozen
+
+
 class TrainingConfig(_Strict):
     total_steps: Annotated[int, Field(ge=1)] = 200_000  # env steps, all envs together
     n_envs: Annotated[int, Field(ge=1, le=1024)] = 64  # scenarios stepped together (batched env)
@@ -276,6 +290,7 @@ class TrainingConfig(_Strict):
     residual: ResidualConfig = ResidualConfig()
     curriculum: CurriculumConfig = CurriculumConfig()
     plan_search: PlanSearchConfig = PlanSearchConfig()
+    imitation: ImitationConfig = ImitationConfig()
 
 
 class Config(_Strict):

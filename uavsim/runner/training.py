@@ -32,8 +32,10 @@ from stable_baselines3.common.vec_env import VecEnv, VecNormalize
 from uavsim.config.models import Config
 from uavsim.envs.vec_env import UAVNetworkVecEnv
 from uavsim.errors import UserError
+from uavsim.result_files import read_result_csv
 from uavsim.runner.curriculum import curriculum_callbacks
 from uavsim.runner.diagnostics import TrainingDiagnostics
+from uavsim.runner.imitation import CriticFirst, warm_start
 from uavsim.runner.run_folder import (
     announce_start,
     atomic_write_csv,
@@ -463,15 +465,21 @@ def train(
         venv = reward_normalizer(base, cfg, scheme.algo)
         model = build_model(scheme.algo, cfg, venv, tb, scheme.network)
         rows = []
+        if scheme.expert is not None:  # imitation first; its env steps count
+            model.num_timesteps = warm_start(model, base, scheme.expert(cfg), cfg, run_dir)
     logger = RunLogger(run_dir, cfg, rows, progress or (lambda steps, sat: None))
     remaining = max(0, total - model.num_timesteps)
     if remaining:
         stop = StopOnSignal()
+        extra = [
+            *curriculum_callbacks(cfg, base, model.num_timesteps),
+            *_warm_callbacks(scheme, cfg, run_dir),
+        ]
         with stop.installed():
             model.learn(
                 remaining,
-                callback=[logger, stop, *curriculum_callbacks(cfg, base, model.num_timesteps)],
-                reset_num_timesteps=not found,
+                callback=[logger, stop, *extra],
+                reset_num_timesteps=model.num_timesteps == 0,
                 tb_log_name="tb",
             )
         # the final state as a checkpoint too: a later, larger --steps continues from it
@@ -483,6 +491,16 @@ def train(
     tmp.replace(run_dir / "model.zip")
     atomic_write_text(run_dir / "model.json", json.dumps({"steps": int(model.num_timesteps)}))
     return run_dir
+
+
+def _warm_callbacks(scheme: Scheme, cfg: Config, run_dir: Path) -> list[BaseCallback]:
+    """A warm-started scheme's PPO keeps its actor frozen until the critic has learnt the
+    cloned policy's returns: ``imitation.critic_steps`` after the warm start's last env
+    step (``warmstart.csv``, so a resumed run freezes it as long as the first run did)."""
+    if scheme.expert is None:
+        return []
+    warm = read_result_csv(run_dir / "warmstart.csv", ["env_steps"], "retrain the run")
+    return [CriticFirst(int(warm["env_steps"].iloc[-1]) + cfg.training.imitation.critic_steps)]
 
 
 def _require_tensorboard() -> None:

@@ -9,6 +9,7 @@ from uavsim.schemes import (  # noqa: F401
     baselines,
     beyond_heuristic,
     heuristic,
+    imitation,
     plan_search,
     satisfaction_aware,
     shared_actor,

@@ -51,6 +51,9 @@ class Scheme:
     network: NetworkFactory | None = None  # the learner's policy; None: the algorithm's default
     # residual learning: the learner's action corrects this controller's (schemes/residual.py)
     base: Callable[[Config], Controller] | None = None
+    # a warm start by imitation: the learner first clones this controller's actions
+    # (behaviour cloning + DAgger, runner/imitation.py); it is not used at run time
+    expert: Callable[[Config], Controller] | None = None
 
     @property
     def learns(self) -> bool:
@@ -105,6 +108,8 @@ def register(scheme: Scheme) -> Scheme:
         raise ValueError(f"scheme {scheme.name!r} has a network but no algo to train it")
     if scheme.base is not None and scheme.algo is None:
         raise ValueError(f"scheme {scheme.name!r} has a residual base but no algo to train it")
+    if scheme.expert is not None and scheme.algo != "ppo":
+        raise ValueError(f"scheme {scheme.name!r} has an expert to imitate but is not PPO")
     _REGISTRY[scheme.name] = scheme
     return scheme
 

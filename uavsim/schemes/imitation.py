@@ -1,0 +1,29 @@
+"""``imitation-sat`` (beyond the paper): a neural policy warm-started by imitation of
+``heuristic-sat``, then fine-tuned by PPO; no planner at run time.
+
+The env is ``heuristic-sat``'s (gain-anchored association, zf-sat beams), so the action
+is the UAVs' accelerations only, and the policy is SPEC's [256, 128] MLP. Before PPO,
+the policy clones the heuristic's accelerations (behaviour cloning, then DAgger rounds
+on the states it visits itself) and PPO starts with its actor frozen until the critic
+has learnt the cloned policy's returns (``training.imitation``,
+:mod:`uavsim.runner.imitation`). Evaluation runs the network alone.
+"""
+
+from __future__ import annotations
+
+from uavsim.schemes.base import Scheme, register
+from uavsim.schemes.heuristic import HeuristicController
+
+register(
+    Scheme(
+        "imitation-sat",
+        "A neural policy cloned from heuristic-sat (behaviour cloning + DAgger), then "
+        "fine-tuned by PPO with its critic trained first; no planner at run time.",
+        patch={"action": {"association": "gain"}, "beamforming": {"method": "zf-sat"}},
+        # fine-tuning in small steps from the clone (a pilot's choice, to be read from
+        # validation episodes: docs/model.md)
+        defaults={"training": {"ppo": {"learning_rate": 1e-4}}},
+        algo="ppo",
+        expert=HeuristicController,
+    )
+)
