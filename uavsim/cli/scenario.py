@@ -27,9 +27,10 @@ def show(
     """Draw obstacles (with height), UDs by urgency class, indoor UDs and UAV starts.
 
     Example: uavsim scenario show --set obstacles.n_rectangles=6 --out map.png
+    (the committed figures/scenario.png is `uavsim scenario show --out figures/scenario.png`)
     """
     with user_errors():
-        from uavsim.plotting.scenario_map import draw_scenario
+        from uavsim.plotting.scenario_map import draw_scenario, scenario_description
         from uavsim.plotting.style import save_figure
         from uavsim.sim.layout import sample_uav_starts, seeded_layout
         from uavsim.sim.simulator import make_streams
@@ -38,7 +39,8 @@ def show(
         layout = seeded_layout(cfg)
         seed = cfg.seed if episode_seed is None else episode_seed
         starts = sample_uav_starts(cfg, layout, make_streams(seed, 1)[0])
-        paths = save_figure(draw_scenario(cfg, layout, starts), out)
+        about = scenario_description(cfg, layout, starts)
+        paths = save_figure(draw_scenario(cfg, layout, starts), out, about)
         n_in = int(layout.indoor.sum())
         typer.echo(
             f"scenario: {len(layout.cylinders)} cylinders, {len(layout.rects)} rectangles, "

@@ -3,6 +3,8 @@ indoor UDs marked, UAV starts."""
 
 from __future__ import annotations
 
+import hashlib
+
 import matplotlib.pyplot as plt
 import numpy as np
 from matplotlib.patches import Circle, Rectangle
@@ -10,6 +12,29 @@ from matplotlib.patches import Circle, Rectangle
 from uavsim.config.models import Config
 from uavsim.plotting.style import COLUMN_WIDTH_IN, URGENCY_COLORS, apply_style
 from uavsim.sim.layout import Layout
+
+
+def scenario_fingerprint(cfg: Config, layout: Layout, uav_starts: np.ndarray) -> str:
+    """What a scenario map shows, as a short hash: the area, the obstacles and their
+    height, each UD's position, class and indoor flag, and the UAV starts (positions
+    rounded to 1 mm). Two maps with one fingerprint show the same scenario."""
+    parts = [
+        [cfg.scene.x_max, cfg.scene.y_max, cfg.obstacles.h_obs],
+        layout.cylinders, layout.rects, layout.ud_xy, layout.urgency, layout.indoor, uav_starts,
+    ]  # fmt: skip
+    digest = hashlib.sha256()
+    for a in parts:  # mm as little-endian int64, with each array's shape
+        mm = np.rint(np.asarray(a, float) * 1000).astype("<i8")
+        digest.update(repr(mm.shape).encode() + mm.tobytes())
+    return digest.hexdigest()[:16]
+
+
+def scenario_description(cfg: Config, layout: Layout, uav_starts: np.ndarray) -> str:
+    """The text a scenario map's PNG and PDF carry (see :func:`save_figure`)."""
+    return (
+        f"uavsim scenario show: layout seed {cfg.users.layout_seed}, "
+        f"fingerprint {scenario_fingerprint(cfg, layout, uav_starts)}"
+    )
 
 
 def draw_scenario(cfg: Config, layout: Layout, uav_starts: np.ndarray) -> plt.Figure:

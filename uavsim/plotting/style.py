@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import zlib
 from pathlib import Path
 
 import matplotlib
@@ -14,22 +15,43 @@ from uavsim.result_files import atomic_write
 COLUMN_WIDTH_IN = 3.5  # IEEE single column
 
 URGENCY_COLORS = ("#4c9be8", "#f2a541", "#d64545", "#7d5ba6", "#3aa17e")
-SCHEME_COLORS = {
-    "proposed": "#d62728",
-    "pure-ppo": "#1f77b4",
-    "ddpg": "#2ca02c",
-    "fixed": "#7f7f7f",
-    "equal-bf": "#9467bd",
-    "heuristic": "#ff7f0e",
-    "proposed-sat": "#17becf",
-    "proposed-shared": "#8c564b",
-    "random": "#bcbd22",
-    "heuristic-sat": "#000000",
-    "residual-sat": "#e377c2",
-    "plan-search": "#006d2c",
-    "shared-sat": "#98df8a",
-    "equal-ones": "#c5b0d5",
+# The one (colour, marker) of each scheme, in every figure; also the order in which
+# figures list the schemes. A scheme not in it (a plugin) gets :func:`scheme_style`'s
+# fallback, whose colours are none of these.
+SCHEME_STYLES: dict[str, tuple[str, str]] = {
+    "proposed": ("#d62728", "o"),
+    "pure-ppo": ("#1f77b4", "s"),
+    "ddpg": ("#2ca02c", "D"),
+    "fixed": ("#7f7f7f", "^"),
+    "equal-bf": ("#9467bd", "v"),
+    "heuristic": ("#ff7f0e", "<"),
+    "proposed-sat": ("#17becf", ">"),
+    "proposed-shared": ("#8c564b", "p"),
+    "random": ("#bcbd22", "h"),
+    "heuristic-sat": ("#000000", "*"),
+    "residual-sat": ("#e377c2", "P"),
+    "plan-search": ("#006d2c", "X"),
+    "shared-sat": ("#98df8a", "d"),
 }
+SCHEME_COLORS = {s: c for s, (c, _) in SCHEME_STYLES.items()}  # until figures use the table
+FALLBACK_COLORS = ("#aec7e8", "#ffbb78", "#ff9896", "#c49c94", "#f7b6d2", "#dbdb8d",
+                   "#9edae5", "#393b79", "#843c39", "#7b4173", "#637939", "#8c6d31")  # fmt: skip
+FALLBACK_MARKERS = ("o", "s", "D", "^", "v", "<", ">", "p", "h", "8", "H", "*")
+
+
+def scheme_style(scheme: str) -> tuple[str, str]:
+    """(colour, marker) of ``scheme``: its entry in SCHEME_STYLES, else one drawn from its
+    name (the same in every run and figure; a colour no listed scheme wears)."""
+    if scheme in SCHEME_STYLES:
+        return SCHEME_STYLES[scheme]
+    colour, marker = divmod(zlib.crc32(scheme.encode()), len(FALLBACK_MARKERS))
+    return FALLBACK_COLORS[colour % len(FALLBACK_COLORS)], FALLBACK_MARKERS[marker]
+
+
+def scheme_order(scheme: str) -> tuple[int, str]:
+    """Sort key: the listed schemes in SCHEME_STYLES' order, then the others by name."""
+    order = list(SCHEME_STYLES)
+    return (order.index(scheme), "") if scheme in SCHEME_STYLES else (len(order), scheme)
 
 
 def apply_style() -> None:
@@ -49,8 +71,10 @@ def apply_style() -> None:
     )
 
 
-def save_figure(fig: plt.Figure, out: Path) -> list[Path]:
-    """Write ``out`` as given (PNG by default) and a PDF twin; returns the paths."""
+def save_figure(fig: plt.Figure, out: Path, description: str | None = None) -> list[Path]:
+    """Write ``out`` as given (PNG by default) and a PDF twin; returns the paths.
+    ``description``: a text both files carry (PNG Description, PDF Subject), say what
+    the figure was drawn from."""
     out = Path(out)
     out.parent.mkdir(parents=True, exist_ok=True)
     if out.suffix == "":
@@ -59,14 +83,25 @@ def save_figure(fig: plt.Figure, out: Path) -> list[Path]:
     if out.suffix.lower() != ".pdf":
         paths.append(out.with_suffix(".pdf"))
     for path in paths:
-        _atomic_savefig(fig, path)
+        _atomic_savefig(fig, path, description)
     plt.close(fig)
     return paths
 
 
-def _atomic_savefig(fig: plt.Figure, path: Path) -> None:
+def _atomic_savefig(fig: plt.Figure, path: Path, description: str | None) -> None:
     """A killed ``plot`` never leaves a truncated figure in place of a good one."""
     fmt = path.suffix.lstrip(".").lower()
-    # no creation date in PDFs: the same result files redraw byte-identical figures
-    meta = {"CreationDate": None} if fmt == "pdf" else None
+    meta: dict[str, str | None] | None = None
+    if fmt == "pdf":  # no creation date: the same result files redraw byte-identical PDFs
+        meta = {"CreationDate": None, **({"Subject": description} if description else {})}
+    elif fmt == "png" and description:
+        meta = {"Description": description}
     atomic_write(path, lambda tmp: fig.savefig(tmp, format=fmt, metadata=meta))
+
+
+def figure_description(path: Path) -> str | None:
+    """The ``description`` that :func:`save_figure` wrote into a PNG (None: none)."""
+    from PIL import Image
+
+    with Image.open(path) as img:
+        return img.info.get("Description")
