@@ -241,13 +241,37 @@ def test_multi_tensor_optimiser_steps_change_no_number(scheme, tmp_path, monkeyp
         assert len(a) > 1 and a.equals(b), name
 
 
-def _curve_run(path: Path, scheme: str, seed: int, sat: np.ndarray, p_max: float = 30) -> None:
+def _curve_run(
+    path: Path,
+    scheme: str,
+    seed: int,
+    sat: np.ndarray,
+    p_max: float = 30,
+    *,
+    budget: int | None = None,
+    model: bool = True,
+    model_steps: int | None = None,
+    evaluated: bool = True,
+) -> None:
+    """A run folder as `train` leaves it: manifest, config (seed, budget: default the
+    curve's end), one curve row per 100 steps, the final model (model.zip, model.json
+    of ``model_steps``, default the budget) and eval/summary.json; a budget beyond the
+    curve's end, a model short of it, ``model=False`` or ``evaluated=False`` make it
+    an unfinished run."""
+    steps = 100 * np.arange(1, len(sat) + 1)
+    budget = int(steps[-1]) if budget is None else budget
     path.mkdir(parents=True)
     (path / "manifest.json").write_text(json.dumps({"scheme": scheme, "seed": seed}))
-    cfg = {"seed": seed, "channel": {"p_max_dbm": p_max}}
+    cfg = {"seed": seed, "channel": {"p_max_dbm": p_max}, "training": {"total_steps": budget}}
     (path / "config.yaml").write_text(yaml.safe_dump(cfg))
-    steps = 100 * np.arange(1, len(sat) + 1)
     pd.DataFrame({"env_steps": steps, "mean_satisfaction": sat}).to_csv(path / "curve.csv")
+    if model:
+        (path / "model.zip").write_bytes(b"")
+        done = budget if model_steps is None else model_steps
+        (path / "model.json").write_text(json.dumps({"steps": done}))
+    if evaluated:
+        (path / "eval").mkdir()
+        (path / "eval" / "summary.json").write_text("{}\n")
 
 
 def test_fig4a_and_fig4b_draw_the_smoothed_curves_of_the_files(tmp_path) -> None:
@@ -309,3 +333,85 @@ def test_figures_redraw_byte_identical(tmp_path) -> None:
         assert [p.suffix for p in paths[0]] == [".png", ".pdf"]
         for a, b in zip(*paths, strict=True):
             assert a.read_bytes() == b.read_bytes(), a.name
+
+
+def test_runs_of_one_seed_at_several_budgets_are_never_called_seeds(tmp_path, capsys) -> None:
+    """Issue 29: five proposed runs of seed 0 (twice 320 steps, twice 3,000, one
+    unfinished 200 K) are not "5 seeds": Fig. 4a draws one seed at the larger of the two
+    budgets with the most seeds, over its whole range, and says which budget it left
+    out; Fig. 4b draws one curve; one printed line names every run left out and why."""
+    from uavsim.plotting.registry import get_figure
+    from uavsim.plotting.training_figures import fig4a, fig4b
+
+    runs = tmp_path / "runs"
+    for name in ("p320a", "p320b"):  # curve rows at 100, 200, 300: one episode short
+        _curve_run(runs / name, "proposed", 0, np.full(3, 0.1), budget=320)
+    for name in ("p3000a", "p3000b"):
+        _curve_run(runs / name, "proposed", 0, np.full(30, 0.5))
+    _curve_run(runs / "p200k", "proposed", 0, np.full(12, 0.3), budget=200_000, model=False)
+    ax = fig4a(tmp_path, get_figure("fig4a")).axes[0]
+    (line,) = ax.get_lines()
+    assert line.get_label() == "proposed (1 seed, 3k steps; not 320)"
+    np.testing.assert_allclose(line.get_ydata(), 0.5)
+    assert line.get_xdata()[-1] == 3000 and ax.get_xlim() == (0, 3000)
+    assert not ax.collections  # one seed: no band
+    (said,) = capsys.readouterr().err.strip().splitlines()
+    assert said.startswith("fig4a: left out 4 run(s): ")
+    assert "runs/p200k (unfinished: no final model)" in said
+    assert "runs/p3000b (seed 0 at 3,000 steps again, as runs/p3000a)" in said
+    assert "runs/p320a (a 320-step run; drawn: the 3,000-step runs, 1 seed)" in said
+    assert "runs/p320b (seed 0 at 320 steps again, as runs/p320a)" in said
+    ax = fig4b(tmp_path, get_figure("fig4b")).axes[0]
+    assert [ln.get_label() for ln in ax.get_lines()] == ["seed 0"]
+    assert "3k-step runs" in ax.get_title()
+
+
+def test_the_budget_with_the_most_seeds_is_drawn(tmp_path, capsys) -> None:
+    """Three seeds at 1,000 steps outweigh one seed at 3,000: Fig. 4a draws the three
+    (mean line, band) and names the budget it did not draw."""
+    from uavsim.plotting.registry import get_figure
+    from uavsim.plotting.training_figures import fig4a
+
+    runs = tmp_path / "runs"
+    for seed in range(3):
+        _curve_run(runs / f"proposed-s{seed}", "proposed", seed, np.full(10, 0.2 + 0.1 * seed))
+    _curve_run(runs / "long", "proposed", 0, np.full(30, 0.9))
+    ax = fig4a(tmp_path, get_figure("fig4a")).axes[0]
+    (line,) = ax.get_lines()
+    assert line.get_label() == "proposed (3 seeds, 1k steps; not 3k)"
+    np.testing.assert_allclose(line.get_ydata(), 0.3)
+    assert "runs/long (a 3,000-step run; drawn: the 1,000-step runs, 3 seeds)" in (
+        capsys.readouterr().err
+    )
+
+
+@pytest.mark.parametrize(
+    ("kwargs", "why"),
+    [
+        ({"model": False}, "no final model"),
+        ({"budget": 1000, "model_steps": 600}, "model at 600 of 1,000 steps"),
+        ({"budget": 1000}, "curve ends at 500 of 1,000 steps"),
+        ({"evaluated": False}, "not evaluated (no eval/summary.json)"),
+    ],
+)
+def test_unfinished_runs_are_left_out_with_the_reason(tmp_path, capsys, kwargs, why) -> None:
+    """A run with no final model, a model or curve short of its budget, or no finished
+    evaluation is not drawn; alone, it is the figure's one-line error."""
+    from uavsim.plotting.registry import get_figure
+    from uavsim.plotting.training_figures import fig4a
+
+    runs = tmp_path / "runs"
+    _curve_run(runs / "proposed-s0", "proposed", 0, np.full(5, 0.4))
+    _curve_run(runs / "proposed-s1", "proposed", 1, np.full(5, 0.6), **kwargs)
+    (line,) = fig4a(tmp_path, get_figure("fig4a")).axes[0].get_lines()
+    assert line.get_label() == "proposed (1 seed)"
+    np.testing.assert_allclose(line.get_ydata(), 0.4)
+    assert capsys.readouterr().err.strip() == (
+        f"fig4a: left out 1 run(s): runs/proposed-s1 (unfinished: {why})"
+    )
+    import shutil
+
+    shutil.rmtree(runs / "proposed-s0")
+    res = runner.invoke(app, ["plot", "fig4a", "--results", str(tmp_path), "--out", str(tmp_path)])
+    assert res.exit_code == 2 and "no finished proposed/pure-ppo/ddpg runs under" in res.output
+    assert "Traceback" not in res.output

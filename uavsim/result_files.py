@@ -131,25 +131,107 @@ def read_run_config(run_dir: Path):
         raise UserError(f"{path} is not a config of this version ({exc})") from None
 
 
-def seed_groups(runs: list[RunRecord]) -> list[list[RunRecord]]:
-    """``runs`` of one scheme split into experiments: runs whose configs agree on
-    everything but the seed and the step budget are seeds of one experiment (e.g.
-    ``runs/proposed-s0…s2``; a run with its own ``--config`` is another). Largest group
-    first; among equal ones, the group of a default-named folder (``SCHEME-sN``)."""
+MODEL_FILES = ("model.zip", "plan.json")  # an SB3 model; plan-search's offsets
+
+
+def trained_steps(run_dir: Path) -> int | None:
+    """Env steps behind ``run_dir/model.zip`` (``plan.json`` for plan-search; None: no
+    final model yet)."""
+    run_dir = Path(run_dir)
+    if not any((run_dir / name).is_file() for name in MODEL_FILES):
+        return None
+    meta = run_dir / "model.json"
+    if meta.is_file():
+        info = read_result_json(meta, "retrain the run or restore the file")
+        if not isinstance(info, dict) or not isinstance(info.get("steps"), int):
+            raise UserError(f"{meta} is corrupted; retrain the run or restore the file")
+        return info["steps"]
+    return read_run_config(run_dir).training.total_steps  # folders from before model.json
+
+
+def unfinished(run: RunRecord, budget: int) -> str | None:
+    """Why ``run`` is not a finished training run of ``budget`` env steps (None: it is).
+    Finished: its learning curve reaches the budget (within the one episode that the
+    curve's first row spans: rows are written at episode ends), its final model holds
+    the budget's steps (``model.json``) and its evaluation is written
+    (``eval/summary.json``, the last file evaluation writes)."""
+    curve = read_curve(run)["env_steps"]  # first: a cut curve is an error, not a reason
+    steps = trained_steps(run.path)
+    if steps is None:
+        return "no final model"
+    if steps < budget:
+        return f"model at {steps:,} of {budget:,} steps"
+    if curve.empty or budget - curve.iloc[-1] >= curve.iloc[0]:
+        return f"curve ends at {int(curve.iloc[-1]) if len(curve) else 0:,} of {budget:,} steps"
+    if not (run.path / "eval" / "summary.json").is_file():
+        return "not evaluated (no eval/summary.json)"
+    return None
+
+
+@dataclass(frozen=True)
+class SeedGroup:
+    """The finished training runs of one experiment at one step budget: one scheme, one
+    config but for the seed and ``training.total_steps``, one run per seed (by seed)."""
+
+    scheme: str
+    budget: int
+    runs: tuple[RunRecord, ...]
+    other_budgets: tuple[int, ...] = ()  # the experiment's budgets not in this group
+
+    @property
+    def n_seeds(self) -> int:
+        return len(self.runs)
+
+
+def seed_groups(
+    runs: list[RunRecord], relative_to: Path | None = None
+) -> tuple[list[SeedGroup], list[str]]:
+    """Training ``runs`` of one scheme grouped into experiments, and why each run that is
+    in no group was left out (``relative_to``: the folder its path is named from).
+
+    Runs whose configs agree on everything but the seed and the step budget
+    (``training.total_steps``) are one experiment (e.g. ``runs/proposed-s0…s2``; a run
+    with its own ``--config`` is another). Of each experiment's finished runs
+    (:func:`unfinished`), the budget with the most seeds is its group (ties: the
+    largest budget); a second run of a seed at that budget (the same run again) and the
+    runs at other budgets are left out. Largest group first; among equal ones, the group
+    of a default-named folder (``SCHEME-sN``)."""
     from uavsim.config.loader import config_to_dict
 
-    groups: dict[str, list[RunRecord]] = {}
+    def name(run: RunRecord) -> str:
+        return str(run.path.relative_to(relative_to)) if relative_to else str(run.path)
+
+    left: list[str] = []
+    experiments: dict[str, dict[int, dict[int, RunRecord]]] = {}
     for run in runs:
         cfg = config_to_dict(read_run_config(run.path))
+        budget = int(cfg["training"].pop("total_steps"))
         cfg.pop("seed")
-        cfg["training"].pop("total_steps")
-        groups.setdefault(json.dumps(cfg, sort_keys=True), []).append(run)
+        if why := unfinished(run, budget):
+            left.append(f"{name(run)} (unfinished: {why})")
+            continue
+        seeds = experiments.setdefault(json.dumps(cfg, sort_keys=True), {}).setdefault(budget, {})
+        if run.seed in seeds:
+            left.append(f"{name(run)} (seed {run.seed} at {budget:,} steps again, "
+                        f"as {name(seeds[run.seed])})")  # fmt: skip
+            continue
+        seeds[run.seed] = run
+    groups = []
+    for budgets in experiments.values():
+        best = max(budgets, key=lambda b: (len(budgets[b]), b))
+        runs_ = tuple(budgets[best][s] for s in sorted(budgets[best]))
+        others = tuple(sorted(b for b in budgets if b != best))
+        groups.append(SeedGroup(runs_[0].scheme, best, runs_, others))
+        for b in others:
+            n = len(budgets[best])
+            left += [f"{name(r)} (a {b:,}-step run; drawn: the {best:,}-step runs, "
+                     f"{n} seed{'s' * (n > 1)})" for r in budgets[b].values()]  # fmt: skip
 
-    def rank(g: list[RunRecord]) -> tuple:
-        default = any(r.path.name.startswith(f"{r.scheme}-s") for r in g)
-        return (-len(g), not default, str(g[0].path))
+    def rank(g: SeedGroup) -> tuple:
+        default = any(r.path.name.startswith(f"{r.scheme}-s") for r in g.runs)
+        return (-g.n_seeds, not default, str(g.runs[0].path))
 
-    return sorted(groups.values(), key=rank)
+    return sorted(groups, key=rank), sorted(left)
 
 
 def read_curve(run: RunRecord) -> pd.DataFrame:

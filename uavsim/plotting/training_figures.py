@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import itertools
+import sys
 from pathlib import Path
 
 import matplotlib.pyplot as plt
@@ -12,9 +13,10 @@ from mpl_toolkits.mplot3d.art3d import Poly3DCollection
 
 from uavsim.errors import UserError
 from uavsim.plotting.registry import FigureSpec
-from uavsim.plotting.style import COLUMN_WIDTH_IN, SCHEME_COLORS, URGENCY_COLORS, apply_style
+from uavsim.plotting.style import COLUMN_WIDTH_IN, URGENCY_COLORS, apply_style, scheme_style
 from uavsim.result_files import (
     RunRecord,
+    SeedGroup,
     find_training_runs,
     read_curve,
     read_layout,
@@ -23,6 +25,7 @@ from uavsim.result_files import (
 )
 
 FIG4A_SCHEMES = ("proposed", "pure-ppo", "ddpg")
+MARKS_PER_CURVE = 6  # the scheme's marker on a learning curve, this many times
 
 
 def _smoothed(curve: pd.DataFrame, window: int) -> pd.DataFrame:
@@ -39,9 +42,16 @@ def _on_grid(curves: list[pd.DataFrame]) -> tuple[np.ndarray, np.ndarray]:
     return grid, np.stack([np.interp(grid, c["env_steps"], c["sat"]) for c in curves])
 
 
-def _folders(group: list) -> str:
+def _folders(group: SeedGroup) -> str:
     """A short name for a group of run folders: the first one's, … if there are more."""
-    return group[0].path.name + ("…" if len(group) > 1 else "")
+    return group.runs[0].path.name + ("…" if group.n_seeds > 1 else "")
+
+
+def _steps(n: float) -> str:
+    """E.g. 320, 3k, 1M: a step budget in a legend."""
+    from matplotlib.ticker import EngFormatter
+
+    return EngFormatter(sep="")(n)
 
 
 def _steps_axis(ax, max_steps: float) -> None:
@@ -53,28 +63,64 @@ def _steps_axis(ax, max_steps: float) -> None:
     ax.set_xlim(0, max_steps)
 
 
+def training_groups(
+    root: Path, schemes: tuple[str, ...], figure: str
+) -> dict[str, list[SeedGroup]]:
+    """Each scheme's finished training experiments under ``root/runs``, largest first
+    (:func:`~uavsim.result_files.seed_groups`); prints one line naming the runs left
+    out and why. Schemes without a finished run are absent."""
+    runs_root = root / "runs"
+    runs = find_training_runs(runs_root, schemes)
+    out, left = {}, []
+    for scheme in schemes:
+        groups, why = seed_groups([r for r in runs if r.scheme == scheme], runs_root.parent)
+        left += why
+        if groups:
+            out[scheme] = groups
+    if left:
+        print(f"{figure}: left out {len(left)} run(s): {'; '.join(left)}", file=sys.stderr)
+    return out
+
+
+def _group_label(scheme: str, group: SeedGroup, several: bool) -> str:
+    """E.g. "proposed (3 seeds)", "proposed, my-run… (1 seed)", and the budget when the
+    experiment has runs at other budgets too: "proposed (1 seed, 3k steps; not 320)"."""
+    name = f"{scheme}, {_folders(group)}" if several else scheme
+    seeds = f"{group.n_seeds} seed{'s' * (group.n_seeds > 1)}"
+    if group.other_budgets:
+        others = ", ".join(_steps(b) for b in group.other_budgets)
+        seeds += f", {_steps(group.budget)} steps; not {others}"
+    return f"{name} ({seeds})"
+
+
 def fig4a(root: Path, spec: FigureSpec, window: int = 10) -> plt.Figure:
     """Mean episode satisfaction vs training steps for proposed, pure-ppo and ddpg:
-    smoothed per seed, mean line and min–max band over seeds."""
-    runs_root = root / "runs"
-    runs = find_training_runs(runs_root, FIG4A_SCHEMES)
-    if not runs:
-        raise UserError(f"no proposed/pure-ppo/ddpg runs under {runs_root}; train them first")
+    smoothed per seed, mean line and min–max band over seeds.
+
+    Only finished runs are drawn, one per seed. Of runs of one experiment (the same
+    config but for seed and budget) at several step budgets, the budget with the most
+    seeds is drawn (ties: the largest) and its legend entry names the budgets left out;
+    another config is a line of its own, named by its folder. The runs left out are
+    named on stderr (:func:`training_groups`)."""
+    found = training_groups(root, FIG4A_SCHEMES, spec.name)
+    if not found:
+        raise UserError(
+            f"no finished proposed/pure-ppo/ddpg runs under {root / 'runs'}; train them first"
+        )
     apply_style()
     fig, ax = plt.subplots(figsize=(COLUMN_WIDTH_IN, 2.6))
     end = 0.0
     banded = False
-    for scheme in FIG4A_SCHEMES:
-        groups = seed_groups([r for r in runs if r.scheme == scheme])
-        for group, style in zip(groups, itertools.cycle(("-", "--", ":", "-.")), strict=False):
-            curves = [_smoothed(read_curve(r), window) for r in group]
-            grid, ys = _on_grid(curves)
+    labels = []
+    for scheme, groups in found.items():
+        color, marker = scheme_style(scheme)
+        for group, ls in zip(groups, itertools.cycle(("-", "--", ":", "-.")), strict=False):
+            grid, ys = _on_grid([_smoothed(read_curve(r), window) for r in group.runs])
             end = max(end, float(grid[-1]))
-            color = SCHEME_COLORS.get(scheme)
-            seeds = f"{len(curves)} seed{'s' * (len(curves) > 1)}"
-            name = scheme if len(groups) == 1 else f"{scheme}, {_folders(group)}"
-            ax.plot(grid, ys.mean(0), style, color=color, label=f"{name} ({seeds})")
-            if len(curves) > 1:
+            labels.append(_group_label(scheme, group, len(groups) > 1))
+            ax.plot(grid, ys.mean(0), ls=ls, color=color, marker=marker, ms=3.5,
+                    markevery=max(len(grid) // MARKS_PER_CURVE, 1), label=labels[-1])  # fmt: skip
+            if group.n_seeds > 1:
                 ax.fill_between(grid, ys.min(0), ys.max(0), color=color, alpha=0.2, lw=0)
                 banded = True
     _steps_axis(ax, end)
@@ -82,29 +128,33 @@ def fig4a(root: Path, spec: FigureSpec, window: int = 10) -> plt.Figure:
     how = "line: mean over seeds, band: min–max over seeds" if banded else "one seed each"
     ax.set_title(f"{spec.title}\n{how}; {window}-episode moving mean", fontsize=7)
     ax.grid(alpha=0.3)
-    ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.22), ncol=3, frameon=False)
+    ncol = 3 if max(map(len, labels)) <= 22 else 1
+    ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.22), ncol=ncol, frameon=False)
     return fig
 
 
 def fig4b(root: Path, spec: FigureSpec, scheme: str = "proposed", window: int = 10) -> plt.Figure:
-    """One smoothed learning curve per training seed of ``scheme``."""
-    runs_root = root / "runs"
-    runs = find_training_runs(runs_root, (scheme,))
-    if not runs:
-        raise UserError(f"no {scheme} runs under {runs_root}; train some seeds first")
+    """One smoothed learning curve per training seed of ``scheme``: the seeds of each
+    experiment that :func:`fig4a` draws (finished runs, one per seed, one budget), each
+    curve named by its folder when there are several experiments."""
+    found = training_groups(root, (scheme,), spec.name)
+    if not found:
+        raise UserError(f"no finished {scheme} runs under {root / 'runs'}; train some seeds first")
+    groups = found[scheme]
+    runs = [r for g in groups for r in g.runs]
     apply_style()
     fig, ax = plt.subplots(figsize=(COLUMN_WIDTH_IN, 2.6))
     cmap = plt.get_cmap("viridis")
     end = 0.0
-    groups = seed_groups(runs)
-    for i, r in enumerate(runs):
+    for i, r in enumerate(sorted(runs, key=lambda r: (r.seed, str(r.path)))):
         c = _smoothed(read_curve(r), window)
         end = max(end, float(c["env_steps"].iloc[-1]))
         label = f"seed {r.seed}" + (f" ({r.path.name})" if len(groups) > 1 else "")
         ax.plot(c["env_steps"], c["sat"], color=cmap(i / max(len(runs) - 1, 1)), label=label)
     _steps_axis(ax, end)
     ax.set_ylabel("mean user satisfaction")
-    ax.set_title(f"{spec.title}\n{window}-episode moving mean", fontsize=7)
+    budgets = ", ".join(sorted({_steps(g.budget) for g in groups}))
+    ax.set_title(f"{spec.title}\n{budgets}-step runs; {window}-episode moving mean", fontsize=7)
     ax.grid(alpha=0.3)
     ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.22), ncol=4, frameon=False)
     return fig
@@ -168,7 +218,7 @@ def fig11(
     scheme's first training seed: obstacles as solids, UDs coloured by urgency (squares
     indoors), start ○ and end × marks. The ``optional`` schemes (the best learned scheme
     beyond the paper) get a column of their own when their runs exist."""
-    runs = _first_seed_runs(root / "runs", schemes, optional)
+    runs = _first_seed_runs(root, schemes, optional, spec.name)
     schemes = (*schemes, *(s for s in optional if s in runs))
     cols = len(schemes)
     apply_style()
@@ -189,18 +239,18 @@ def fig11(
 
 
 def _first_seed_runs(
-    runs_root: Path, schemes: tuple[str, ...], optional: tuple[str, ...]
+    root: Path, schemes: tuple[str, ...], optional: tuple[str, ...], figure: str
 ) -> dict[str, RunRecord]:
-    """The first training seed's run of each scheme's main experiment (its largest seed
-    group; not an evaluation under another config); each of ``schemes`` must have one."""
-    found = find_training_runs(runs_root, (*schemes, *optional))
-    runs = {
-        s: seed_groups([r for r in found if r.scheme == s])[0][0] for s in {r.scheme for r in found}
-    }
+    """The first training seed's run of each scheme's main experiment (its largest
+    group of finished runs; not an evaluation under another config); each of
+    ``schemes`` must have one."""
+    found = training_groups(root, (*schemes, *optional), figure)
+    runs = {s: groups[0].runs[0] for s, groups in found.items()}
     missing = [s for s in schemes if s not in runs]
     if missing:
         raise UserError(
-            f"no evaluated run of {missing} under {runs_root}; train and evaluate first"
+            f"no finished, evaluated run of {missing} under {root / 'runs'}; "
+            "train and evaluate first"
         )
     return runs
 

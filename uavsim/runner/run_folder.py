@@ -22,7 +22,12 @@ import yaml
 from uavsim.config.loader import config_hash, config_to_dict
 from uavsim.config.models import Config
 from uavsim.errors import UserError
-from uavsim.result_files import atomic_write_text, read_result_json, read_run_config
+from uavsim.result_files import (
+    atomic_write_text,
+    read_result_json,
+    read_run_config,
+    trained_steps,
+)
 
 PACKAGES = ("uavsim", "numpy", "scipy", "torch", "stable-baselines3", "gymnasium", "pydantic")
 REPO_ROOT = Path(__file__).resolve().parents[2]
@@ -32,7 +37,6 @@ def atomic_write_csv(df: pd.DataFrame, path: Path) -> None:
     atomic_write_text(path, df.to_csv(index=False, float_format="%.10g"))
 
 
-MODEL_FILES = ("model.zip", "plan.json")  # an SB3 model; plan-search's offsets
 CODE_PATHS = (".", ":(exclude)results", ":(exclude)figures")
 
 
@@ -108,21 +112,6 @@ def read_manifest(run_dir: Path) -> dict[str, Any]:
     if not path.is_file():
         raise UserError(f"{run_dir} is not a run folder (no manifest.json); train one first")
     return read_result_json(path, "retrain or restore it")
-
-
-def trained_steps(run_dir: Path) -> int | None:
-    """Env steps behind ``run_dir/model.zip`` (``plan.json`` for plan-search; None: no
-    final model yet)."""
-    run_dir = Path(run_dir)
-    if not any((run_dir / name).is_file() for name in MODEL_FILES):
-        return None
-    meta = run_dir / "model.json"
-    if meta.is_file():
-        info = read_result_json(meta, "retrain the run or restore the file")
-        if not isinstance(info, dict) or not isinstance(info.get("steps"), int):
-            raise UserError(f"{meta} is corrupted; retrain the run or restore the file")
-        return info["steps"]
-    return read_run_config(run_dir).training.total_steps  # folders from before model.json
 
 
 def check_training_folder(
