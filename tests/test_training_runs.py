@@ -415,3 +415,53 @@ def test_unfinished_runs_are_left_out_with_the_reason(tmp_path, capsys, kwargs, 
     res = runner.invoke(app, ["plot", "fig4a", "--results", str(tmp_path), "--out", str(tmp_path)])
     assert res.exit_code == 2 and "no finished proposed/pure-ppo/ddpg runs under" in res.output
     assert "Traceback" not in res.output
+
+
+def _trajectory(run: Path, failed_at: dict[int, int], slots: int = 6) -> None:
+    """eval/trajectory.csv and layout.json of episode 0: UAV n flies along y = 100 n,
+    x = 10 × slot, and hovers from slot ``failed_at[n]`` on (failed)."""
+    rows = []
+    for n in range(2):
+        stop = failed_at.get(n, slots + 1)
+        for t in range(1, slots + 1):
+            x = 10.0 * min(t, stop)
+            rows.append({"episode": 0, "slot": t, "uav": n, "x": x, "y": 100.0 * n + 50,
+                         "z": 120.0, "failed": t >= stop})  # fmt: skip
+    pd.DataFrame(rows).to_csv(run / "eval" / "trajectory.csv", index=False)
+    layout = {"cylinders": [], "rects": [], "ud_xy": [[10.0, 10.0]], "ud_obstacle": [-1]}
+    layout |= {"urgency": [0], "h_obs": 110.0, "area": [500, 500], "altitude": [100, 150]}
+    (run / "eval" / "layout.json").write_text(json.dumps(layout))
+
+
+def test_fig11_marks_where_a_uav_failed_apart_from_a_survivors_end(tmp_path) -> None:
+    """A failed UAV's path stops at the slot it failed, marked ✖; a survivor's ends in a
+    filled circle; the starts are hollow circles; the legend names all three."""
+    from uavsim.plotting.registry import get_figure
+    from uavsim.plotting.training_figures import fig11
+
+    runs = tmp_path / "runs"
+    for scheme in ("proposed", "pure-ppo"):
+        _curve_run(runs / f"{scheme}-s0", scheme, 0, np.full(5, 0.5))
+        _trajectory(runs / f"{scheme}-s0", {1: 4})  # UAV 1 fails in slot 4, at x = 40
+    fig = fig11(tmp_path, get_figure("fig11"))
+    top = fig.axes[1]  # proposed's top view
+    marks = {}
+    for c in top.collections:
+        if len(c.get_offsets()) != 1:
+            continue  # the (empty) indoor UDs
+        (xy,) = c.get_offsets()
+        marks.setdefault(tuple(np.round(xy, 6)), []).append(c)
+    start0, start1 = marks[(10.0, 50.0)], marks[(10.0, 150.0)]
+    (end0,), (fail1,) = marks[(60.0, 50.0)], marks[(40.0, 150.0)]
+    hollow = [c for c in (*start0, *start1) if (c.get_facecolors()[0] == 1).all()]
+    assert len(hollow) == 2  # white-filled starts
+    shapes = [c.get_paths()[0].vertices for c in (fail1, end0)]
+    assert shapes[0].shape != shapes[1].shape or not np.allclose(*shapes)  # another marker
+    assert (end0.get_facecolors()[0][:3] != 1).any()  # the survivor's end is filled
+    (line0, line1) = top.get_lines()
+    assert line1.get_xdata()[-1] == 40.0 and len(line1.get_xdata()) == 4  # stops at failure
+    assert line0.get_xdata()[-1] == 60.0
+    labels = [t.get_text() for t in fig.legends[0].get_texts()]
+    assert {"UAV start", "UAV end (flying to the end)", "UAV failed here (battery empty)"} <= set(
+        labels
+    )

@@ -216,7 +216,8 @@ def fig11(
 ) -> plt.Figure:
     """3-D trajectories (top) and top views (bottom) of one evaluation episode of each
     scheme's first training seed: obstacles as solids, UDs coloured by urgency (squares
-    indoors), start ○ and end × marks. The ``optional`` schemes (the best learned scheme
+    indoors), start ○, and at the end ● for a UAV still flying or ✖ where a UAV failed
+    (its path stops there). The ``optional`` schemes (the best learned scheme
     beyond the paper) get a column of their own when their runs exist."""
     runs = _first_seed_runs(root, schemes, optional, spec.name)
     schemes = (*schemes, *(s for s in optional if s in runs))
@@ -263,7 +264,7 @@ def _trajectory_column(ax3, ax2, scheme: str, run: RunRecord, episode: int) -> l
 
     layout = read_layout(run)
     traj = read_result_csv(
-        run.path / "eval" / "trajectory.csv", ["episode", "slot", "uav", "x", "y", "z"]
+        run.path / "eval" / "trajectory.csv", ["episode", "slot", "uav", "x", "y", "z", "failed"]
     )
     traj = traj[traj["episode"] == episode]
     if traj.empty:
@@ -284,15 +285,7 @@ def _trajectory_column(ax3, ax2, scheme: str, run: RunRecord, episode: int) -> l
         zorder=3,
     )  # fmt: skip
     for n, g in traj.groupby("uav"):
-        g = g.sort_values("slot")
-        color = plt.get_cmap("tab10")(int(n))
-        x, y, z = g["x"].to_numpy(), g["y"].to_numpy(), g["z"].to_numpy()
-        ax3.plot(x, y, z, color=color, lw=1.0, label=f"UAV {n}")
-        ax3.scatter(x[0], y[0], z[0], color=color, marker="o", s=14)
-        ax3.scatter(x[-1], y[-1], z[-1], color=color, marker="x", s=18)
-        ax2.plot(x, y, color=color, lw=1.0, clip_on=False)
-        ax2.scatter(x[0], y[0], color=color, marker="o", s=14, zorder=4, clip_on=False)
-        ax2.scatter(x[-1], y[-1], color=color, marker="x", s=18, zorder=4, clip_on=False)
+        _draw_uav(ax3, ax2, int(n), g.sort_values("slot"))
     ax3.set_xlim(-pad, xmax + pad)
     ax3.set_ylim(-pad, ymax + pad)
     ax3.set_zlim(0, layout["altitude"][1] * 1.05)
@@ -311,6 +304,28 @@ def _trajectory_column(ax3, ax2, scheme: str, run: RunRecord, episode: int) -> l
     return _urgency_names(run.path, int(urgency.max()) + 1)
 
 
+START = {"marker": "o", "s": 16, "facecolors": "white", "lw": 0.9}  # hollow ○
+END = {"marker": "o", "s": 16}  # filled ●: the UAV flew to the episode's end
+FAILED = {"marker": "X", "s": 30, "ec": "k", "lw": 0.4}  # where its battery ran out
+
+
+def _draw_uav(ax3, ax2, n: int, g: pd.DataFrame) -> None:
+    """One UAV's path in Fig. 11's 3-D and top views, up to the slot it failed (it
+    hovers there for the rest of the episode): start ○, end ● or failure ✖."""
+    failed = g["failed"].astype(bool).to_numpy()
+    stop = int(np.argmax(failed)) if failed.any() else len(g) - 1
+    g = g.iloc[: stop + 1]
+    color = plt.get_cmap("tab10")(n)
+    x, y, z = g["x"].to_numpy(), g["y"].to_numpy(), g["z"].to_numpy()
+    end = FAILED if failed.any() else END
+    ax3.plot(x, y, z, color=color, lw=1.0, label=f"UAV {n}")
+    ax2.plot(x, y, color=color, lw=1.0, clip_on=False)
+    ax3.scatter(x[0], y[0], z[0], edgecolors=color, depthshade=False, **START)
+    ax2.scatter(x[0], y[0], edgecolors=color, zorder=4, clip_on=False, **START)
+    ax3.scatter(x[-1], y[-1], z[-1], color=color, depthshade=False, **end)
+    ax2.scatter(x[-1], y[-1], color=color, zorder=5, clip_on=False, **end)
+
+
 def _fig11_keys(names: list[str]) -> list:
     """Fig. 11's shared legend: UD urgency colours, indoor squares, UAV start and end."""
     from matplotlib.lines import Line2D
@@ -321,6 +336,8 @@ def _fig11_keys(names: list[str]) -> list:
         for i, name in enumerate(names)
     ] + [
         Line2D([], [], ls="", marker="s", ms=4, mfc="w", mec="k", label="indoor UD (square)"),
-        Line2D([], [], ls="", marker="o", ms=4, color="k", label="UAV start"),
-        Line2D([], [], ls="", marker="x", ms=4, color="k", label="UAV end"),
+        Line2D([], [], ls="", marker="o", ms=4, mfc="w", mec="k", label="UAV start"),
+        Line2D([], [], ls="", marker="o", ms=4, color="k", label="UAV end (flying to the end)"),
+        Line2D([], [], ls="", marker="X", ms=5, color="k", mec="k", mew=0.4,
+               label="UAV failed here (battery empty)"),
     ]  # fmt: skip
