@@ -91,3 +91,21 @@ def test_animate_needs_uds_csv_and_ffmpeg_for_mp4(run: Path, tmp_path: Path) -> 
         (old / name).write_bytes((run / name).read_bytes())  # a folder from before uds.csv
     res = runner.invoke(app, ["animate", str(old), "--out", str(tmp_path / "e.gif")])
     assert res.exit_code == 2 and "uds.csv" in res.output and "uavsim evaluate" in res.output
+
+
+def test_animation_title_says_per_slot_and_running_satisfaction(run: Path) -> None:
+    """The title gives the UDs' mean satisfaction in the frame's slot and, named as
+    such, its running mean over the slots so far (at the last slot: the episode's mean
+    satisfaction of metrics.csv)."""
+    from uavsim.plotting.animation import frame_title, load_episode
+
+    ep = load_episode(run, 1)
+    uds = pd.read_csv(run / "eval" / "uds.csv")
+    per_slot = uds[uds["episode"] == 1].groupby("slot")["satisfaction"].mean()
+    for i in range(SLOTS):
+        title = frame_title(ep, i)
+        assert f"UD satisfaction in this slot {per_slot.iloc[i]:.2f} (mean over UDs)" in title
+        running = per_slot.iloc[: i + 1].mean()
+        assert f"running mean over slots 1–{i + 1} {running:.2f}" in title
+    episode_mean = pd.read_csv(run / "eval" / "metrics.csv")["mean_satisfaction"][1]
+    assert title.endswith(f"{episode_mean:.2f}")

@@ -111,6 +111,20 @@ def load_episode(run_dir: Path, episode: int) -> Episode:
     )
 
 
+def frame_title(ep: Episode, i: int) -> str:
+    """The title of frame ``i`` (slot ``ep.slots[i]``): the UDs' mean satisfaction in
+    this slot and its running mean over the episode's slots so far (the episode's
+    mean satisfaction at the last slot), and the failed UAVs."""
+    per_slot = ep.satisfaction.mean(axis=1)
+    slot, running = ep.slots[i], per_slot[: i + 1].mean()
+    return (
+        f"{ep.scheme}, evaluation episode {ep.episode}: slot {slot}/{ep.slots[-1]} "
+        f"({slot * ep.cfg.scene.dt:.0f} s), {int(ep.failed[i].sum())} of "
+        f"{ep.q.shape[1]} UAVs failed\nUD satisfaction in this slot {per_slot[i]:.2f} "
+        f"(mean over UDs); running mean over slots {ep.slots[0]}–{slot} {running:.2f}"
+    )
+
+
 def episode_animation(
     ep: Episode, fps: int = 8, every: int = 1
 ) -> tuple[plt.Figure, animation.FuncAnimation]:
@@ -133,15 +147,10 @@ def episode_animation(
     title = fig.suptitle("")
 
     def draw(i: int) -> list:
-        failed = ep.failed[i]
-        title.set_text(
-            f"{ep.scheme}, evaluation episode {ep.episode}: slot {ep.slots[i]}/{ep.slots[-1]} "
-            f"({ep.slots[i] * ep.cfg.scene.dt:.0f} s), mean satisfaction "
-            f"{ep.satisfaction[i].mean():.2f}, {int(failed.sum())} of {N} UAVs failed"
-        )
+        title.set_text(frame_title(ep, i))
         return [artist for panel in panels for artist in panel.update(i)]
 
-    fig.subplots_adjust(left=0.08, right=0.97, top=0.93, bottom=0.08, wspace=0.35, hspace=0.35)
+    fig.subplots_adjust(left=0.08, right=0.97, top=0.89, bottom=0.08, wspace=0.35, hspace=0.35)
     T = len(ep.slots)
     frames = sorted({*range(0, T, every), T - 1})
     anim = animation.FuncAnimation(fig, draw, frames=frames, interval=1000 / fps, blit=False)
@@ -166,7 +175,7 @@ class _TopView:
         ax.add_collection(self.links)
         fig.colorbar(
             plt.cm.ScalarMappable(norm=self.norm, cmap=self.cmap), ax=ax, fraction=0.04, pad=0.02,
-            label="satisfaction of the served UD (link colour)",
+            label="satisfaction of the served UD in this slot (link colour)",
         )  # fmt: skip
         self.uavs = [
             ax.plot([], [], marker="^", ms=9, mec="w", mew=0.6, color=UAV_COLORS(n), zorder=5)[0]
