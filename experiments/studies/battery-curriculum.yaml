@@ -4,11 +4,12 @@
 # Training episodes start with battery_start × energy.battery_j, moving linearly to 1 over
 # the first half of training; evaluation always uses the full battery. x is only a label.
 # Run: uavsim sweep experiments/studies/battery-curriculum.yaml --preset quick --results results/quick
-label: "battery curriculum (0 = none, 1 = easy first, 2 = hard first)"
-points:
-  - {x: 0, set: {}}                                          # no curriculum
-  - {x: 1, set: {training.curriculum.battery_start: 2.0}}    # twice the battery at first: no failures early
-  - {x: 2, set: {training.curriculum.battery_start: 0.5}}    # half at first: failures mid-episode, an early energy signal
+label: "battery curriculum"
+title: "Battery curriculum for proposed: one change per point"
+points:  # label: the point's name on the figure's x axis
+  - {x: 0, label: "none", set: {}}                                                   # no curriculum
+  - {x: 1, label: "2× battery first", set: {training.curriculum.battery_start: 2.0}}  # no failures early
+  - {x: 2, label: "½ battery first", set: {training.curriculum.battery_start: 0.5}}   # failures mid-episode, an early energy signal
 schemes: [proposed]
 seeds: [0, 1]
 presets:

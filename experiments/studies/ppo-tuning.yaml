@@ -4,17 +4,18 @@
 # x is only a label. Diagnostics (approx KL, clip fraction, explained variance) are in each
 # run's diagnostics.csv. Run:
 #   uavsim sweep experiments/studies/ppo-tuning.yaml --preset quick --results results/quick
-label: "change to proposed (0 = none)"
-points:
-  - {x: 0, set: {}}                                     # 10 epochs, no KL stop
-  - {x: 1, set: {training.ppo.target_kl: 0.05}}         # stop an update's epochs past KL 0.05
-  - {x: 2, set: {training.ppo.target_kl: 0.015}}        # … past KL 0.015
-  - {x: 3, set: {training.ppo.n_epochs: 3}}             # 3 epochs per update
-  - {x: 4, set: {training.ppo.log_std_init: -0.5}}      # initial std 0.61 instead of 0.37
-  - {x: 5, set: {training.ppo.lr_schedule: linear}}     # lr 5e-4 decaying linearly to 0
-  - {x: 6, set: {training.ppo.ent_coef: 0.01}}          # entropy bonus
+label: "change to proposed"
+title: "PPO tuning of proposed: one change per point"
+points:  # label: the point's name on the figure's x axis
+  - {x: 0, label: "none", set: {}}                                          # 10 epochs, no KL stop
+  - {x: 1, label: "KL stop 0.05", set: {training.ppo.target_kl: 0.05}}     # stop an update's epochs past KL 0.05
+  - {x: 2, label: "KL stop 0.015", set: {training.ppo.target_kl: 0.015}}   # … past KL 0.015
+  - {x: 3, label: "3 epochs", set: {training.ppo.n_epochs: 3}}             # 3 epochs per update
+  - {x: 4, label: "initial std 0.61", set: {training.ppo.log_std_init: -0.5}}  # instead of 0.37
+  - {x: 5, label: "linear lr", set: {training.ppo.lr_schedule: linear}}    # lr 5e-4 decaying linearly to 0
+  - {x: 6, label: "entropy bonus", set: {training.ppo.ent_coef: 0.01}}     # entropy coefficient 0.01
   # round 2, on top of the best of round 1 (x = 5): fewer epochs, for throughput
-  - {x: 7, set: {training.ppo.lr_schedule: linear, training.ppo.n_epochs: 3}}
+  - {x: 7, label: "linear lr, 3 epochs", set: {training.ppo.lr_schedule: linear, training.ppo.n_epochs: 3}}
 schemes: [proposed]
 seeds: [0, 1]
 # the study's reference is the lr schedule of its time (constant); x = 5 chose linear, now the default

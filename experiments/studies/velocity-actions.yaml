@@ -3,10 +3,11 @@
 # a velocity command over the unchanged kinematics instead of an acceleration? One change,
 # 2 seeds × 500 K steps. x is only a label. Run:
 #   uavsim sweep experiments/studies/velocity-actions.yaml --preset quick --results results/quick
-label: "motion action (0 = acceleration, 1 = velocity command)"
-points:
-  - {x: 0, set: {}}                                  # SPEC's acceleration action
-  - {x: 1, set: {action.motion_mode: velocity}}      # a velocity command, tracked by the kinematics
+label: "motion action"
+title: "Velocity-command actions for proposed"
+points:  # label: the point's name on the figure's x axis
+  - {x: 0, label: "acceleration", set: {}}                              # SPEC's acceleration action
+  - {x: 1, label: "velocity command", set: {action.motion_mode: velocity}}  # tracked by the kinematics
 schemes: [proposed]
 seeds: [0, 1]
 presets:

@@ -7,8 +7,8 @@ per-preset reductions. Each point × scheme × seed is one run folder under
 one row per finished run and is rewritten atomically after each run, so a killed sweep
 loses nothing and a rerun skips what is done. Next to it, ``NAME.summary.csv`` holds the
 mean over seeds of each (point, scheme) with its 95 % interval, and ``NAME.json`` the
-sweep's label and the interval method. :class:`uavsim.runner.sweep_run.SweepRun` runs
-sweeps and rewrites these files.
+sweep's label, the interval method, and a study's title and point labels.
+:class:`uavsim.runner.sweep_run.SweepRun` runs sweeps and rewrites these files.
 """
 
 from __future__ import annotations
@@ -64,6 +64,7 @@ class _Strict(BaseModel):
 class Point(_Strict):
     x: float
     set: dict[str, Any] = Field(default_factory=dict)
+    label: str | None = None  # a study's name of the point, its tick on the figure's x axis
 
 
 class PresetReduction(_Strict):
@@ -82,6 +83,7 @@ class PresetReduction(_Strict):
 class SweepFile(_Strict):
     figure: str | None = None  # None: a study reported as a CSV only (no paper figure)
     label: str
+    title: str | None = None  # a study figure's title, in words (default: the name)
     key: str | None = None
     values: list[float] | None = Field(default=None, min_length=1)
     points: list[Point] | None = Field(default=None, min_length=1)
@@ -241,14 +243,25 @@ def write_sweep_csv(path: Path, table: pd.DataFrame) -> None:
     atomic_write_csv(table.sort_values(["x", "scheme", "seed"]), path)
 
 
-def write_sweep_meta(path: Path, name: str, sweep: SweepFile) -> None:
-    """``NAME.json`` next to ``NAME.csv``: what the x column is, for figures drawn from
-    the result files alone (``uavsim plot NAME`` of any sweep)."""
-    meta = {
+def sweep_meta(name: str, sweep: SweepFile) -> dict[str, Any]:
+    """What ``NAME.json`` records: the x column (``label``, ``key``), the interval
+    method, and a study's ``title`` and point labels when its file gives them."""
+    meta: dict[str, Any] = {
         "sweep": name,
         "figure": sweep.figure,
         "label": sweep.label,
         "key": sweep.key,
         "interval": f"95 % interval of the mean over seeds and episodes: {METHOD}",
     }
-    atomic_write_text(path, json.dumps(meta, indent=2, sort_keys=True) + "\n")
+    if sweep.title:
+        meta["title"] = sweep.title
+    if any(p.label for p in sweep.points or []):
+        meta["points"] = [{"x": p.x, "label": p.label} for p in sweep.points or []]
+    return meta
+
+
+def write_sweep_meta(path: Path, name: str, sweep: SweepFile) -> None:
+    """``NAME.json`` next to ``NAME.csv`` (:func:`sweep_meta`), for figures drawn from
+    the result files alone (``uavsim plot NAME`` of any sweep)."""
+    text = json.dumps(sweep_meta(name, sweep), indent=2, sort_keys=True) + "\n"
+    atomic_write_text(path, text)
