@@ -2,7 +2,12 @@
 
 from __future__ import annotations
 
+import json
+from pathlib import Path
+
 import numpy as np
+import pandas as pd
+import yaml
 
 # A small, fast scenario (20 slots, few UDs) for env and determinism tests.
 SMALL_OVERRIDES = [
@@ -44,3 +49,36 @@ def set_args(overrides: dict) -> list[str]:
 
 def complex_normal(rng: np.random.Generator, shape: tuple[int, ...]) -> np.ndarray:
     return rng.standard_normal(shape) + 1j * rng.standard_normal(shape)
+
+
+def curve_run(
+    path: Path,
+    scheme: str,
+    seed: int,
+    sat: np.ndarray,
+    p_max: float = 30,
+    *,
+    budget: int | None = None,
+    model: bool = True,
+    model_steps: int | None = None,
+    evaluated: bool = True,
+) -> None:
+    """A run folder as `train` leaves it: manifest, config (seed, budget: default the
+    curve's end), one curve row per 100 steps, the final model (model.zip, model.json
+    of ``model_steps``, default the budget) and eval/summary.json; a budget beyond the
+    curve's end, a model short of it, ``model=False`` or ``evaluated=False`` make it
+    an unfinished run."""
+    steps = 100 * np.arange(1, len(sat) + 1)
+    budget = int(steps[-1]) if budget is None else budget
+    path.mkdir(parents=True)
+    (path / "manifest.json").write_text(json.dumps({"scheme": scheme, "seed": seed}))
+    cfg = {"seed": seed, "channel": {"p_max_dbm": p_max}, "training": {"total_steps": budget}}
+    (path / "config.yaml").write_text(yaml.safe_dump(cfg))
+    pd.DataFrame({"env_steps": steps, "mean_satisfaction": sat}).to_csv(path / "curve.csv")
+    if model:
+        (path / "model.zip").write_bytes(b"")
+        done = budget if model_steps is None else model_steps
+        (path / "model.json").write_text(json.dumps({"steps": done}))
+    if evaluated:
+        (path / "eval").mkdir()
+        (path / "eval" / "summary.json").write_text("{}\n")

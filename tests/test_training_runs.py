@@ -9,7 +9,7 @@ import numpy as np
 import pandas as pd
 import pytest
 import yaml
-from _helpers import TINY_TRAINING, set_args
+from _helpers import TINY_TRAINING, curve_run, set_args
 from typer.testing import CliRunner
 
 from uavsim.cli.main import app
@@ -241,39 +241,6 @@ def test_multi_tensor_optimiser_steps_change_no_number(scheme, tmp_path, monkeyp
         assert len(a) > 1 and a.equals(b), name
 
 
-def _curve_run(
-    path: Path,
-    scheme: str,
-    seed: int,
-    sat: np.ndarray,
-    p_max: float = 30,
-    *,
-    budget: int | None = None,
-    model: bool = True,
-    model_steps: int | None = None,
-    evaluated: bool = True,
-) -> None:
-    """A run folder as `train` leaves it: manifest, config (seed, budget: default the
-    curve's end), one curve row per 100 steps, the final model (model.zip, model.json
-    of ``model_steps``, default the budget) and eval/summary.json; a budget beyond the
-    curve's end, a model short of it, ``model=False`` or ``evaluated=False`` make it
-    an unfinished run."""
-    steps = 100 * np.arange(1, len(sat) + 1)
-    budget = int(steps[-1]) if budget is None else budget
-    path.mkdir(parents=True)
-    (path / "manifest.json").write_text(json.dumps({"scheme": scheme, "seed": seed}))
-    cfg = {"seed": seed, "channel": {"p_max_dbm": p_max}, "training": {"total_steps": budget}}
-    (path / "config.yaml").write_text(yaml.safe_dump(cfg))
-    pd.DataFrame({"env_steps": steps, "mean_satisfaction": sat}).to_csv(path / "curve.csv")
-    if model:
-        (path / "model.zip").write_bytes(b"")
-        done = budget if model_steps is None else model_steps
-        (path / "model.json").write_text(json.dumps({"steps": done}))
-    if evaluated:
-        (path / "eval").mkdir()
-        (path / "eval" / "summary.json").write_text("{}\n")
-
-
 def test_fig4a_and_fig4b_draw_the_smoothed_curves_of_the_files(tmp_path) -> None:
     """Two proposed seeds at 0.2 and 0.4 give a mean line at 0.3 with a 0.2–0.4 band;
     one pure-ppo seed rising 0, 1, …, 19 (/100) ends at its 10-episode mean, 0.145."""
@@ -281,9 +248,9 @@ def test_fig4a_and_fig4b_draw_the_smoothed_curves_of_the_files(tmp_path) -> None
     from uavsim.plotting.training_figures import fig4a, fig4b
 
     runs = tmp_path / "runs"
-    _curve_run(runs / "proposed-s0", "proposed", 0, np.full(20, 0.2))
-    _curve_run(runs / "proposed-s1", "proposed", 1, np.full(20, 0.4))
-    _curve_run(runs / "pure-ppo-s0", "pure-ppo", 0, np.arange(20) / 100)
+    curve_run(runs / "proposed-s0", "proposed", 0, np.full(20, 0.2))
+    curve_run(runs / "proposed-s1", "proposed", 1, np.full(20, 0.4))
+    curve_run(runs / "pure-ppo-s0", "pure-ppo", 0, np.arange(20) / 100)
     ax = fig4a(tmp_path, get_figure("fig4a")).axes[0]
     lines = {ln.get_label(): ln for ln in ax.get_lines()}
     assert set(lines) == {"proposed (2 seeds)", "pure-ppo (1 seed)"}
@@ -306,9 +273,9 @@ def test_learning_curves_of_another_config_are_another_line_not_another_seed(tmp
     from uavsim.plotting.training_figures import fig4a, fig4b
 
     runs = tmp_path / "runs"
-    _curve_run(runs / "proposed-s0", "proposed", 0, np.full(20, 0.2))
-    _curve_run(runs / "proposed-s1", "proposed", 1, np.full(20, 0.4))
-    _curve_run(runs / "my-run", "proposed", 0, np.full(20, 0.9), p_max=35)
+    curve_run(runs / "proposed-s0", "proposed", 0, np.full(20, 0.2))
+    curve_run(runs / "proposed-s1", "proposed", 1, np.full(20, 0.4))
+    curve_run(runs / "my-run", "proposed", 0, np.full(20, 0.9), p_max=35)
     lines = {ln.get_label(): ln for ln in fig4a(tmp_path, get_figure("fig4a")).axes[0].get_lines()}
     assert set(lines) == {"proposed, proposed-s0… (2 seeds)", "proposed, my-run (1 seed)"}
     np.testing.assert_allclose(lines["proposed, proposed-s0… (2 seeds)"].get_ydata(), 0.3)
@@ -325,8 +292,8 @@ def test_figures_redraw_byte_identical(tmp_path) -> None:
     from uavsim.plotting.training_figures import fig4a, fig4b
 
     runs = tmp_path / "runs"
-    _curve_run(runs / "proposed-s0", "proposed", 0, np.linspace(0.1, 0.5, 30))
-    _curve_run(runs / "proposed-s1", "proposed", 1, np.linspace(0.2, 0.4, 30))
+    curve_run(runs / "proposed-s0", "proposed", 0, np.linspace(0.1, 0.5, 30))
+    curve_run(runs / "proposed-s1", "proposed", 1, np.linspace(0.2, 0.4, 30))
     for name, draw in (("fig4a", fig4a), ("fig4b", fig4b)):
         paths = [save_figure(draw(tmp_path, get_figure(name)), tmp_path / d / f"{name}.png")
                  for d in ("a", "b")]  # fmt: skip
@@ -345,10 +312,10 @@ def test_runs_of_one_seed_at_several_budgets_are_never_called_seeds(tmp_path, ca
 
     runs = tmp_path / "runs"
     for name in ("p320a", "p320b"):  # curve rows at 100, 200, 300: one episode short
-        _curve_run(runs / name, "proposed", 0, np.full(3, 0.1), budget=320)
+        curve_run(runs / name, "proposed", 0, np.full(3, 0.1), budget=320)
     for name in ("p3000a", "p3000b"):
-        _curve_run(runs / name, "proposed", 0, np.full(30, 0.5))
-    _curve_run(runs / "p200k", "proposed", 0, np.full(12, 0.3), budget=200_000, model=False)
+        curve_run(runs / name, "proposed", 0, np.full(30, 0.5))
+    curve_run(runs / "p200k", "proposed", 0, np.full(12, 0.3), budget=200_000, model=False)
     ax = fig4a(tmp_path, get_figure("fig4a")).axes[0]
     (line,) = ax.get_lines()
     assert line.get_label() == "proposed (1 seed, 3k steps; not 320)"
@@ -374,8 +341,8 @@ def test_the_budget_with_the_most_seeds_is_drawn(tmp_path, capsys) -> None:
 
     runs = tmp_path / "runs"
     for seed in range(3):
-        _curve_run(runs / f"proposed-s{seed}", "proposed", seed, np.full(10, 0.2 + 0.1 * seed))
-    _curve_run(runs / "long", "proposed", 0, np.full(30, 0.9))
+        curve_run(runs / f"proposed-s{seed}", "proposed", seed, np.full(10, 0.2 + 0.1 * seed))
+    curve_run(runs / "long", "proposed", 0, np.full(30, 0.9))
     ax = fig4a(tmp_path, get_figure("fig4a")).axes[0]
     (line,) = ax.get_lines()
     assert line.get_label() == "proposed (3 seeds, 1k steps; not 3k)"
@@ -401,8 +368,8 @@ def test_unfinished_runs_are_left_out_with_the_reason(tmp_path, capsys, kwargs, 
     from uavsim.plotting.training_figures import fig4a
 
     runs = tmp_path / "runs"
-    _curve_run(runs / "proposed-s0", "proposed", 0, np.full(5, 0.4))
-    _curve_run(runs / "proposed-s1", "proposed", 1, np.full(5, 0.6), **kwargs)
+    curve_run(runs / "proposed-s0", "proposed", 0, np.full(5, 0.4))
+    curve_run(runs / "proposed-s1", "proposed", 1, np.full(5, 0.6), **kwargs)
     (line,) = fig4a(tmp_path, get_figure("fig4a")).axes[0].get_lines()
     assert line.get_label() == "proposed (1 seed)"
     np.testing.assert_allclose(line.get_ydata(), 0.4)
@@ -441,7 +408,7 @@ def test_fig11_marks_where_a_uav_failed_apart_from_a_survivors_end(tmp_path) -> 
 
     runs = tmp_path / "runs"
     for scheme in ("proposed", "pure-ppo"):
-        _curve_run(runs / f"{scheme}-s0", scheme, 0, np.full(5, 0.5))
+        curve_run(runs / f"{scheme}-s0", scheme, 0, np.full(5, 0.5))
         _trajectory(runs / f"{scheme}-s0", {1: 4})  # UAV 1 fails in slot 4, at x = 40
     fig = fig11(tmp_path, get_figure("fig11"))
     top = fig.axes[1]  # proposed's top view

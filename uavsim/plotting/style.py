@@ -18,7 +18,7 @@ URGENCY_COLORS = ("#4c9be8", "#f2a541", "#d64545", "#7d5ba6", "#3aa17e")
 # The one (colour, marker) of each scheme, in every figure; also the order in which
 # figures list the schemes. A scheme not in it (a plugin) gets :func:`scheme_style`'s
 # fallback, whose colours are none of these.
-SCHEME_STYLES: dict[str, tuple[str, str]] = {
+SCHEME_STYLES: dict[str, tuple[str, str | tuple[int, int, int]]] = {
     "proposed": ("#d62728", "o"),
     "pure-ppo": ("#1f77b4", "s"),
     "ddpg": ("#2ca02c", "D"),
@@ -28,18 +28,18 @@ SCHEME_STYLES: dict[str, tuple[str, str]] = {
     "proposed-sat": ("#17becf", ">"),
     "proposed-shared": ("#8c564b", "p"),
     "random": ("#bcbd22", "h"),
-    "heuristic-sat": ("#000000", "*"),
-    "residual-sat": ("#e377c2", "P"),
-    "plan-search": ("#006d2c", "X"),
-    "shared-sat": ("#98df8a", "d"),
+    "heuristic-sat": ("#000000", "H"),
+    "residual-sat": ("#e377c2", "d"),
+    "plan-search": ("#006d2c", "8"),
+    "shared-sat": ("#98df8a", (5, 0, 180)),  # a pentagon, point down
 }
-SCHEME_COLORS = {s: c for s, (c, _) in SCHEME_STYLES.items()}  # until figures use the table
 FALLBACK_COLORS = ("#aec7e8", "#ffbb78", "#ff9896", "#c49c94", "#f7b6d2", "#dbdb8d",
                    "#9edae5", "#393b79", "#843c39", "#7b4173", "#637939", "#8c6d31")  # fmt: skip
-FALLBACK_MARKERS = ("o", "s", "D", "^", "v", "<", ">", "p", "h", "8", "H", "*")
+# markers with an inside, so that a hollow one (one seed) is told from a filled one
+FALLBACK_MARKERS = ("o", "s", "D", "^", "v", "<", ">", "p", "h", "H", "8", "d")
 
 
-def scheme_style(scheme: str) -> tuple[str, str]:
+def scheme_style(scheme: str) -> tuple[str, str | tuple[int, int, int]]:
     """(colour, marker) of ``scheme``: its entry in SCHEME_STYLES, else one drawn from its
     name (the same in every run and figure; a colour no listed scheme wears)."""
     if scheme in SCHEME_STYLES:
