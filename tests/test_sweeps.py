@@ -669,3 +669,53 @@ def test_runs_training_now_are_reported_between_their_ends(tmp_path) -> None:
     run.run(echo=lines.append)
     running = [line for line in lines if line.startswith("  running uav-count proposed s0 x=")]
     assert running and all(" of 40 steps, mean satisfaction " in line for line in running)
+
+
+@pytest.mark.parametrize("path,root", _committed_sweeps(), ids=lambda v: v.stem)
+def test_committed_sweep_meta_is_what_its_file_writes_today(path, root) -> None:
+    """A committed NAME.json (the x label, a study's title and point labels, which the
+    figures read) is what the sweep or study file writes today."""
+    from uavsim.runner.sweep import load_sweep, sweep_meta
+
+    name, sweep = load_sweep(str(path))
+    meta = json.loads((root / "sweeps" / f"{name}.json").read_text())
+    assert meta == sweep_meta(name, sweep)
+
+
+STUDY = """
+label: change to fixed
+title: A tiny study of fixed
+points:
+  - {x: 0, label: "the default", set: {}}
+  - {x: 1, label: "more power", set: {channel.p_max_dbm: 35}}
+schemes: [fixed]
+seeds: [0]
+"""
+
+
+def test_a_study_records_its_title_and_point_labels_and_plots_with_them(tmp_path) -> None:
+    """`uavsim sweep` of a study file writes its title and point labels into NAME.json,
+    and `uavsim plot NAME` draws them from there (a file without them writes neither)."""
+    from uavsim.plotting.sweep_figures import any_sweep
+    from uavsim.runner.sweep import load_sweep, sweep_meta
+
+    study = write_sweep(tmp_path / "tiny-study.yaml", STUDY)
+    res = runner.invoke(app, ["sweep", str(study), "--preset", "smoke", "--workers", "1",
+                              "--results", str(tmp_path / "res"), *TINY_SETS])  # fmt: skip
+    assert res.exit_code == 0, res.output
+    meta = json.loads((tmp_path / "res" / "sweeps" / "tiny-study.json").read_text())
+    assert meta["title"] == "A tiny study of fixed" and meta["key"] is None
+    assert meta["points"] == [{"x": 0, "label": "the default"}, {"x": 1, "label": "more power"}]
+    res = runner.invoke(app, ["plot", "tiny-study", "--results", str(tmp_path / "res"),
+                              "--out", str(tmp_path / "fig")])  # fmt: skip
+    assert res.exit_code == 0 and (tmp_path / "fig" / "tiny-study.png").is_file(), res.output
+    ax = any_sweep(tmp_path / "res", "tiny-study").axes[0]
+    assert [t.get_text() for t in ax.get_xticklabels()] == ["the default", "more power"]
+    assert ax.get_title() == "A tiny study of fixed"
+    plain = write_sweep(
+        tmp_path / "plain.yaml",
+        STUDY.replace("title: A tiny study of fixed\n", "")
+        .replace('label: "the default", ', "")
+        .replace('label: "more power", ', ""),
+    )
+    assert {"title", "points"}.isdisjoint(sweep_meta(*load_sweep(str(plain))))
