@@ -151,9 +151,9 @@ def trained_steps(run_dir: Path) -> int | None:
 
 def unfinished(run: RunRecord, budget: int) -> str | None:
     """Why ``run`` is not a finished training run of ``budget`` env steps (None: it is).
-    Finished: its learning curve reaches the budget (within the one episode that the
-    curve's first row spans: rows are written at episode ends), its final model holds
-    the budget's steps (``model.json``) and its evaluation is written
+    Finished: its learning curve reaches the budget (to within the steps of its first
+    row: rows are written at episode ends, every row as many steps apart), its final
+    model holds the budget's steps (``model.json``) and its evaluation is written
     (``eval/summary.json``, the last file evaluation writes)."""
     curve = read_curve(run)["env_steps"]  # first: a cut curve is an error, not a reason
     steps = trained_steps(run.path)
