@@ -9,7 +9,7 @@ import numpy as np
 import pandas as pd
 import pytest
 import yaml
-from _helpers import TINY_TRAINING, set_args
+from _helpers import TINY_TRAINING, curve_run, set_args
 from typer.testing import CliRunner
 
 from uavsim.cli.main import app
@@ -241,15 +241,6 @@ def test_multi_tensor_optimiser_steps_change_no_number(scheme, tmp_path, monkeyp
         assert len(a) > 1 and a.equals(b), name
 
 
-def _curve_run(path: Path, scheme: str, seed: int, sat: np.ndarray, p_max: float = 30) -> None:
-    path.mkdir(parents=True)
-    (path / "manifest.json").write_text(json.dumps({"scheme": scheme, "seed": seed}))
-    cfg = {"seed": seed, "channel": {"p_max_dbm": p_max}}
-    (path / "config.yaml").write_text(yaml.safe_dump(cfg))
-    steps = 100 * np.arange(1, len(sat) + 1)
-    pd.DataFrame({"env_steps": steps, "mean_satisfaction": sat}).to_csv(path / "curve.csv")
-
-
 def test_fig4a_and_fig4b_draw_the_smoothed_curves_of_the_files(tmp_path) -> None:
     """Two proposed seeds at 0.2 and 0.4 give a mean line at 0.3 with a 0.2–0.4 band;
     one pure-ppo seed rising 0, 1, …, 19 (/100) ends at its 10-episode mean, 0.145."""
@@ -257,9 +248,9 @@ def test_fig4a_and_fig4b_draw_the_smoothed_curves_of_the_files(tmp_path) -> None
     from uavsim.plotting.training_figures import fig4a, fig4b
 
     runs = tmp_path / "runs"
-    _curve_run(runs / "proposed-s0", "proposed", 0, np.full(20, 0.2))
-    _curve_run(runs / "proposed-s1", "proposed", 1, np.full(20, 0.4))
-    _curve_run(runs / "pure-ppo-s0", "pure-ppo", 0, np.arange(20) / 100)
+    curve_run(runs / "proposed-s0", "proposed", 0, np.full(20, 0.2))
+    curve_run(runs / "proposed-s1", "proposed", 1, np.full(20, 0.4))
+    curve_run(runs / "pure-ppo-s0", "pure-ppo", 0, np.arange(20) / 100)
     ax = fig4a(tmp_path, get_figure("fig4a")).axes[0]
     lines = {ln.get_label(): ln for ln in ax.get_lines()}
     assert set(lines) == {"proposed (2 seeds)", "pure-ppo (1 seed)"}
@@ -282,9 +273,9 @@ def test_learning_curves_of_another_config_are_another_line_not_another_seed(tmp
     from uavsim.plotting.training_figures import fig4a, fig4b
 
     runs = tmp_path / "runs"
-    _curve_run(runs / "proposed-s0", "proposed", 0, np.full(20, 0.2))
-    _curve_run(runs / "proposed-s1", "proposed", 1, np.full(20, 0.4))
-    _curve_run(runs / "my-run", "proposed", 0, np.full(20, 0.9), p_max=35)
+    curve_run(runs / "proposed-s0", "proposed", 0, np.full(20, 0.2))
+    curve_run(runs / "proposed-s1", "proposed", 1, np.full(20, 0.4))
+    curve_run(runs / "my-run", "proposed", 0, np.full(20, 0.9), p_max=35)
     lines = {ln.get_label(): ln for ln in fig4a(tmp_path, get_figure("fig4a")).axes[0].get_lines()}
     assert set(lines) == {"proposed, proposed-s0… (2 seeds)", "proposed, my-run (1 seed)"}
     np.testing.assert_allclose(lines["proposed, proposed-s0… (2 seeds)"].get_ydata(), 0.3)
@@ -301,11 +292,143 @@ def test_figures_redraw_byte_identical(tmp_path) -> None:
     from uavsim.plotting.training_figures import fig4a, fig4b
 
     runs = tmp_path / "runs"
-    _curve_run(runs / "proposed-s0", "proposed", 0, np.linspace(0.1, 0.5, 30))
-    _curve_run(runs / "proposed-s1", "proposed", 1, np.linspace(0.2, 0.4, 30))
+    curve_run(runs / "proposed-s0", "proposed", 0, np.linspace(0.1, 0.5, 30))
+    curve_run(runs / "proposed-s1", "proposed", 1, np.linspace(0.2, 0.4, 30))
     for name, draw in (("fig4a", fig4a), ("fig4b", fig4b)):
         paths = [save_figure(draw(tmp_path, get_figure(name)), tmp_path / d / f"{name}.png")
                  for d in ("a", "b")]  # fmt: skip
         assert [p.suffix for p in paths[0]] == [".png", ".pdf"]
         for a, b in zip(*paths, strict=True):
             assert a.read_bytes() == b.read_bytes(), a.name
+
+
+def test_runs_of_one_seed_at_several_budgets_are_never_called_seeds(tmp_path, capsys) -> None:
+    """Issue 29: five proposed runs of seed 0 (twice 320 steps, twice 3,000, one
+    unfinished 200 K) are not "5 seeds": Fig. 4a draws one seed at the larger of the two
+    budgets with the most seeds, over its whole range, and says which budget it left
+    out; Fig. 4b draws one curve; one printed line names every run left out and why."""
+    from uavsim.plotting.registry import get_figure
+    from uavsim.plotting.training_figures import fig4a, fig4b
+
+    runs = tmp_path / "runs"
+    for name in ("p320a", "p320b"):  # curve rows at 100, 200, 300: one episode short
+        curve_run(runs / name, "proposed", 0, np.full(3, 0.1), budget=320)
+    for name in ("p3000a", "p3000b"):
+        curve_run(runs / name, "proposed", 0, np.full(30, 0.5))
+    curve_run(runs / "p200k", "proposed", 0, np.full(12, 0.3), budget=200_000, model=False)
+    ax = fig4a(tmp_path, get_figure("fig4a")).axes[0]
+    (line,) = ax.get_lines()
+    assert line.get_label() == "proposed (1 seed, 3k steps; not 320)"
+    np.testing.assert_allclose(line.get_ydata(), 0.5)
+    assert line.get_xdata()[-1] == 3000 and ax.get_xlim() == (0, 3000)
+    assert not ax.collections  # one seed: no band
+    (said,) = capsys.readouterr().err.strip().splitlines()
+    assert said.startswith("fig4a: left out 4 run(s): ")
+    assert "runs/p200k (unfinished: no final model)" in said
+    assert "runs/p3000b (seed 0 at 3,000 steps again, as runs/p3000a)" in said
+    assert "runs/p320a (a 320-step run; drawn: the 3,000-step runs, 1 seed)" in said
+    assert "runs/p320b (seed 0 at 320 steps again, as runs/p320a)" in said
+    ax = fig4b(tmp_path, get_figure("fig4b")).axes[0]
+    assert [ln.get_label() for ln in ax.get_lines()] == ["seed 0"]
+    assert "3k-step runs" in ax.get_title()
+
+
+def test_the_budget_with_the_most_seeds_is_drawn(tmp_path, capsys) -> None:
+    """Three seeds at 1,000 steps outweigh one seed at 3,000: Fig. 4a draws the three
+    (mean line, band) and names the budget it did not draw."""
+    from uavsim.plotting.registry import get_figure
+    from uavsim.plotting.training_figures import fig4a
+
+    runs = tmp_path / "runs"
+    for seed in range(3):
+        curve_run(runs / f"proposed-s{seed}", "proposed", seed, np.full(10, 0.2 + 0.1 * seed))
+    curve_run(runs / "long", "proposed", 0, np.full(30, 0.9))
+    ax = fig4a(tmp_path, get_figure("fig4a")).axes[0]
+    (line,) = ax.get_lines()
+    assert line.get_label() == "proposed (3 seeds, 1k steps; not 3k)"
+    np.testing.assert_allclose(line.get_ydata(), 0.3)
+    assert "runs/long (a 3,000-step run; drawn: the 1,000-step runs, 3 seeds)" in (
+        capsys.readouterr().err
+    )
+
+
+@pytest.mark.parametrize(
+    ("kwargs", "why"),
+    [
+        ({"model": False}, "no final model"),
+        ({"budget": 1000, "model_steps": 600}, "model at 600 of 1,000 steps"),
+        ({"budget": 1000}, "curve ends at 500 of 1,000 steps"),
+        ({"evaluated": False}, "not evaluated (no eval/summary.json)"),
+    ],
+)
+def test_unfinished_runs_are_left_out_with_the_reason(tmp_path, capsys, kwargs, why) -> None:
+    """A run with no final model, a model or curve short of its budget, or no finished
+    evaluation is not drawn; alone, it is the figure's one-line error."""
+    from uavsim.plotting.registry import get_figure
+    from uavsim.plotting.training_figures import fig4a
+
+    runs = tmp_path / "runs"
+    curve_run(runs / "proposed-s0", "proposed", 0, np.full(5, 0.4))
+    curve_run(runs / "proposed-s1", "proposed", 1, np.full(5, 0.6), **kwargs)
+    (line,) = fig4a(tmp_path, get_figure("fig4a")).axes[0].get_lines()
+    assert line.get_label() == "proposed (1 seed)"
+    np.testing.assert_allclose(line.get_ydata(), 0.4)
+    assert capsys.readouterr().err.strip() == (
+        f"fig4a: left out 1 run(s): runs/proposed-s1 (unfinished: {why})"
+    )
+    import shutil
+
+    shutil.rmtree(runs / "proposed-s0")
+    res = runner.invoke(app, ["plot", "fig4a", "--results", str(tmp_path), "--out", str(tmp_path)])
+    assert res.exit_code == 2 and "no finished proposed/pure-ppo/ddpg runs under" in res.output
+    assert "Traceback" not in res.output
+
+
+def _trajectory(run: Path, failed_at: dict[int, int], slots: int = 6) -> None:
+    """eval/trajectory.csv and layout.json of episode 0: UAV n flies along y = 100 n,
+    x = 10 × slot, and hovers from slot ``failed_at[n]`` on (failed)."""
+    rows = []
+    for n in range(2):
+        stop = failed_at.get(n, slots + 1)
+        for t in range(1, slots + 1):
+            x = 10.0 * min(t, stop)
+            rows.append({"episode": 0, "slot": t, "uav": n, "x": x, "y": 100.0 * n + 50,
+                         "z": 120.0, "failed": t >= stop})  # fmt: skip
+    pd.DataFrame(rows).to_csv(run / "eval" / "trajectory.csv", index=False)
+    layout = {"cylinders": [], "rects": [], "ud_xy": [[10.0, 10.0]], "ud_obstacle": [-1]}
+    layout |= {"urgency": [0], "h_obs": 110.0, "area": [500, 500], "altitude": [100, 150]}
+    (run / "eval" / "layout.json").write_text(json.dumps(layout))
+
+
+def test_fig11_marks_where_a_uav_failed_apart_from_a_survivors_end(tmp_path) -> None:
+    """A failed UAV's path stops at the slot it failed, marked ✖; a survivor's ends in a
+    filled circle; the starts are hollow circles; the legend names all three."""
+    from uavsim.plotting.registry import get_figure
+    from uavsim.plotting.training_figures import fig11
+
+    runs = tmp_path / "runs"
+    for scheme in ("proposed", "pure-ppo"):
+        curve_run(runs / f"{scheme}-s0", scheme, 0, np.full(5, 0.5))
+        _trajectory(runs / f"{scheme}-s0", {1: 4})  # UAV 1 fails in slot 4, at x = 40
+    fig = fig11(tmp_path, get_figure("fig11"))
+    top = fig.axes[1]  # proposed's top view
+    marks = {}
+    for c in top.collections:
+        if len(c.get_offsets()) != 1:
+            continue  # the (empty) indoor UDs
+        (xy,) = c.get_offsets()
+        marks.setdefault(tuple(np.round(xy, 6)), []).append(c)
+    start0, start1 = marks[(10.0, 50.0)], marks[(10.0, 150.0)]
+    (end0,), (fail1,) = marks[(60.0, 50.0)], marks[(40.0, 150.0)]
+    hollow = [c for c in (*start0, *start1) if (c.get_facecolors()[0] == 1).all()]
+    assert len(hollow) == 2  # white-filled starts
+    shapes = [c.get_paths()[0].vertices for c in (fail1, end0)]
+    assert shapes[0].shape != shapes[1].shape or not np.allclose(*shapes)  # another marker
+    assert (end0.get_facecolors()[0][:3] != 1).any()  # the survivor's end is filled
+    (line0, line1) = top.get_lines()
+    assert line1.get_xdata()[-1] == 40.0 and len(line1.get_xdata()) == 4  # stops at failure
+    assert line0.get_xdata()[-1] == 60.0
+    labels = [t.get_text() for t in fig.legends[0].get_texts()]
+    assert {"UAV start", "UAV end (flying to the end)", "UAV failed here (battery empty)"} <= set(
+        labels
+    )
