@@ -48,7 +48,8 @@ def is_done(spec: RunSpec) -> bool:
     the new config, and it is never overwritten."""
     from uavsim.config.loader import build_config, first_difference
     from uavsim.errors import UserError
-    from uavsim.runner.run_folder import MODEL_FILES, read_run_config
+    from uavsim.result_files import MODEL_FILES
+    from uavsim.runner.run_folder import read_run_config
 
     if read_summary(spec) is None:
         trained = any((spec.run_dir / f).is_file() for f in MODEL_FILES)
