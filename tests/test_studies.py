@@ -30,3 +30,15 @@ def test_eval_modes_scores_both_modes_on_both_splits(tmp_path: Path) -> None:
         index="episode", columns="mode", values="mean_satisfaction"
     )
     assert (valid["mean"] != valid["sample"]).all()
+
+
+def test_plan_search_budget_compares_both_budgets_with_their_base(tmp_path: Path) -> None:
+    results = RUNS.parent
+    table = load_study("plan_search_budget").main(
+        ["--results", str(results), "--episodes", "2", "--seeds", "1", "--out", str(tmp_path)]
+    )
+    assert len(table) == 3 and table["n_seeds"].tolist() == [1, 1, 1]
+    base = table[table["budget"].str.startswith("heuristic-sat")].iloc[0]
+    assert base["minus_heuristic_sat"] == 0.0
+    episodes = pd.read_csv(tmp_path / "episodes.csv")
+    assert set(episodes["episode"]) == {0, 1} and episodes["mean_satisfaction"].between(0, 1).all()
