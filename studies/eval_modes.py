@@ -59,7 +59,7 @@ def run_episodes(folder: Path, split: str, mode: str, episodes: int) -> pd.DataF
     """One run's episodes in one split and mode (committed files for test × mean)."""
     manifest = read_manifest(folder)
     if split == "test" and mode == "mean" and episodes == _committed_episodes(folder):
-        m = read_result_csv(folder / "eval" / "metrics.csv", COLUMNS)
+        m = read_result_csv(folder / "eval" / "metrics.csv", ["episode", "mean_satisfaction"])
     else:
         scheme = get_scheme(manifest["scheme"])
         cfg = read_run_config(folder)
