@@ -141,5 +141,46 @@ training:
     sigma_m: 10.0          # initial step of the search, metres
     violation_cost: 0.01   # score = mean satisfaction − this × violating UAV-slots per episode …
     failure_cost: 0.05     # … − this × failed UAVs per episode
+  eval_policy: mean        # a Gaussian policy evaluates by its mean action | sample (as in training)
+  imitation:               # imitation-sat only (beyond the paper): warm start by cloning heuristic-sat
+    rounds: 5              # data rounds: the first flown by the expert, the rest DAgger (by the clone)
+    episodes: 64           # episodes per round (whole batches of n_envs)
+    epochs: 20             # passes of the cloning loss over all data so far, per round
+    batch_size: 256
+    learning_rate: 0.001   # Adam's, for the cloning loss
+    log_std: -1.5          # the Gaussian's log std while cloning and at the start of PPO
+    critic_steps: 100000   # PPO env steps with the actor frozen (the critic learns first)
+
+heuristic:                 # the heuristic controller (heuristic, heuristic-sat, plan-search, residual-sat, imitation-sat)
+  seed: 2018               # the planner's own generator: k-means++ restarts, Monte-Carlo fading
+  kmeans_iters: 10
+  orbit_radius: 20.0       # m, guidance radius, raised to ≥ orbit_spare·v*²/a_max (19.9 m)
+  orbit_spare: 1.05        # centripetal headroom of the orbit at v*
+  grid_half: 100.0         # m, candidate orbit centres within ± this of the cluster centre …
+  grid_step: 10.0          # … every this many metres
+  n_orbit_samples: 6       # orbit points averaged when scoring a candidate
+  ascent_sweeps: 2         # coordinate-ascent sweeps over the UAVs
+  mc_top: 20               # candidates re-scored by Monte Carlo (0: i.i.d. model only)
+  mc_samples: 4            # fading draws per orbit point in the Monte-Carlo score
+  restarts: 1              # k-means seeds tried; the best modelled plan wins
+  obstacle_margin: 12.0    # m, orbit clearance from footprints below H_obs + alt_margin
+  boundary_margin: 10.0    # m, orbit clearance from the area edges
+  alt_margin: 4.0          # m, altitudes this far above H_obs count as above the obstacles
+  cruise_clearance: 10.0   # m, transit altitude above H_obs when the path is blocked
+  uav_separation: 10.0     # m, extra horizontal gap between two orbits at similar height
+  lookahead: 1.0           # slots ahead at which the guidance field is evaluated
+  arrive_tol: 8.0          # m, |r − R| below this latches the orbit phase
+  transit_decel: 2.0       # m/s², used to slow down towards the orbit
+  kz: 0.7                  # 1/s, altitude-hold gain
+  vz_max: 6.0              # m/s, vertical speed limit of the altitude hold
+  repulse_range: 15.0      # m, UAV–UAV repulsion starts below this distance
+  energy_reserve_j: 150.0  # J kept back when choosing the transit speed
+  altitude_edge: 3.0       # m, orbit and cruise altitudes keep this far inside (H_min, H_max)
+  altitude_step: 1.0       # m, the "above the obstacles" altitude: clear altitude + this …
+  ceiling_margin: 2.0      # m, … but at least this far below H_max
+  vertical_separation: 6.0 # m, two orbits this far apart in height never conflict
+  footprint_standoff: 6.0  # m, a climbing UAV slows to stop this far from a footprint
+  repulse_speed: 4.0       # m/s, repulsion velocity between two UAVs at zero distance
+  wall_margin: 1.5         # m, commanded velocities let a UAV stop this far short of a face
 
 seed: 0   # training seed (< 2**32): policy init, UAV starts, fading, urgency changes

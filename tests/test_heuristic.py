@@ -147,3 +147,26 @@ def test_flies_the_same_in_every_motion_mode():
         assert r["finite"] and r["failed"] == 0
         assert r["boundary"] == r["obstacle"] == r["collision"] == 0
         np.testing.assert_allclose(r["sat"], base["sat"], atol=tol)
+
+
+def test_the_heuristics_tuning_is_a_config_section(tmp_path) -> None:
+    """``--set heuristic.KEY=V`` reaches the controller, is recorded in the run's
+    config.yaml, and is validated like every other key."""
+    import pytest
+    import yaml
+    from typer.testing import CliRunner
+
+    from uavsim.cli.main import app
+    from uavsim.config import ConfigError, load_config
+
+    cfg = load_config([], ["heuristic.orbit_radius=25", "heuristic.mc_top=0"])
+    controller = HeuristicController(cfg)
+    assert controller.p.orbit_radius == 25.0 and controller.p.mc_top == 0
+    assert HeuristicController(load_config()).p.orbit_radius == pytest.approx(20.0)
+    with pytest.raises(ConfigError, match=r"heuristic\.mc_top"):
+        load_config([], ["heuristic.mc_top=-1"])
+    out = tmp_path / "run"
+    args = ["evaluate", "heuristic", "--preset", "smoke", "--episodes", "1", "--out", str(out)]
+    res = CliRunner().invoke(app, [*args, "--set", "heuristic.orbit_radius=25"])
+    assert res.exit_code == 0, res.output
+    assert yaml.safe_load((out / "config.yaml").read_text())["heuristic"]["orbit_radius"] == 25.0

@@ -262,6 +262,50 @@ class PlanSearchConfig(_Strict):
     failure_cost: Annotated[float, Field(ge=0)] = 0.05  # per failed UAV and episode
 
 
+PosInt = Annotated[int, Field(ge=1)]
+NonNegInt = Annotated[int, Field(ge=0)]
+
+
+class HeuristicConfig(_Strict):
+    """Tuning of the heuristic controller (schemes/heuristic.py): of ``heuristic``,
+    ``heuristic-sat`` and every scheme built on it (plan-search's plans, residual-sat's
+    base, imitation-sat's expert). Metres, seconds and m/s unless stated."""
+
+    # the planner's own generator (never the simulator's streams): the k-means++
+    # initialisation of restart i uses seed + i, and the Monte-Carlo scores draw their
+    # fading from default_rng(seed), the same draws for every candidate
+    seed: NonNegInt = 2018
+    kmeans_iters: PosInt = 10
+    orbit_radius: PosFloat = 20.0  # guidance radius R, raised to ≥ orbit_spare·v*²/a_max
+    orbit_spare: Annotated[float, Field(ge=1)] = 1.05  # centripetal headroom of the orbit at v*
+    grid_half: PosFloat = 100.0  # candidate orbit centres within ±grid_half of the cluster centre
+    grid_step: PosFloat = 10.0
+    n_orbit_samples: PosInt = 6  # orbit points averaged when scoring a candidate
+    ascent_sweeps: PosInt = 2  # coordinate-ascent sweeps over the UAVs
+    mc_top: NonNegInt = 20  # candidates re-scored by Monte Carlo (0: i.i.d. model only)
+    mc_samples: NonNegInt = 4  # fading draws per orbit point in the Monte-Carlo score
+    restarts: PosInt = 1  # k-means seeds tried; the plan with the best modelled score wins
+    obstacle_margin: NonNegFloat = 12.0  # orbit clearance from footprints below H_obs + alt_margin
+    boundary_margin: NonNegFloat = 10.0  # orbit clearance from the area edges
+    alt_margin: NonNegFloat = 4.0  # altitudes this far above H_obs count as above the obstacles
+    cruise_clearance: NonNegFloat = 10.0  # transit altitude above H_obs when the path is blocked
+    uav_separation: NonNegFloat = 10.0  # extra horizontal gap between orbits at similar height
+    lookahead: NonNegFloat = 1.0  # slots ahead at which the guidance field is evaluated
+    arrive_tol: PosFloat = 8.0  # |r − R| below this latches the orbit phase
+    transit_decel: PosFloat = 2.0  # m/s² used to slow down towards the orbit
+    kz: PosFloat = 0.7  # altitude-hold gain, 1/s
+    vz_max: PosFloat = 6.0  # vertical speed limit of the altitude hold
+    repulse_range: NonNegFloat = 15.0  # UAV–UAV repulsion starts below this distance
+    energy_reserve_j: NonNegFloat = 150.0  # kept back when choosing the transit speed
+    altitude_edge: NonNegFloat = 3.0  # orbit and cruise altitudes keep this far inside the band
+    altitude_step: NonNegFloat = 1.0  # the "above the obstacles" altitude: clear altitude + this…
+    ceiling_margin: NonNegFloat = 2.0  # …but at least this far below H_max
+    vertical_separation: NonNegFloat = 6.0  # two orbits this far apart in height never conflict
+    footprint_standoff: NonNegFloat = 6.0  # a climbing UAV slows to stop this far from a footprint
+    repulse_speed: NonNegFloat = 4.0  # m/s: repulsion velocity between two UAVs at zero distance
+    wall_margin: NonNegFloat = 1.5  # commanded velocities let a UAV stop this far short of a face
+
+
 class ImitationConfig(_Strict):
     """The warm start of a scheme with an expert (beyond the paper): behaviour cloning of
     the expert's actions, DAgger rounds on the states the cloned policy visits, then PPO
@@ -306,6 +350,7 @@ class Config(_Strict):
     reward: RewardConfig = RewardConfig()
     action: ActionConfig = ActionConfig()
     training: TrainingConfig = TrainingConfig()
+    heuristic: HeuristicConfig = HeuristicConfig()
     seed: Annotated[int, Field(ge=0, lt=2**32)] = (
         0  # episode seed (UAV starts, fading, urgency changes)
     )

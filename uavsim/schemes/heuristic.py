@@ -37,14 +37,13 @@ box faces.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, replace
 from typing import NamedTuple
 
 import numpy as np
 from scipy.cluster.vq import kmeans2
 from scipy.optimize import linear_sum_assignment
 
-from uavsim.config.models import Config
+from uavsim.config.models import Config, HeuristicConfig
 from uavsim.physics.association import greedy_association, slot_layout
 from uavsim.physics.beamforming import water_filling_exact, zf_water_filling
 from uavsim.physics.channel import draw_fading, link_geometry
@@ -71,44 +70,8 @@ TIE_HEIGHT_M = 0.5  # m: two UAVs closer in height repel up/down by their index 
 PLAN_CACHE_SIZE = 256  # hover plans kept (per layout and urgency classes)
 
 
-@dataclass(frozen=True)
-class HeuristicParams:
-    """Tuning of the heuristic (metres, seconds, m/s unless stated)."""
-
-    # ``seed`` has two uses, both on the planner's side only (never the simulator's
-    # streams): the k-means++ initialisation of restart i uses seed + i, and the
-    # Monte-Carlo scores draw their fading from default_rng(seed), the same draws for
-    # every candidate (common random numbers).
-    seed: int = 2018
-    kmeans_iters: int = 10
-    orbit_radius: float = 20.0  # guidance radius R, raised to ≥ orbit_spare·v*²/a_max (19.9 m)
-    orbit_spare: float = 1.05  # centripetal headroom of the orbit at v*: 5 % below a_max
-    grid_half: float = 100.0  # candidate orbit centres within ±grid_half of the cluster centre
-    grid_step: float = 10.0
-    n_orbit_samples: int = 6  # orbit points averaged when scoring a candidate
-    ascent_sweeps: int = 2  # coordinate-ascent sweeps over the UAVs
-    mc_top: int = 20  # candidates re-scored by Monte Carlo (0: i.i.d. model only)
-    mc_samples: int = 4  # fading draws per orbit point in the Monte-Carlo score
-    restarts: int = 1  # k-means seeds tried; the plan with the best modelled score wins
-    obstacle_margin: float = 12.0  # orbit clearance from footprints below H_obs + alt_margin
-    boundary_margin: float = 10.0  # orbit clearance from the area edges
-    alt_margin: float = 4.0  # altitudes this far above H_obs count as "above the obstacles"
-    cruise_clearance: float = 10.0  # transit altitude above H_obs when the path is blocked
-    uav_separation: float = 10.0  # extra horizontal gap between two orbits at similar height
-    lookahead: float = 1.0  # slots ahead at which the guidance field is evaluated
-    arrive_tol: float = 8.0  # |r − R| below this latches the orbit phase
-    transit_decel: float = 2.0  # m/s² used to slow down towards the orbit
-    kz: float = 0.7  # altitude-hold gain, 1/s
-    vz_max: float = 6.0  # vertical speed limit of the altitude hold
-    repulse_range: float = 15.0  # UAV–UAV repulsion starts below this distance
-    energy_reserve_j: float = 150.0  # kept back when choosing the transit speed
-    altitude_edge: float = 3.0  # orbit and cruise altitudes keep this far inside (H_min, H_max)
-    altitude_step: float = 1.0  # the "above the obstacles" altitude: clear_altitude + this…
-    ceiling_margin: float = 2.0  # …but at least this far below H_max
-    vertical_separation: float = 6.0  # two orbits this far apart in height never conflict
-    footprint_standoff: float = 6.0  # a climbing UAV slows to stop this far from a footprint
-    repulse_speed: float = 4.0  # m/s: repulsion velocity between two UAVs at zero distance
-    wall_margin: float = 1.5  # commanded velocities let a UAV stop this far short of a face
+# The heuristic's tuning is the config's ``heuristic`` section (``--set heuristic.…``).
+HeuristicParams = HeuristicConfig
 
 
 # ----------------------------------------------------------------------------- planning
@@ -451,13 +414,14 @@ class HeuristicController:
     """Learning-free controller: plan at reset, then guidance-field flight (see module)."""
 
     def __init__(self, cfg: Config, params: HeuristicParams | None = None):
+        """``params`` replaces the config's ``heuristic`` section (tests, studies)."""
         self.cfg = cfg
         self.prop = propulsion_params(cfg)
         self.v_star = energy_optimal_speed(self.prop, cfg.kinematics.v_max)
-        p = params or HeuristicParams()
+        p = params or cfg.heuristic
         # the orbit must be flyable at v*: centripetal v*²/R ≤ a_max, with headroom
         r_min = p.orbit_spare * self.v_star**2 / cfg.kinematics.a_max
-        self.p = replace(p, orbit_radius=max(p.orbit_radius, r_min))
+        self.p = p.model_copy(update={"orbit_radius": max(p.orbit_radius, r_min)})
         grid = np.linspace(self.v_star, cfg.kinematics.v_max, SPEED_GRID)
         self.v_range = float(grid[np.argmin(propulsion_power(grid, self.prop) / grid)])
         self.hover: np.ndarray | None = None  # (B, N, 3) m, orbit centres
