@@ -1,7 +1,8 @@
 """Where `Simulator.step` spends its time: the share of each named phase at B = 1, 8, 64.
 
-Every phase of :meth:`uavsim.sim.simulator.Simulator.step` is a method; this script wraps
-each one on the instance with a timer, steps the default configuration with random
+Every phase of :meth:`uavsim.sim.simulator.Simulator.step` is a method of the simulator
+or a step of its service (:mod:`uavsim.sim.service`); this script wraps each one with a
+timer (on the instance, or in the service module), steps the default configuration with random
 actions (generated before timing, after a warm-up, resets included), and reports ms per
 call and the share of the step per phase. "rest of step" is what the step does between
 phases (action clipping, urgency update, state commit).
@@ -29,22 +30,24 @@ import numpy as np
 from uavsim.config import Config
 from uavsim.result_files import atomic_write_text
 from uavsim.runner.run_folder import git_commit
+from uavsim.sim import service
 from uavsim.sim.simulator import Simulator, make_streams
 
-# phase label → Simulator method (in the order step() calls them)
+# phase label → what it times, in the order step() calls them: Simulator methods, and
+# "service.NAME" for the steps of uavsim.sim.service.serve
 PHASES = {
-    "fading draw": "_draw_slot_noise",
-    "motion": "_move",
-    "energy": "_spend_energy",
-    "geometry and blockage": "_links",
-    "association": "_associate",
-    "channel rows": "_channels",
-    "beams": "_beams",
-    "SINR/rates": "_rates",
-    "violations": "_violations",
-    "reward": "_reward",
-    "info": "_info",
-    "observation": "observe",
+    "fading draw": ("_draw_slot_noise",),
+    "motion": ("_move",),
+    "energy": ("_spend_energy",),
+    "geometry and blockage": ("_links",),
+    "association": ("service.associate",),
+    "channel rows": ("service.slot_rows",),
+    "beams": ("service.beams",),
+    "SINR/rates": ("service.slot_rates", "_satisfaction"),
+    "violations": ("_violations",),
+    "reward": ("_reward",),
+    "info": ("_info",),
+    "observation": ("observe",),
 }
 BATCH_SIZES = (1, 8, 64)
 
@@ -63,8 +66,26 @@ def profile(B: int, n_steps: int, repeats: int, seed: int = 0) -> dict:
     """Best-of-``repeats`` phase times of ``n_steps`` calls at batch size B (ms per call)."""
     sim = Simulator(Config(), make_streams(seed, B))
     acc = dict.fromkeys(PHASES, 0.0)
-    for label, name in PHASES.items():
-        setattr(sim, name, _timed(getattr(sim, name), acc, label))
+    originals = {name: getattr(service, name) for name in _service_steps()}
+    for label, names in PHASES.items():
+        for name in names:
+            if name.startswith("service."):
+                key = name.removeprefix("service.")
+                setattr(service, key, _timed(originals[key], acc, label))
+            else:
+                setattr(sim, name, _timed(getattr(sim, name), acc, label))
+    try:
+        return _profile(sim, acc, B, n_steps, repeats, seed)
+    finally:
+        for name, fn in originals.items():
+            setattr(service, name, fn)
+
+
+def _service_steps() -> list[str]:
+    return [n.removeprefix("service.") for ns in PHASES.values() for n in ns if "." in n]
+
+
+def _profile(sim: Simulator, acc: dict, B: int, n_steps: int, repeats: int, seed: int) -> dict:
     rng = np.random.default_rng(seed)
     actions = rng.uniform(-1.0, 1.0, (n_steps, B, sim.action_layout.size))
     best: dict | None = None

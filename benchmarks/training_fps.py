@@ -57,7 +57,7 @@ class ZeroCostVecEnv(VecEnv):
     def __init__(self, like: UAVNetworkVecEnv, seed: int = 0):
         self.render_mode = None
         super().__init__(like.num_envs, like.observation_space, like.action_space)
-        self.sim = like.sim  # build_model reads the action and observation layouts from it
+        self.layouts = like.layouts  # build_model builds the networks from them
         self.T = like.sim.n_slots
         self.t = 0
         rng = np.random.default_rng(seed)

@@ -48,6 +48,7 @@ from pathlib import Path
 import numpy as np
 
 from uavsim.config import Config
+from uavsim.physics.beamformers import FunctionBeamformer
 from uavsim.physics.beamforming import _add_to_diagonal, _inverse_of_leading_blocks
 from uavsim.result_files import atomic_write_text
 from uavsim.sim.simulator import Simulator, make_streams
@@ -59,13 +60,15 @@ TARGET_RATIO = 20.0  # issue 9: the batched simulator at ≥ 20× the single-env
 def slot_beam_inputs(
     B: int, slot: int = 50, seed: int = 0
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """(H_slots (B, N, K, N_r), valid (B, N, K), p_max (B, N) W) that ``Simulator.beams``
-    receives in slot ``slot`` of B scenarios (default scenario, random actions)."""
+    """(H_slots (B, N, K, N_r), valid (B, N, K), p_max (B, N) W) that the simulator's
+    beamformer receives in slot ``slot`` of B scenarios (default scenario, random actions)."""
     sim = Simulator(Config(), make_streams(seed, B))
     sim.reset()
     grabbed = []
-    beams = sim.beams
-    sim.beams = lambda *a, **k: grabbed.append(a[:3]) or beams(*a, **k)
+    beams = sim.beamformer
+    sim.use_beamformer(
+        FunctionBeamformer(lambda x: grabbed.append((x.H_slots, x.valid, x.p_max)) or beams(x))
+    )
     rng = np.random.default_rng(seed)
     for _ in range(slot):
         sim.step(rng.uniform(-1.0, 1.0, (B, sim.action_layout.size)))
@@ -241,9 +244,10 @@ def numba_zf_water_filling() -> Callable:
     return kernel
 
 
-def compiled_beams(kernel: Callable, noise: float, reg: float) -> Callable:
-    """A stand-in for ``Simulator.beams`` (zero-forcing water-filling only) that runs
-    ``kernel``: (H_slots (B, N, K, R), valid (B, N, K), p_max (B, N), ...) → (B, N, R, K)."""
+def compiled_beams(kernel: Callable, noise: float, reg: float) -> FunctionBeamformer:
+    """A stand-in for the simulator's beamformer (zero-forcing water-filling only) that
+    runs ``kernel``: (H_slots (B, N, K, R), valid (B, N, K), p_max (B, N), ...) → (B, N,
+    R, K); also callable as ``beams(H_slots, valid, p_max)``."""
 
     def beams(H_slots, valid, p_max, *_args, **_kwargs):
         B, N, K, R = H_slots.shape
@@ -251,7 +255,16 @@ def compiled_beams(kernel: Callable, noise: float, reg: float) -> Callable:
         W = kernel(H_slots.reshape(M, K, R), valid.reshape(M, K), p_max.reshape(M), noise, reg)
         return W.reshape(B, N, R, K)
 
-    return beams
+    return CompiledBeams(beams)
+
+
+class CompiledBeams(FunctionBeamformer):
+    """:class:`FunctionBeamformer` of a ``beams(H_slots, valid, p_max)`` function."""
+
+    def __call__(self, x, *args):
+        if args:  # called as beams(H_slots, valid, p_max)
+            return self.beams(x, *args)
+        return self.beams(x.H_slots, x.valid, x.p_max)
 
 
 def variants(G: np.ndarray, Hm: np.ndarray, counts: np.ndarray) -> dict[str, Callable]:
@@ -304,7 +317,7 @@ def step_ms(B: int, repeats: int, seed: int = 0, beams: Callable | None = None) 
     the simulator's beamformer (the compiled one)."""
     sim = Simulator(Config(), make_streams(seed, B))
     if beams is not None:
-        sim.beams = beams
+        sim.use_beamformer(beams)
     acts = np.random.default_rng(seed).uniform(-1.0, 1.0, (sim.n_slots, B, sim.action_layout.size))
     best = float("inf")
     for _ in range(repeats + 1):  # the first episode warms up

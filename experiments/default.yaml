@@ -61,6 +61,7 @@ channel:
   antennas_y: 4          # A_y
   spectrum: orthogonal   # orthogonal | shared (co-channel UAVs interfere)
   model: rician-upa      # channel model: rician-upa (SPEC §4) or a registered plugin
+  options: {}            # a plugin channel model's own parameters
 
 beamforming:
   # zf-wf | zf-sat (satisfaction-aware power) | equal (constant-modulus beams steered to
@@ -69,6 +70,7 @@ beamforming:
   solver: exact          # exact | bisection (Algorithm 1); equal to within tolerance
   tolerance: 1.0e-9      # ε / P_max of the bisection
   regularization: 1.0e-10 # δ of H Hᴴ + δI, relative to its mean diagonal
+  options: {}            # a plugin beamformer's own parameters
   capacity: null         # K_n, UDs per UAV; null means N_r
 
 reward:
@@ -90,6 +92,7 @@ action:
   motion: true             # false: UAVs stay where they start (fixed scheme)
   motion_mode: acceleration # acceleration (a/a_max, SPEC) | velocity (tracked v_cmd/v_max)
                            # | cruise (turn, speed, climb about level flight at V*)
+  motion_options: {}       # a plugin motion action's own parameters
   cruise_speed_range: 0.5  # cruise: speed V*·(1 ± this); 0 fixes it at V*
   association: anchored    # anchored (gain dB + adjustment) | raw (policy only) | gain (no adjustment)
   assoc_scale_db: 10.0     # dB, ± range of the policy's association adjustment
@@ -116,6 +119,7 @@ training:
     use_sde: false         # generalised state-dependent exploration (gSDE) instead of white noise
     net_arch: [256, 128]
     policy: mlp            # mlp (the paper) | per-uav (one actor shared by every UAV)
+    policy_options: {}     # a plugin network's own parameters
     per_uav_ids: true      # per-uav: the UAV index is an input (breaks UAV symmetry)
   ddpg:
     learning_rate: 0.0005

@@ -8,9 +8,8 @@ from importlib.metadata import EntryPoint
 import numpy as np
 import pytest
 
-from uavsim.config import Config
+from uavsim.config import Config, ConfigError, load_config
 from uavsim.errors import UserError
-from uavsim.physics import channel as channel_mod
 from uavsim.physics.channel import (
     ChannelModel,
     ChannelParams,
@@ -18,6 +17,7 @@ from uavsim.physics.channel import (
     make_channel_model,
     register_channel_model,
 )
+from uavsim.registry import CHANNEL_MODELS
 from uavsim.schemes.heuristic import LinkModel
 from uavsim.sim.simulator import Simulator, make_streams
 
@@ -25,8 +25,8 @@ from uavsim.sim.simulator import Simulator, make_streams
 @pytest.fixture
 def registry(monkeypatch):
     """A private copy of the registry: models registered by a test vanish after it."""
-    monkeypatch.setattr(channel_mod, "CHANNEL_MODELS", dict(channel_mod.CHANNEL_MODELS))
-    return channel_mod.CHANNEL_MODELS
+    monkeypatch.setattr(CHANNEL_MODELS, "_entries", dict(CHANNEL_MODELS._entries))
+    return CHANNEL_MODELS
 
 
 class Toy:
@@ -99,8 +99,12 @@ def test_spectrum_shared_draws_one_fading_per_pair(registry) -> None:
 
 
 def test_unknown_model_names_the_key_and_suggests() -> None:
+    with pytest.raises(
+        ConfigError, match=r"channel\.model: 'rician-up'.*did you mean 'rician-upa'"
+    ):
+        load_config([], ["channel.model=rician-up"])
     with pytest.raises(UserError, match=r"channel\.model = 'rician-up'.*did you mean 'rician-upa'"):
-        Simulator(_cfg(model="rician-up"), make_streams(0, 1))
+        make_channel_model("rician-up", ChannelParams())
 
 
 def test_models_from_installed_plugins_are_found(tmp_path, monkeypatch, registry) -> None:
@@ -113,9 +117,10 @@ def test_models_from_installed_plugins_are_found(tmp_path, monkeypatch, registry
         "        return super().large_scale_gain_db(dist, blocked) + 3.0\n"
     )
     monkeypatch.syspath_prepend(str(tmp_path))
-    eps = [EntryPoint("louder", "my_channels_mod:Louder", channel_mod.PLUGIN_GROUP)]
+    eps = [EntryPoint("louder", "my_channels_mod:Louder", CHANNEL_MODELS.group)]
+    monkeypatch.setattr(CHANNEL_MODELS, "_plugins", eps)
     p = ChannelParams()
-    model = make_channel_model("louder", p, plugins=eps)
+    model = make_channel_model("louder", p)
     assert "louder" in registry
     dist, blocked = np.array([10.0, 100.0]), np.array([False, True])
     np.testing.assert_allclose(
@@ -123,4 +128,4 @@ def test_models_from_installed_plugins_are_found(tmp_path, monkeypatch, registry
         RicianUPA(p).large_scale_gain_db(dist, blocked) + 3.0,
     )
     with pytest.raises(UserError, match="not a registered channel model"):
-        make_channel_model("quieter", p, plugins=eps)
+        make_channel_model("quieter", p)

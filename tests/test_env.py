@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import math
-import typing
 import warnings
 
 import gymnasium
@@ -14,8 +13,8 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from uavsim.config import Config, load_config
-from uavsim.config.models import BeamformingConfig
 from uavsim.envs import ENV_ID, UAVNetworkEnv, UAVNetworkVecEnv
+from uavsim.registry import BEAMFORMERS
 
 
 def test_gymnasium_env_checker():
@@ -177,7 +176,7 @@ def test_blocked_link_loses_10_db_on_average():
 
 
 # Every beamforming method the config accepts (the invariants hold for all of them).
-BF_METHODS = list(typing.get_args(BeamformingConfig.model_fields["method"].annotation))
+BF_METHODS = sorted(BEAMFORMERS.builtins)
 
 
 @st.composite

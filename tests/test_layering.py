@@ -12,7 +12,7 @@ PKG = Path(__file__).resolve().parents[1] / "uavsim"
 
 # Layer rank of each part of uavsim; a module may import parts of equal or lower rank.
 RANK = {
-    "errors": 0, "config": 0, "result_files": 0, "paper": 0,
+    "errors": 0, "config": 0, "result_files": 0, "paper": 0, "registry": 0,
     "physics": 1, "sim": 2, "envs": 3, "schemes": 4, "runner": 5, "cli": 6,
     "plotting": 3,  # reads result files; may draw a sim Layout for `scenario show`
     "analysis": 1,  # reads result files only: claims, statistics, comparisons

@@ -122,12 +122,12 @@ def test_an_entry_point_plugin_ships_a_network(tmp_path, monkeypatch) -> None:
 
 
 def test_the_shared_actor_network_refuses_free_beams() -> None:
-    from uavsim.schemes.shared_actor import shared_actor_network
+    from uavsim.schemes.networks import per_uav_network
 
     cfg = load_config(overrides=["users.n_users=4", "beamforming.method=free"])
     env = reward_normalizer(UAVNetworkVecEnv(cfg, n_envs=1, seed=0), cfg)
     with pytest.raises(UserError, match=r"no head for free beams"):
-        build_model("ppo", cfg, env, None, shared_actor_network)
+        build_model("ppo", cfg, env, None, per_uav_network)
 
 
 def test_linear_learning_rate_schedule_decays_to_zero() -> None:

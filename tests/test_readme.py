@@ -74,10 +74,10 @@ def test_adding_a_channel_model_snippet_works(monkeypatch) -> None:
     """'Adding a channel model': the snippet's Rayleigh model drives a Simulator."""
     import numpy as np
 
-    from uavsim.physics import channel as channel_mod
+    from uavsim.registry import CHANNEL_MODELS
     from uavsim.sim.simulator import Simulator, make_streams
 
-    monkeypatch.setattr(channel_mod, "CHANNEL_MODELS", dict(channel_mod.CHANNEL_MODELS))
+    monkeypatch.setattr(CHANNEL_MODELS, "_entries", dict(CHANNEL_MODELS._entries))
     text = README.read_text()
     start = text.index("### Adding a channel model")
     section = text[start : text.index("\n## ", start)]

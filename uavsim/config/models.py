@@ -4,9 +4,11 @@
 from __future__ import annotations
 
 import math
-from typing import Annotated, Literal
+from typing import Annotated, Any, Literal
 
 from pydantic import BaseModel, ConfigDict, Field, field_validator, model_validator
+
+from uavsim.registry import BEAMFORMERS, CHANNEL_MODELS, MOTION_ACTIONS, POLICY_NETWORKS
 
 PosFloat = Annotated[float, Field(gt=0)]
 NonNegFloat = Annotated[float, Field(ge=0)]
@@ -138,8 +140,17 @@ class ChannelConfig(_Strict):
     antennas_x: Annotated[int, Field(ge=1, le=32)] = 4
     antennas_y: Annotated[int, Field(ge=1, le=32)] = 4
     spectrum: Literal["orthogonal", "shared"] = "orthogonal"
-    # a name in uavsim.physics.channel.CHANNEL_MODELS (checked when a Simulator is built)
+    # a registered channel model (uavsim.registry.CHANNEL_MODELS): rician-upa, or a
+    # plugin's, whose own parameters are ``options``
     model: Annotated[str, Field(min_length=1)] = "rician-upa"
+    options: dict[str, Any] = Field(default_factory=dict)
+
+    _model = field_validator("model")(lambda v: CHANNEL_MODELS.check_name(v))
+
+    @model_validator(mode="after")
+    def _options(self) -> ChannelConfig:
+        CHANNEL_MODELS.check_options(self.model, self.options)
+        return self
 
     @property
     def n_antennas(self) -> int:
@@ -160,7 +171,18 @@ class ChannelConfig(_Strict):
 
 
 class BeamformingConfig(_Strict):
-    method: Literal["zf-wf", "zf-sat", "equal", "equal-ones", "free"] = "zf-wf"
+    # a registered beamformer (uavsim.registry.BEAMFORMERS): zf-wf, zf-sat, equal,
+    # equal-ones, free, or a plugin's, whose own parameters are ``options``
+    method: str = "zf-wf"
+    options: dict[str, Any] = Field(default_factory=dict)
+
+    _method = field_validator("method")(lambda v: BEAMFORMERS.check_name(v))
+
+    @model_validator(mode="after")
+    def _options(self) -> BeamformingConfig:
+        BEAMFORMERS.check_options(self.method, self.options)
+        return self
+
     solver: Literal["exact", "bisection"] = "exact"
     tolerance: Annotated[float, Field(gt=0, lt=1)] = 1e-9  # ε / P_max
     regularization: Annotated[float, Field(ge=0, lt=1)] = 1e-10  # δ relative to mean Gram diag
@@ -192,11 +214,21 @@ class ActionConfig(_Strict):
     # velocity v/v_max that the autopilot tracks with a = (v_cmd − v)/δt, ‖a‖ ≤ a_max.
     # cruise: (turn, speed, climb) about a level flight at the energy-optimal speed V*
     # (physics.kinematics.cruise_acceleration), tracked the same way (beyond the paper).
-    motion_mode: Literal["acceleration", "velocity", "cruise"] = "acceleration"
+    # a registered motion action (uavsim.registry.MOTION_ACTIONS): acceleration,
+    # velocity, cruise, or a plugin's, whose own parameters are ``motion_options``
+    motion_mode: str = "acceleration"
+    motion_options: dict[str, Any] = Field(default_factory=dict)
+
+    _motion_mode = field_validator("motion_mode")(lambda v: MOTION_ACTIONS.check_name(v))
     # cruise: the horizontal speed is V*·(1 + cruise_speed_range·u_speed); 0 fixes it at V*
     cruise_speed_range: Annotated[float, Field(ge=0, le=1)] = 0.5
     association: Literal["anchored", "raw", "gain"] = "anchored"
     assoc_scale_db: PosFloat = 10.0  # ± range of the policy's score adjustment
+
+    @model_validator(mode="after")
+    def _options(self) -> ActionConfig:
+        MOTION_ACTIONS.check_options(self.motion_mode, self.motion_options)
+        return self
 
 
 class PPOConfig(_Strict):
@@ -216,8 +248,18 @@ class PPOConfig(_Strict):
     net_arch: list[Annotated[int, Field(ge=1)]] = Field(default_factory=lambda: [256, 128])
     # mlp: one MLP on the flat observation (the paper); per-uav: one actor shared by every
     # UAV, on its own state, pooled UD and UAV context (beyond the paper)
-    policy: Literal["mlp", "per-uav"] = "mlp"
+    # a registered network (uavsim.registry.POLICY_NETWORKS), or a plugin's, whose own
+    # parameters are ``policy_options``
+    policy: str = "mlp"
+    policy_options: dict[str, Any] = Field(default_factory=dict)
     per_uav_ids: bool = True  # per-uav: the UAV index is an input (breaks UAV symmetry)
+
+    _policy = field_validator("policy")(lambda v: POLICY_NETWORKS.check_name(v))
+
+    @model_validator(mode="after")
+    def _options(self) -> PPOConfig:
+        POLICY_NETWORKS.check_options(self.policy, self.policy_options)
+        return self
 
 
 class DDPGConfig(_Strict):

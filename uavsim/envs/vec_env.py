@@ -29,6 +29,11 @@ class UAVNetworkVecEnv(VecEnv):
         self._episode_sat = np.zeros(n_envs)
         self._needs_reset = True
 
+    @property
+    def layouts(self):
+        """Where each part of the observation and the action lives (policy networks)."""
+        return self.sim.layouts
+
     # -- VecEnv API -------------------------------------------------------------
     def seed(self, seed: int | None = None) -> Sequence[int | None]:
         if seed is not None:

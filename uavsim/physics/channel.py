@@ -7,14 +7,13 @@ from a beam w of UAV n. Powers in W, distances in m, gains linear unless named _
 
 from __future__ import annotations
 
-from collections.abc import Callable, Iterable, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
-from importlib.metadata import EntryPoint, entry_points
-from typing import Protocol, runtime_checkable
+from typing import Any, Protocol, runtime_checkable
 
 import numpy as np
 
-from uavsim.errors import UserError, did_you_mean
+from uavsim.registry import CHANNEL_MODELS
 
 
 @dataclass(frozen=True)
@@ -182,43 +181,28 @@ class RicianUPA:
         return upa_steering(direction, self.p.antennas_x, self.p.antennas_y)
 
 
-ChannelFactory = Callable[[ChannelParams], ChannelModel]
-
-# name → factory; ``channel.model`` picks one. Plugins add theirs with
-# :func:`register_channel_model` or an entry point of :data:`PLUGIN_GROUP`.
-CHANNEL_MODELS: dict[str, ChannelFactory] = {"rician-upa": RicianUPA}
-PLUGIN_GROUP = "uavsim.channel_models"
+ChannelFactory = Callable[..., ChannelModel]  # (ChannelParams[, options]) → model
 
 
-def register_channel_model(name: str, factory: ChannelFactory) -> None:
-    """Make ``channel.model: name`` build ``factory(ChannelParams)``."""
-    CHANNEL_MODELS[name] = factory
+def register_channel_model(name: str, factory: ChannelFactory, options: type | None = None) -> None:
+    """Make ``channel.model: name`` build ``factory(ChannelParams)``, or with a pydantic
+    ``options`` model ``factory(ChannelParams, options)`` from ``channel.options``
+    (:data:`uavsim.registry.CHANNEL_MODELS`)."""
+    CHANNEL_MODELS.register(name, factory, options)
 
 
 def make_channel_model(
-    name: str, p: ChannelParams, plugins: Iterable[EntryPoint] | None = None
+    name: str, p: ChannelParams, options: Mapping[str, Any] | None = None
 ) -> ChannelModel:
-    """The registered model ``name`` built on ``p``. An unknown name first loads the
-    entry points of :data:`PLUGIN_GROUP` (entry point name → factory; ``plugins``
-    replaces the installed ones in tests), then raises a :class:`UserError`."""
-    if name not in CHANNEL_MODELS:
-        found = entry_points(group=PLUGIN_GROUP) if plugins is None else plugins
-        for ep in found:
-            if ep.name == name:
-                register_channel_model(ep.name, ep.load())
-    if name not in CHANNEL_MODELS:
-        known = sorted(CHANNEL_MODELS)
-        hint = did_you_mean(name, known)
-        raise UserError(
-            f"channel.model = {name!r} is not a registered channel model"
-            + (f"; {hint}" if hint else "")
-            + f" (known: {', '.join(known)}; add one with "
-            "uavsim.physics.channel.register_channel_model, see README 'Adding a channel model')"
-        )
-    return CHANNEL_MODELS[name](p)
+    """The registered model ``name`` built on ``p`` (and its ``options``). An unknown
+    name first loads the plugins' entry points, then raises a :class:`UserError`."""
+    return CHANNEL_MODELS.build(name, options or {}, p)
 
 
 def slot_links(n_uavs: int, n_uds: int, spectrum: str) -> tuple[int, ...]:
     """The links whose fading a slot draws: one per UD (orthogonal spectrum, where only
     the serving link is ever used) or one per (UAV, UD) pair (shared)."""
     return (n_uavs, n_uds) if spectrum == "shared" else (n_uds,)
+
+
+CHANNEL_MODELS.register("rician-upa", RicianUPA, summary=(RicianUPA.__doc__ or "").split("\n")[0])

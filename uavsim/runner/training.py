@@ -44,9 +44,9 @@ from uavsim.runner.run_folder import (
     record_resume,
     write_manifest,
 )
-from uavsim.schemes.base import NetworkFactory, PolicySpec, Scheme
-from uavsim.schemes.shared_actor import shared_actor_network
-from uavsim.sim.simulator import Simulator
+from uavsim.schemes.base import NetworkFactory, Scheme
+from uavsim.schemes.networks import PolicySpec, ppo_network
+from uavsim.sim.simulator import Layouts
 
 CURVE_COLUMNS = [
     "env_steps",
@@ -60,23 +60,7 @@ CURVE_COLUMNS = [
 ]
 
 
-def mlp_network(sim: Simulator, cfg: Config) -> PolicySpec:
-    """SPEC §7's PPO policy: separate π and V MLPs (``training.ppo.net_arch``) on the flat
-    observation, a diagonal Gaussian with one log std per action dimension."""
-    p = cfg.training.ppo
-    net = {"pi": list(p.net_arch), "vf": list(p.net_arch)}
-    return "MlpPolicy", {"net_arch": net, "log_std_init": p.log_std_init}
-
-
-# ``training.ppo.policy`` names the network of a PPO scheme without one of its own
-PPO_NETWORKS: dict[str, NetworkFactory] = {"mlp": mlp_network, "per-uav": shared_actor_network}
-
-
-def ppo_network(sim: Simulator, cfg: Config) -> PolicySpec:
-    return PPO_NETWORKS[cfg.training.ppo.policy](sim, cfg)
-
-
-def ddpg_network(sim: Simulator, cfg: Config) -> PolicySpec:
+def ddpg_network(layouts: Layouts, cfg: Config) -> PolicySpec:
     return "MlpPolicy", {"net_arch": list(cfg.training.ddpg.net_arch)}
 
 
@@ -87,7 +71,7 @@ def learning_rate(initial: float, schedule: str):
     return initial
 
 
-def make_ppo(cfg: Config, venv, sim: Simulator, spec: PolicySpec, tb: str | None) -> PPO:
+def make_ppo(cfg: Config, venv, layouts: Layouts, spec: PolicySpec, tb: str | None) -> PPO:
     p = cfg.training.ppo
     policy, policy_kwargs = spec
     model = PPO(
@@ -116,11 +100,11 @@ def make_ppo(cfg: Config, venv, sim: Simulator, spec: PolicySpec, tb: str | None
                 f"parameter; {type(model.policy).__name__} has none (leave the key unset)"
             )
         with torch.no_grad():
-            model.policy.log_std[sim.action_layout.association] = p.log_std_init_association
+            model.policy.log_std[layouts.action_layout.association] = p.log_std_init_association
     return model
 
 
-def make_ddpg(cfg: Config, venv, sim: Simulator, spec: PolicySpec, tb: str | None) -> DDPG:
+def make_ddpg(cfg: Config, venv, layouts: Layouts, spec: PolicySpec, tb: str | None) -> DDPG:
     d = cfg.training.ddpg
     policy, policy_kwargs = spec
     n_act = venv.action_space.shape[0]
@@ -154,11 +138,11 @@ def make_ddpg(cfg: Config, venv, sim: Simulator, spec: PolicySpec, tb: str | Non
 @dataclass(frozen=True)
 class Learner:
     """A scheme's ``algo``: the SB3 class, its network when the scheme brings none, and
-    how the config sets it up: ``make(cfg, venv, sim, (policy, policy_kwargs), tb_dir)``."""
+    how the config sets it up: ``make(cfg, venv, layouts, (policy, policy_kwargs), tb)``."""
 
     cls: type[BaseAlgorithm]
     network: NetworkFactory
-    make: Callable[[Config, Any, Simulator, PolicySpec, str | None], BaseAlgorithm]
+    make: Callable[[Config, Any, Layouts, PolicySpec, str | None], BaseAlgorithm]
 
 
 LEARNERS: dict[str, Learner] = {
@@ -205,13 +189,14 @@ def build_model(
     tensorboard: Path | None = None,
     network: NetworkFactory | None = None,
 ) -> BaseAlgorithm:
-    """An untrained SB3 ``algo`` model on ``venv`` (whose ``sim`` attribute gives the
-    layouts) with the scheme's ``network``, or the algorithm's own if None."""
+    """An untrained SB3 ``algo`` model on ``venv`` (whose ``layouts`` attribute says
+    where each part of the observation and action lives) with the scheme's ``network``,
+    or the algorithm's own if None."""
     spec = learner(algo)
-    sim = venv.get_attr("sim")[0]
-    policy = (network or spec.network)(sim, cfg)
+    layouts = venv.get_attr("layouts")[0]
+    policy = (network or spec.network)(layouts, cfg)
     return multi_tensor_updates(
-        spec.make(cfg, venv, sim, policy, str(tensorboard) if tensorboard else None)
+        spec.make(cfg, venv, layouts, policy, str(tensorboard) if tensorboard else None)
     )
 
 

@@ -16,14 +16,13 @@ import numpy as np
 from uavsim.config.loader import build_config, config_to_dict, deep_merge, load_config
 from uavsim.config.models import Config
 from uavsim.errors import UserError, did_you_mean
-from uavsim.sim.simulator import Simulator
+from uavsim.schemes.networks import PolicySpec
+from uavsim.sim.simulator import Layouts, Simulator
 
-# (SB3 policy class or its registered name such as "MlpPolicy", policy_kwargs), exactly
-# what SB3's PPO(policy, env, policy_kwargs=...) / DDPG(...) take
-PolicySpec = tuple[Any, dict[str, Any]]
-# A scheme's network: (simulator, the scheme's config) → PolicySpec. The simulator gives
-# the observation and action layouts (``sim.obs_layout``, ``sim.action_layout``).
-NetworkFactory = Callable[[Simulator, Config], PolicySpec]
+# A scheme's network: (the env's layouts, the scheme's config) → PolicySpec. The layouts
+# say where each part of the observation and the action lives (``layouts.obs_layout``,
+# ``layouts.action_layout``); schemes/networks.py holds the registered ones.
+NetworkFactory = Callable[[Layouts, Config], PolicySpec]
 
 
 class Controller(Protocol):

@@ -17,7 +17,7 @@ from __future__ import annotations
 
 from uavsim.schemes.base import Scheme, register
 from uavsim.schemes.heuristic import HeuristicController
-from uavsim.schemes.shared_actor import shared_actor_network
+from uavsim.schemes.networks import per_uav_network
 
 register(
     Scheme(
@@ -51,6 +51,6 @@ register(
         # a default, not a patch: studies may give it another motion action (shared-sat-cruise)
         defaults={"action": {"motion_mode": "velocity"}},
         algo="ppo",
-        network=shared_actor_network,
+        network=per_uav_network,
     )
 )

@@ -37,15 +37,14 @@ box faces.
 
 from __future__ import annotations
 
-from typing import NamedTuple
-
 import numpy as np
 from scipy.cluster.vq import kmeans2
 from scipy.optimize import linear_sum_assignment
 
 from uavsim.config.models import Config, HeuristicConfig
 from uavsim.physics.association import greedy_association, slot_layout
-from uavsim.physics.beamforming import water_filling_exact, zf_water_filling
+from uavsim.physics.beamformers import BeamSetup, zf_wf
+from uavsim.physics.beamforming import water_filling_exact
 from uavsim.physics.channel import draw_fading, link_geometry
 from uavsim.physics.energy import energy_optimal_speed, propulsion_power
 from uavsim.physics.geometry import (
@@ -54,11 +53,12 @@ from uavsim.physics.geometry import (
     rect_signed_distance,
     segment_obstacle_depths,
 )
-from uavsim.physics.kinematics import cruise_command
-from uavsim.physics.rates import beam_slot_sinr, shannon_rate_mbps
+from uavsim.physics.rates import shannon_rate_mbps
 from uavsim.physics.satisfaction import satisfaction
 from uavsim.schemes.base import Scheme, register
 from uavsim.sim.params import propulsion_params
+from uavsim.sim.phases import Links
+from uavsim.sim.service import ServiceSetup, serve
 from uavsim.sim.simulator import Simulator
 
 # Fixed choices of the method (not tuning):
@@ -138,15 +138,6 @@ def orbit_is_clear(
     return clear
 
 
-class Links(NamedTuple):
-    """Large-scale UAV→UD link geometry; leading axes (..., N) or (...) for one UAV."""
-
-    dist: np.ndarray  # (..., K) m
-    direction: np.ndarray  # (..., K, 3) unit vectors UAV → UD
-    blocked: np.ndarray  # (..., K) bool
-    gain_db: np.ndarray  # (..., K) path loss and blockage, no fading
-
-
 class LinkModel:
     """Modelled mean satisfaction of one scenario's UDs for given UAV positions, with the
     simulator's association rule (greedy by large-scale gain, blockage included) and the
@@ -175,6 +166,11 @@ class LinkModel:
             st.urgency[b], sim.class_probs, cfg.users.switch_prob, sim.n_slots
         )  # (K, C)
         self.seed = seed
+        ch, bf = cfg.channel, cfg.beamforming
+        zf = zf_wf(BeamSetup(sim.Nr, sim.cap, "exact", bf.tolerance, bf.regularization))
+        self.service = ServiceSetup(
+            sim.N, sim.cap, ch.p_max_w, ch.noise_w, ch.bandwidth_hz, False, sim.channel, zf
+        )
 
     def links(self, pos: np.ndarray) -> Links:
         """pos (..., 3) m of single UAVs → their links to every UD, shapes (..., K)."""
@@ -220,23 +216,29 @@ class LinkModel:
         return np.concatenate(out).reshape(lead)
 
     def _mc(self, links: Links, samples: int) -> np.ndarray:
-        """Links (X, N, K) → (X,)."""
-        sim, ch, bf = self.sim, self.cfg.channel, self.cfg.beamforming
-        serving = greedy_association(links.gain_db, sim.cap)  # (X, K)
-        idx, valid = slot_layout(serving, sim.N, sim.cap)  # (X, N, cap)
-        d = np.take_along_axis(links.dist, idx, -1)
-        u = np.take_along_axis(links.direction, idx[..., None], -2)
-        bl = np.take_along_axis(links.blocked, idx, -1)
+        """Links (X, N, K) → (X,): the simulator's service (:func:`~uavsim.sim.service.serve`)
+        of ``samples`` fading draws per configuration, with ZF water-filling beams and
+        orthogonal spectrum whatever the config, scored at each UD's expected class."""
+        sim = self.sim
+        X, N, K = links.dist.shape
         # the same draws for every configuration (common random numbers): candidates
-        # are compared on equal fading, so ranking noise stays small
+        # are compared on equal fading, so ranking noise stays small. One draw per beam
+        # slot (the association below is the service's own), given to the slot's UD
+        serving = greedy_association(links.gain_db, sim.cap)  # (X, K)
+        idx, valid = slot_layout(serving, N, sim.cap)  # (X, N, cap)
         rng = np.random.default_rng(self.seed)
-        fading = draw_fading(rng, (samples, 1, *sim.channel.fading_shape(idx.shape[1:])))
-        H = sim.channel.channel_rows(d, u, bl, fading)  # (S, X, N, cap, N_r)
-        W = zf_water_filling(
-            H, ch.p_max_w, ch.noise_w, valid, "exact", bf.tolerance, bf.regularization
-        )
-        sinr = beam_slot_sinr(H, W, ch.noise_w)  # (S, X, N, cap), as the simulator's
-        rate = shannon_rate_mbps(sinr, ch.bandwidth_hz)
+        per_slot = draw_fading(rng, (samples, *sim.channel.fading_shape(idx.shape[1:])))
+        fading = np.zeros((samples, X, K, *per_slot.shape[3:]), dtype=per_slot.dtype)
+        x_i, n_i, c_i = np.nonzero(valid)
+        fading[:, x_i, idx[x_i, n_i, c_i]] = per_slot[:, n_i, c_i]
+        flat = Links(*(np.broadcast_to(a, (samples, *a.shape)).reshape(samples * X, *a.shape[1:])
+                       for a in links))  # fmt: skip
+        out = serve(
+            self.service, flat, flat.gain_db, np.ones((samples * X, N), dtype=bool),
+            fading.reshape(samples * X, K, *per_slot.shape[3:]),
+        )  # fmt: skip
+        rate = shannon_rate_mbps(out.sinr_slot, sim.cfg.channel.bandwidth_hz)
+        rate = rate.reshape(samples, X, N, sim.cap)
         f = satisfaction(rate[..., None], sim.lam, sim.target, self.cfg.users.shaping_c)
         s = np.sum(f * self.w[idx], axis=-1) * valid  # (S, X, N, cap)
         return s.sum((-1, -2)).mean(0) / sim.K
@@ -485,15 +487,10 @@ class HeuristicController:
 
     @staticmethod
     def _motion_action(v_des: np.ndarray, sim: Simulator) -> np.ndarray:
-        """The motion action (B, N, 3) whose flight follows v_des (B, N, 3) m/s."""
-        st, cfg, kin = sim.state, sim.cfg, sim.cfg.kinematics
-        if cfg.action.motion_mode == "velocity":
-            return v_des / kin.v_max
-        if sim.cruise is not None:
-            return cruise_command(st.q, st.v, v_des, sim.cruise)
-        a = np.where(st.failed[..., None], 0.0, (v_des - st.v) / cfg.scene.dt)
-        norm = np.linalg.norm(a, axis=-1, keepdims=True)
-        return a * np.minimum(1.0, kin.a_max / np.maximum(norm, 1e-12)) / kin.a_max
+        """The motion action (B, N, 3) whose flight follows v_des (B, N, 3) m/s: the
+        inverse of the configured motion action (:meth:`MotionAction.command`)."""
+        st = sim.state
+        return sim.motion.command(st.q, st.v, v_des, st.failed)
 
     def desired_velocity(self, sim: Simulator) -> np.ndarray:
         """Commanded velocities (B, N, 3) m/s from the state and the plan."""

@@ -20,14 +20,7 @@ from typing import NamedTuple
 import numpy as np
 
 from uavsim.config.models import Config
-from uavsim.physics.association import greedy_association, slot_layout
-from uavsim.physics.beamforming import (
-    equal_beams,
-    equal_ones_beams,
-    free_beams,
-    zf_satisfaction,
-    zf_water_filling,
-)
+from uavsim.physics.beamformers import Beamformer, BeamSetup
 from uavsim.physics.channel import draw_fading_streams, link_geometry, slot_links
 from uavsim.physics.energy import climb_power, energy_optimal_speed, propulsion_power
 from uavsim.physics.geometry import (
@@ -38,9 +31,10 @@ from uavsim.physics.geometry import (
     rect_signed_distance,
     segment_obstacle_depths,
 )
-from uavsim.physics.kinematics import CruiseEnvelope, cruise_acceleration, step_kinematics
-from uavsim.physics.rates import beam_slot_sinr, received_power, shannon_rate_mbps
+from uavsim.physics.kinematics import step_kinematics
+from uavsim.physics.motion import MotionAction, MotionSetup
 from uavsim.physics.satisfaction import satisfaction
+from uavsim.registry import BEAMFORMERS, MOTION_ACTIONS
 from uavsim.sim.allocator import keep_freed_memory
 from uavsim.sim.layout import (
     Layout,
@@ -50,8 +44,9 @@ from uavsim.sim.layout import (
     urgency_from_uniform,
 )
 from uavsim.sim.params import channel_model, channel_params, propulsion_params
-from uavsim.sim.phases import Beams, Energy, Links, Motion, Service, SlotNoise, Violations
+from uavsim.sim.phases import Energy, Links, Motion, Service, SlotNoise, Violations
 from uavsim.sim.reward import RewardTerms, boundary_potential, compute_reward, energy_potential
+from uavsim.sim.service import ServiceSetup, SlotService, serve
 
 
 def new_stream(seq: np.random.SeedSequence) -> np.random.Generator:
@@ -97,6 +92,14 @@ class ObsLayout(NamedTuple):
         return 1 + self.n_uavs * self.uav_features + self.n_uds * self.ud_features
 
 
+class Layouts(NamedTuple):
+    """Where each part of the flat observation and the flat action lives: what a policy
+    network is built from (``network(layouts, cfg)``)."""
+
+    obs_layout: ObsLayout
+    action_layout: ActionLayout
+
+
 @dataclass
 class SimState:
     t: int
@@ -118,58 +121,78 @@ class SimState:
 
 
 class Simulator:
-    """B scenarios of one configuration. ``streams`` gives one generator per scenario."""
+    """B scenarios of one configuration. ``streams`` gives one generator per scenario.
+
+    Built once from its components (:mod:`uavsim.registry`): the channel model
+    (``channel.model``), the beamformer (``beamforming.method``) and the motion action
+    (``action.motion_mode``); :meth:`step` calls them and never asks the config for a mode
+    by name. Every setting a step needs is read from the config here, once."""
 
     def __init__(self, cfg: Config, streams: Sequence[np.random.Generator]):
         keep_freed_memory()  # the step's temporaries reuse freed memory (no page faults)
         self.cfg = cfg
         self.rngs = list(streams)
         self.B = len(self.rngs)
-        s, c = cfg.scene, cfg.channel
+        s, c, kin, e, r = cfg.scene, cfg.channel, cfg.kinematics, cfg.energy, cfg.reward
         self.N, self.K = s.n_uavs, cfg.users.n_users
         self.Nr, self.cap = c.n_antennas, cfg.capacity
         self.n_slots = s.n_slots
+        self.dt, self.h_obs, self.d_min = s.dt, cfg.obstacles.h_obs, kin.d_min
+        self.a_max, self.v_max = kin.a_max, kin.v_max
         self.lo = np.array([0.0, 0.0, s.h_min])
         self.hi = np.array([s.x_max, s.y_max, s.h_max])
         self.chan = channel_params(cfg)
-        # ``channel.model``: gains, rows and fading of every link (the heuristic uses it too)
+        # the components: the channel model (gains, rows and fading of every link; the
+        # heuristic asks it too), the beamformer and the motion action
         self.channel = channel_model(cfg)
+        bf = cfg.beamforming
+        self.beamformer: Beamformer = BEAMFORMERS.build(
+            bf.method, bf.options,
+            BeamSetup(self.Nr, self.cap, bf.solver, bf.tolerance, bf.regularization),
+        )  # fmt: skip
         self.prop = propulsion_params(cfg)
-        # the max-endurance speed V*, m/s: the energy shaping's least propulsion power and
-        # the cruise action's speed, so its 40,001-speed grid search runs only for them
-        kin, cruise = cfg.kinematics, cfg.action.motion_mode == "cruise"
-        v_star = (
-            energy_optimal_speed(self.prop, kin.v_max)
-            if cfg.reward.energy_shaping or cruise
-            else float("nan")
+        a = cfg.action
+        setup = MotionSetup(
+            kin.a_max, kin.v_max, s.dt, self.lo, self.hi, self.prop, a.cruise_speed_range
         )
+        self.motion: MotionAction | None = (
+            MOTION_ACTIONS.build(a.motion_mode, a.motion_options, setup) if a.motion else None
+        )
+        self.service = ServiceSetup(
+            self.N, self.cap, c.p_max_w, c.noise_w, c.bandwidth_hz, c.spectrum == "shared",
+            self.channel, self.beamformer,
+        )  # fmt: skip
+        self.association_scores = _association_rule(a.association, a.assoc_scale_db)
+        self.climb_weight_n = e.weight_n if e.climb == "linear" else None
+        self.reward_cfg = r
+        # the least propulsion power of the energy shaping, W (at the max-endurance speed)
         self.p_min_w = (
-            float(propulsion_power(v_star, self.prop))
-            if cfg.reward.energy_shaping
+            float(propulsion_power(energy_optimal_speed(self.prop, kin.v_max), self.prop))
+            if r.energy_shaping
             else float("nan")
         )
-        # what the cruise action flies within, about V* (None in the other motion modes)
-        self.cruise: CruiseEnvelope | None = None
-        if cruise:
-            home, speed_range = 0.5 * (self.lo + self.hi), cfg.action.cruise_speed_range
-            self.cruise = CruiseEnvelope(home, v_star, speed_range, kin.a_max, kin.v_max, s.dt)
         cls = cfg.users.classes
         self.lam = np.array([k.lam for k in cls])
         self.target = np.array([k.target_mbps for k in cls])
         self.class_probs = np.array([k.prob for k in cls])
+        self.switch_prob, self.shaping_c = cfg.users.switch_prob, cfg.users.shaping_c
         self.action_layout = self._action_layout()
         self.fixed_layout = seeded_layout(cfg) if cfg.users.layout == "fixed" else None
         # the battery of the episodes reset from now on, J (a training curriculum may set it;
         # the observation shows the residual energy as a fraction of it)
-        self.battery_j = cfg.energy.battery_j
+        self.battery_j = e.battery_j
         self._state: SimState | None = None
         # index helpers for per-scenario gathers: x[self._b_col, idx (B, K)] → (B, K, ...)
         self._b_col = np.arange(self.B)[:, None]
-        self._b_3d = np.arange(self.B)[:, None, None]
         self._k_row = np.arange(self.K)[None, :]
         self._not_self = ~np.eye(self.N, dtype=bool)
         self._class_onehot = np.eye(len(self.lam))  # row c: the one-hot of urgency class c
         self._boxes: np.ndarray | None = None  # footprint boxes of the current episode
+
+    def use_beamformer(self, beamformer: Beamformer) -> None:
+        """Serve with ``beamformer`` from now on (a benchmark's stand-in, say)."""
+        self.beamformer = beamformer
+        self.service = self.service._replace(beamformer=beamformer)
 
     @property
     def state(self) -> SimState:
@@ -183,7 +206,7 @@ class Simulator:
         a = self.cfg.action
         n_motion = 3 * self.N if a.motion else 0
         n_assoc = self.N * self.K if a.association in ("anchored", "raw") else 0
-        n_beams = self.N * self.Nr * self.cap * 2 if self.cfg.beamforming.method == "free" else 0
+        n_beams = self.beamformer.action_size(self.N)
         m = slice(0, n_motion)
         s = slice(n_motion, n_motion + n_assoc)
         b = slice(n_motion + n_assoc, n_motion + n_assoc + n_beams)
@@ -197,6 +220,10 @@ class Simulator:
     @property
     def obs_size(self) -> int:
         return self.obs_layout.size
+
+    @property
+    def layouts(self) -> Layouts:
+        return Layouts(self.obs_layout, self.action_layout)
 
     # ------------------------------------------------------------------ reset
     def reset(self) -> np.ndarray:
@@ -235,13 +262,13 @@ class Simulator:
     # ---------------------------------------------------------------- observe
     def observe(self) -> np.ndarray:
         """Normalised observation (B, obs_size), every entry in [−1, 1] (SPEC §7)."""
-        st, s = self.state, self.cfg.scene
+        st = self.state
         B = self.B
         span = self.hi - self.lo
         uav = np.concatenate(
             [
                 (st.q - self.lo) / span,
-                st.v / self.cfg.kinematics.v_max,
+                st.v / self.v_max,
                 (st.energy / st.battery)[..., None],
                 (~st.failed)[..., None].astype(float),
             ],
@@ -250,7 +277,7 @@ class Simulator:
         onehot = self._class_onehot[st.urgency]
         ud = np.concatenate(
             [
-                st.ud / np.array([s.x_max, s.y_max]),
+                st.ud / self.hi[:2],
                 onehot,
                 np.minimum(np.maximum(st.rate / (2 * self.target.max()), 0.0), 1.0)[..., None],
                 st.sat[..., None],
@@ -264,16 +291,6 @@ class Simulator:
         return np.minimum(np.maximum(obs, -1.0), 1.0).astype(np.float32)
 
     # ------------------------------------------------------------------- step
-    def association_scores(self, gain_db: np.ndarray, action: np.ndarray) -> np.ndarray:
-        """Per-pair scores (B, N, K): gain dB + policy adjustment (SPEC §7)."""
-        mode = self.cfg.action.association
-        if mode == "gain":
-            return gain_db
-        adj = action[:, self.action_layout.association].reshape(self.B, self.N, self.K)
-        if mode == "raw":
-            return adj
-        return gain_db + self.cfg.action.assoc_scale_db * adj
-
     def step(self, action: np.ndarray) -> tuple[np.ndarray, np.ndarray, bool, dict]:
         """Advance every scenario one slot. action: (B, action_size) in [−1, 1].
 
@@ -288,47 +305,41 @@ class Simulator:
         motion = self._move(act)
         energy = self._spend_energy(motion)
         links = self._links(motion.q)
-        serving = self._associate(links, act, energy.alive)
-        H_srv, H_all = self._channels(serving, links, noise.fading)
-        beams = self._beams(serving, links, H_srv, H_all, energy.alive, act)
-        service = self._rates(serving, beams)
+        slot = self._serve(links, act, energy.alive, noise.fading)
+        service = self._satisfaction(slot)
         violations = self._violations(motion, energy)
         terms, phi, phi_energy = self._reward(motion, energy, service, violations)
         info = self._info(motion, energy, links, service, violations, terms)
         urgency = np.where(noise.switch, noise.redraw, st.urgency)
         st.t += 1
         st.q, st.v, st.energy, st.failed = motion.q, motion.v, energy.energy, energy.failed
-        st.rate, st.sat, st.serving, st.urgency = service.rate, service.sat, serving, urgency
+        st.rate, st.sat, st.serving, st.urgency = service.rate, service.sat, slot.serving, urgency
         st.phi, st.phi_energy = phi, phi_energy
         done = st.t >= self.n_slots
         return self.observe(), terms.total, done, info
 
     def _move(self, act: np.ndarray) -> Motion:
-        """Kinematics of the slot (SPEC §2); failed UAVs stay frozen."""
-        st, cfg, kin = self.state, self.cfg, self.cfg.kinematics
-        if not cfg.action.motion:
+        """Kinematics of the slot (SPEC §2) under the motion action; failed UAVs stay
+        frozen, and without a motion action (``action.motion: false``) no UAV moves."""
+        st = self.state
+        if self.motion is None:
             zero = np.zeros((self.B, self.N))
             return Motion(st.q, st.q, np.zeros_like(st.v), zero, zero)
         u = act[:, self.action_layout.motion].reshape(self.B, self.N, 3)
-        if cfg.action.motion_mode == "velocity":  # a = (v_cmd − v)/δt, ‖a‖ ≤ a_max below
-            accel = (kin.v_max * u - st.v) / cfg.scene.dt
-        elif self.cruise is not None:
-            accel = cruise_acceleration(st.q, st.v, u, self.cruise)
-        else:
-            accel = kin.a_max * u
+        accel = self.motion.acceleration(st.q, st.v, u)
         ks = step_kinematics(
-            st.q, st.v, accel, cfg.scene.dt, kin.a_max, kin.v_max, self.lo, self.hi, st.failed
+            st.q, st.v, accel, self.dt, self.a_max, self.v_max, self.lo, self.hi, st.failed
         )
         return Motion(st.q, ks.q, ks.v, ks.overshoot, ks.mean_speed)
 
     def _spend_energy(self, motion: Motion) -> Energy:
         """E −= P(V̄)·δt (+ the climb power with ``energy.climb: linear``); a UAV whose
         battery empties fails in this slot (SPEC §3)."""
-        st, e = self.state, self.cfg.energy
+        st = self.state
         power = propulsion_power(motion.mean_speed, self.prop)
-        if e.climb == "linear":
-            power = power + climb_power(st.v[..., 2], motion.v[..., 2], e.weight_n)
-        spent = np.where(st.failed, 0.0, power * self.cfg.scene.dt)
+        if self.climb_weight_n is not None:  # energy.climb: linear
+            power = power + climb_power(st.v[..., 2], motion.v[..., 2], self.climb_weight_n)
+        spent = np.where(st.failed, 0.0, power * self.dt)
         energy = np.maximum(st.energy - spent, 0.0)
         newly_failed = (~st.failed) & (energy <= 0.0)
         return Energy(energy, st.failed | newly_failed, newly_failed, ~st.failed)
@@ -337,40 +348,23 @@ class Simulator:
         """Distances, directions, blockage and large-scale gain from positions q."""
         st = self.state
         dist, direction = link_geometry(q, st.ud)
-        blocked = los_blocked(q, st.ud, st.cylinders, st.rects, self.cfg.obstacles.h_obs)
+        blocked = los_blocked(q, st.ud, st.cylinders, st.rects, self.h_obs)
         return Links(dist, direction, blocked, self.channel.large_scale_gain_db(dist, blocked))
 
-    def _associate(self, links: Links, act: np.ndarray, alive: np.ndarray) -> np.ndarray:
-        """Serving UAV of each UD (B, K), −1 unserved: greedy by score under capacity."""
-        return greedy_association(self.association_scores(links.gain_db, act), self.cap, alive)
+    def _serve(
+        self, links: Links, act: np.ndarray, alive: np.ndarray, fading: np.ndarray
+    ) -> SlotService:
+        """Association → channel rows → beams → SINR → rate (:func:`~uavsim.sim.service.serve`)."""
+        scores = self.association_scores(links.gain_db, act, self.action_layout.association)
+        targets = self.target[self.state.urgency] if self.beamformer.needs_snr else None
+        beam_act = act[:, self.action_layout.beams] if self.action_layout.beams.stop else None
+        return serve(self.service, links, scores, alive, fading, targets, beam_act)
 
-    def _beams(
-        self,
-        serving: np.ndarray,
-        links: Links,
-        H_srv: np.ndarray,
-        H_all: np.ndarray | None,
-        alive: np.ndarray,
-        act: np.ndarray,
-    ) -> Beams:
-        """Beam slots of every UAV's UDs and its precoder; H_srv (B, K, N_r) the rows of
-        each UD's serving link, H_all (B, N, K, N_r) every link's (shared) or None."""
-        ud_idx, valid = slot_layout(serving, self.N, self.cap)
-        H_slots = H_srv[self._b_3d, ud_idx]  # (B, N, cap, Nr): row s = UAV n's s-th UD
-        p_max = np.where(alive, self.cfg.channel.p_max_w, 0.0)
-        direction = None
-        if self.cfg.beamforming.method == "equal":  # geometry only: the slot links' LoS
-            direction = links.direction[self._b_3d, np.arange(self.N)[:, None], ud_idx]
-        W = self.beams(H_slots, valid, p_max, act, ud_idx, direction)
-        return Beams(ud_idx, valid, H_slots, W, H_all)
-
-    def _rates(self, serving: np.ndarray, beams: Beams) -> Service:
-        """SINR → rate → satisfaction of each UD, at its class from the slot's start."""
+    def _satisfaction(self, slot: SlotService) -> Service:
+        """Each UD's satisfaction at its class from the slot's start (0 if unserved)."""
         urgency = self.state.urgency
-        sinr = self._sinr(serving, beams)
-        rate = shannon_rate_mbps(sinr, self.cfg.channel.bandwidth_hz)
-        f = satisfaction(rate, self.lam[urgency], self.target[urgency], self.cfg.users.shaping_c)
-        return Service(serving, rate, np.where(serving >= 0, f, 0.0))
+        f = satisfaction(slot.rate, self.lam[urgency], self.target[urgency], self.shaping_c)
+        return Service(slot.serving, slot.rate, np.where(slot.serving >= 0, f, 0.0))
 
     def _violations(self, motion: Motion, energy: Energy) -> Violations:
         """Boundary, obstacle and collision violations of the UAVs that flew this slot,
@@ -386,22 +380,21 @@ class Simulator:
             motion.q,
             st.cylinders,
             st.rects,
-            self.cfg.obstacles.h_obs,
+            self.h_obs,
             self._boxes,
         )
         cyl_depth = np.where(flew[..., None], cyl_depth, 0.0)
         rect_depth = np.where(flew[..., None], rect_depth, 0.0)
         pair_dist = min_pair_distance(motion.q_start, motion.q)
         live_pair = flew[:, :, None] & flew[:, None, :] & self._not_self
-        d_min = self.cfg.kinematics.d_min
-        close = live_pair & (pair_dist < d_min)
-        return Violations(motion.overshoot, cyl_depth, rect_depth, pair_dist, close, d_min)
+        close = live_pair & (pair_dist < self.d_min)
+        return Violations(motion.overshoot, cyl_depth, rect_depth, pair_dist, close, self.d_min)
 
     def _reward(
         self, motion: Motion, energy: Energy, service: Service, violations: Violations
     ) -> tuple[RewardTerms, np.ndarray, np.ndarray]:
         """The reward terms (SPEC §6) and the new shaping potentials Φ(s′), Φ_E(s′) (B,)."""
-        st, r = self.state, self.cfg.reward
+        st, r = self.state, self.reward_cfg
         bonus_cyl, bonus_rect = self._approach_bonus(motion.q, service.serving, energy.alive)
         terminal = st.t + 1 >= self.n_slots
         if r.shaping == 0 or terminal:  # Φ(terminal) = 0, so shaping never moves the optimum
@@ -429,10 +422,9 @@ class Simulator:
         self, energy: np.ndarray, failed: np.ndarray, slots_left: int, battery_j: float
     ) -> np.ndarray:
         """Φ_E (B,) of :func:`energy_potential` (0 when the energy shaping is off)."""
-        if not self.cfg.reward.energy_shaping:
+        if not self.reward_cfg.energy_shaping:
             return np.zeros(self.B)
-        dt = self.cfg.scene.dt
-        return energy_potential(energy, failed, slots_left, self.p_min_w, dt, battery_j)
+        return energy_potential(energy, failed, slots_left, self.p_min_w, self.dt, battery_j)
 
     def _info(
         self,
@@ -469,94 +461,15 @@ class Simulator:
         order that never depends on the actions: fading (standard normals), then K
         uniforms for the urgency switches, then K uniforms for the redrawn classes."""
         B, N, K = self.B, self.N, self.K
-        links = slot_links(N, K, self.cfg.channel.spectrum)
+        links = slot_links(N, K, "shared" if self.service.shared else "orthogonal")
         fading = draw_fading_streams(self.rngs, self.channel.fading_shape(links))
         u = np.empty((B, 2, K))
         for row, rng in zip(u, self.rngs, strict=True):
             rng.random(out=row)
         return SlotNoise(
             fading=fading,
-            switch=u[:, 0] < self.cfg.users.switch_prob,
+            switch=u[:, 0] < self.switch_prob,
             redraw=urgency_from_uniform(u[:, 1], self.class_probs),
-        )
-
-    def _channels(
-        self, serving: np.ndarray, links: Links, fading: np.ndarray
-    ) -> tuple[np.ndarray, np.ndarray | None]:
-        """Channel rows of each UD's serving link (B, K, N_r) and, with shared spectrum,
-        of every link (B, N, K, N_r).
-
-        With orthogonal spectrum only the serving link of each UD is ever used, so the
-        fading of one link is drawn per UD and slot (``fading`` (B, K, …), e.g. one CN(0, I)
-        vector with ``rician-upa``) and given to that link: the same law as drawing every
-        link, at 1/N of the cost, and still independent of the actions. Shared spectrum:
-        ``fading`` is (B, N, K, …). The rows come from the configured ``channel.model``.
-        """
-        dist, direction, blocked = links.dist, links.direction, links.blocked
-        srv = np.maximum(serving, 0)  # (B, K); unserved UDs read UAV 0 (never used)
-        rows = self.channel.channel_rows
-        if self.cfg.channel.spectrum == "shared":
-            H_all = rows(dist, direction, blocked, fading)
-            return H_all[self._b_col, srv, self._k_row], H_all
-        own = (self._b_col, srv, self._k_row)
-        return rows(dist[own], direction[own], blocked[own], fading), None
-
-    def _sinr(self, serving: np.ndarray, beams: Beams) -> np.ndarray:
-        """SINR (B, K) of each UD at its own beam, 0 for unserved UDs.
-
-        Computed per beam slot: the UD in slot s of UAV n receives row s of that UAV's
-        |H_slots W|² (B, N, K_n, K_n), its own beam on the diagonal. With shared spectrum
-        every other UAV's beams interfere (rows of ``beams.H_all``).
-        """
-        ud_idx, valid, W = beams.ud_idx, beams.valid, beams.W
-        rx_other: np.ndarray | float = 0.0
-        if beams.H_all is not None:
-            srv = np.maximum(serving, 0)
-            rx_all = (received_power(beams.H_all, W)).sum(-1)  # (B, N, K)
-            other_ud = rx_all.sum(1) - rx_all[self._b_col, srv, self._k_row]
-            rx_other = other_ud[self._b_3d, ud_idx]  # (B, N, K_n)
-        sinr_slot = beam_slot_sinr(beams.H_slots, W, self.cfg.channel.noise_w, rx_other)
-        sinr = np.zeros((self.B, self.K))
-        b_i, n_i, s_i = np.nonzero(valid)
-        sinr[b_i, ud_idx[b_i, n_i, s_i]] = sinr_slot[b_i, n_i, s_i]
-        return sinr
-
-    def beams(
-        self,
-        H_slots: np.ndarray,
-        valid: np.ndarray,
-        p_max: np.ndarray,
-        act: np.ndarray,
-        ud_idx: np.ndarray,
-        direction: np.ndarray | None = None,
-    ) -> np.ndarray:
-        """Each UAV's precoder (B, N, N_r, K_n) by the configured method (SPEC §5).
-        ``direction`` (B, N, K_n, 3): unit vectors from each UAV to its slots' UDs, needed
-        by ``equal`` only (beams steered by geometry, no CSI)."""
-        bf = self.cfg.beamforming
-        if bf.method == "equal":
-            if direction is None:
-                raise ValueError("equal beamforming needs the directions of the slot links")
-            return equal_beams(self.channel.steering(direction), valid, p_max)
-        if bf.method == "equal-ones":
-            return equal_ones_beams(valid, self.Nr, p_max)
-        if bf.method == "free":
-            raw = act[:, self.action_layout.beams].reshape(self.B, self.N, self.Nr, self.cap, 2)
-            return free_beams(raw[..., 0] + 1j * raw[..., 1], valid, p_max)
-        if bf.method == "zf-sat":
-            target = self.target[np.take_along_axis(self.state.urgency[:, None], ud_idx, axis=-1)]
-            snr_needed = 2.0 ** (target * 1e6 / self.cfg.channel.bandwidth_hz) - 1.0
-            return zf_satisfaction(
-                H_slots, p_max, self.cfg.channel.noise_w, valid, snr_needed, bf.regularization
-            )
-        return zf_water_filling(
-            H_slots,
-            p_max,
-            self.cfg.channel.noise_w,
-            valid,
-            bf.solver,
-            bf.tolerance,
-            bf.regularization,
         )
 
     def _approach_bonus(
@@ -566,7 +479,7 @@ class Simulator:
         serves and the UAV is outside its volume within d_safe of its footprint (or above
         it); (B, N, I) and (B, N, J)."""
         st = self.state
-        d_safe, h_obs = self.cfg.reward.d_safe, self.cfg.obstacles.h_obs
+        d_safe, h_obs = self.reward_cfg.d_safe, self.h_obs
         n_cyl = st.cylinders.shape[1]
         n_obs = n_cyl + st.rects.shape[1]
         if n_obs == 0:
@@ -585,3 +498,19 @@ class Simulator:
         eligible = holds & alive[..., None] & (((gap > 0) & (gap <= d_safe)) | ((gap <= 0) & above))
         bonus = np.where(eligible, np.exp(-np.maximum(gap, 0.0) / d_safe), 0.0)
         return bonus[..., :n_cyl], bonus[..., n_cyl:]
+
+
+def _association_rule(mode: str, scale_db: float):
+    """The association scores (B, N, K) of ``action.association`` as a function of the
+    large-scale gains (B, N, K) dB, the clipped action and its association part (SPEC
+    §7): the gain (``gain``), the policy's adjustment alone (``raw``), or the gain plus
+    the adjustment scaled to ±``scale_db`` (``anchored``)."""
+
+    def adjustment(gain_db: np.ndarray, act: np.ndarray, part: slice) -> np.ndarray:
+        return act[:, part].reshape(gain_db.shape)
+
+    if mode == "gain":
+        return lambda gain_db, act, part: gain_db
+    if mode == "raw":
+        return adjustment
+    return lambda gain_db, act, part: gain_db + scale_db * adjustment(gain_db, act, part)
