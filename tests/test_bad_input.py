@@ -300,3 +300,102 @@ def test_plot_fig4a_with_a_corrupted_run_config_is_a_one_line_error(tmp_path) ->
     (run_dir / "config.yaml").write_text("channel: [unclosed\n")
     res = run("plot", "fig4a", "--results", str(tmp_path / "res"), "--out", str(tmp_path / "f"))
     assert_one_line_error(res, f"{run_dir / 'config.yaml'} is corrupted (not YAML)")
+
+
+def _leaf_commands() -> list[tuple[list[str], object]]:
+    """(words, command) of every command that runs (``scenario show``, not ``scenario``)."""
+    import typer.main
+
+    todo = [([], typer.main.get_command(app))]
+    leaves = []
+    while todo:
+        words, cmd = todo.pop()
+        subs = getattr(cmd, "commands", None)
+        if subs:
+            todo += [([*words, name], sub) for name, sub in subs.items()]
+        else:
+            leaves.append((words, cmd))
+    return sorted(leaves, key=lambda wc: wc[0])
+
+
+def _number_options() -> list[tuple[list[str], str, type]]:
+    """(command words, option, int or float) for every integer or float option of every
+    command, found from the commands themselves: a new option is covered by itself."""
+    import typer
+
+    from uavsim.cli.common import Command, number_kind
+
+    found = []
+    for words, cmd in _leaf_commands():
+        assert isinstance(cmd, Command), f"`uavsim {' '.join(words)}` needs cls=Command"
+        ctx = typer.Context(cmd, info_name=words[-1])
+        for param in cmd.get_params(ctx):
+            if param.param_type_name == "option" and (kind := number_kind(param)):
+                found.append((words, param.opts[0], kind))
+    return found
+
+
+NUMBER_OPTIONS = _number_options()
+BAD_NUMBERS = {int: ("1e5", "abc", "2.5"), float: ("abc", "1,5")}
+
+
+def test_the_number_options_are_found() -> None:
+    found = {(" ".join(w), opt, kind) for w, opt, kind in NUMBER_OPTIONS}
+    assert {
+        ("train", "--steps", int),
+        ("evaluate", "--episodes", int),
+        ("sweep", "--workers", int),
+        ("scenario show", "--episode-seed", int),
+    } <= found
+
+
+@pytest.mark.parametrize(
+    ("words", "option", "kind"),
+    NUMBER_OPTIONS,
+    ids=[f"{' '.join(w)} {o}" for w, o, _ in NUMBER_OPTIONS],
+)
+def test_a_value_that_is_not_a_number_is_one_line_naming_the_option(words, option, kind):
+    want = {int: "a whole number", float: "a number"}[kind]
+    for bad in BAD_NUMBERS[kind]:
+        assert_one_line_error(
+            run(*words, option, bad), f"error: {option} expects {want}, got {bad!r}"
+        )
+    assert_one_line_error(run(*words, f"{option}=abc"), f"{option} expects {want}, got 'abc'")
+
+
+def test_a_whole_number_written_as_a_float_says_how_to_write_it() -> None:
+    res = run("train", "--scheme", "proposed", "--steps", "1e5")
+    assert_one_line_error(res, "error: --steps expects a whole number, got '1e5' (write 100000)")
+    assert res.stderr.strip() == res.output.strip()  # on stderr
+
+
+@pytest.mark.parametrize(
+    ("args", "needle"),
+    [
+        (("train",), "Missing option '--scheme'; see `uavsim train --help`"),
+        (("train", "--stpes", "4"), "No such option: --stpes"),
+        (("sweep", "power", "--backend", "rai"), "'--backend'"),
+    ],
+)
+def test_other_usage_errors_are_one_line_too(args, needle) -> None:
+    assert_one_line_error(run(*args), needle)
+
+
+def test_a_float_option_of_a_command_says_it_expects_a_number() -> None:
+    """No uavsim command has a float option yet; the first one gets the same line."""
+    import typer
+
+    from uavsim.cli.common import Command
+
+    demo = typer.Typer()
+
+    @demo.command(cls=Command)
+    def go(rate: float = 1.0, n: list[int] | None = None) -> None:
+        """Demo."""
+
+    for args, needle in [
+        (["--rate", "fast"], "error: --rate expects a number, got 'fast'"),
+        (["--n", "1", "--n", "two"], "error: --n expects a whole number, got 'two'"),
+    ]:
+        assert_one_line_error(runner.invoke(demo, args), needle)
+    assert runner.invoke(demo, ["--rate", "1e-3", "--n", "2"]).exit_code == 0

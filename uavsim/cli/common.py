@@ -7,9 +7,10 @@ import inspect
 import sys
 from collections.abc import Iterator
 from pathlib import Path
-from typing import Annotated
+from typing import Annotated, get_args, get_origin
 
 import typer
+from typer._click.exceptions import UsageError  # typer's own (vendored) click
 from typer.core import TyperCommand
 
 from uavsim.config import Config, ConfigError, load_config
@@ -119,6 +120,64 @@ class Command(TyperCommand):
             if text and "_schemes}" in text:
                 p.help = text.format_map(_registry_names())
         return params
+
+    def parse_args(self, ctx: typer.Context, args: list[str]) -> list[str]:
+        """Click's usage errors (a bad number, an unknown or missing option) as one line
+        on stderr and exit code 2, instead of typer's boxed usage text."""
+        given = list(args)
+        try:
+            return super().parse_args(ctx, args)
+        except UsageError as exc:
+            raise fail(usage_message(self, ctx, given, exc)) from None
+
+
+NUMBER_WORDS = {int: "a whole number", float: "a number"}
+
+
+def number_kind(param: object) -> type | None:
+    """int or float for an integer or float parameter (a list of them included), else
+    None (bool, a flag's type, is not a number here)."""
+    annotation = getattr(getattr(param, "type_descriptor", None), "annotation", None)
+    if get_origin(annotation) in (list, tuple):
+        annotation = (get_args(annotation) or (None,))[0]
+    return annotation if annotation in NUMBER_WORDS else None
+
+
+def _param_name(param) -> str:
+    """``--steps`` for an option, ``RUN`` for an argument."""
+    return param.opts[0] if param.param_type_name == "option" else param.human_readable_name
+
+
+def _not_a(kind: type, text: str) -> bool:
+    try:
+        kind(text)
+    except ValueError:
+        return True
+    return False
+
+
+def number_message(name: str, kind: type, raw: str) -> str:
+    """E.g. ``--steps expects a whole number, got '1e5' (write 100000)``."""
+    msg = f"{name} expects {NUMBER_WORDS[kind]}, got {raw!r}"
+    with contextlib.suppress(ValueError, OverflowError):
+        if kind is int and float(raw).is_integer():
+            return msg + f" (write {int(float(raw))})"
+    return msg
+
+
+def usage_message(command, ctx: typer.Context, args: list[str], exc: UsageError) -> str:
+    """One line for a usage error of ``command`` given ``args``: a value that is not a
+    number names its parameter and what it expects; any other error is click's message
+    and where the command's help is."""
+    param = getattr(exc, "param", None)
+    if kind := number_kind(param):
+        with contextlib.suppress(UsageError):  # the raw values again, unconverted
+            raw = command.make_parser(ctx).parse_args(args=list(args))[0].get(param.name)
+            values = raw if isinstance(raw, list | tuple) else [raw]
+            bad = [v for v in values if isinstance(v, str) and _not_a(kind, v)]
+            if bad:
+                return number_message(_param_name(param), kind, bad[0])
+    return f"{exc.format_message().rstrip('.')}; see `{ctx.command_path} --help`"
 
 
 ConfigOpt = Annotated[
