@@ -211,6 +211,54 @@ def test_ray_without_a_cluster_is_a_one_line_error(tmp_path) -> None:
     assert "cannot reach a Ray cluster at auto" in res.output
 
 
+def _closed_port() -> int:
+    """A local TCP port that nothing listens on (bound, then released)."""
+    import socket
+
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+@pytest.mark.parametrize("command", ["sweep", "reproduce"])
+def test_an_unreachable_ray_address_fails_in_seconds_with_one_line(tmp_path, command) -> None:
+    """An address nobody listens on: the uavsim console script stops within 30 s, with one
+    line on stderr (none of Ray's own), nothing on stdout, and no results folder."""
+    import shutil
+    import subprocess
+    import sys
+    import time
+
+    pytest.importorskip("ray")
+    exe = Path(sys.executable).with_name("uavsim")
+    exe = str(exe) if exe.is_file() else shutil.which("uavsim")
+    address = f"127.0.0.1:{_closed_port()}"
+    res_dir = tmp_path / "res"  # where tiny_sweep_args writes
+    args = (
+        tiny_sweep_args(tmp_path)
+        if command == "sweep"
+        else ["reproduce", "--preset", "smoke", "--results", str(res_dir)]
+    )
+    args += ["--backend", "ray", "--ray-address", address]
+    t0 = time.perf_counter()
+    out = subprocess.run([exe, *args], capture_output=True, text=True, timeout=30)
+    took = time.perf_counter() - t0
+    assert out.returncode == 2, out.stderr
+    assert out.stdout == "" and len(out.stderr.strip().splitlines()) == 1, out.stderr
+    assert f"error: cannot reach a Ray cluster at {address} (connection refused)" in out.stderr
+    assert "ray start --head" in out.stderr
+    assert not res_dir.exists() and took < 30
+
+
+def test_a_malformed_ray_address_is_one_line(tmp_path) -> None:
+    pytest.importorskip("ray")
+    res = runner.invoke(app, [*tiny_sweep_args(tmp_path), "--backend", "ray",
+                              "--ray-address", "head:port"])  # fmt: skip
+    assert res.exit_code == 2 and len(res.output.strip().splitlines()) == 1, res.output
+    assert "--ray-address 'head:port' is not HOST:PORT" in res.output
+    assert not (tmp_path / "res").exists()
+
+
 def test_reproduce_runs_on_ray_too(tmp_path) -> None:
     pytest.importorskip("ray")
     args = ["reproduce", "--preset", "smoke", "--results", str(tmp_path / "r")]

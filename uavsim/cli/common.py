@@ -229,6 +229,18 @@ def user_errors() -> Iterator[None]:
         sys.exit(130)
 
 
+def check_batch_options(workers: int, backend: str, ray_address: str | None, dry_run: bool) -> None:
+    """The options of a batch of runs (``sweep``, ``reproduce``), checked before anything is
+    printed, run or written: a Ray cluster that cannot be reached fails in a second."""
+    from uavsim.errors import UserError
+    from uavsim.runner.tasks import check_backend
+
+    if workers < 1:
+        raise UserError("--workers must be at least 1")
+    if not dry_run:
+        check_backend(backend, ray_address)
+
+
 PresetOpt = Annotated[
     str | None,
     typer.Option(

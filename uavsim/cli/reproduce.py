@@ -7,7 +7,14 @@ from typing import Annotated, Literal
 
 import typer
 
-from uavsim.cli.common import ConfigOpt, SetOpt, complete_preset, figures_dir, user_errors
+from uavsim.cli.common import (
+    ConfigOpt,
+    SetOpt,
+    check_batch_options,
+    complete_preset,
+    figures_dir,
+    user_errors,
+)
 
 
 def reproduce_command(
@@ -59,13 +66,11 @@ def reproduce_command(
     uavsim reproduce --preset paper --backend ray --ray-address auto   (on a Ray cluster)
     """
     with user_errors():
-        from uavsim.errors import UserError
         from uavsim.plotting.registry import FIGURES
         from uavsim.plotting.style import save_figure
         from uavsim.runner.sweep_run import SweepRun
 
-        if workers < 1:
-            raise UserError("--workers must be at least 1")
+        check_batch_options(workers, backend, ray_address, dry_run)
         root = results or Path("results") / preset
         fig_dir = figures or figures_dir(results, preset)
         batch = SweepRun.of_reproduce(preset, root, part, sets or [], config or [])

@@ -7,7 +7,14 @@ from typing import Annotated, Literal
 
 import typer
 
-from uavsim.cli.common import ConfigOpt, SetOpt, complete_preset, complete_sweep, user_errors
+from uavsim.cli.common import (
+    ConfigOpt,
+    SetOpt,
+    check_batch_options,
+    complete_preset,
+    complete_sweep,
+    user_errors,
+)
 
 
 def run_sweep(
@@ -90,10 +97,7 @@ def sweep_command(
     Example: uavsim sweep uav-count --preset smoke && uavsim plot fig5 --preset smoke
     """
     with user_errors():
-        from uavsim.errors import UserError
-
-        if workers < 1:
-            raise UserError("--workers must be at least 1")
+        check_batch_options(workers, backend, ray_address, dry_run)
         run_sweep(
             name,
             preset,

@@ -236,13 +236,79 @@ def _pool(specs: Sequence[RunSpec], todo: list[int], workers: int) -> Outcome:
                 os.environ[v] = old
 
 
-def _ray(specs: Sequence[RunSpec], todo: list[int], address: str | None, retries: int) -> Outcome:
+RAY_CONNECT_TIMEOUT_S = 5.0  # a head that does not answer the probe within this is unreachable
+RAY_PORTS = {"": 6379, "ray://": 10001}  # a GCS head's and a Ray Client server's default port
+
+
+def ray_endpoint(address: str | None) -> tuple[str, int] | None:
+    """The (host, port) that ``ray.init(address=address)`` connects to, or None for a
+    local runtime or an ``auto`` address that Ray finds by itself. As ray.init, a set
+    RAY_ADDRESS stands in for no address and for ``auto``."""
+    from uavsim.errors import UserError
+
+    if address in (None, "auto", "local"):
+        address = os.environ.get("RAY_ADDRESS") or None
+        if address in (None, "auto", "local"):
+            return None
+    scheme = "ray://" if address.startswith("ray://") else ""
+    host, colon, port = address.removeprefix(scheme).rstrip("/").rpartition(":")
+    if not colon:
+        host, port = port, str(RAY_PORTS[scheme])
+    if not host or not port.isdigit():
+        raise UserError(
+            f"--ray-address {address!r} is not HOST:PORT, ray://HOST:PORT or auto "
+            "(e.g. --ray-address 10.0.0.5:6379)"
+        )
+    return host.strip("[]"), int(port)
+
+
+def check_ray(address: str | None) -> None:
+    """Fail fast, as a UserError, when Ray is missing or its cluster cannot be reached:
+    a TCP connection to the head's port, so that an address nobody listens on costs a
+    fraction of a second, not Ray's minutes of retries and log lines."""
+    import socket
+
     from uavsim.errors import UserError
 
     try:
-        import ray
+        import ray  # noqa: F401
     except ImportError:
         raise UserError("the ray backend needs Ray: pip install -e '.[ray]'") from None
+    endpoint = ray_endpoint(address)
+    if endpoint is None:
+        return
+    try:
+        socket.create_connection(endpoint, timeout=RAY_CONNECT_TIMEOUT_S).close()
+    except OSError as exc:
+        why = (
+            f"no answer within {RAY_CONNECT_TIMEOUT_S:g} s"
+            if isinstance(exc, TimeoutError)
+            else (exc.strerror or type(exc).__name__).lower()
+        )
+        raise ray_unreachable(address, why) from None
+
+
+def ray_unreachable(address: str | None, why: str):
+    """The UserError for a Ray cluster that cannot be reached (the caller raises it)."""
+    from uavsim.errors import UserError
+
+    return UserError(
+        f"cannot reach a Ray cluster at {address or 'local'} ({why}); start one with "
+        "`ray start --head` and pass its address, or drop --ray-address to run Ray locally"
+    )
+
+
+def check_backend(backend: Backend, address: str | None) -> None:
+    """Refuse, before anything runs or is written, a backend that cannot run."""
+    if backend == "ray":
+        check_ray(address)
+
+
+def _ray(specs: Sequence[RunSpec], todo: list[int], address: str | None, retries: int) -> Outcome:
+    import logging
+
+    check_ray(address)
+    import ray
 
     started = not ray.is_initialized()
     if started:
@@ -251,14 +317,12 @@ def _ray(specs: Sequence[RunSpec], todo: list[int], address: str | None, retries
                 address=address,
                 include_dashboard=False,
                 log_to_driver=False,
+                logging_level=logging.ERROR,  # no "Connecting to existing Ray cluster" lines
                 runtime_env={"env_vars": {v: "1" for v in THREAD_VARS}},
             )
         except (ConnectionError, RuntimeError, ValueError) as exc:
             first = str(exc).strip().splitlines()[0] if str(exc).strip() else type(exc).__name__
-            raise UserError(
-                f"cannot reach a Ray cluster at {address or 'local'} ({first}); start one with "
-                "`ray start --head`, or drop --ray-address to run Ray locally"
-            ) from None
+            raise ray_unreachable(address, first) from None
     try:
         task = ray.remote(num_cpus=1, max_retries=retries)(execute)
         refs = {task.remote(specs[i]): i for i in todo}
