@@ -87,6 +87,20 @@ def read_result_json(path: Path, fix: str = "") -> Any:
         raise UserError(f"{path} is corrupted; {fix}") from None
 
 
+def manifest_preset(manifest: dict[str, Any]) -> str | None:
+    """The budget preset a run was made with: its manifest's ``preset``, or (folders from
+    before that field) the ``--preset`` of the command it records; None if none is named."""
+    if "preset" in manifest:
+        return manifest["preset"]
+    words = str(manifest.get("command", "")).split()
+    for word, value in zip(words, [*words[1:], None], strict=False):
+        if word in ("--preset", "-p") and value:
+            return value
+        if word.startswith("--preset="):
+            return word.split("=", 1)[1]
+    return None
+
+
 @dataclass(frozen=True)
 class RunRecord:
     path: Path

@@ -101,18 +101,20 @@ def reproduce_command(
                 continue  # --part default draws Figs. 4 and 11, --part sweeps the others
             paths = save_figure(spec.draw(root), fig_dir / f"{spec.name}.png")
             typer.echo("wrote " + ", ".join(str(p) for p in paths))
-        _write_claims(root, preset)
+        _write_claims(root)
         if table is not None:
             best = table.iloc[0]
             typer.echo(f"best scheme: {best['scheme']} ({best['mean_satisfaction']:.3f})")
 
 
-def _write_claims(root: Path, preset: str) -> None:
-    from uavsim.runner.claims import claims_markdown, judge_all
+def _write_claims(root: Path) -> None:
+    """claims.md, headed by the presets its files came from (their manifests); a
+    UserError, and nothing written, for a folder without results."""
+    from uavsim.runner.claims import claims_markdown, judge_all, results_presets
     from uavsim.runner.run_folder import atomic_write_text
 
     claims = judge_all(root)
-    atomic_write_text(root / "claims.md", claims_markdown(claims, preset))
+    atomic_write_text(root / "claims.md", claims_markdown(claims, results_presets(root)))
     typer.echo(f"wrote {root}/claims.md: " + ", ".join(f"{c.cid} {c.verdict}" for c in claims))
 
 
@@ -135,4 +137,4 @@ def claims_command(
         root = results or Path("results") / preset
         if not root.is_dir():
             raise UserError(f"no results at {root}; run `uavsim reproduce --preset {preset}` first")
-        _write_claims(root, preset)
+        _write_claims(root)

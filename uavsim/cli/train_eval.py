@@ -98,7 +98,10 @@ def train_command(
         try:
             with training_progress(cfg.training.total_steps, f"train {sch.name}") as progress:
                 before = trained_steps(run_dir) if resume else None
-                train(sch, cfg, run_dir, resume=resume, tensorboard=tensorboard, progress=progress)
+                train(
+                    sch, cfg, run_dir, resume=resume, tensorboard=tensorboard,
+                    progress=progress, extra_manifest={"preset": preset},
+                )  # fmt: skip
             if before is not None and before >= cfg.training.total_steps:
                 typer.echo(f"{run_dir} is already trained ({before} steps); nothing to do")
             else:
@@ -198,7 +201,8 @@ def _run_folder_target(
     own config into itself, or under a changed config into --out (which must be given)."""
     from uavsim.config.loader import first_difference
     from uavsim.errors import UserError
-    from uavsim.runner.run_folder import read_run_config, write_manifest
+    from uavsim.result_files import manifest_preset
+    from uavsim.runner.run_folder import read_manifest, read_run_config, write_manifest
     from uavsim.runner.training import check_policy_fits, run_folder_config, scheme_controller
 
     sch, cfg = run_folder_config(path, config, sets, preset)
@@ -214,7 +218,10 @@ def _run_folder_target(
     check_policy_fits(controller, cfg)
     if out is not None:
         _refuse_other_config(out, cfg)
-        write_manifest(out, cfg, sch.name, {"algo": sch.algo, "policy": str(path)})
+        made_with = preset or manifest_preset(read_manifest(path))
+        write_manifest(
+            out, cfg, sch.name, {"algo": sch.algo, "policy": str(path), "preset": made_with}
+        )
     return sch, cfg, controller, out or path
 
 
@@ -230,7 +237,7 @@ def _untrained_target(
     cfg = sch.load_config(config or [], sets or [], preset)
     run_dir = out or Path("runs") / f"{sch.name}-s{cfg.seed}"
     _refuse_other_config(run_dir, cfg)
-    write_manifest(run_dir, cfg, sch.name, {"algo": None})
+    write_manifest(run_dir, cfg, sch.name, {"algo": None, "preset": preset})
     return sch, cfg, sch.controller(cfg), run_dir
 
 

@@ -81,7 +81,8 @@ def default_specs(
         for seed in plan.presets[preset].seeds_of(name):
             overrides = [*budget, *sets, f"seed={seed}"]
             cfg = scheme.load_config(files, overrides, preset)
-            specs.append(RunSpec(name, results / "runs" / f"{name}-s{seed}", config_to_dict(cfg)))
+            run_dir = results / "runs" / f"{name}-s{seed}"
+            specs.append(RunSpec(name, run_dir, config_to_dict(cfg), preset=preset))
     return specs
 
 

@@ -208,7 +208,7 @@ def sweep_specs(
                     raise UserError(f"sweep {name}, point x={p.x:g}: {exc}") from None
                 run_dir = base_dir / scheme_name / f"x{_num(p.x)}-s{seed}"
                 tags = (("sweep", name), ("x", p.x))
-                specs.append(RunSpec(scheme_name, run_dir, config_to_dict(cfg), tags))
+                specs.append(RunSpec(scheme_name, run_dir, config_to_dict(cfg), tags, preset))
     return specs
 
 

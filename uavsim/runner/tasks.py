@@ -28,6 +28,7 @@ class RunSpec:
     run_dir: Path
     config: dict[str, Any]  # the resolved config, scheme patch already applied
     tags: tuple[tuple[str, Any], ...] = ()  # e.g. (("sweep", "uav-count"), ("value", 3))
+    preset: str | None = None  # the budget preset the config was made with (its manifest's)
 
     @property
     def label(self) -> str:
@@ -83,7 +84,7 @@ def execute(spec: RunSpec) -> dict[str, Any]:
         return read_summary(spec)
     cfg = build_config(spec.config)
     scheme = get_scheme(spec.scheme)
-    extra = {k: v for k, v in spec.tags}
+    extra = {"preset": spec.preset, **dict(spec.tags)}
     if scheme.learns:
         train(scheme, cfg, spec.run_dir, resume=True, extra_manifest=extra)
     else:
