@@ -142,3 +142,32 @@ def test_plot_diagnostics_command(tmp_path) -> None:
         assert res.exit_code == 2 and says in res.output and "Traceback" not in res.output
     res = runner.invoke(app, ["plot", "fig4a", str(a)])
     assert res.exit_code == 2 and "only `plot diagnostics`" in res.output
+
+
+def test_plot_diagnostics_of_a_run_that_did_not_train_says_why(tmp_path) -> None:
+    """Told by the run's manifest: a scheme that does not learn has no diagnostics (no
+    `--resume` advice); an evaluation of a trained policy points to the trained run; a
+    trained run without the file still gets the advice to resume or retrain."""
+    heuristic = tmp_path / "runs" / "heuristic-s0"
+    fast = ["--episodes", "1", "--set", "scene.duration=5", "--out"]
+    assert runner.invoke(app, ["evaluate", "heuristic", *fast, str(heuristic)]).exit_code == 0
+    trained = tmp_path / "runs" / "proposed-s0"
+    train(trained, "proposed", 40)
+    other = tmp_path / "runs" / "proposed-s0-p35"
+    res = runner.invoke(app, ["evaluate", str(trained), "--set", "channel.p_max_dbm=35", *fast,
+                              str(other)])  # fmt: skip
+    assert res.exit_code == 0, res.output
+    (gone := tmp_path / "gone").mkdir()
+    for name in ("manifest.json", "config.yaml"):
+        (gone / name).write_bytes((trained / name).read_bytes())
+    for run, says in [
+        (heuristic, "heuristic does not learn: it has no training diagnostics"),
+        (other, f"evaluates the policy of {trained}, which holds its training diagnostics"),
+        (gone, f"uavsim train --resume --out {gone}"),
+    ]:
+        before = sorted(run.rglob("*"))
+        res = runner.invoke(app, ["plot", "diagnostics", str(run)])
+        text = res.output.strip()
+        assert res.exit_code == 2 and len(text.splitlines()) == 1 and says in text, text
+        assert (run is gone) == ("--resume" in text)
+        assert sorted(run.rglob("*")) == before

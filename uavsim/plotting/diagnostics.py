@@ -12,7 +12,7 @@ import pandas as pd
 
 from uavsim.errors import UserError
 from uavsim.plotting.style import COLUMN_WIDTH_IN, apply_style
-from uavsim.result_files import read_result_csv
+from uavsim.result_files import read_result_csv, read_result_json
 
 NOT_METRICS = ("env_steps", "n_updates", "wall_time_s", "generation")
 LABELS = {
@@ -40,9 +40,32 @@ def need_runs(runs: list[Path]) -> None:
         raise UserError("give at least one run folder: uavsim plot diagnostics RUN [RUN…]")
 
 
+def untrained_reason(run: Path) -> str | None:
+    """Why the run folder ``run`` has no training diagnostics, told by its manifest: a
+    scheme that does not learn (``algo`` null), or a trained policy evaluated into another
+    folder (``policy``); None if the manifest does not tell."""
+    manifest = Path(run) / "manifest.json"
+    if not manifest.is_file():
+        return None
+    info = read_result_json(manifest, "retrain that run or restore the file")
+    if "algo" in info and info["algo"] is None:
+        return (
+            f"{info.get('scheme', Path(run).name)} does not learn: it has no training "
+            f"diagnostics ({run} holds its evaluation only); plot a trained run instead"
+        )
+    if info.get("policy"):
+        return (
+            f"{run} evaluates the policy of {info['policy']}, which holds its training "
+            f"diagnostics: uavsim plot diagnostics {info['policy']}"
+        )
+    return None
+
+
 def read_diagnostics(run: Path) -> pd.DataFrame:
     path = Path(run) / "diagnostics.csv"
     search = Path(run) / "search.csv"
+    if not path.is_file() and not search.is_file() and (why := untrained_reason(run)):
+        raise UserError(why)
     if not path.is_file() and search.is_file():  # plan-search: CMA-ES's own diagnostics
         fix = f"it is written while training plan-search; train it again into {run}"
         return read_result_csv(search, ["env_steps", "generation"], fix)
