@@ -155,3 +155,26 @@ def test_help_lists_schemes_from_the_registry_and_shows_defaults() -> None:
         f"{smoke.training.eval_episodes} with --preset smoke)]"
     )
     assert want in evaluate
+
+
+def test_evaluate_says_which_earlier_evaluation_it_replaced(tmp_path: Path) -> None:
+    import json
+
+    out = tmp_path / "heuristic-s0"
+    args = ["evaluate", "heuristic", "--set", "scene.duration=5", "--out", str(out)]
+    first = runner.invoke(app, [*args, "--episodes", "2"])
+    assert first.exit_code == 0 and "replaced" not in first.output, first.output
+    sat = json.loads((out / "eval" / "summary.json").read_text())["mean_satisfaction"]
+    res = runner.invoke(app, [*args, "--episodes", "1"])
+    assert res.exit_code == 0, res.output
+    said = [line for line in res.output.splitlines() if "replaced" in line]
+    assert said == [
+        f"replaced the earlier evaluation of 2 episodes (mean satisfaction {sat:.3f}) in "
+        f"{out / 'eval'}"
+    ]
+    assert json.loads((out / "eval" / "summary.json").read_text())["episodes"] == 1
+    (out / "eval" / "summary.json").write_text("{cut")
+    res = runner.invoke(app, [*args, "--episodes", "1"])
+    assert f"replaced the earlier evaluation (its summary.json is unreadable) in {out}" in (
+        res.output
+    )

@@ -87,6 +87,17 @@ def read_result_json(path: Path, fix: str = "") -> Any:
         raise UserError(f"{path} is corrupted; {fix}") from None
 
 
+def read_eval_summary(eval_dir: Path) -> dict[str, Any] | None:
+    """``eval_dir/summary.json`` (an evaluation's episodes and means), or None if it is
+    missing or unreadable (a cut file: evaluation is deterministic, redoing it loses
+    nothing)."""
+    try:
+        summary = json.loads((Path(eval_dir) / "summary.json").read_text())
+    except (OSError, UnicodeDecodeError, json.JSONDecodeError):
+        return None
+    return summary if isinstance(summary, dict) else None
+
+
 def manifest_preset(manifest: dict[str, Any]) -> str | None:
     """The budget preset a run was made with: its manifest's ``preset``, or (folders from
     before that field) the ``--preset`` of the command it records; None if none is named."""

@@ -69,7 +69,7 @@ def train_command(
     """
     with user_errors():
         from uavsim.errors import UserError
-        from uavsim.runner.evaluation import evaluate_controller, write_evaluation
+        from uavsim.runner.evaluation import evaluate_controller
         from uavsim.runner.run_folder import trained_steps
         from uavsim.runner.training import TrainingInterrupted, scheme_controller, train
         from uavsim.schemes import get_scheme
@@ -111,8 +111,7 @@ def train_command(
                 n = cfg.training.eval_episodes
                 with slot_progress(cfg.scene.n_slots, f"evaluate {sch.name} ({n} episodes)") as p:
                     res = evaluate_controller(cfg, controller, n, progress=p)
-                write_evaluation(res, cfg, run_dir / "eval", sch.name)
-                _print_summary(sch.name, res.summary())
+                _write_evaluation(res, cfg, run_dir / "eval", sch.name)
         except KeyboardInterrupt as exc:
             stopped = isinstance(exc, TrainingInterrupted)
             saved = (
@@ -166,7 +165,7 @@ def evaluate_command(
     """
     with user_errors():
         from uavsim.errors import UserError
-        from uavsim.runner.evaluation import evaluate_controller, write_evaluation
+        from uavsim.runner.evaluation import evaluate_controller
         from uavsim.schemes import get_scheme, scheme_names
 
         if episodes is not None and episodes < 1:
@@ -188,8 +187,7 @@ def evaluate_command(
         n = episodes or cfg.training.eval_episodes
         with slot_progress(cfg.scene.n_slots, f"evaluate {sch.name} ({n} episodes)") as p:
             res = evaluate_controller(cfg, controller, n, progress=p)
-        write_evaluation(res, cfg, out_dir, sch.name)
-        _print_summary(sch.name, res.summary())
+        _write_evaluation(res, cfg, out_dir, sch.name)
         typer.echo(f"wrote {out_dir}/metrics.csv, trajectory.csv and uds.csv")
 
 
@@ -288,6 +286,29 @@ def _refuse_other_config(run_dir: Path, cfg) -> None:
             f"{run_dir} holds an evaluation of another config (differs at "
             f"{first_difference(old, cfg)}); pass another --out (the folder is left as it is)"
         )
+
+
+def _write_evaluation(res, cfg, out_dir: Path, name: str) -> None:
+    """Write an evaluation into ``out_dir``, print its summary, and say which earlier
+    evaluation of the folder, if any, it replaced."""
+    from uavsim.result_files import read_eval_summary
+    from uavsim.runner.evaluation import write_evaluation
+
+    had = (out_dir / "metrics.csv").is_file() or (out_dir / "summary.json").is_file()
+    old = read_eval_summary(out_dir) if had else None
+    write_evaluation(res, cfg, out_dir, name)
+    _print_summary(name, res.summary())
+    if had:
+        typer.echo(f"replaced the earlier evaluation {_described(old)} in {out_dir}")
+
+
+def _described(summary: dict | None) -> str:
+    """``of 5 episodes (mean satisfaction 0.821)``, from an evaluation's summary.json."""
+    try:
+        n, sat = summary["episodes"], summary["mean_satisfaction"]
+        return f"of {n} episodes (mean satisfaction {sat:.3f})"
+    except (TypeError, KeyError, ValueError):
+        return "(its summary.json is unreadable)"
 
 
 def _print_summary(name: str, s: dict[str, float]) -> None:

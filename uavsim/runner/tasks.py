@@ -64,12 +64,9 @@ def is_done(spec: RunSpec) -> bool:
 def read_summary(spec: RunSpec) -> dict[str, Any] | None:
     """The run's ``eval/summary.json``, or None if it is missing or unreadable (a cut
     file is redone: evaluation is deterministic, so redoing it loses nothing)."""
-    import json
+    from uavsim.result_files import read_eval_summary
 
-    try:
-        return json.loads((spec.run_dir / "eval" / "summary.json").read_text())
-    except (OSError, UnicodeDecodeError, json.JSONDecodeError):
-        return None
+    return read_eval_summary(spec.run_dir / "eval")
 
 
 def execute(spec: RunSpec) -> dict[str, Any]:
