@@ -30,6 +30,12 @@ def one_line_error(args: list[str]) -> str:
         (["sweep", "uav-cont", "--dry-run"], "(did you mean 'uav-count'?)"),
         (["train", "--scheme", "proposed", "--preset", "smok"], "(did you mean 'smoke'?)"),
         (["train", "--scheme", "proposed", "--steps", "-5"], "--steps must be at least 1 (got -5)"),
+        (["plot", "fig12"], "unknown figure 'fig12' (did you mean 'fig11'?)"),
+        (["plot", "fig4", "--results", "/none"], "unknown figure 'fig4' (did you mean 'fig4"),
+        (
+            ["reproduce", "--part", "defualt", "--dry-run"],
+            "not 'defualt' (did you mean 'default'?)",
+        ),
     ],
 )
 def test_names_and_options(args: list[str], needle: str) -> None:
@@ -178,3 +184,11 @@ def test_evaluate_says_which_earlier_evaluation_it_replaced(tmp_path: Path) -> N
     assert f"replaced the earlier evaluation (its summary.json is unreadable) in {out}" in (
         res.output
     )
+
+
+def test_plot_suggests_the_sweep_csvs_of_the_results_folder(tmp_path: Path) -> None:
+    (tmp_path / "sweeps").mkdir()
+    for name in ("my-sweep.csv", "my-sweep.summary.csv", "my-sweep.paired.csv"):
+        (tmp_path / "sweeps" / name).write_text("x\n")
+    msg = one_line_error(["plot", "my-swep", "--results", str(tmp_path)])
+    assert "unknown figure 'my-swep' (did you mean 'my-sweep'?)" in msg

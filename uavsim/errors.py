@@ -14,3 +14,9 @@ def did_you_mean(word: object, known: Iterable[str]) -> str | None:
     """``"did you mean 'x'?"`` for the known name closest to ``word``, or None."""
     close = difflib.get_close_matches(str(word), list(known), 1)
     return f"did you mean {close[0]!r}?" if close else None
+
+
+def suggestion(word: object, known: Iterable[str]) -> str:
+    """``" (did you mean 'x'?)"`` to append to a message about ``word``, or ``""``."""
+    close = did_you_mean(word, known)
+    return f" ({close})" if close else ""

@@ -16,6 +16,15 @@ def complete_figure(incomplete: str) -> list[str]:
     return [n for n in (*FIGURE_NAMES, "all", "diagnostics") if n.startswith(incomplete)]
 
 
+def sweep_csv_names(root: Path) -> list[str]:
+    """The sweeps with a CSV in ``root/sweeps`` (``NAME.csv``, not its summary tables)."""
+    return sorted(
+        p.stem
+        for p in (root / "sweeps").glob("*.csv")
+        if not p.stem.endswith((".summary", ".paired"))
+    )
+
+
 def cpu_time(seconds: float) -> str:
     """E.g. "3.3 CPU-hours", "50 CPU-minutes", "22 CPU-seconds"."""
     if seconds >= 3600:
@@ -91,7 +100,7 @@ def plot_command(
     uavsim plot diagnostics runs/proposed-s0 runs/proposed-s1 --out diag.png
     """
     with user_errors():
-        from uavsim.errors import UserError
+        from uavsim.errors import UserError, suggestion
         from uavsim.plotting.registry import FIGURE_NAMES, get_figure
         from uavsim.plotting.style import save_figure
         from uavsim.plotting.sweep_figures import any_sweep
@@ -110,9 +119,11 @@ def plot_command(
         names = list(FIGURE_NAMES) if figure == "all" else [figure]
         for name in names:
             if get_figure(name) is None and not (root / "sweeps" / f"{name}.csv").is_file():
+                known = [*FIGURE_NAMES, "all", "diagnostics", *sweep_csv_names(root)]
                 raise UserError(
-                    f"unknown figure {name!r}; known: {', '.join(FIGURE_NAMES)}, all, "
-                    f"or the name of a sweep CSV in {root / 'sweeps'}"
+                    f"unknown figure {name!r}{suggestion(name, known)}; known: "
+                    f"{', '.join(FIGURE_NAMES)}, all, or the name of a sweep CSV in "
+                    f"{root / 'sweeps'}"
                 )
         spec = get_figure(figure)
         if spec and spec.sweep and not (root / "sweeps" / f"{spec.sweep}.csv").is_file():

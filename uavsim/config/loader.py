@@ -19,7 +19,7 @@ import yaml
 from pydantic import ValidationError
 
 from uavsim.config.models import Config
-from uavsim.errors import did_you_mean
+from uavsim.errors import did_you_mean, suggestion
 
 EXPERIMENTS = Path(__file__).resolve().parents[2] / "experiments"
 DEFAULT_CONFIG = EXPERIMENTS / "default.yaml"
@@ -185,9 +185,8 @@ def preset_path(name: str) -> Path:
     path = PRESETS / f"{name}.yaml"
     if not path.is_file():
         known = ", ".join(preset_names()) or "none found"
-        hint = did_you_mean(name, preset_names())
         raise ConfigError(
-            f"unknown preset {name!r}{f' ({hint})' if hint else ''}; known presets: {known}"
+            f"unknown preset {name!r}{suggestion(name, preset_names())}; known presets: {known}"
         )
     return path
 

@@ -28,7 +28,7 @@ from uavsim.config.loader import (
     known_keys,
     yaml_load,
 )
-from uavsim.errors import UserError, did_you_mean
+from uavsim.errors import UserError, did_you_mean, suggestion
 from uavsim.plotting.registry import SWEEP_FIGURE_NAMES
 from uavsim.runner.run_folder import atomic_write_csv, atomic_write_text, read_manifest
 from uavsim.runner.stats import METHOD
@@ -130,9 +130,8 @@ def load_sweep(name_or_path: str) -> tuple[str, SweepFile]:
     if not path.suffix:
         path = SWEEPS / f"{name_or_path}.yaml"
     if not path.is_file():
-        hint = did_you_mean(name_or_path, sweep_names())
         raise UserError(
-            f"unknown sweep {name_or_path!r}{f' ({hint})' if hint else ''}; "
+            f"unknown sweep {name_or_path!r}{suggestion(name_or_path, sweep_names())}; "
             f"known sweeps: {', '.join(sweep_names())}"
         )
     try:

@@ -21,7 +21,7 @@ from pathlib import Path
 import pandas as pd
 
 from uavsim.config.loader import preset_path
-from uavsim.errors import UserError
+from uavsim.errors import UserError, suggestion
 from uavsim.runner.cost import Cost
 from uavsim.runner.episodes import common_episodes, run_episodes, summarize
 from uavsim.runner.reproduce import default_specs, paired_table, write_table
@@ -143,7 +143,10 @@ class SweepRun:
     ) -> SweepRun:
         """``part``: all, default (the default scenario) or sweeps."""
         if part not in ("all", DEFAULT, "sweeps"):
-            raise UserError(f"--part must be all, default or sweeps, not {part!r}")
+            parts = ("all", DEFAULT, "sweeps")
+            raise UserError(
+                f"--part must be all, default or sweeps, not {part!r}{suggestion(part, parts)}"
+            )
         preset_path(preset)
         default = (
             default_specs(preset, results, list(sets), list(files)) if part != "sweeps" else []

@@ -15,7 +15,7 @@ import numpy as np
 
 from uavsim.config.loader import build_config, config_to_dict, deep_merge, load_config
 from uavsim.config.models import Config
-from uavsim.errors import UserError, did_you_mean
+from uavsim.errors import UserError, suggestion
 from uavsim.sim.simulator import Simulator
 
 # (SB3 policy class or its registered name such as "MlpPolicy", policy_kwargs), exactly
@@ -114,9 +114,8 @@ def get_scheme(name: str) -> Scheme:
         return _REGISTRY[name]
     except KeyError:
         known = ", ".join(sorted(_REGISTRY))
-        hint = did_you_mean(name, _REGISTRY)
         raise UserError(
-            f"unknown scheme {name!r}{f' ({hint})' if hint else ''}; known schemes: {known}"
+            f"unknown scheme {name!r}{suggestion(name, _REGISTRY)}; known schemes: {known}"
         ) from None
 
 
