@@ -66,9 +66,13 @@ def test_evaluate_a_scheme_name_finds_its_run_folder_and_configs_name_the_key(
     monkeypatch.chdir(tmp_path)
     msg = one_line_error(["evaluate", "proposed"])
     assert "no run folder runs/proposed-s0" in msg and "uavsim train --scheme proposed" in msg
-    assert "(about 91 CPU-seconds; `--preset smoke` for a first look)" in msg  # 200 K / 2200
+    # the whole `uavsim train`: 200 K steps at 2200 per s and 0.5 s (91.4), its evaluation
+    # (1.9), files (0.3), process (2.2), torch and SB3 (4.5); runner/cost.py
+    assert "(about 100 CPU-seconds; `--preset smoke` for a first look)" in msg
     msg = one_line_error(["evaluate", "proposed", "--preset", "smoke"])
-    assert "`uavsim train --scheme proposed --seed 0 --preset smoke` (about 1 CPU-second)" in msg
+    # 320 steps at 2 envs, 3.9 ms each (1.7 with the training's set-up), and the rest as
+    # above (the evaluation 0.1 s): 8.8; measured 9.6 (benchmarks/run_overhead.py)
+    assert "`uavsim train --scheme proposed --seed 0 --preset smoke` (about 9 CPU-seconds)" in msg
     train = ["train", "--scheme", "proposed", *TINY, "--steps", "40", "--no-evaluate"]
     assert runner.invoke(app, train).exit_code == 0  # → runs/proposed-s0
     res = runner.invoke(app, ["evaluate", "proposed", "--episodes", "1"])

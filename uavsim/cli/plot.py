@@ -43,7 +43,7 @@ def missing_sweep_hint(figure: str, sweep: str, root: Path, preset: str) -> str:
 
     def cost(p: str, r: Path) -> str:
         try:
-            return cpu_time(SweepRun.of_sweep(sweep, p, r).cost().seconds)
+            return cpu_time(SweepRun.of_sweep(sweep, p, r).cost().total(workers=2))
         except UserError:  # e.g. an unknown preset: the hint still names the command
             return "unknown CPU time"
 

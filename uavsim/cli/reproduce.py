@@ -83,7 +83,7 @@ def reproduce_command(
         typer.echo(
             f"reproduce {preset}: {len(specs)} runs ({len(unique) - len(todo)} already done"
             + (f", {shared} shared with another sweep" if shared else "")
-            + f"), about {cost.seconds / 60:.1f} CPU-minutes left, {workers} worker(s)"
+            + f"), about {cost.total(workers) / 60:.1f} CPU-minutes left, {workers} worker(s)"
         )
         if dry_run:
             for line in cost.lines(workers):

@@ -41,7 +41,7 @@ def run_sweep(
     echo(
         f"sweep {stem} ({sweep.figure or 'CSV only'}, {preset}): {len(specs)} runs, "
         f"{len(specs) - len(todo)} already done, "
-        f"about {cost.seconds / 60:.1f} CPU-minutes left"
+        f"about {cost.total(workers) / 60:.1f} CPU-minutes left"
     )
     csv = results / "sweeps" / f"{stem}.csv"
     if dry_run:

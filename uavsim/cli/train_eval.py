@@ -255,7 +255,7 @@ def _trained_run(scheme: str, cfg, options: list[str]) -> Path:
     from uavsim.cli.plot import cpu_time
     from uavsim.config.loader import config_to_dict
     from uavsim.errors import UserError
-    from uavsim.runner.cost import training_seconds
+    from uavsim.runner.cost import command_seconds
     from uavsim.schemes import get_scheme
 
     seed = cfg.seed
@@ -267,7 +267,7 @@ def _trained_run(scheme: str, cfg, options: list[str]) -> Path:
         str(p) for p in Path("runs").glob(f"{scheme}-s*") if p.name[len(scheme) + 2 :].isdigit()
     )
     found = f" (there is {', '.join(others)}: evaluate it by path)" if others else ""
-    cost = cpu_time(training_seconds(scheme, config_to_dict(get_scheme(scheme).configure(cfg))))
+    cost = cpu_time(command_seconds(scheme, config_to_dict(get_scheme(scheme).configure(cfg))))
     cmd = shlex.join(["uavsim", "train", "--scheme", scheme, "--seed", str(seed), *options])
     smoke = "" if options[:2] == ["--preset", "smoke"] else "; `--preset smoke` for a first look"
     raise UserError(

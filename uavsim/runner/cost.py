@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from collections.abc import Callable, Iterable
 from dataclasses import dataclass, field
+from pathlib import Path
 
 from uavsim.runner.tasks import RunSpec
 
@@ -53,14 +54,39 @@ EPOCH_SHARE = {
     "per-uav": _PER_UAV_SHARE,
     "residual-sat": 0.0514,
 }
-EVAL_SLOTS_PER_CPU_SECOND = 2000.0  # evaluation: batched episodes, slots of all episodes
-# Fixed CPU seconds per run (folder, config, files; a worker imports torch once) and per
-# training (env, model, checkpoints), measured on the idle 2-core machine of the README:
-# training `proposed` for 2,048 steps took 0.88 CPU-s against 0.93 at its rate, and the
-# whole smoke reproduction (62 runs, plus three processes' imports, figures and claims)
-# 49 CPU-s against 48 by this model. They were 2 and 3 s, which put smoke at 4× its cost.
-RUN_OVERHEAD_S = 0.5
-TRAINING_OVERHEAD_S = 0.5
+# The fixed costs of a command besides training, measured on a 2-core VM with other work
+# on it (load 5–7) by benchmarks/run_overhead.py: it runs real commands (smoke sweeps, the
+# smoke reproduction, single runs) and keeps their CPU and wall times beside this model's
+# estimates in results/benchmarks/run_overhead.json; a test keeps each estimate within 2×
+# of its measurement, and runs a tiny sweep to check. Priced by training steps and
+# evaluation slots only, the smoke sweep of `power` was put at 0.1 CPU-minutes (it takes
+# 25 CPU-s) and the smoke reproduction at 0.8 (110). That VM is slower than the one the
+# training rates above come from: it trains `proposed` at the quick preset at 860 steps
+# per CPU-second, not 2200.
+PROCESS_START_S = 2.2  # a uavsim process: the interpreter, the CLI, the schemes, the config
+BATCH_START_S = 2.0  # sweep and reproduce: pandas, the runner, every run's config resolved
+RUN_STACK_S = 4.5  # torch and SB3, and a process's first training (one-time set-up)
+WORKER_START_S = 7.0  # a pool worker: a fresh interpreter that imports all of these
+RUN_OVERHEAD_S = 0.3  # per run: config, manifest (git, package versions), files, sweep tables
+TRAINING_OVERHEAD_S = 0.5  # per training: env, model, checkpoints, curve and diagnostics
+# Per step of the batched training env (all its envs together: the simulator's slot, the
+# policy's forward pass, SB3's bookkeeping). The rates above are at RATE_N_ENVS envs, which
+# share it; fewer envs share it less: 2 envs (the smoke preset) take 4 ms per env step, 8
+# envs 1.6 ms and 32 envs 0.9 ms, where the rates alone say 0.4.
+VEC_STEP_S = 7.5e-3
+RATE_N_ENVS = 64
+# Evaluation runs every episode at once in one batched simulator: a cost per slot, and a
+# smaller one per episode and slot (2 episodes of 200 slots took 0.76 CPU-s, 20 episodes
+# 1.5); the heuristic's hover-point planning takes PLAN_S once per evaluation, and
+# residual-sat and plan-search plan as heuristic-sat does.
+EVAL_SECONDS_PER_SLOT = 3.5e-3
+EVAL_SECONDS_PER_EPISODE_SLOT = 0.3e-3
+PLAN_S = 1.5
+PLANNING_SCHEMES = frozenset({"heuristic", "heuristic-sat", "residual-sat", "plan-search"})
+# reproduce, after its runs: the evaluation table, 10 figures (matplotlib's import, and
+# Fig. 11's trajectories 5 s of it) and the claims
+REPORT_S = 16.0
+SB3_LEARNERS = ("ppo", "ddpg")  # their env steps go through the batched training env
 
 
 def rate_class(scheme: str, config: dict) -> str:
@@ -98,51 +124,108 @@ def assumed_rate(scheme: str, config: dict) -> float:
 
 def training_seconds(scheme: str, config: dict) -> float:
     """Rough CPU seconds to train ``scheme`` under ``config`` (a resolved config dict)."""
-    return config["training"]["total_steps"] / assumed_rate(scheme, config) + TRAINING_OVERHEAD_S
+    from uavsim.schemes import get_scheme
+
+    per_step = 1.0 / assumed_rate(scheme, config)
+    if get_scheme(scheme).algo in SB3_LEARNERS:
+        per_step += VEC_STEP_S * (1.0 / config["training"]["n_envs"] - 1.0 / RATE_N_ENVS)
+    return config["training"]["total_steps"] * per_step + TRAINING_OVERHEAD_S
+
+
+def evaluation_seconds(scheme: str, config: dict) -> float:
+    """Rough CPU seconds of a run's evaluation (all episodes at once)."""
+    slots = config["scene"]["duration"] / config["scene"]["dt"]
+    episodes = config["training"]["eval_episodes"]
+    plan = PLAN_S if scheme in PLANNING_SCHEMES else 0.0
+    return plan + slots * (EVAL_SECONDS_PER_SLOT + episodes * EVAL_SECONDS_PER_EPISODE_SLOT)
 
 
 def run_seconds(spec: RunSpec) -> float:
-    """Rough CPU seconds of one run: training (learning schemes) and evaluation."""
+    """Rough CPU seconds of one run: training (learning schemes), evaluation and files."""
     from uavsim.schemes import get_scheme
 
-    c = spec.config
-    slots = c["training"]["eval_episodes"] * c["scene"]["duration"] / c["scene"]["dt"]
-    total = slots / EVAL_SLOTS_PER_CPU_SECOND + RUN_OVERHEAD_S
+    total = RUN_OVERHEAD_S + evaluation_seconds(spec.scheme, spec.config)
     if get_scheme(spec.scheme).learns:
-        total += training_seconds(spec.scheme, c)
+        total += training_seconds(spec.scheme, spec.config)
     return total
+
+
+def command_seconds(scheme: str, config: dict) -> float:
+    """Rough CPU seconds of ``uavsim train`` (with its evaluation) or ``uavsim evaluate``
+    of one run: its process, torch and SB3 for a learning scheme, the run."""
+    from uavsim.schemes import get_scheme
+
+    stack = RUN_STACK_S if get_scheme(scheme).learns else 0.0
+    return PROCESS_START_S + stack + run_seconds(RunSpec(scheme, Path(), config))
 
 
 @dataclass
 class Cost:
-    """CPU seconds and runs, in total and broken down by part and by scheme."""
+    """CPU seconds and runs, in total and broken down by part and by scheme; the processes
+    that run them (:meth:`processes`) and ``report``, what the command does after its runs
+    (reproduce's figures), come on top."""
 
-    seconds: float = 0.0
+    seconds: float = 0.0  # the runs'
     runs: int = 0
+    longest: float = 0.0  # the longest run's
+    report: float = 0.0
     by_part: dict[str, list[float]] = field(default_factory=dict)  # part → [runs, seconds]
     by_scheme: dict[str, list[float]] = field(default_factory=dict)
 
     @classmethod
-    def of(cls, specs: Iterable[RunSpec], part_of: Callable[[RunSpec], str]) -> Cost:
-        cost = cls()
+    def of(
+        cls, specs: Iterable[RunSpec], part_of: Callable[[RunSpec], str], report: float = 0.0
+    ) -> Cost:
+        cost = cls(report=report)
         for spec in specs:
             sec = run_seconds(spec)
             cost.seconds += sec
             cost.runs += 1
+            cost.longest = max(cost.longest, sec)
             for table, key in ((cost.by_part, part_of(spec)), (cost.by_scheme, spec.scheme)):
                 row = table.setdefault(key, [0, 0.0])
                 row[0] += 1
                 row[1] += sec
         return cost
 
+    def pool(self, workers: int) -> int:
+        """Worker processes that run the runs (0: the command's own process runs them, as
+        tasks.run_all does for one worker or one run)."""
+        return min(workers, self.runs) if workers > 1 and self.runs > 1 else 0
+
+    def processes(self, workers: int) -> float:
+        """CPU seconds of starting the command's process and the workers, or of the run
+        stack in the command's own process."""
+        start = PROCESS_START_S + BATCH_START_S
+        if not self.runs:
+            return start
+        pool = self.pool(workers)
+        return start + (pool * WORKER_START_S if pool else RUN_STACK_S)
+
+    def total(self, workers: int) -> float:
+        """CPU seconds of the whole command."""
+        return self.seconds + self.processes(workers) + self.report
+
+    def wall(self, workers: int) -> float:
+        """Seconds the command takes on ``workers`` cores: its start, the workers' start
+        (at once), the runs spread over the workers but never less than the longest, the
+        report."""
+        pool = self.pool(workers)
+        start = PROCESS_START_S + BATCH_START_S
+        start += (WORKER_START_S if pool else RUN_STACK_S) if self.runs else 0.0
+        return start + max(self.seconds / max(pool, 1), self.longest) + self.report
+
     def lines(self, workers: int) -> list[str]:
-        """The breakdown as text lines, CPU-hours (``--dry-run``)."""
+        """The breakdown as text lines, CPU-hours (``--dry-run``); ``overhead`` is the
+        processes' start and the report."""
+        overhead = self.processes(workers) + self.report
         out = [
-            f"  about {self.seconds / 3600:.2f} CPU-hours, "
-            f"{self.seconds / 3600 / max(workers, 1):.2f} h on {workers} worker(s)"
+            f"  about {self.total(workers) / 3600:.2f} CPU-hours, "
+            f"{self.wall(workers) / 3600:.2f} h on {workers} worker(s)"
         ]
         for title, table in (("part", self.by_part), ("scheme", self.by_scheme)):
             out.append(f"  {title:<18} {'runs':>6} {'CPU-h':>8}")
             for key, (n, sec) in sorted(table.items(), key=lambda kv: -kv[1][1]):
                 out.append(f"  {key:<18} {int(n):>6} {sec / 3600:>8.2f}")
+            out.append(f"  {'overhead':<18} {'-':>6} {overhead / 3600:>8.2f}")
         return out

@@ -22,7 +22,7 @@ import pandas as pd
 
 from uavsim.config.loader import preset_path
 from uavsim.errors import UserError, suggestion
-from uavsim.runner.cost import Cost
+from uavsim.runner.cost import REPORT_S, Cost
 from uavsim.runner.episodes import common_episodes, run_episodes, summarize
 from uavsim.runner.reproduce import default_specs, paired_table, write_table
 from uavsim.runner.run_folder import (
@@ -116,6 +116,7 @@ class SweepRun:
     default: list[RunSpec] = field(default_factory=list)
     sweeps: dict[str, tuple[SweepFile, list[RunSpec]]] = field(default_factory=dict)
     progress_every: float = 300.0  # seconds between the lines of the runs training now
+    reports: bool = False  # the command draws figures and claims after its runs (reproduce)
     _episodes: dict[Path, pd.DataFrame] = field(default_factory=dict, repr=False)
 
     @classmethod
@@ -156,7 +157,7 @@ class SweepRun:
             stem: (sweep, sweep_specs(stem, sweep, preset, results, list(sets), list(files)))
             for stem, sweep in sorted(loaded, key=lambda s: figure_order(*s))
         }
-        return cls(preset, results, default, sweeps)
+        return cls(preset, results, default, sweeps, reports=True)
 
     @property
     def specs(self) -> list[RunSpec]:
@@ -209,7 +210,8 @@ class SweepRun:
         return todo, clash
 
     def cost(self, specs: Sequence[RunSpec] | None = None) -> Cost:
-        return Cost.of(self.todo() if specs is None else specs, self.part_of)
+        report = REPORT_S if self.reports else 0.0
+        return Cost.of(self.todo() if specs is None else specs, self.part_of, report)
 
     def check_provenance(self, allow_dirty: bool) -> None:
         """Runs made from uncommitted code go into a committed results folder only with
