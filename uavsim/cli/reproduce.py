@@ -61,7 +61,7 @@ def reproduce_command(
     writes results/PRESET/evaluation.{csv,md}, the sweep CSVs, figures/PRESET/ and
     results/PRESET/claims.md. Finished runs are skipped, so an interrupted call resumes.
 
-    Example: uavsim reproduce --preset smoke   (about a minute on 2 cores);
+    Example: uavsim reproduce --preset smoke   (about 2 minutes on 2 cores);
     uavsim reproduce --preset quick --dry-run   (runs and CPU time, nothing is run);
     uavsim reproduce --preset paper --backend ray --ray-address auto   (on a Ray cluster)
     """
