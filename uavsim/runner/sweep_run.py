@@ -43,6 +43,7 @@ from uavsim.runner.sweep import (
 from uavsim.runner.tasks import Backend, Progress, RunSpec, is_done, read_summary, run_all
 
 DEFAULT = "default"  # the part name of the default-scenario runs
+PARTS = ("all", DEFAULT, "sweeps")  # reproduce --part
 
 
 def committed_folder(path: Path) -> bool:
@@ -143,10 +144,9 @@ class SweepRun:
         files: Sequence[Path] = (),
     ) -> SweepRun:
         """``part``: all, default (the default scenario) or sweeps."""
-        if part not in ("all", DEFAULT, "sweeps"):
-            parts = ("all", DEFAULT, "sweeps")
+        if part not in PARTS:
             raise UserError(
-                f"--part must be all, default or sweeps, not {part!r}{suggestion(part, parts)}"
+                f"--part must be all, default or sweeps, not {part!r}{suggestion(part, PARTS)}"
             )
         preset_path(preset)
         default = (

@@ -286,7 +286,7 @@ def check_ray(address: str | None) -> None:
         raise ray_unreachable(address, why) from None
 
 
-def ray_unreachable(address: str | None, why: str):
+def ray_unreachable(address: str | None, why: str) -> Exception:
     """The UserError for a Ray cluster that cannot be reached (the caller raises it)."""
     from uavsim.errors import UserError
 
