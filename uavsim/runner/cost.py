@@ -55,12 +55,12 @@ EPOCH_SHARE = {
     "residual-sat": 0.0514,
 }
 # The fixed costs of a command besides training, measured on a 2-core VM with other work
-# on it (load 5–7) by benchmarks/run_overhead.py: it runs real commands (smoke sweeps, the
+# on it (load 5–9) by benchmarks/run_overhead.py: it runs real commands (smoke sweeps, the
 # smoke reproduction, single runs) and keeps their CPU and wall times beside this model's
 # estimates in results/benchmarks/run_overhead.json; a test keeps each estimate within 2×
 # of its measurement, and runs a tiny sweep to check. Priced by training steps and
 # evaluation slots only, the smoke sweep of `power` was put at 0.1 CPU-minutes (it takes
-# 25 CPU-s) and the smoke reproduction at 0.8 (110). That VM is slower than the one the
+# 24 CPU-s) and the smoke reproduction at 0.8 (100–110). That VM is slower than the one the
 # training rates above come from: it trains `proposed` at the quick preset at 860 steps
 # per CPU-second, not 2200.
 PROCESS_START_S = 2.2  # a uavsim process: the interpreter, the CLI, the schemes, the config
