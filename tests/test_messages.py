@@ -30,6 +30,12 @@ def one_line_error(args: list[str]) -> str:
         (["sweep", "uav-cont", "--dry-run"], "(did you mean 'uav-count'?)"),
         (["train", "--scheme", "proposed", "--preset", "smok"], "(did you mean 'smoke'?)"),
         (["train", "--scheme", "proposed", "--steps", "-5"], "--steps must be at least 1 (got -5)"),
+        (["plot", "fig12"], "unknown figure 'fig12' (did you mean 'fig11'?)"),
+        (["plot", "fig4", "--results", "/none"], "unknown figure 'fig4' (did you mean 'fig4"),
+        (
+            ["reproduce", "--part", "defualt", "--dry-run"],
+            "not 'defualt' (did you mean 'default'?)",
+        ),
     ],
 )
 def test_names_and_options(args: list[str], needle: str) -> None:
@@ -60,9 +66,13 @@ def test_evaluate_a_scheme_name_finds_its_run_folder_and_configs_name_the_key(
     monkeypatch.chdir(tmp_path)
     msg = one_line_error(["evaluate", "proposed"])
     assert "no run folder runs/proposed-s0" in msg and "uavsim train --scheme proposed" in msg
-    assert "(about 91 CPU-seconds; `--preset smoke` for a first look)" in msg  # 200 K / 2200
+    # the whole `uavsim train`: 200 K steps at 2200 per s and 0.5 s (91.4), its evaluation
+    # (1.9), files (0.3), process (2.2), torch and SB3 (4.5); runner/cost.py
+    assert "(about 100 CPU-seconds; `--preset smoke` for a first look)" in msg
     msg = one_line_error(["evaluate", "proposed", "--preset", "smoke"])
-    assert "`uavsim train --scheme proposed --seed 0 --preset smoke` (about 1 CPU-second)" in msg
+    # 320 steps at 2 envs, 3.9 ms each (1.7 with the training's set-up), and the rest as
+    # above (the evaluation 0.1 s): 8.8; measured 9.6 (benchmarks/run_overhead.py)
+    assert "`uavsim train --scheme proposed --seed 0 --preset smoke` (about 9 CPU-seconds)" in msg
     train = ["train", "--scheme", "proposed", *TINY, "--steps", "40", "--no-evaluate"]
     assert runner.invoke(app, train).exit_code == 0  # → runs/proposed-s0
     res = runner.invoke(app, ["evaluate", "proposed", "--episodes", "1"])
@@ -155,3 +165,34 @@ def test_help_lists_schemes_from_the_registry_and_shows_defaults() -> None:
         f"{smoke.training.eval_episodes} with --preset smoke)]"
     )
     assert want in evaluate
+
+
+def test_evaluate_says_which_earlier_evaluation_it_replaced(tmp_path: Path) -> None:
+    import json
+
+    out = tmp_path / "heuristic-s0"
+    args = ["evaluate", "heuristic", "--set", "scene.duration=5", "--out", str(out)]
+    first = runner.invoke(app, [*args, "--episodes", "2"])
+    assert first.exit_code == 0 and "replaced" not in first.output, first.output
+    sat = json.loads((out / "eval" / "summary.json").read_text())["mean_satisfaction"]
+    res = runner.invoke(app, [*args, "--episodes", "1"])
+    assert res.exit_code == 0, res.output
+    said = [line for line in res.output.splitlines() if "replaced" in line]
+    assert said == [
+        f"replaced the earlier evaluation of 2 episodes (mean satisfaction {sat:.3f}) in "
+        f"{out / 'eval'}"
+    ]
+    assert json.loads((out / "eval" / "summary.json").read_text())["episodes"] == 1
+    (out / "eval" / "summary.json").write_text("{cut")
+    res = runner.invoke(app, [*args, "--episodes", "1"])
+    assert f"replaced the earlier evaluation (its summary.json is unreadable) in {out}" in (
+        res.output
+    )
+
+
+def test_plot_suggests_the_sweep_csvs_of_the_results_folder(tmp_path: Path) -> None:
+    (tmp_path / "sweeps").mkdir()
+    for name in ("my-sweep.csv", "my-sweep.summary.csv", "my-sweep.paired.csv"):
+        (tmp_path / "sweeps" / name).write_text("x\n")
+    msg = one_line_error(["plot", "my-swep", "--results", str(tmp_path)])
+    assert "unknown figure 'my-swep' (did you mean 'my-sweep'?)" in msg

@@ -7,7 +7,14 @@ from typing import Annotated, Literal
 
 import typer
 
-from uavsim.cli.common import ConfigOpt, SetOpt, complete_preset, figures_dir, user_errors
+from uavsim.cli.common import (
+    ConfigOpt,
+    SetOpt,
+    check_batch_options,
+    complete_preset,
+    figures_dir,
+    user_errors,
+)
 
 
 def reproduce_command(
@@ -54,18 +61,16 @@ def reproduce_command(
     writes results/PRESET/evaluation.{csv,md}, the sweep CSVs, figures/PRESET/ and
     results/PRESET/claims.md. Finished runs are skipped, so an interrupted call resumes.
 
-    Example: uavsim reproduce --preset smoke   (about a minute on 2 cores);
+    Example: uavsim reproduce --preset smoke   (about 2 minutes on 2 cores);
     uavsim reproduce --preset quick --dry-run   (runs and CPU time, nothing is run);
     uavsim reproduce --preset paper --backend ray --ray-address auto   (on a Ray cluster)
     """
     with user_errors():
-        from uavsim.errors import UserError
         from uavsim.plotting.registry import FIGURES
         from uavsim.plotting.style import save_figure
         from uavsim.runner.sweep_run import SweepRun
 
-        if workers < 1:
-            raise UserError("--workers must be at least 1")
+        check_batch_options(workers, backend, ray_address, dry_run)
         root = results or Path("results") / preset
         fig_dir = figures or figures_dir(results, preset)
         batch = SweepRun.of_reproduce(preset, root, part, sets or [], config or [])
@@ -78,7 +83,7 @@ def reproduce_command(
         typer.echo(
             f"reproduce {preset}: {len(specs)} runs ({len(unique) - len(todo)} already done"
             + (f", {shared} shared with another sweep" if shared else "")
-            + f"), about {cost.seconds / 60:.1f} CPU-minutes left, {workers} worker(s)"
+            + f"), about {cost.total(workers) / 60:.1f} CPU-minutes left, {workers} worker(s)"
         )
         if dry_run:
             for line in cost.lines(workers):
@@ -96,18 +101,20 @@ def reproduce_command(
                 continue  # --part default draws Figs. 4 and 11, --part sweeps the others
             paths = save_figure(spec.draw(root), fig_dir / f"{spec.name}.png")
             typer.echo("wrote " + ", ".join(str(p) for p in paths))
-        _write_claims(root, preset)
+        _write_claims(root)
         if table is not None:
             best = table.iloc[0]
             typer.echo(f"best scheme: {best['scheme']} ({best['mean_satisfaction']:.3f})")
 
 
-def _write_claims(root: Path, preset: str) -> None:
-    from uavsim.runner.claims import claims_markdown, judge_all
+def _write_claims(root: Path) -> None:
+    """claims.md, headed by the presets its files came from (their manifests); a
+    UserError, and nothing written, for a folder without results."""
+    from uavsim.runner.claims import claims_markdown, judge_all, results_presets
     from uavsim.runner.run_folder import atomic_write_text
 
     claims = judge_all(root)
-    atomic_write_text(root / "claims.md", claims_markdown(claims, preset))
+    atomic_write_text(root / "claims.md", claims_markdown(claims, results_presets(root)))
     typer.echo(f"wrote {root}/claims.md: " + ", ".join(f"{c.cid} {c.verdict}" for c in claims))
 
 
@@ -130,4 +137,4 @@ def claims_command(
         root = results or Path("results") / preset
         if not root.is_dir():
             raise UserError(f"no results at {root}; run `uavsim reproduce --preset {preset}` first")
-        _write_claims(root, preset)
+        _write_claims(root)

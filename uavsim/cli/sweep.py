@@ -11,6 +11,7 @@ from uavsim.cli.common import (
     ConfigOpt,
     SetOpt,
     SplitOpt,
+    check_batch_options,
     check_split,
     complete_preset,
     complete_sweep,
@@ -46,7 +47,7 @@ def run_sweep(
         f"sweep {stem} ({sweep.figure or 'CSV only'}, {preset}"
         f"{', ' + split + ' episodes' if split != 'test' else ''}): {len(specs)} runs, "
         f"{len(specs) - len(todo)} already done, "
-        f"about {cost.seconds / 60:.1f} CPU-minutes left"
+        f"about {cost.total(workers) / 60:.1f} CPU-minutes left"
     )
     csv = results / "sweeps" / f"{table_stem(stem, split)}.csv"
     if dry_run:
@@ -107,10 +108,7 @@ def sweep_command(
     Example: uavsim sweep uav-count --preset smoke && uavsim plot fig5 --preset smoke
     """
     with user_errors():
-        from uavsim.errors import UserError
-
-        if workers < 1:
-            raise UserError("--workers must be at least 1")
+        check_batch_options(workers, backend, ray_address, dry_run)
         check_split(split)
         run_sweep(
             name,

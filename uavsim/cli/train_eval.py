@@ -71,7 +71,7 @@ def train_command(
     """
     with user_errors():
         from uavsim.errors import UserError
-        from uavsim.runner.evaluation import evaluate_controller, write_evaluation
+        from uavsim.runner.evaluation import evaluate_controller
         from uavsim.runner.run_folder import trained_steps
         from uavsim.runner.training import TrainingInterrupted, scheme_controller, train
         from uavsim.schemes import get_scheme
@@ -100,7 +100,10 @@ def train_command(
         try:
             with training_progress(cfg.training.total_steps, f"train {sch.name}") as progress:
                 before = trained_steps(run_dir) if resume else None
-                train(sch, cfg, run_dir, resume=resume, tensorboard=tensorboard, progress=progress)
+                train(
+                    sch, cfg, run_dir, resume=resume, tensorboard=tensorboard,
+                    progress=progress, extra_manifest={"preset": preset},
+                )  # fmt: skip
             if before is not None and before >= cfg.training.total_steps:
                 typer.echo(f"{run_dir} is already trained ({before} steps); nothing to do")
             else:
@@ -110,8 +113,7 @@ def train_command(
                 n = cfg.training.eval_episodes
                 with slot_progress(cfg.scene.n_slots, f"evaluate {sch.name} ({n} episodes)") as p:
                     res = evaluate_controller(cfg, controller, n, progress=p)
-                write_evaluation(res, cfg, run_dir / "eval", sch.name)
-                _print_summary(sch.name, res.summary())
+                _write_evaluation(res, cfg, run_dir / "eval", sch.name)
         except KeyboardInterrupt as exc:
             stopped = isinstance(exc, TrainingInterrupted)
             saved = (
@@ -168,7 +170,7 @@ def evaluate_command(
     with user_errors():
         from uavsim.errors import UserError
         from uavsim.result_files import eval_dir
-        from uavsim.runner.evaluation import evaluate_controller, write_evaluation
+        from uavsim.runner.evaluation import evaluate_controller
         from uavsim.schemes import get_scheme, scheme_names
 
         if episodes is not None and episodes < 1:
@@ -193,10 +195,8 @@ def evaluate_command(
         what = f"{n} {split} episodes" if split != "test" else f"{n} episodes"
         with slot_progress(cfg.scene.n_slots, f"evaluate {sch.name} ({what})") as p:
             res = evaluate_controller(cfg, controller, n, progress=p, split=split)
-        write_evaluation(res, cfg, out_dir, sch.name)
-        _print_summary(
-            sch.name + (f" ({split} episodes)" if split != "test" else ""), res.summary()
-        )
+        label = sch.name + (f" ({split} episodes)" if split != "test" else "")
+        _write_evaluation(res, cfg, out_dir, sch.name, label)
         typer.echo(f"wrote {out_dir}/metrics.csv, trajectory.csv and uds.csv")
 
 
@@ -208,7 +208,8 @@ def _run_folder_target(
     own config into itself, or under a changed config into --out (which must be given)."""
     from uavsim.config.loader import first_difference
     from uavsim.errors import UserError
-    from uavsim.runner.run_folder import read_run_config, write_manifest
+    from uavsim.result_files import manifest_preset
+    from uavsim.runner.run_folder import read_manifest, read_run_config, write_manifest
     from uavsim.runner.training import check_policy_fits, run_folder_config, scheme_controller
 
     sch, cfg = run_folder_config(path, config, sets, preset)
@@ -224,7 +225,10 @@ def _run_folder_target(
     check_policy_fits(controller, cfg)
     if out is not None:
         _refuse_other_config(out, cfg)
-        write_manifest(out, cfg, sch.name, {"algo": sch.algo, "policy": str(path)})
+        made_with = preset or manifest_preset(read_manifest(path))
+        write_manifest(
+            out, cfg, sch.name, {"algo": sch.algo, "policy": str(path), "preset": made_with}
+        )
     return sch, cfg, controller, out or path
 
 
@@ -240,7 +244,7 @@ def _untrained_target(
     cfg = sch.load_config(config or [], sets or [], preset)
     run_dir = out or Path("runs") / f"{sch.name}-s{cfg.seed}"
     _refuse_other_config(run_dir, cfg)
-    write_manifest(run_dir, cfg, sch.name, {"algo": None})
+    write_manifest(run_dir, cfg, sch.name, {"algo": None, "preset": preset})
     return sch, cfg, sch.controller(cfg), run_dir
 
 
@@ -260,7 +264,7 @@ def _trained_run(scheme: str, cfg, options: list[str]) -> Path:
     from uavsim.cli.plot import cpu_time
     from uavsim.config.loader import config_to_dict
     from uavsim.errors import UserError
-    from uavsim.runner.cost import training_seconds
+    from uavsim.runner.cost import command_seconds
     from uavsim.schemes import get_scheme
 
     seed = cfg.seed
@@ -272,7 +276,7 @@ def _trained_run(scheme: str, cfg, options: list[str]) -> Path:
         str(p) for p in Path("runs").glob(f"{scheme}-s*") if p.name[len(scheme) + 2 :].isdigit()
     )
     found = f" (there is {', '.join(others)}: evaluate it by path)" if others else ""
-    cost = cpu_time(training_seconds(scheme, config_to_dict(get_scheme(scheme).configure(cfg))))
+    cost = cpu_time(command_seconds(scheme, config_to_dict(get_scheme(scheme).configure(cfg))))
     cmd = shlex.join(["uavsim", "train", "--scheme", scheme, "--seed", str(seed), *options])
     smoke = "" if options[:2] == ["--preset", "smoke"] else "; `--preset smoke` for a first look"
     raise UserError(
@@ -291,6 +295,30 @@ def _refuse_other_config(run_dir: Path, cfg) -> None:
             f"{run_dir} holds an evaluation of another config (differs at "
             f"{first_difference(old, cfg)}); pass another --out (the folder is left as it is)"
         )
+
+
+def _write_evaluation(res, cfg, out_dir: Path, name: str, label: str | None = None) -> None:
+    """Write an evaluation into ``out_dir``, print its summary (headed ``label``, default
+    the scheme's name), and say which earlier evaluation of the folder, if any, it
+    replaced."""
+    from uavsim.result_files import read_eval_summary
+    from uavsim.runner.evaluation import write_evaluation
+
+    had = (out_dir / "metrics.csv").is_file() or (out_dir / "summary.json").is_file()
+    old = read_eval_summary(out_dir) if had else None
+    write_evaluation(res, cfg, out_dir, name)
+    _print_summary(label or name, res.summary())
+    if had:
+        typer.echo(f"replaced the earlier evaluation {_described(old)} in {out_dir}")
+
+
+def _described(summary: dict | None) -> str:
+    """``of 5 episodes (mean satisfaction 0.821)``, from an evaluation's summary.json."""
+    try:
+        n, sat = summary["episodes"], summary["mean_satisfaction"]
+        return f"of {n} episodes (mean satisfaction {sat:.3f})"
+    except (TypeError, KeyError, ValueError):
+        return "(its summary.json is unreadable)"
 
 
 def _print_summary(name: str, s: dict[str, float]) -> None:

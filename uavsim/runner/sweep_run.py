@@ -21,8 +21,8 @@ from pathlib import Path
 import pandas as pd
 
 from uavsim.config.loader import preset_path
-from uavsim.errors import UserError
-from uavsim.runner.cost import Cost
+from uavsim.errors import UserError, suggestion
+from uavsim.runner.cost import REPORT_S, Cost
 from uavsim.runner.episodes import common_episodes, run_episodes, summarize
 from uavsim.runner.reproduce import default_specs, paired_table, write_table
 from uavsim.runner.run_folder import (
@@ -44,6 +44,7 @@ from uavsim.runner.sweep import (
 from uavsim.runner.tasks import Backend, Progress, RunSpec, is_done, read_summary, run_all
 
 DEFAULT = "default"  # the part name of the default-scenario runs
+PARTS = ("all", DEFAULT, "sweeps")  # reproduce --part
 
 
 def committed_folder(path: Path) -> bool:
@@ -117,6 +118,7 @@ class SweepRun:
     default: list[RunSpec] = field(default_factory=list)
     sweeps: dict[str, tuple[SweepFile, list[RunSpec]]] = field(default_factory=dict)
     progress_every: float = 300.0  # seconds between the lines of the runs training now
+    reports: bool = False  # the command draws figures and claims after its runs (reproduce)
     _episodes: dict[Path, pd.DataFrame] = field(default_factory=dict, repr=False)
 
     @classmethod
@@ -145,8 +147,10 @@ class SweepRun:
         files: Sequence[Path] = (),
     ) -> SweepRun:
         """``part``: all, default (the default scenario) or sweeps."""
-        if part not in ("all", DEFAULT, "sweeps"):
-            raise UserError(f"--part must be all, default or sweeps, not {part!r}")
+        if part not in PARTS:
+            raise UserError(
+                f"--part must be all, default or sweeps, not {part!r}{suggestion(part, PARTS)}"
+            )
         preset_path(preset)
         default = (
             default_specs(preset, results, list(sets), list(files)) if part != "sweeps" else []
@@ -156,7 +160,7 @@ class SweepRun:
             stem: (sweep, sweep_specs(stem, sweep, preset, results, list(sets), list(files)))
             for stem, sweep in sorted(loaded, key=lambda s: figure_order(*s))
         }
-        return cls(preset, results, default, sweeps)
+        return cls(preset, results, default, sweeps, reports=True)
 
     @property
     def specs(self) -> list[RunSpec]:
@@ -209,7 +213,8 @@ class SweepRun:
         return todo, clash
 
     def cost(self, specs: Sequence[RunSpec] | None = None) -> Cost:
-        return Cost.of(self.todo() if specs is None else specs, self.part_of)
+        report = REPORT_S if self.reports else 0.0
+        return Cost.of(self.todo() if specs is None else specs, self.part_of, report)
 
     def check_provenance(self, allow_dirty: bool) -> None:
         """Runs made from uncommitted code go into a committed results folder only with

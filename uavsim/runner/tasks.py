@@ -29,6 +29,7 @@ class RunSpec:
     config: dict[str, Any]  # the resolved config, scheme patch already applied
     tags: tuple[tuple[str, Any], ...] = ()  # e.g. (("sweep", "uav-count"), ("value", 3))
     split: str = "test"  # the evaluation episodes: test, or validation (studies)
+    preset: str | None = None  # the budget preset the config was made with (its manifest's)
 
     @property
     def label(self) -> str:
@@ -77,15 +78,9 @@ def read_summary(spec: RunSpec, split: str | None = None) -> dict[str, Any] | No
     """The run's ``summary.json`` of the evaluation on ``split`` (default: the spec's),
     or None if it is missing or unreadable (a cut file is redone: evaluation is
     deterministic, so redoing it loses nothing)."""
-    import json
+    from uavsim.result_files import eval_dir, read_eval_summary
 
-    from uavsim.result_files import eval_dir
-
-    try:
-        path = eval_dir(spec.run_dir, split or spec.split) / "summary.json"
-        return json.loads(path.read_text())
-    except (OSError, UnicodeDecodeError, json.JSONDecodeError):
-        return None
+    return read_eval_summary(eval_dir(spec.run_dir, split or spec.split))
 
 
 def execute(spec: RunSpec) -> dict[str, Any]:
@@ -101,7 +96,7 @@ def execute(spec: RunSpec) -> dict[str, Any]:
         return read_summary(spec)
     cfg = build_config(spec.config)
     scheme = get_scheme(spec.scheme)
-    extra = {k: v for k, v in spec.tags}
+    extra = {"preset": spec.preset, **dict(spec.tags)}
     if scheme.learns:
         train(scheme, cfg, spec.run_dir, resume=True, extra_manifest=extra)
     elif spec.split == "test" or not (spec.run_dir / "manifest.json").is_file():
@@ -255,13 +250,79 @@ def _pool(specs: Sequence[RunSpec], todo: list[int], workers: int) -> Outcome:
                 os.environ[v] = old
 
 
-def _ray(specs: Sequence[RunSpec], todo: list[int], address: str | None, retries: int) -> Outcome:
+RAY_CONNECT_TIMEOUT_S = 5.0  # a head that does not answer the probe within this is unreachable
+RAY_PORTS = {"": 6379, "ray://": 10001}  # a GCS head's and a Ray Client server's default port
+
+
+def ray_endpoint(address: str | None) -> tuple[str, int] | None:
+    """The (host, port) that ``ray.init(address=address)`` connects to, or None for a
+    local runtime or an ``auto`` address that Ray finds by itself. As ray.init, a set
+    RAY_ADDRESS stands in for no address and for ``auto``."""
+    from uavsim.errors import UserError
+
+    if address in (None, "auto", "local"):
+        address = os.environ.get("RAY_ADDRESS") or None
+        if address in (None, "auto", "local"):
+            return None
+    scheme = "ray://" if address.startswith("ray://") else ""
+    host, colon, port = address.removeprefix(scheme).rstrip("/").rpartition(":")
+    if not colon:
+        host, port = port, str(RAY_PORTS[scheme])
+    if not host or not port.isdigit():
+        raise UserError(
+            f"--ray-address {address!r} is not HOST:PORT, ray://HOST:PORT or auto "
+            "(e.g. --ray-address 10.0.0.5:6379)"
+        )
+    return host.strip("[]"), int(port)
+
+
+def check_ray(address: str | None) -> None:
+    """Fail fast, as a UserError, when Ray is missing or its cluster cannot be reached:
+    a TCP connection to the head's port, so that an address nobody listens on costs a
+    fraction of a second, not Ray's minutes of retries and log lines."""
+    import socket
+
     from uavsim.errors import UserError
 
     try:
-        import ray
+        import ray  # noqa: F401
     except ImportError:
         raise UserError("the ray backend needs Ray: pip install -e '.[ray]'") from None
+    endpoint = ray_endpoint(address)
+    if endpoint is None:
+        return
+    try:
+        socket.create_connection(endpoint, timeout=RAY_CONNECT_TIMEOUT_S).close()
+    except OSError as exc:
+        why = (
+            f"no answer within {RAY_CONNECT_TIMEOUT_S:g} s"
+            if isinstance(exc, TimeoutError)
+            else (exc.strerror or type(exc).__name__).lower()
+        )
+        raise ray_unreachable(address, why) from None
+
+
+def ray_unreachable(address: str | None, why: str) -> Exception:
+    """The UserError for a Ray cluster that cannot be reached (the caller raises it)."""
+    from uavsim.errors import UserError
+
+    return UserError(
+        f"cannot reach a Ray cluster at {address or 'local'} ({why}); start one with "
+        "`ray start --head` and pass its address, or drop --ray-address to run Ray locally"
+    )
+
+
+def check_backend(backend: Backend, address: str | None) -> None:
+    """Refuse, before anything runs or is written, a backend that cannot run."""
+    if backend == "ray":
+        check_ray(address)
+
+
+def _ray(specs: Sequence[RunSpec], todo: list[int], address: str | None, retries: int) -> Outcome:
+    import logging
+
+    check_ray(address)
+    import ray
 
     started = not ray.is_initialized()
     if started:
@@ -270,14 +331,12 @@ def _ray(specs: Sequence[RunSpec], todo: list[int], address: str | None, retries
                 address=address,
                 include_dashboard=False,
                 log_to_driver=False,
+                logging_level=logging.ERROR,  # no "Connecting to existing Ray cluster" lines
                 runtime_env={"env_vars": {v: "1" for v in THREAD_VARS}},
             )
         except (ConnectionError, RuntimeError, ValueError) as exc:
             first = str(exc).strip().splitlines()[0] if str(exc).strip() else type(exc).__name__
-            raise UserError(
-                f"cannot reach a Ray cluster at {address or 'local'} ({first}); start one with "
-                "`ray start --head`, or drop --ray-address to run Ray locally"
-            ) from None
+            raise ray_unreachable(address, first) from None
     try:
         task = ray.remote(num_cpus=1, max_retries=retries)(execute)
         refs = {task.remote(specs[i]): i for i in todo}
