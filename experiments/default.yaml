@@ -154,6 +154,7 @@ training:
     learning_rate: 0.001   # Adam's, for the cloning loss
     log_std: -1.5          # the Gaussian's log std while cloning and at the start of PPO
     critic_steps: 100000   # PPO env steps with the actor frozen (the critic learns first)
+    expert_rematch: true   # the expert matches hover points to the UAVs every slot (heuristic.rematch)
 
 heuristic:                 # the heuristic controller (heuristic, heuristic-sat, plan-search, residual-sat, imitation-sat)
   seed: 2018               # the planner's own generator: k-means++ restarts, Monte-Carlo fading
@@ -186,5 +187,6 @@ heuristic:                 # the heuristic controller (heuristic, heuristic-sat,
   footprint_standoff: 6.0  # m, a climbing UAV slows to stop this far from a footprint
   repulse_speed: 4.0       # m/s, repulsion velocity between two UAVs at zero distance
   wall_margin: 1.5         # m, commanded velocities let a UAV stop this far short of a face
+  rematch: false           # match hover points to the UAVs every slot, not only at the start
 
 seed: 0   # training seed (< 2**32): policy init, UAV starts, fading, urgency changes

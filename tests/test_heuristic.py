@@ -170,3 +170,23 @@ def test_the_heuristics_tuning_is_a_config_section(tmp_path) -> None:
     res = CliRunner().invoke(app, [*args, "--set", "heuristic.orbit_radius=25"])
     assert res.exit_code == 0, res.output
     assert yaml.safe_load((out / "config.yaml").read_text())["heuristic"]["orbit_radius"] == 25.0
+
+
+def test_rematch_gives_a_uav_the_hover_point_of_where_it_is_now() -> None:
+    """``heuristic.rematch``: two UAVs that swap places swap hover points at the next
+    slot; without it, each keeps the point matched to its start."""
+    from uavsim.config import load_config
+    from uavsim.sim.simulator import Simulator, make_streams
+
+    for rematch in (False, True):
+        cfg = load_config([], [f"heuristic.rematch={str(rematch).lower()}", "heuristic.mc_top=0"])
+        sim = Simulator(cfg, make_streams(3, 1))
+        obs = sim.reset()
+        controller = HeuristicController(cfg)
+        controller.reset(sim)
+        obs, *_ = sim.step(controller.act(obs, sim))
+        before = controller.hover.copy()
+        sim.state.q[0, [0, 1]] = sim.state.q[0, [1, 0]]
+        controller.act(obs, sim)
+        swapped = before[0, [1, 0, 2]]
+        assert np.array_equal(controller.hover[0], swapped if rematch else before[0])

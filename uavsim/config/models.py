@@ -346,6 +346,9 @@ class HeuristicConfig(_Strict):
     footprint_standoff: NonNegFloat = 6.0  # a climbing UAV slows to stop this far from a footprint
     repulse_speed: NonNegFloat = 4.0  # m/s: repulsion velocity between two UAVs at zero distance
     wall_margin: NonNegFloat = 1.5  # commanded velocities let a UAV stop this far short of a face
+    # match the hover points to the UAVs again every slot (from where they are), not only
+    # at the start: imitation-sat's expert, whose labels then depend on the state alone
+    rematch: bool = False
 
 
 class ImitationConfig(_Strict):
@@ -360,6 +363,9 @@ class ImitationConfig(_Strict):
     learning_rate: PosFloat = 1e-3  # Adam's, for the cloning loss
     log_std: float = -1.5  # the Gaussian's log std while cloning and at the start of PPO
     critic_steps: Annotated[int, Field(ge=0)] = 100_000  # PPO env steps with the actor frozen
+    # the expert matches its hover points to the UAVs every slot (heuristic.rematch), so
+    # that what it asks on the states the clone visits depends on those states alone
+    expert_rematch: bool = True
 
 
 class TrainingConfig(_Strict):

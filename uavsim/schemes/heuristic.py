@@ -427,6 +427,7 @@ class HeuristicController:
         grid = np.linspace(self.v_star, cfg.kinematics.v_max, SPEED_GRID)
         self.v_range = float(grid[np.argmin(propulsion_power(grid, self.prop) / grid)])
         self.hover: np.ndarray | None = None  # (B, N, 3) m, orbit centres
+        self.planned: np.ndarray | None = None  # (B, N, 3) m, the same in cluster order
         self.orbiting: np.ndarray | None = None  # (B, N) bool, orbit phase latched
         self._cache: dict[bytes, np.ndarray] = {}  # layout and urgency → hover points
         self._cache_cfg: Config | None = None
@@ -450,7 +451,7 @@ class HeuristicController:
         assert st is not None
         if self._cache_cfg != sim.cfg:
             self._cache, self._cache_cfg = {}, sim.cfg
-        hover = np.empty((sim.B, sim.N, 3))
+        planned = np.empty((sim.B, sim.N, 3))
         for b in range(sim.B):
             key = b"".join(
                 np.ascontiguousarray(a).tobytes()
@@ -460,9 +461,21 @@ class HeuristicController:
                 if len(self._cache) >= PLAN_CACHE_SIZE:
                     self._cache.clear()
                 self._cache[key] = plan_hover_points(sim, b, self.p)
-            hover[b] = match_to_uavs(self.adjust_plan(self._cache[key], b), st.q[b])
-        self.hover = hover
+            planned[b] = self.adjust_plan(self._cache[key], b)
+        self.planned = planned  # (B, N, 3) in cluster order
+        self.hover = np.stack([match_to_uavs(planned[b], st.q[b]) for b in range(sim.B)])
         self.orbiting = np.zeros((sim.B, sim.N), dtype=bool)
+
+    def _rematch(self, sim: Simulator) -> None:
+        """``heuristic.rematch``: the hover points matched again to where the UAVs are
+        now; a UAV given another point leaves its orbit phase. The matching then depends
+        on the state alone, not on the starts (an expert whose labels a memoryless policy
+        can learn)."""
+        st = sim.state
+        hover = np.stack([match_to_uavs(self.planned[b], st.q[b]) for b in range(sim.B)])
+        moved = np.any(hover != self.hover, axis=-1)
+        self.orbiting &= ~moved
+        self.hover = hover
 
     def adjust_plan(self, hover: np.ndarray, b: int) -> np.ndarray:
         """Scenario b's hover points (N, 3) m in cluster order, before matching to the
@@ -478,6 +491,8 @@ class HeuristicController:
         assert st is not None
         if self.hover is None or st.t == 0:
             self._plan(sim)
+        elif self.p.rematch:
+            self._rematch(sim)
         assert self.hover is not None and self.orbiting is not None
         v_des = self.desired_velocity(sim)
         out = np.zeros((sim.B, sim.action_layout.size))

@@ -11,8 +11,18 @@ has learnt the cloned policy's returns (``training.imitation``,
 
 from __future__ import annotations
 
+from uavsim.config.models import Config
 from uavsim.schemes.base import Scheme, register
 from uavsim.schemes.heuristic import HeuristicController
+
+
+def heuristic_expert(cfg: Config) -> HeuristicController:
+    """heuristic-sat's controller as the expert to clone; with
+    ``training.imitation.expert_rematch`` it matches its hover points to the UAVs every
+    slot (``heuristic.rematch``): a DAgger label on a state the clone reached must not
+    depend on where the UAVs started, which a memoryless policy cannot know."""
+    p = cfg.heuristic.model_copy(update={"rematch": cfg.training.imitation.expert_rematch})
+    return HeuristicController(cfg, p)
 
 register(
     Scheme(
@@ -24,6 +34,6 @@ register(
         # validation episodes: docs/model.md)
         defaults={"training": {"ppo": {"learning_rate": 1e-4}}},
         algo="ppo",
-        expert=HeuristicController,
+        expert=heuristic_expert,
     )
 )
