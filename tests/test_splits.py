@@ -123,7 +123,13 @@ def test_a_study_with_split_validation_writes_validation_tables(tmp_path: Path) 
     run_cli("sweep", str(study), "--preset", "smoke", "--results", "res", cwd=tmp_path)
     sweeps = tmp_path / "res" / "sweeps"
     names = sorted(p.name for p in sweeps.iterdir() if p.is_file())
-    assert names == [f"study.validation.{s}" for s in ("csv", "json", "paired.csv", "summary.csv")]
+    parts = ("csv", "json", "paired.csv", "points.csv", "summary.csv")
+    assert names == [f"study.validation.{s}" for s in parts]
+    points = pd.read_csv(sweeps / "study.validation.points.csv")
+    sat = points[points["metric"] == "mean_satisfaction"].iloc[0]
+    assert (sat["x"], sat["reference"], sat["seeds"]) == (2, 1, 1)
+    valid = pd.read_csv(sweeps / "study.validation.csv").set_index("x")["mean_satisfaction"]
+    assert sat["diff"] == pytest.approx(valid[2] - valid[1])  # 30 kJ against 20 kJ
     assert json.loads((sweeps / "study.validation.json").read_text())["split"] == "validation"
     run = sweeps / "study" / "fixed" / "x1-s0"
     assert (run / "eval-validation" / "summary.json").is_file() and not (run / "eval").exists()

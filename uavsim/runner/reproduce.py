@@ -16,7 +16,7 @@ from uavsim.config.loader import EXPERIMENTS, config_to_dict, yaml_load
 from uavsim.errors import UserError
 from uavsim.runner.episodes import cells, common_episodes, run_episodes, summarize
 from uavsim.runner.run_folder import atomic_write_csv, atomic_write_text
-from uavsim.runner.stats import METHOD, paired_difference
+from uavsim.runner.stats import METHOD, paired_difference, score_matrix
 from uavsim.runner.tasks import RunSpec
 from uavsim.schemes import get_scheme
 
@@ -126,6 +126,33 @@ def paired_table(df: pd.DataFrame, order: list[str]) -> pd.DataFrame:
     return pd.DataFrame(
         rows, columns=["scheme", "reference", "min_seeds", "diff", "ci_low", "ci_high"]
     )
+
+
+POINT_METRICS = ("mean_satisfaction", "uav_failures", "violations")
+
+
+def points_table(episodes: pd.DataFrame, reference: float) -> pd.DataFrame:
+    """A study's points against its ``reference`` point (its first), per scheme: each
+    metric of :data:`POINT_METRICS` (``violations``: violating events of every kind per
+    episode) at x − at the reference over the same seeds and evaluation episodes, with
+    its 95 % interval. ``episodes``: the study's episodes (columns x, scheme, seed,
+    episode and the metrics of metrics.csv)."""
+    df = episodes.assign(
+        violations=episodes[["viol_boundary", "viol_obstacle", "viol_collision"]].sum(axis=1)
+    )
+    rows = []
+    for scheme, g in df.groupby("scheme", sort=False):
+        ref = g[g["x"] == reference]
+        if ref.empty:
+            continue
+        for x, at in g[g["x"] != reference].groupby("x", sort=True):
+            seeds = sorted(set(at["seed"]) & set(ref["seed"]))
+            a, b = at[at["seed"].isin(seeds)], ref[ref["seed"].isin(seeds)]
+            for metric in POINT_METRICS:
+                d = paired_difference(score_matrix(a, metric), score_matrix(b, metric))
+                rows.append([scheme, x, reference, metric, d.n_seeds, d.value, d.low, d.high])
+    columns = ["scheme", "x", "reference", "metric", "seeds", "diff", "ci_low", "ci_high"]
+    return pd.DataFrame(rows, columns=columns)
 
 
 def paired_markdown(t: pd.DataFrame) -> str:

@@ -24,7 +24,7 @@ from uavsim.config.loader import preset_path
 from uavsim.errors import UserError, suggestion
 from uavsim.runner.cost import REPORT_S, Cost
 from uavsim.runner.episodes import common_episodes, run_episodes, summarize
-from uavsim.runner.reproduce import default_specs, paired_table, write_table
+from uavsim.runner.reproduce import default_specs, paired_table, points_table, write_table
 from uavsim.runner.run_folder import (
     atomic_write_csv,
     atomic_write_text,
@@ -305,7 +305,9 @@ class SweepRun:
         """``NAME.csv`` (one row per finished run), ``NAME.summary.csv`` (per point and
         scheme: mean over seeds, 95 % interval over seeds and episodes) and
         ``NAME.paired.csv`` (per point: each scheme − heuristic-sat, heuristic and proposed
-        where present, over the same evaluation episodes, with its interval)."""
+        where present, over the same evaluation episodes, with its interval) and, for a
+        study of ``points``, ``NAME.points.csv`` (per scheme: each point − the first, in
+        satisfaction, failures and violations, paired over seeds and episodes)."""
         specs = self.sweeps[stem][1]
         done = {i: finished[s.run_dir] for i, s in enumerate(specs) if s.run_dir in finished}
         frames = []
@@ -328,4 +330,9 @@ class SweepRun:
         paired_all.insert(0, "sweep", stem)
         paired_all.insert(1, "x", paired_all.pop("x"))
         atomic_write_csv(paired_all, self._csv(stem).with_suffix(".paired.csv"))
+        sweep = self.sweeps[stem][0]
+        if sweep.points:  # a study: every point against its first
+            points = points_table(episodes, sweep.resolved_points(self.preset)[0].x)
+            points.insert(0, "sweep", stem)
+            atomic_write_csv(points, self._csv(stem).with_suffix(".points.csv"))
         write_sweep_csv(self._csv(stem), sweep_table(stem, specs, done))
