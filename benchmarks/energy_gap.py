@@ -45,10 +45,10 @@ from pathlib import Path
 import pandas as pd
 
 from uavsim.errors import UserError
+from uavsim.runner.controllers import check_policy_fits, run_folder_config, scheme_controller
 from uavsim.runner.evaluation import evaluate_controller
 from uavsim.runner.run_folder import atomic_write_csv
 from uavsim.runner.stats import estimate, mean_interval, score_matrix
-from uavsim.runner.training import check_policy_fits, run_folder_config, scheme_controller
 
 REPO = Path(__file__).resolve().parents[1]
 UNLIMITED_J = 1e9  # no UAV drains this in an episode (the default is 20 kJ)

@@ -36,7 +36,7 @@ from stable_baselines3.common.vec_env import VecEnv
 from uavsim.config import Config, load_config
 from uavsim.envs.vec_env import UAVNetworkVecEnv
 from uavsim.result_files import atomic_write_text
-from uavsim.runner.training import build_model, reward_normalizer
+from uavsim.runner.learners import build_model, reward_normalizer
 from uavsim.schemes import get_scheme
 
 OLD_SHAPE = (8, 256, 10)  # n_envs, n_steps, n_epochs: the default before issue 9

@@ -59,7 +59,7 @@ def test_the_zero_cost_env_feeds_the_learner_data_with_gradients() -> None:
     zeros in Adam): the floor env must give every parameter a nonzero second moment."""
     from uavsim.config import load_config
     from uavsim.envs.vec_env import UAVNetworkVecEnv
-    from uavsim.runner.training import build_model, reward_normalizer
+    from uavsim.runner.learners import build_model, reward_normalizer
     from uavsim.schemes import get_scheme
 
     script = load_script("training_fps")

@@ -28,9 +28,9 @@ from uavsim.analysis.compare import (
     eval_diffs,
 )
 from uavsim.result_files import read_result_csv
+from uavsim.runner.controllers import scheme_controller, torch_in_the_loop
 from uavsim.runner.evaluation import evaluate_controller, write_evaluation
 from uavsim.runner.run_folder import read_manifest, read_run_config
-from uavsim.runner.training import scheme_controller, torch_in_the_loop
 from uavsim.schemes import get_scheme
 
 RUNS = Path(__file__).resolve().parents[1] / "results" / "quick" / "runs"

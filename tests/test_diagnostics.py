@@ -44,7 +44,7 @@ def test_ppo_writes_one_row_per_update_with_sb3s_metrics(tmp_path) -> None:
     assert diag["clip_fraction"].between(0, 1).all() and (diag["approx_kl"] >= 0).all()
     assert (diag["value_loss"] > 0).all() and (diag["entropy_loss"] < 0).all()
     # std is the Gaussian's mean exp(log std) after the update: the final row is the model's
-    from uavsim.runner.training import load_model
+    from uavsim.runner.learners import load_model
 
     log_std = load_model("ppo", tmp_path / "run" / "model.zip").policy.log_std
     assert diag["std"].iloc[-1] == pytest.approx(torch.exp(log_std).mean().item(), rel=1e-9)

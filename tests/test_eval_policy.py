@@ -10,8 +10,9 @@ import pytest
 from uavsim.config import load_config
 from uavsim.envs import UAVNetworkVecEnv
 from uavsim.errors import UserError
+from uavsim.runner.controllers import PolicyController
 from uavsim.runner.evaluation import evaluate_controller
-from uavsim.runner.training import PolicyController, build_model, reward_normalizer
+from uavsim.runner.learners import build_model, reward_normalizer
 
 
 def _model(algo: str = "ppo"):
@@ -43,8 +44,8 @@ def test_the_noise_is_the_policys_std_about_its_mean() -> None:
     sim = Simulator(cfg, make_streams(1, 400))
     obs = sim.reset()
     policy = PolicyController(model, "sample")
-    policy.reset(sim)
-    a = policy.act(obs, sim)
+    policy.reset(sim.view)
+    a = policy.act(obs, sim.view)
     mean, _ = model.predict(obs, deterministic=True)
     std = float(np.exp(model.policy.log_std.detach().numpy()).mean())
     inside = np.abs(mean) < 0.2  # far from the clip

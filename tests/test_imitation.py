@@ -13,7 +13,8 @@ import torch
 
 from uavsim.envs import UAVNetworkVecEnv
 from uavsim.runner.imitation import actor_parameters, fit_clone, mean_action, rollout
-from uavsim.runner.training import build_model, reward_normalizer, train
+from uavsim.runner.learners import build_model, reward_normalizer
+from uavsim.runner.training import train
 from uavsim.schemes import get_scheme
 from uavsim.schemes.heuristic import HeuristicController
 

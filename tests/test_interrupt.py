@@ -17,7 +17,7 @@ from _helpers import TINY_TRAINING, set_args
 from typer.testing import CliRunner
 
 from uavsim.cli.main import app
-from uavsim.runner.training import saved_checkpoints
+from uavsim.runner.checkpoints import saved_checkpoints
 
 runner = CliRunner()
 # no periodic checkpoint: whatever checkpoint exists after the signal, the signal saved

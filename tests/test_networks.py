@@ -15,7 +15,7 @@ from uavsim.cli.main import app
 from uavsim.config import load_config
 from uavsim.envs import UAVNetworkVecEnv
 from uavsim.errors import UserError
-from uavsim.runner.training import build_model, load_model, reward_normalizer
+from uavsim.runner.learners import build_model, load_model, reward_normalizer
 from uavsim.schemes import get_scheme, load_plugins
 from uavsim.schemes.base import Scheme, register
 
@@ -131,7 +131,7 @@ def test_the_shared_actor_network_refuses_free_beams() -> None:
 
 
 def test_linear_learning_rate_schedule_decays_to_zero() -> None:
-    from uavsim.runner.training import learning_rate
+    from uavsim.runner.learners import learning_rate
 
     sched = learning_rate(5e-4, "linear")
     # SB3 passes progress_remaining: 1 at the start of training, 0 at the end

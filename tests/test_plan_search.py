@@ -9,10 +9,11 @@ import numpy as np
 import pytest
 
 from uavsim.errors import UserError
+from uavsim.runner.controllers import check_policy_fits, scheme_controller
 from uavsim.runner.evaluation import evaluate_controller
 from uavsim.runner.plan_search import n_generations, score_candidates
 from uavsim.runner.run_folder import trained_steps
-from uavsim.runner.training import check_policy_fits, scheme_controller, train
+from uavsim.runner.training import train
 from uavsim.schemes import get_scheme
 from uavsim.schemes.heuristic import HeuristicController
 from uavsim.schemes.plan_search import PlannedController

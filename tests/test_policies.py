@@ -79,7 +79,7 @@ def test_per_uav_policy_has_no_head_for_free_beams():
 @pytest.mark.parametrize("ids", [True, False])
 def test_config_reaches_the_policy(ids):
     from uavsim.envs import UAVNetworkVecEnv
-    from uavsim.runner.training import build_model, reward_normalizer
+    from uavsim.runner.learners import build_model, reward_normalizer
 
     cfg = load_config(
         overrides=["training.ppo.policy=per-uav", f"training.ppo.per_uav_ids={str(ids).lower()}",

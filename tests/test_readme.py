@@ -35,7 +35,7 @@ def test_adding_a_scheme_snippet_works() -> None:
 def test_a_scheme_with_its_own_network_snippet_works() -> None:
     """The second snippet of 'Adding a scheme': PPO built on the scheme's network."""
     from uavsim.envs import UAVNetworkVecEnv
-    from uavsim.runner.training import build_model, reward_normalizer
+    from uavsim.runner.learners import build_model, reward_normalizer
 
     text = README.read_text()
     start = text.index("### Adding a scheme")

@@ -6,8 +6,9 @@ import numpy as np
 
 from uavsim.config import load_config
 from uavsim.envs.vec_env import UAVNetworkVecEnv
+from uavsim.runner.controllers import scheme_controller
 from uavsim.runner.evaluation import evaluate_controller
-from uavsim.runner.training import scheme_controller, train
+from uavsim.runner.training import train
 from uavsim.schemes import get_scheme
 from uavsim.schemes.residual import ResidualController, ResidualVecEnv, combine, residual_scale
 from uavsim.sim.simulator import Simulator, make_streams
@@ -48,7 +49,7 @@ class Full:
 def test_scale_and_clipping_per_action_part():
     cfg = get_scheme("residual-sat").configure(load_config(overrides=SMOKE))
     sim = Simulator(cfg, make_streams(0, 1))
-    s = residual_scale(sim, cfg)
+    s = residual_scale(sim.action_layout, cfg)
     lay = sim.action_layout
     assert np.all(s[lay.motion] == 0.5) and np.all(s[lay.association] == 1.0)
     base = np.full((1, lay.size), 0.8)

@@ -13,7 +13,7 @@ from _helpers import TINY_TRAINING, curve_run, set_args
 from typer.testing import CliRunner
 
 from uavsim.cli.main import app
-from uavsim.runner.training import CURVE_COLUMNS
+from uavsim.runner.run_folder import CURVE_COLUMNS
 
 TINY = ["--preset", "smoke", *set_args(TINY_TRAINING)]
 runner = CliRunner()
@@ -49,7 +49,7 @@ def test_training_writes_a_complete_run_folder(trained, scheme) -> None:
     assert curve["mean_satisfaction"].between(0, 1).all()
     assert (run / "model.zip").is_file()
     assert json.loads((run / "checkpoints" / "latest.json").read_text())["steps"] == 80
-    from uavsim.runner.training import load_model
+    from uavsim.runner.learners import load_model
     from uavsim.schemes import get_scheme
 
     model = load_model(get_scheme(scheme).algo, run / "model.zip")

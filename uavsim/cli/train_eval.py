@@ -71,9 +71,11 @@ def train_command(
     """
     with user_errors():
         from uavsim.errors import UserError
+        from uavsim.runner.checkpoints import TrainingInterrupted
+        from uavsim.runner.controllers import scheme_controller
         from uavsim.runner.evaluation import evaluate_controller
         from uavsim.runner.run_folder import trained_steps
-        from uavsim.runner.training import TrainingInterrupted, scheme_controller, train
+        from uavsim.runner.training import train
         from uavsim.schemes import get_scheme
 
         if steps is not None and steps < 1:
@@ -209,8 +211,8 @@ def _run_folder_target(
     from uavsim.config.loader import first_difference
     from uavsim.errors import UserError
     from uavsim.result_files import manifest_preset
+    from uavsim.runner.controllers import check_policy_fits, run_folder_config, scheme_controller
     from uavsim.runner.run_folder import read_manifest, read_run_config, write_manifest
-    from uavsim.runner.training import check_policy_fits, run_folder_config, scheme_controller
 
     sch, cfg = run_folder_config(path, config, sets, preset)
     if (config or sets or preset) and out is None:

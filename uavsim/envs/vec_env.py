@@ -34,6 +34,15 @@ class UAVNetworkVecEnv(VecEnv):
         """Where each part of the observation and the action lives (policy networks)."""
         return self.sim.layouts
 
+    @property
+    def view(self):
+        """The simulator as controllers see it, read-only (a residual learner's base)."""
+        return self.sim.view
+
+    def set_battery(self, joules: float) -> None:
+        """The battery of the episodes reset from now on (a training curriculum)."""
+        self.sim.battery_j = joules
+
     # -- VecEnv API -------------------------------------------------------------
     def seed(self, seed: int | None = None) -> Sequence[int | None]:
         if seed is not None:

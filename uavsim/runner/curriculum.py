@@ -17,8 +17,9 @@ def battery_factor(cfg: Config, steps: int) -> float:
 
 
 def set_battery(venv, cfg: Config, steps: int) -> None:
-    """The training simulator's battery for the episodes it resets from now on."""
-    venv.get_attr("sim")[0].battery_j = cfg.energy.battery_j * battery_factor(cfg, steps)
+    """The training simulator's battery for the episodes it resets from now on (the
+    batched env's ``set_battery``, through any wrappers)."""
+    venv.env_method("set_battery", cfg.energy.battery_j * battery_factor(cfg, steps), indices=[0])
 
 
 class BatteryCurriculum(BaseCallback):

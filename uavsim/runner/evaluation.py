@@ -75,13 +75,13 @@ def evaluate_controller(
     ``trajectory_episodes`` episodes are recorded slot by slot (UAVs and UDs)."""
     sim = Simulator(cfg, streams or eval_streams(episodes, first_episode, split))
     obs = sim.reset()
-    controller.reset(sim)
+    controller.reset(sim.view)
     tally = _EpisodeTally(sim.B, len(sim.lam))
     traj: list[dict] = []
     ud_rows: list[dict[str, np.ndarray]] = []
     recorded = range(first_episode, first_episode + min(trajectory_episodes, sim.B))
     for t in range(sim.n_slots):
-        obs, reward, _, info = sim.step(controller.act(obs, sim))
+        obs, reward, _, info = sim.step(controller.act(obs, sim.view))
         if progress:
             progress(t + 1, sim.n_slots)
         tally.add(t, sim, reward, info)

@@ -69,13 +69,13 @@ def rollout(
     """One batch of episodes (n_envs scenarios) flown by the expert or by the policy's
     mean action; returns the observations, the expert's actions on them, and the
     episodes' mean satisfaction, failures and violating UAV-slots."""
-    sim = venv.sim
+    view = venv.view
     obs = venv.reset()
-    expert.reset(sim)
+    expert.reset(view)
     obs_rows, act_rows, mse, viol = [], [], [], np.zeros(venv.num_envs)
     sat, failed = np.zeros(venv.num_envs), np.zeros(venv.num_envs)
-    for _ in range(sim.n_slots):
-        target = np.clip(expert.act(obs, sim), -1.0, 1.0)
+    for _ in range(view.n_slots):
+        target = np.clip(expert.act(obs, view), -1.0, 1.0)
         own = mean_action(policy, obs)
         obs_rows.append(obs)
         act_rows.append(target)

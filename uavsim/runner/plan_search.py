@@ -23,7 +23,11 @@ import pandas as pd
 
 from uavsim.config.models import Config
 from uavsim.errors import UserError
+from uavsim.result_files import read_result_json
+from uavsim.runner.checkpoints import TrainingInterrupted
+from uavsim.runner.evaluation import evaluate_controller
 from uavsim.runner.run_folder import (
+    CURVE_COLUMNS,
     announce_start,
     atomic_write_csv,
     atomic_write_text,
@@ -76,8 +80,6 @@ def n_generations(cfg: Config) -> int:
 def score_candidates(cfg: Config, controller: PlannedController, offsets: np.ndarray) -> Scores:
     """Score offsets (P, N, 3) m on the fitting episodes (see module), with the
     evaluation's own metrics."""
-    from uavsim.runner.evaluation import evaluate_controller
-
     ps = cfg.training.plan_search
     P, E = len(offsets), ps.episodes
     streams = [
@@ -119,8 +121,6 @@ def train_plan_search(
     """Search ``cfg``'s plan offsets into ``run_dir`` (see module); ``stop`` is the
     trainer's :class:`~uavsim.runner.training.StopOnSignal`, checked after every
     generation. Returns ``run_dir``."""
-    from uavsim.runner.training import TrainingInterrupted
-
     ckpt = run_dir / "checkpoints" / CHECKPOINT
     interrupted = f"search state in {ckpt.relative_to(run_dir)}" if ckpt.is_file() else None
     if check_training_folder(
@@ -186,8 +186,6 @@ def train_plan_search(
 
 
 def _write_progress(run_dir: Path, es, rows: list[dict], diag: list[dict]) -> None:
-    from uavsim.runner.training import CURVE_COLUMNS
-
     atomic_write_csv(pd.DataFrame(rows, columns=CURVE_COLUMNS), run_dir / "curve.csv")
     atomic_write_csv(pd.DataFrame(diag, columns=SEARCH_COLUMNS), run_dir / "search.csv")
     ckpt = run_dir / "checkpoints"
@@ -199,8 +197,6 @@ def _write_progress(run_dir: Path, es, rows: list[dict], diag: list[dict]) -> No
 
 def load_plan(run_dir: Path) -> np.ndarray:
     """The offsets (N, 3) m of a finished ``plan-search`` run."""
-    from uavsim.result_files import read_result_json
-
     path = Path(run_dir) / PLAN_FILE
     if not path.is_file():
         raise UserError(f"{run_dir} has no {PLAN_FILE}; finish it with `uavsim train --resume`")

@@ -33,6 +33,18 @@ PACKAGES = ("uavsim", "numpy", "scipy", "torch", "stable-baselines3", "gymnasium
 REPO_ROOT = Path(__file__).resolve().parents[2]
 
 
+CURVE_COLUMNS = [
+    "env_steps",
+    "episode",
+    "mean_satisfaction",
+    "std_satisfaction",
+    "mean_return",
+    "violations_per_episode",
+    "uav_failures",
+    "wall_time_s",  # timing column: differs between identical runs
+]
+
+
 def atomic_write_csv(df: pd.DataFrame, path: Path) -> None:
     atomic_write_text(path, df.to_csv(index=False, float_format="%.10g"))
 

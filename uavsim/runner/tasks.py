@@ -87,9 +87,10 @@ def execute(spec: RunSpec) -> dict[str, Any]:
     """Train (if the scheme learns and no model exists) and evaluate one run."""
     from uavsim.config.loader import build_config
     from uavsim.result_files import eval_dir
+    from uavsim.runner.controllers import scheme_controller
     from uavsim.runner.evaluation import evaluate_controller, write_evaluation
     from uavsim.runner.run_folder import write_manifest
-    from uavsim.runner.training import scheme_controller, train
+    from uavsim.runner.training import train
     from uavsim.schemes import get_scheme
 
     if is_done(spec):

@@ -20,9 +20,9 @@ from uavsim.analysis.compare import (
     eval_diffs,
 )
 from uavsim.errors import UserError
+from uavsim.runner.controllers import scheme_controller, torch_in_the_loop
 from uavsim.runner.evaluation import evaluate_controller, write_evaluation
 from uavsim.runner.run_folder import read_manifest, read_run_config
-from uavsim.runner.training import scheme_controller, torch_in_the_loop
 from uavsim.schemes import get_scheme
 
 

@@ -9,30 +9,19 @@ from __future__ import annotations
 from collections.abc import Callable, Iterable, Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, Literal, Protocol
-
-import numpy as np
+from typing import Any, Literal
 
 from uavsim.config.loader import build_config, config_to_dict, deep_merge, load_config
 from uavsim.config.models import Config
 from uavsim.errors import UserError, suggestion
+from uavsim.schemes.controller import Controller
 from uavsim.schemes.networks import PolicySpec
-from uavsim.sim.simulator import Layouts, Simulator
+from uavsim.sim.simulator import Layouts
 
 # A scheme's network: (the env's layouts, the scheme's config) → PolicySpec. The layouts
 # say where each part of the observation and the action lives (``layouts.obs_layout``,
 # ``layouts.action_layout``); schemes/networks.py holds the registered ones.
 NetworkFactory = Callable[[Layouts, Config], PolicySpec]
-
-
-class Controller(Protocol):
-    """Chooses the actions of every scenario of a simulator, slot by slot."""
-
-    def reset(self, sim: Simulator) -> None: ...
-
-    def act(self, obs: np.ndarray, sim: Simulator) -> np.ndarray:
-        """obs (B, obs_size) → actions (B, action_size) in [−1, 1]."""
-        ...
 
 
 @dataclass(frozen=True)
@@ -57,22 +46,6 @@ class Scheme:
     @property
     def learns(self) -> bool:
         return self.algo is not None
-
-    def training_env(self, venv, cfg: Config):
-        """The env the learner trains on: ``venv``, or seen through the base controller."""
-        if self.base is None:
-            return venv
-        from uavsim.schemes.residual import ResidualVecEnv
-
-        return ResidualVecEnv(venv, self.base(cfg), cfg)
-
-    def trained_controller(self, policy: Controller, cfg: Config) -> Controller:
-        """The controller that evaluates a trained ``policy`` of this scheme."""
-        if self.base is None:
-            return policy
-        from uavsim.schemes.residual import ResidualController
-
-        return ResidualController(policy, self.base(cfg), cfg)
 
     def configure(self, cfg: Config) -> Config:
         """``cfg`` with this scheme's defaults and then its patch applied (validated again).

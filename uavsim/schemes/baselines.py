@@ -7,7 +7,7 @@ import numpy as np
 
 from uavsim.config.models import Config
 from uavsim.schemes.base import Scheme, register
-from uavsim.sim.simulator import Simulator
+from uavsim.sim.view import SimView
 
 register(
     Scheme(
@@ -55,10 +55,10 @@ class NullController:
     def __init__(self, cfg: Config):
         self.cfg = cfg
 
-    def reset(self, sim: Simulator) -> None:
+    def reset(self, sim: SimView) -> None:
         pass
 
-    def act(self, obs: np.ndarray, sim: Simulator) -> np.ndarray:
+    def act(self, obs: np.ndarray, sim: SimView) -> np.ndarray:
         return np.zeros((sim.B, sim.action_layout.size))
 
 
@@ -69,10 +69,10 @@ class RandomController:
         self.seed = seed
         self.rng = np.random.default_rng(seed)
 
-    def reset(self, sim: Simulator) -> None:
+    def reset(self, sim: SimView) -> None:
         self.rng = np.random.default_rng(self.seed)
 
-    def act(self, obs: np.ndarray, sim: Simulator) -> np.ndarray:
+    def act(self, obs: np.ndarray, sim: SimView) -> np.ndarray:
         return self.rng.uniform(-1.0, 1.0, (sim.B, sim.action_layout.size))
 
 

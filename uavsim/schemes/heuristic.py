@@ -59,7 +59,7 @@ from uavsim.schemes.base import Scheme, register
 from uavsim.sim.params import propulsion_params
 from uavsim.sim.phases import Links
 from uavsim.sim.service import ServiceSetup, serve
-from uavsim.sim.simulator import Simulator
+from uavsim.sim.view import SimView
 
 # Fixed choices of the method (not tuning):
 SPARE_RING_M = 60.0  # m: radius of the ring of spare cluster centres when N > K
@@ -155,7 +155,7 @@ class LinkModel:
     Large-scale gains, which drive the association, come from ``sim.channel`` as well.
     """
 
-    def __init__(self, sim: Simulator, b: int, seed: int = 0):
+    def __init__(self, sim: SimView, b: int, seed: int = 0):
         st, cfg = sim.state, sim.cfg
         assert st is not None
         self.sim, self.cfg = sim, cfg
@@ -303,7 +303,7 @@ def separated(cand: np.ndarray, others: np.ndarray, p: HeuristicParams) -> np.nd
     return np.all(apart, axis=-1)
 
 
-def plan_hover_points(sim: Simulator, b: int, p: HeuristicParams) -> np.ndarray:
+def plan_hover_points(sim: SimView, b: int, p: HeuristicParams) -> np.ndarray:
     """Orbit centres (N, 3) m for scenario b, in cluster order (not yet matched to UAVs):
     the best, by modelled satisfaction, of ``restarts`` k-means seeds each refined by
     :func:`ascend`."""
@@ -321,7 +321,7 @@ def plan_hover_points(sim: Simulator, b: int, p: HeuristicParams) -> np.ndarray:
 
 
 def ascend(
-    sim: Simulator, b: int, model: LinkModel, centres: np.ndarray, p: HeuristicParams
+    sim: SimView, b: int, model: LinkModel, centres: np.ndarray, p: HeuristicParams
 ) -> tuple[np.ndarray, float]:
     """Coordinate ascent from cluster centres (N, 2) m: each UAV in turn moves to its best
     candidate orbit around its cluster centre, the others fixed. Each candidate's orbit
@@ -433,7 +433,7 @@ class HeuristicController:
         self._cache_cfg: Config | None = None
 
     # ------------------------------------------------------------------ planning
-    def reset(self, sim: Simulator) -> None:
+    def reset(self, sim: SimView) -> None:
         """Forget the episode's plan. ``evaluate_controller`` calls this *before*
         ``sim.reset()``, when there is no state to plan from yet, so the plan is made
         on the first :meth:`act` of each episode (slot 0)."""
@@ -442,7 +442,7 @@ class HeuristicController:
         if self._cache_cfg != sim.cfg:
             self._cache, self._cache_cfg = {}, sim.cfg
 
-    def _plan(self, sim: Simulator) -> None:
+    def _plan(self, sim: SimView) -> None:
         """Hover points for every scenario, (B, N, 3) m. Hover points depend only on the
         layout and the urgency classes, so scenarios (and episodes) sharing them, as
         with the default fixed layout, share one plan; only the matching to the UAV
@@ -466,7 +466,7 @@ class HeuristicController:
         self.hover = np.stack([match_to_uavs(planned[b], st.q[b]) for b in range(sim.B)])
         self.orbiting = np.zeros((sim.B, sim.N), dtype=bool)
 
-    def _rematch(self, sim: Simulator) -> None:
+    def _rematch(self, sim: SimView) -> None:
         """``heuristic.rematch``: the hover points matched again to where the UAVs are
         now; a UAV given another point leaves its orbit phase. The matching then depends
         on the state alone, not on the starts (an expert whose labels a memoryless policy
@@ -483,7 +483,7 @@ class HeuristicController:
         return hover
 
     # -------------------------------------------------------------------- flight
-    def act(self, obs: np.ndarray, sim: Simulator) -> np.ndarray:
+    def act(self, obs: np.ndarray, sim: SimView) -> np.ndarray:
         """The commanded velocities as actions of the configured motion mode, (B,
         action_size) in [−1, 1]: the accelerations towards them (SPEC), the velocities
         themselves (``velocity``) or the cruise command that flies them (``cruise``)."""
@@ -501,13 +501,13 @@ class HeuristicController:
         return np.clip(out, -1.0, 1.0)
 
     @staticmethod
-    def _motion_action(v_des: np.ndarray, sim: Simulator) -> np.ndarray:
+    def _motion_action(v_des: np.ndarray, sim: SimView) -> np.ndarray:
         """The motion action (B, N, 3) whose flight follows v_des (B, N, 3) m/s: the
         inverse of the configured motion action (:meth:`MotionAction.command`)."""
         st = sim.state
         return sim.motion.command(st.q, st.v, v_des, st.failed)
 
-    def desired_velocity(self, sim: Simulator) -> np.ndarray:
+    def desired_velocity(self, sim: SimView) -> np.ndarray:
         """Commanded velocities (B, N, 3) m/s from the state and the plan."""
         st, cfg, p = sim.state, sim.cfg, self.p
         assert st is not None and self.hover is not None and self.orbiting is not None
@@ -535,7 +535,7 @@ class HeuristicController:
         v = v + self.repulsion(sim)
         return self.limit_at_walls(sim, v)
 
-    def transit_speed(self, sim: Simulator, r: np.ndarray) -> np.ndarray:
+    def transit_speed(self, sim: SimView, r: np.ndarray) -> np.ndarray:
         """Fastest transit speed (B, N) m/s in [v*, v_cap] the battery affords: flying the
         remaining distance at V, then circling at v* until T, must leave the reserve.
         v_cap is the max-range speed (min P(V)/V); allowing up to v_max measured no
@@ -551,7 +551,7 @@ class HeuristicController:
         ok = st.energy[..., None] - need >= p.energy_reserve_j
         return np.where(ok, grid, self.v_star).max(-1)
 
-    def altitude_command(self, sim: Simulator, vh: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    def altitude_command(self, sim: SimView, vh: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Target altitude (B, N) m and the horizontal velocity (B, N, 2), slowed while a
         low UAV climbs over an obstacle in its way."""
         st, cfg, p = sim.state, sim.cfg, self.p
@@ -589,7 +589,7 @@ class HeuristicController:
         return z_cmd, vh * scale[..., None]
 
     @staticmethod
-    def footprint_gap(sim: Simulator) -> np.ndarray:
+    def footprint_gap(sim: SimView) -> np.ndarray:
         """Horizontal distance (B, N) m from each UAV to the nearest footprint (inf if none)."""
         st = sim.state
         assert st is not None
@@ -601,7 +601,7 @@ class HeuristicController:
             gap = np.minimum(gap, rect_signed_distance(xy, st.rects).min(-1))
         return gap
 
-    def repulsion(self, sim: Simulator) -> np.ndarray:
+    def repulsion(self, sim: SimView) -> np.ndarray:
         """Velocity (B, N, 3) m/s pushing live UAVs apart below ``repulse_range``; mostly
         vertical (the higher UAV of a pair goes up) so orbits are barely disturbed."""
         st, p = sim.state, self.p
@@ -624,7 +624,7 @@ class HeuristicController:
         push[..., 2] = p.repulse_speed * up
         return np.sum(strength[..., None] * push, axis=2)
 
-    def limit_at_walls(self, sim: Simulator, v: np.ndarray) -> np.ndarray:
+    def limit_at_walls(self, sim: SimView, v: np.ndarray) -> np.ndarray:
         """Cap each commanded velocity component pointing at a box face (B, N, 3) m/s so
         that, after this slot's move q + (v + v′)δt/2, the UAV can still stop
         ``wall_margin`` short of the face decelerating at a = BRAKE_FRACTION·a_max:

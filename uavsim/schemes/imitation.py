@@ -24,6 +24,7 @@ def heuristic_expert(cfg: Config) -> HeuristicController:
     p = cfg.heuristic.model_copy(update={"rematch": cfg.training.imitation.expert_rematch})
     return HeuristicController(cfg, p)
 
+
 register(
     Scheme(
         "imitation-sat",

@@ -15,13 +15,14 @@ import numpy as np
 from stable_baselines3.common.vec_env import VecEnvWrapper
 
 from uavsim.config.models import Config
-from uavsim.schemes.base import Controller
-from uavsim.sim.simulator import Simulator
+from uavsim.schemes.controller import Controller
+from uavsim.sim.simulator import ActionLayout
+from uavsim.sim.view import SimView
 
 
-def residual_scale(sim: Simulator, cfg: Config) -> np.ndarray:
+def residual_scale(lay: ActionLayout, cfg: Config) -> np.ndarray:
     """The scale s (action_size,) of each action entry: motion, association, 0 elsewhere."""
-    lay, res = sim.action_layout, cfg.training.residual
+    res = cfg.training.residual
     s = np.zeros(lay.size)
     s[lay.motion] = res.motion
     s[lay.association] = res.association
@@ -40,26 +41,26 @@ class ResidualVecEnv(VecEnvWrapper):
 
     def __init__(self, venv, base: Controller, cfg: Config):
         super().__init__(venv)
-        self.sim: Simulator = venv.get_attr("sim")[0]
+        self.view: SimView = venv.get_attr("view")[0]  # what the base controller sees
         self.base = base
-        self.scale = residual_scale(self.sim, cfg)
+        self.scale = residual_scale(self.view.action_layout, cfg)
         self._obs: np.ndarray | None = None
 
     def reset(self) -> np.ndarray:
-        self.base.reset(self.sim)
+        self.base.reset(self.view)
         self._obs = self.venv.reset()
         return self._obs
 
     def step_async(self, actions: np.ndarray) -> None:
         if self._obs is None:
             self.reset()
-        base = self.base.act(self._obs, self.sim)
+        base = self.base.act(self._obs, self.view)
         self.venv.step_async(combine(base, np.asarray(actions), self.scale))
 
     def step_wait(self):
         obs, reward, done, infos = self.venv.step_wait()
         if np.any(done):  # all scenarios end together and were reset by the inner env
-            self.base.reset(self.sim)
+            self.base.reset(self.view)
         self._obs = obs
         return obs, reward, done, infos
 
@@ -73,13 +74,13 @@ class ResidualController:
         self.cfg = cfg
         self.scale: np.ndarray | None = None
 
-    def reset(self, sim: Simulator) -> None:
-        self.scale = residual_scale(sim, self.cfg)
-        self.base.reset(sim)
-        self.policy.reset(sim)
+    def reset(self, view: SimView) -> None:
+        self.scale = residual_scale(view.action_layout, self.cfg)
+        self.base.reset(view)
+        self.policy.reset(view)
 
-    def act(self, obs: np.ndarray, sim: Simulator) -> np.ndarray:
+    def act(self, obs: np.ndarray, view: SimView) -> np.ndarray:
         if self.scale is None:
-            self.scale = residual_scale(sim, self.cfg)
-        base = self.base.act(obs, sim)
-        return combine(base, self.policy.act(obs, sim), self.scale)
+            self.scale = residual_scale(view.action_layout, self.cfg)
+        base = self.base.act(obs, view)
+        return combine(base, self.policy.act(obs, view), self.scale)

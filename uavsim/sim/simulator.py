@@ -47,6 +47,7 @@ from uavsim.sim.params import channel_model, channel_params, propulsion_params
 from uavsim.sim.phases import Energy, Links, Motion, Service, SlotNoise, Violations
 from uavsim.sim.reward import RewardTerms, boundary_potential, compute_reward, energy_potential
 from uavsim.sim.service import ServiceSetup, SlotService, serve
+from uavsim.sim.view import SimView
 
 
 def new_stream(seq: np.random.SeedSequence) -> np.random.Generator:
@@ -188,6 +189,7 @@ class Simulator:
         self._not_self = ~np.eye(self.N, dtype=bool)
         self._class_onehot = np.eye(len(self.lam))  # row c: the one-hot of urgency class c
         self._boxes: np.ndarray | None = None  # footprint boxes of the current episode
+        self.view = SimView(self)  # what controllers see: read-only
 
     def use_beamformer(self, beamformer: Beamformer) -> None:
         """Serve with ``beamformer`` from now on (a benchmark's stand-in, say)."""
