@@ -6,7 +6,6 @@ from uavsim.config.loader import (
     build_config,
     config_hash,
     config_to_dict,
-    dump_config,
     load_config,
     parse_override,
 )
@@ -19,7 +18,6 @@ __all__ = [
     "build_config",
     "config_hash",
     "config_to_dict",
-    "dump_config",
     "load_config",
     "parse_override",
 ]

@@ -263,7 +263,3 @@ def config_hash(cfg: Config) -> str:
     """Short stable hash of the resolved config (identifies a sweep point)."""
     blob = json.dumps(config_to_dict(cfg), sort_keys=True).encode()
     return hashlib.sha256(blob).hexdigest()[:12]
-
-
-def dump_config(cfg: Config, path: Path) -> None:
-    path.write_text(yaml.safe_dump(config_to_dict(cfg), sort_keys=False))

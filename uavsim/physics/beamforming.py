@@ -160,13 +160,6 @@ def _inverse_of_leading_blocks(G: np.ndarray, counts: np.ndarray) -> np.ndarray:
     return out
 
 
-def _column_norms(W: np.ndarray) -> np.ndarray:
-    """Euclidean norms (..., K) of the columns of complex W (..., N_r, K), summed as
-    Σ_r (Re² + Im²) over real and imaginary views (no complex temporaries)."""
-    re, im = W.real, W.imag
-    return np.sqrt(np.einsum("...rk,...rk->...k", re, re) + np.einsum("...rk,...rk->...k", im, im))
-
-
 def _add_to_diagonal(G: np.ndarray, d: np.ndarray) -> None:
     """G[..., k, k] += d[..., k] in place. G: (..., K, K); d: (..., K)."""
     k = np.arange(G.shape[-1])

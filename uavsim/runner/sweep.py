@@ -58,16 +58,23 @@ CSV_COLUMNS = ["sweep", "x", "scheme", "seed", *METRICS, "episodes", "config_has
 
 
 class _Strict(BaseModel):
+    """Sweep-file models reject unknown keys and never change once loaded."""
+
     model_config = ConfigDict(extra="forbid", frozen=True)
 
 
 class Point(_Strict):
+    """One point of a sweep: its x value and the config overrides it applies."""
+
     x: float
     set: dict[str, Any] = Field(default_factory=dict)
     label: str | None = None  # a study's name of the point, its tick on the figure's x axis
 
 
 class PresetReduction(_Strict):
+    """What a preset changes of a sweep: fewer values, points, seeds or schemes, and
+    overrides of its own (for every scheme, or for some)."""
+
     values: list[float] | None = Field(default=None, min_length=1)
     points: list[float] | None = Field(default=None, min_length=1)  # x values to keep
     seeds: list[int] | None = Field(default=None, min_length=1)
@@ -81,6 +88,10 @@ class PresetReduction(_Strict):
 
 
 class SweepFile(_Strict):
+    """A sweep or study file (``experiments/sweeps``, ``experiments/studies``): the swept
+    key and values, or explicit points; the schemes and seeds; per-preset reductions;
+    and the evaluation split its runs are scored on."""
+
     figure: str | None = None  # None: a study reported as a CSV only (no paper figure)
     label: str
     title: str | None = None  # a study figure's title, in words (default: the name)
@@ -97,6 +108,7 @@ class SweepFile(_Strict):
 
     @model_validator(mode="after")
     def _shape(self) -> SweepFile:
+        """A known figure, and exactly one of key + values or points."""
         if self.figure is not None and self.figure not in SWEEP_FIGURE_NAMES:
             names = ", ".join(SWEEP_FIGURE_NAMES)
             raise ValueError(f"figure must be one of {names} (or omitted)")
@@ -107,6 +119,7 @@ class SweepFile(_Strict):
         return self
 
     def resolved_points(self, preset: str) -> list[Point]:
+        """The points that ``preset`` runs (its values or points, else all)."""
         red = self.presets.get(preset, PresetReduction())
         if self.key is not None:
             values = red.values or self.values or []
@@ -118,19 +131,24 @@ class SweepFile(_Strict):
         return pts
 
     def resolved(self, preset: str) -> tuple[list[Point], list[str], list[int]]:
+        """(points, schemes, seeds) that ``preset`` runs."""
         red = self.presets.get(preset, PresetReduction())
         return self.resolved_points(preset), red.schemes or self.schemes, red.seeds or self.seeds
 
 
 def _num(v: float) -> int | float:
+    """A whole float as an int (run folder names, override values)."""
     return int(v) if float(v).is_integer() else v
 
 
 def sweep_names() -> list[str]:
+    """The sweeps of ``experiments/sweeps`` by name."""
     return sorted(p.stem for p in SWEEPS.glob("*.yaml"))
 
 
 def load_sweep(name_or_path: str) -> tuple[str, SweepFile]:
+    """(stem, file) of a sweep named in ``experiments/sweeps`` or of a YAML path; any
+    problem is a one-line UserError naming the key."""
     path = Path(name_or_path)
     if not path.suffix:
         path = SWEEPS / f"{name_or_path}.yaml"
@@ -166,6 +184,7 @@ def load_sweep(name_or_path: str) -> tuple[str, SweepFile]:
 
 
 def _overrides(d: dict[str, Any]) -> list[str]:
+    """A mapping of key paths to values as ``--set`` strings."""
     return [
         f"{k}={yaml.safe_dump(v, default_flow_style=True).strip().removesuffix('...').strip()}"
         for k, v in d.items()
@@ -247,6 +266,7 @@ def sweep_table(name: str, specs: list[RunSpec], summaries: dict[int, dict]) -> 
 
 
 def write_sweep_csv(path: Path, table: pd.DataFrame) -> None:
+    """``NAME.csv``, its rows ordered by point, scheme and seed (atomic)."""
     atomic_write_csv(table.sort_values(["x", "scheme", "seed"]), path)
 
 

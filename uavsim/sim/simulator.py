@@ -90,6 +90,7 @@ class ObsLayout(NamedTuple):
 
     @property
     def size(self) -> int:
+        """Entries of the flat observation."""
         return 1 + self.n_uavs * self.uav_features + self.n_uds * self.ud_features
 
 
@@ -103,6 +104,10 @@ class Layouts(NamedTuple):
 
 @dataclass
 class SimState:
+    """The batched state of one slot of B scenarios (N UAVs, K UDs, I cylinders, J
+    rectangles): the UAVs' kinematics and batteries, the episode's layout, and what the
+    last slot served; what controllers read (through :class:`~uavsim.sim.view.SimView`)."""
+
     t: int
     q: np.ndarray  # (B, N, 3) m
     v: np.ndarray  # (B, N, 3) m/s
@@ -205,6 +210,8 @@ class Simulator:
 
     # ----------------------------------------------------------------- layout
     def _action_layout(self) -> ActionLayout:
+        """Motion (3N), association adjustments (N·K unless ``gain``) and the beamformer's
+        own part of the flat action, in this order."""
         a = self.cfg.action
         n_motion = 3 * self.N if a.motion else 0
         n_assoc = self.N * self.K if a.association in ("anchored", "raw") else 0
@@ -221,14 +228,18 @@ class Simulator:
 
     @property
     def obs_size(self) -> int:
+        """Entries of the flat observation."""
         return self.obs_layout.size
 
     @property
     def layouts(self) -> Layouts:
+        """The observation and action layouts (what a policy network is built from)."""
         return Layouts(self.obs_layout, self.action_layout)
 
     # ------------------------------------------------------------------ reset
     def reset(self) -> np.ndarray:
+        """A new episode in every scenario (its layout, UAV starts from its stream);
+        returns the first observation (B, obs_size)."""
         layouts: list[Layout] = [
             self.fixed_layout if self.fixed_layout is not None else sample_layout(self.cfg, r)
             for r in self.rngs
@@ -509,6 +520,7 @@ def _association_rule(mode: str, scale_db: float):
     the adjustment scaled to ±``scale_db`` (``anchored``)."""
 
     def adjustment(gain_db: np.ndarray, act: np.ndarray, part: slice) -> np.ndarray:
+        """The association part of the action as (B, N, K) adjustments."""
         return act[:, part].reshape(gain_db.shape)
 
     if mode == "gain":
