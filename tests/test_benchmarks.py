@@ -183,17 +183,17 @@ def test_the_dry_run_cost_model_matches_the_committed_runs_rates() -> None:
         assert 0.8 <= c["median_ratio"] <= 1.25, (key, c)
 
 
-def test_a_tiny_real_sweep_takes_what_the_cost_model_says_within_2x(tmp_path) -> None:
-    """The fixed costs of a run (process start, imports, env and model, evaluation, files)
-    are priced: a one-point sweep of `fixed` and a tiny `proposed` run, measured in a
-    child process, against its --dry-run estimate."""
+def test_run_overhead_measures_a_tiny_real_sweep_beside_its_estimate(tmp_path) -> None:
+    """The script runs (at a tiny size, so it never rots): a one-point sweep of `fixed`
+    and a tiny `proposed` run, measured in a child process, beside its --dry-run
+    estimate. Its times are not asserted here (a test's time depends on what else the
+    machine runs); the committed measurement is, below."""
     path = tmp_path / "tiny.json"
     out = load_script("run_overhead").main(["--case", "tiny", "--json", str(path)])
     assert json.loads(path.read_text()) == out
     row = out["cases"]["tiny"]
     assert row["command"].startswith("uavsim sweep TMP/tiny.yaml --preset smoke --workers 1")
-    assert 0.5 <= row["estimate_cpu_s"] / row["cpu_s"] <= 2.0, row
-    assert 0.5 <= row["estimate_wall_s"] / row["wall_s"] <= 2.0, row
+    assert row["cpu_s"] > 0 and row["wall_s"] > 0 and row["estimate_cpu_s"] > 0, row
 
 
 def test_the_cost_model_is_within_2x_of_the_committed_command_times(tmp_path) -> None:
