@@ -2,6 +2,7 @@
 
     python studies/eval_modes.py [--runs results/quick/runs]
         [--out results/quick/studies/eval-modes] [--episodes 20] [--only RUN]…
+        [--summary-only]
 
 Every trained policy of ``--runs`` whose actions come from a Gaussian (the PPO schemes;
 DDPG's actor is deterministic and is left out) is evaluated with
@@ -15,8 +16,10 @@ Writes into ``--out``: ``episodes.csv`` (one row per scheme, seed, split, mode a
 episode: mean satisfaction, UAV failures, first failure slot, violations) and
 ``summary.csv`` (per scheme and split: each mode's mean over seeds and episodes with its
 95 % interval, the paired difference sample − mean, failures per episode, and the mode
-chosen from the validation split: ``sample`` when its paired interval there lies above 0,
-else ``mean``). Nothing is trained.
+chosen from the validation split: ``sample`` when its paired interval there lies above 0
+over at least ``MIN_SEEDS`` training seeds, else ``mean``; a scheme with fewer seeds keeps
+``mean``, since one seed's interval covers episode noise only). Nothing is trained.
+``--summary-only`` recomputes ``summary.csv`` from an existing ``episodes.csv``.
 """
 
 from __future__ import annotations
@@ -78,6 +81,9 @@ def _committed_episodes(folder: Path) -> int:
     return len((folder / "eval" / "metrics.csv").read_text().splitlines()) - 1
 
 
+MIN_SEEDS = 3  # training seeds a decision needs (one seed's interval is episode noise)
+
+
 def summary(episodes: pd.DataFrame) -> pd.DataFrame:
     """Per scheme and split: both modes with intervals, sample − mean, and the choice."""
     rows = []
@@ -94,7 +100,10 @@ def summary(episodes: pd.DataFrame) -> pd.DataFrame:
         rows.append(row)
     table = pd.DataFrame(rows)
     valid = table[table["split"] == "validation"].set_index("scheme")
-    chosen = {s: "sample" if r["diff_low"] > 0 else "mean" for s, r in valid.iterrows()}
+    chosen = {
+        s: "sample" if r["diff_low"] > 0 and r["n_seeds"] >= MIN_SEEDS else "mean"
+        for s, r in valid.iterrows()
+    }
     table["chosen_on_validation"] = table["scheme"].map(chosen)
     return table
 
@@ -105,7 +114,19 @@ def main(argv: list[str] | None = None) -> pd.DataFrame:
     ap.add_argument("--out", type=Path, default=Path("results/quick/studies/eval-modes"))
     ap.add_argument("--episodes", type=int, default=20)
     ap.add_argument("--only", action="append", default=[], metavar="RUN")
+    ap.add_argument(
+        "--summary-only",
+        action="store_true",
+        help="recompute summary.csv from --out's episodes.csv; evaluate nothing",
+    )
     args = ap.parse_args(argv)
+    if args.summary_only:
+        fix = "run python studies/eval_modes.py without --summary-only"
+        front = ["scheme", "seed", "split", "mode", "episode"]
+        table = summary(read_result_csv(args.out / "episodes.csv", front, fix))
+        atomic_write_csv(table, args.out / "summary.csv")
+        print(table.to_string(index=False, float_format=lambda v: f"{v:.3f}"))
+        return table
     frames = []
     for folder in gaussian_runs(args.runs, args.only):
         for split in SPLITS:

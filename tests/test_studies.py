@@ -32,6 +32,29 @@ def test_eval_modes_scores_both_modes_on_both_splits(tmp_path: Path) -> None:
     assert (valid["mean"] != valid["sample"]).all()
 
 
+def test_eval_modes_chooses_sampling_only_over_enough_seeds(tmp_path: Path) -> None:
+    """A clear gain of sampling is adopted over 3 seeds, never over 1 (the committed
+    summary is what its episodes give under this rule)."""
+    study = load_study("eval_modes")
+    rows = []
+    for seed in range(3):
+        for episode in range(4):
+            for mode, value in (("mean", 0.5), ("sample", 0.6)):
+                noise = 0.01 * ((seed * 7 + episode * 3) % 5)
+                rows.append({"scheme": "a", "seed": seed, "split": "validation", "mode": mode,
+                             "episode": episode, "mean_satisfaction": value + noise,
+                             "uav_failures": 0})  # fmt: skip
+    three = pd.DataFrame(rows)
+    assert study.summary(three)["chosen_on_validation"].tolist() == ["sample"]
+    one = three[three["seed"] == 0]
+    assert study.summary(one)["chosen_on_validation"].tolist() == ["mean"]
+    committed = RUNS.parent / "studies" / "eval-modes"
+    (tmp_path / "episodes.csv").write_bytes((committed / "episodes.csv").read_bytes())
+    table = study.main(["--out", str(tmp_path), "--summary-only"])
+    kept = pd.read_csv(committed / "summary.csv")
+    assert table["chosen_on_validation"].tolist() == kept["chosen_on_validation"].tolist()
+
+
 def test_plan_search_budget_compares_both_budgets_with_their_base(tmp_path: Path) -> None:
     results = RUNS.parent
     table = load_study("plan_search_budget").main(
