@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 import re
+import subprocess
 from pathlib import Path
 
 import pandas as pd
@@ -767,3 +768,27 @@ def test_a_study_records_its_title_and_point_labels_and_plots_with_them(tmp_path
         .replace('label: "more power", ', ""),
     )
     assert {"title", "points"}.isdisjoint(sweep_meta(*load_sweep(str(plain))))
+
+
+def test_outside_a_checkout_a_manifest_names_the_package_not_a_commit(tmp_path) -> None:
+    """An installed wheel lives in site-packages, perhaps inside someone's own repository:
+    only the root of a checkout gives a commit."""
+    from uavsim.runner.run_folder import git_commit, package_versions
+
+    inside = tmp_path / "repo" / "venv" / "site-packages"
+    inside.mkdir(parents=True)
+    subprocess.run(["git", "init", "-q"], cwd=tmp_path / "repo", check=True)
+    version = package_versions()["uavsim"]
+    for root in (inside, tmp_path / "repo" / "venv", tmp_path):
+        assert git_commit(root) == {"commit": None, "dirty": None, "package": version}, root
+
+
+def test_shipped_configs_are_found_in_the_checkout_or_where_the_user_says(
+    tmp_path, monkeypatch
+) -> None:
+    from uavsim.config import loader
+
+    assert loader.experiments_dir() == loader.EXPERIMENTS
+    assert (loader.EXPERIMENTS / "default.yaml").is_file()
+    monkeypatch.setenv("UAVSIM_EXPERIMENTS", str(tmp_path))
+    assert loader.experiments_dir() == tmp_path.resolve()

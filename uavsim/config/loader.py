@@ -9,6 +9,7 @@ from __future__ import annotations
 import copy
 import hashlib
 import json
+import os
 import re
 import typing
 from collections.abc import Iterable, Iterator, Mapping
@@ -21,7 +22,21 @@ from pydantic import ValidationError
 from uavsim.config.models import Config
 from uavsim.errors import did_you_mean, suggestion
 
-EXPERIMENTS = Path(__file__).resolve().parents[2] / "experiments"
+
+def experiments_dir() -> Path:
+    """Where the shipped configs live (default.yaml, presets/, sweeps/, studies/,
+    reproduce.yaml): ``$UAVSIM_EXPERIMENTS`` if set, else the checkout's ``experiments/``
+    (a source tree or an editable install), else the copy a wheel carries inside the
+    package (setup.py)."""
+    if env := os.environ.get("UAVSIM_EXPERIMENTS"):
+        return Path(env).expanduser().resolve()
+    checkout = Path(__file__).resolve().parents[2] / "experiments"
+    if (checkout / "default.yaml").is_file():
+        return checkout
+    return Path(__file__).resolve().parents[1] / "experiments"
+
+
+EXPERIMENTS = experiments_dir()
 DEFAULT_CONFIG = EXPERIMENTS / "default.yaml"
 PRESETS = EXPERIMENTS / "presets"
 

@@ -53,7 +53,8 @@ CODE_PATHS = (".", ":(exclude)results", ":(exclude)figures")
 
 
 def git_commit(root: Path = REPO_ROOT) -> dict[str, Any]:
-    """The commit of the code at ``root`` and whether its code or configs differ from it."""
+    """The commit of the code at ``root`` and whether its code or configs differ from it;
+    outside a git checkout (an installed wheel) no commit, and the package's version."""
 
     def git(*args: str) -> str:
         # --no-optional-locks: status must not rewrite the index (taking .git/index.lock),
@@ -65,6 +66,10 @@ def git_commit(root: Path = REPO_ROOT) -> dict[str, Any]:
         ).stdout.strip()  # fmt: skip
 
     try:
+        # an installed wheel (site-packages) is no checkout, even inside someone's repo:
+        # its manifest names the package version (``packages.uavsim``) instead
+        if Path(git("rev-parse", "--show-toplevel") or "/nonexistent").resolve() != root.resolve():
+            return {"commit": None, "dirty": None, "package": package_versions()["uavsim"]}
         commit = git("rev-parse", "HEAD")
         # the code and configs: the result and figure files the runs themselves write
         # (say a committed sweep CSV rebuilt as its runs land) do not make a tree dirty
