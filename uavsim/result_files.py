@@ -1,4 +1,7 @@
-"""Reading result files (CSV, JSON, run folders) with one-line errors that say what to do.
+"""Run folders and reading result files (CSV, JSON) with one-line errors that say what to do.
+
+:class:`RunFolder` (and :class:`EvalFolder`, one evaluation's files) owns the layout of a
+run folder: every other module names its files through it, never by a string of its own.
 
 Plotting and the claims report read results only through here: they never simulate, so
 figures redraw without retraining.
@@ -14,11 +17,14 @@ import tempfile
 from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any, Literal
 
 import pandas as pd
 
 from uavsim.errors import UserError
+
+if TYPE_CHECKING:
+    from uavsim.config.models import Config
 
 # What a plain open() would create under the current umask (mkstemp uses 0600).
 _UMASK = os.umask(0)
@@ -29,10 +35,275 @@ FILE_MODE = 0o666 & ~_UMASK
 SPLITS = ("test", "validation")  # evaluation episodes: reported / for decisions
 
 
+class EvalFolder:
+    """The files of one evaluation: ``RUN/eval``, ``RUN/eval-validation`` or any folder an
+    evaluation is written into. ``summary.json`` is written last."""
+
+    METRICS = "metrics.csv"  # one row per episode
+    TRAJECTORY = "trajectory.csv"  # UAVs per slot, the first episodes
+    UDS = "uds.csv"  # UDs per slot, the first episodes
+    LAYOUT = "layout.json"  # a fixed layout's obstacles and UDs ({} otherwise)
+    SUMMARY = "summary.json"  # the episodes and their means
+    TABLES = (METRICS, TRAJECTORY, UDS)  # what a re-evaluation is compared on
+
+    def __init__(self, path: Path | str) -> None:
+        self.path = Path(path)
+
+    def __repr__(self) -> str:
+        return f"EvalFolder({str(self.path)!r})"
+
+    @property
+    def metrics(self) -> Path:
+        return self.path / self.METRICS
+
+    @property
+    def trajectory(self) -> Path:
+        return self.path / self.TRAJECTORY
+
+    @property
+    def uds(self) -> Path:
+        return self.path / self.UDS
+
+    @property
+    def layout(self) -> Path:
+        return self.path / self.LAYOUT
+
+    @property
+    def summary(self) -> Path:
+        return self.path / self.SUMMARY
+
+    def has_tables(self) -> bool:
+        """Whether every table of :data:`TABLES` is there."""
+        return all((self.path / name).is_file() for name in self.TABLES)
+
+    def holds_evaluation(self) -> bool:
+        """Whether an earlier evaluation (complete or not) was written here."""
+        return self.metrics.is_file() or self.summary.is_file()
+
+    def read_summary(self) -> dict[str, Any] | None:
+        """``summary.json``, or None if it is missing or unreadable (a cut file:
+        evaluation is deterministic, redoing it loses nothing)."""
+        try:
+            summary = json.loads(self.summary.read_text())
+        except (OSError, UnicodeDecodeError, json.JSONDecodeError):
+            return None
+        return summary if isinstance(summary, dict) else None
+
+
+@dataclass(frozen=True)
+class ConfigClash:
+    """What :meth:`RunFolder.check_config` says of a folder that holds another config:
+    ``"{folder} {holds} another config (differs at …); {fix}"``."""
+
+    holds: str
+    fix: str
+    budget_may_change: bool = False  # a resume may train on to another training.total_steps
+    required: bool = False  # the folder must have a config.yaml (else: nothing to clash)
+
+
+# The callers of the one config-clash check: a training resumed into a folder, a sweep's
+# (or reproduce's) finished run folder, an evaluation written into a folder.
+CLASHES: dict[str, ConfigClash] = {
+    "resume": ConfigClash(
+        "was trained with", "resume it with that config or train into another --out",
+        budget_may_change=True,
+    ),
+    "sweep": ConfigClash(
+        "holds a finished run of", "pass another --results folder or move that one away",
+        required=True,
+    ),
+    "evaluate": ConfigClash(
+        "holds an evaluation of", "pass another --out (the folder is left as it is)"
+    ),
+}  # fmt: skip
+Clash = Literal["resume", "sweep", "evaluate"]
+
+
+class RunFolder:
+    """Every path and file of a run folder (README, "train"): the one place that names
+    them. ``RunFolder(path)``; the properties are paths, nothing is read or made."""
+
+    CONFIG = "config.yaml"  # the resolved config
+    MANIFEST = "manifest.json"  # scheme, seed, command, git commit, packages, resumes
+    CURVE = "curve.csv"  # the learning curve
+    DIAGNOSTICS = "diagnostics.csv"  # SB3's training metrics
+    SEARCH = "search.csv"  # plan-search: CMA-ES's own diagnostics
+    WARMSTART = "warmstart.csv"  # a warm-started scheme's imitation rounds
+    MODEL = "model.zip"  # an SB3 model
+    PLAN = "plan.json"  # plan-search's offsets, in place of model.zip
+    MODEL_FILES = (MODEL, PLAN)
+    MODEL_INFO = "model.json"  # the env steps behind the final model
+    CHECKPOINTS = "checkpoints"
+    CHECKPOINT_POINTER = "latest.json"  # in checkpoints/: the newest, for people only
+    SEARCH_STATE = "search.pkl"  # in checkpoints/: plan-search's pickled search state
+    TENSORBOARD = "tb"
+    DIAGNOSTICS_FIGURE = "diagnostics.png"  # `plot diagnostics RUN`
+    EVAL = "eval"  # the test episodes' evaluation; eval-SPLIT for another split
+
+    def __init__(self, path: Path | str) -> None:
+        self.path = Path(path)
+
+    def __repr__(self) -> str:
+        return f"RunFolder({str(self.path)!r})"
+
+    @property
+    def config(self) -> Path:
+        return self.path / self.CONFIG
+
+    @property
+    def manifest(self) -> Path:
+        return self.path / self.MANIFEST
+
+    @property
+    def curve(self) -> Path:
+        return self.path / self.CURVE
+
+    @property
+    def diagnostics(self) -> Path:
+        return self.path / self.DIAGNOSTICS
+
+    @property
+    def search(self) -> Path:
+        return self.path / self.SEARCH
+
+    @property
+    def warmstart(self) -> Path:
+        return self.path / self.WARMSTART
+
+    @property
+    def model(self) -> Path:
+        return self.path / self.MODEL
+
+    @property
+    def plan(self) -> Path:
+        return self.path / self.PLAN
+
+    @property
+    def model_info(self) -> Path:
+        return self.path / self.MODEL_INFO
+
+    @property
+    def checkpoints(self) -> Path:
+        return self.path / self.CHECKPOINTS
+
+    @property
+    def checkpoint_pointer(self) -> Path:
+        return self.checkpoints / self.CHECKPOINT_POINTER
+
+    @property
+    def search_state(self) -> Path:
+        return self.checkpoints / self.SEARCH_STATE
+
+    @property
+    def tensorboard(self) -> Path:
+        return self.path / self.TENSORBOARD
+
+    @property
+    def diagnostics_figure(self) -> Path:
+        return self.path / self.DIAGNOSTICS_FIGURE
+
+    def checkpoint(self, steps: int) -> Path:
+        """The SB3 checkpoint at ``steps`` env steps: ``checkpoints/step_N.zip``."""
+        return self.checkpoints / f"step_{steps:09d}.zip"
+
+    @staticmethod
+    def normalizer(checkpoint: Path) -> Path:
+        """The VecNormalize statistics saved with ``checkpoint``."""
+        return checkpoint.with_suffix(".vecnormalize.pkl")
+
+    def saved_checkpoints(self) -> list[tuple[Path, int]]:
+        """Every ``checkpoints/step_*.zip`` as (path, steps), newest first; read from the
+        file names (the pointer is for people), so a lost pointer hides none."""
+        out = []
+        for path in self.checkpoints.glob("step_*.zip"):
+            try:
+                out.append((path, int(path.stem.removeprefix("step_"))))
+            except ValueError:
+                continue
+        return sorted(out, key=lambda item: item[1], reverse=True)
+
+    def eval_dir(self, split: str = "test") -> Path:
+        """Where the evaluation on ``split`` lives: ``eval/`` for the test episodes (every
+        table, figure and claim), ``eval-validation/`` for the validation ones."""
+        return self.path / (self.EVAL if split == "test" else f"{self.EVAL}-{split}")
+
+    def eval(self, split: str = "test") -> EvalFolder:
+        return EvalFolder(self.eval_dir(split))
+
+    def metrics(self, split: str = "test") -> Path:
+        return self.eval(split).metrics
+
+    def has_files(self) -> bool:
+        """Whether the folder exists and is not empty."""
+        return self.path.is_dir() and any(self.path.iterdir())
+
+    def has_model(self) -> bool:
+        """Whether a final model (``model.zip`` or ``plan.json``) is there."""
+        return any((self.path / name).is_file() for name in self.MODEL_FILES)
+
+    def read_config(self) -> Config:
+        """The resolved :class:`~uavsim.config.Config` of ``config.yaml``."""
+        import yaml
+
+        from uavsim.config.loader import ConfigError, build_config, yaml_load
+
+        if not self.config.is_file():
+            raise UserError(f"{self.path} has no {self.CONFIG}; it is not a complete run folder")
+        try:
+            return build_config(yaml_load(self.config.read_text()) or {})
+        except (yaml.YAMLError, UnicodeDecodeError):
+            raise UserError(
+                f"{self.config} is corrupted (not YAML); retrain or restore it"
+            ) from None
+        except ConfigError as exc:
+            raise UserError(f"{self.config} is not a config of this version ({exc})") from None
+
+    def read_manifest(self) -> dict[str, Any]:
+        """``manifest.json``; a UserError if the folder has none (not a run folder)."""
+        if not self.manifest.is_file():
+            raise UserError(
+                f"{self.path} is not a run folder (no {self.MANIFEST}); train one first"
+            )
+        return read_result_json(self.manifest, "retrain or restore it")
+
+    def trained_steps(self) -> int | None:
+        """Env steps behind the final model (None: no final model yet)."""
+        if not self.has_model():
+            return None
+        if self.model_info.is_file():
+            info = read_result_json(self.model_info, "retrain the run or restore the file")
+            if not isinstance(info, dict) or not isinstance(info.get("steps"), int):
+                raise UserError(
+                    f"{self.model_info} is corrupted; retrain the run or restore the file"
+                )
+            return info["steps"]
+        return self.read_config().training.total_steps  # folders from before model.json
+
+    def check_config(self, cfg: Config, clash: Clash) -> None:
+        """Refuse (a UserError) to go on in this folder if it holds another config than
+        ``cfg``: the one check of training (``"resume"``: only the step budget,
+        ``training.total_steps``, may change), sweeps (``"sweep"``: a finished run, which
+        must have its config) and evaluations (``"evaluate"``). See :data:`CLASHES`."""
+        from uavsim.config.loader import first_difference
+
+        how = CLASHES[clash]
+        if not how.required and not self.config.is_file():
+            return
+        old = self.read_config()
+        if how.budget_may_change:
+            total = cfg.training.total_steps
+            old = old.model_copy(
+                update={"training": old.training.model_copy(update={"total_steps": total})}
+            )
+        if (diff := first_difference(old, cfg)) is not None:
+            raise UserError(
+                f"{self.path} {how.holds} another config (differs at {diff}); {how.fix}"
+            )
+
+
 def eval_dir(run_dir: Path, split: str = "test") -> Path:
-    """Where a run's evaluation on ``split`` lives: ``RUN/eval`` for the test episodes
-    (every table, figure and claim), ``RUN/eval-validation`` for the validation ones."""
-    return Path(run_dir) / ("eval" if split == "test" else f"eval-{split}")
+    """Where a run's evaluation on ``split`` lives (:meth:`RunFolder.eval_dir`)."""
+    return RunFolder(run_dir).eval_dir(split)
 
 
 def atomic_write(path: Path, write: Callable[[str], None]) -> None:
@@ -98,13 +369,8 @@ def read_result_json(path: Path, fix: str = "") -> Any:
 
 def read_eval_summary(eval_dir: Path) -> dict[str, Any] | None:
     """``eval_dir/summary.json`` (an evaluation's episodes and means), or None if it is
-    missing or unreadable (a cut file: evaluation is deterministic, redoing it loses
-    nothing)."""
-    try:
-        summary = json.loads((Path(eval_dir) / "summary.json").read_text())
-    except (OSError, UnicodeDecodeError, json.JSONDecodeError):
-        return None
-    return summary if isinstance(summary, dict) else None
+    missing or unreadable (:meth:`EvalFolder.read_summary`)."""
+    return EvalFolder(eval_dir).read_summary()
 
 
 def manifest_preset(manifest: dict[str, Any]) -> str | None:
@@ -134,7 +400,7 @@ def find_runs(root: Path, schemes: tuple[str, ...] | None = None) -> list[RunRec
     if not root.is_dir():
         raise UserError(f"no results at {root}; train or evaluate first (see README)")
     runs = []
-    for manifest in sorted(root.rglob("manifest.json")):
+    for manifest in sorted(root.rglob(RunFolder.MANIFEST)):
         info = read_result_json(manifest, "retrain that run or restore the file")
         if schemes is None or info.get("scheme") in schemes:
             runs.append(RunRecord(manifest.parent, info["scheme"], int(info.get("seed", 0))))
@@ -145,42 +411,21 @@ def find_training_runs(root: Path, schemes: tuple[str, ...] | None = None) -> li
     """The run folders below ``root`` that were trained here (they hold a ``curve.csv``);
     evaluation-only folders (``evaluate RUN --out DIR``, schemes without training) are
     left out."""
-    return [r for r in find_runs(root, schemes) if (r.path / "curve.csv").is_file()]
+    return [r for r in find_runs(root, schemes) if RunFolder(r.path).curve.is_file()]
 
 
-def read_run_config(run_dir: Path):
+def read_run_config(run_dir: Path) -> Config:
     """The resolved :class:`~uavsim.config.Config` of a run folder's ``config.yaml``."""
-    import yaml
-
-    from uavsim.config.loader import ConfigError, build_config, yaml_load
-
-    path = Path(run_dir) / "config.yaml"
-    if not path.is_file():
-        raise UserError(f"{run_dir} has no config.yaml; it is not a complete run folder")
-    try:
-        return build_config(yaml_load(path.read_text()) or {})
-    except (yaml.YAMLError, UnicodeDecodeError):
-        raise UserError(f"{path} is corrupted (not YAML); retrain or restore it") from None
-    except ConfigError as exc:
-        raise UserError(f"{path} is not a config of this version ({exc})") from None
+    return RunFolder(run_dir).read_config()
 
 
-MODEL_FILES = ("model.zip", "plan.json")  # an SB3 model; plan-search's offsets
+MODEL_FILES = RunFolder.MODEL_FILES  # an SB3 model; plan-search's offsets
 
 
 def trained_steps(run_dir: Path) -> int | None:
     """Env steps behind ``run_dir/model.zip`` (``plan.json`` for plan-search; None: no
     final model yet)."""
-    run_dir = Path(run_dir)
-    if not any((run_dir / name).is_file() for name in MODEL_FILES):
-        return None
-    meta = run_dir / "model.json"
-    if meta.is_file():
-        info = read_result_json(meta, "retrain the run or restore the file")
-        if not isinstance(info, dict) or not isinstance(info.get("steps"), int):
-            raise UserError(f"{meta} is corrupted; retrain the run or restore the file")
-        return info["steps"]
-    return read_run_config(run_dir).training.total_steps  # folders from before model.json
+    return RunFolder(run_dir).trained_steps()
 
 
 def unfinished(run: RunRecord, budget: int) -> str | None:
@@ -197,7 +442,7 @@ def unfinished(run: RunRecord, budget: int) -> str | None:
         return f"model at {steps:,} of {budget:,} steps"
     if curve.empty or budget - curve.iloc[-1] >= curve.iloc[0]:
         return f"curve ends at {int(curve.iloc[-1]) if len(curve) else 0:,} of {budget:,} steps"
-    if not (run.path / "eval" / "summary.json").is_file():
+    if not RunFolder(run.path).eval().summary.is_file():
         return "not evaluated (no eval/summary.json)"
     return None
 
@@ -270,10 +515,10 @@ def seed_groups(
 
 def read_curve(run: RunRecord) -> pd.DataFrame:
     fix = f"rerun `uavsim train --scheme {run.scheme} --resume --out {run.path}`"
-    return read_result_csv(run.path / "curve.csv", ["env_steps", "mean_satisfaction"], fix)
+    return read_result_csv(RunFolder(run.path).curve, ["env_steps", "mean_satisfaction"], fix)
 
 
 def read_layout(run: RunRecord) -> dict:
     return read_result_json(
-        run.path / "eval" / "layout.json", f"run `uavsim evaluate {run.path}` first"
+        RunFolder(run.path).eval().layout, f"run `uavsim evaluate {run.path}` first"
     )
