@@ -19,7 +19,7 @@ from stable_baselines3.common.vec_env import VecNormalize
 
 from uavsim.envs.vec_env import UAVNetworkVecEnv
 from uavsim.errors import UserError
-from uavsim.result_files import atomic_write_text
+from uavsim.result_files import RunFolder, atomic_write_text
 
 
 class TrainingInterrupted(KeyboardInterrupt):
@@ -75,18 +75,18 @@ KEEP_CHECKPOINTS = 3
 def save_checkpoint(model: BaseAlgorithm, run_dir: Path, steps: int) -> None:
     """Save ``model`` (and its VecNormalize statistics) as ``checkpoints/step_N.zip`` and
     delete all but the newest :data:`KEEP_CHECKPOINTS`."""
-    ckpt = run_dir / "checkpoints"
-    ckpt.mkdir(parents=True, exist_ok=True)
-    path = ckpt / f"step_{steps:09d}.zip"
-    tmp = ckpt / f".tmp_{steps:09d}.zip"
+    folder = RunFolder(run_dir)
+    folder.checkpoints.mkdir(parents=True, exist_ok=True)
+    path = folder.checkpoint(steps)
+    tmp = folder.checkpoints / f".tmp_{steps:09d}.zip"
     model.save(tmp)
     norm = model.get_vec_normalize_env()
     if norm is not None:
-        norm.save(str(path.with_suffix(".vecnormalize.pkl")))
+        norm.save(str(folder.normalizer(path)))
     tmp.replace(path)
-    atomic_write_text(ckpt / "latest.json", json.dumps({"steps": steps, "file": path.name}))
-    for old, _ in saved_checkpoints(run_dir)[KEEP_CHECKPOINTS:]:  # the newest few suffice
-        old.with_suffix(".vecnormalize.pkl").unlink(missing_ok=True)
+    atomic_write_text(folder.checkpoint_pointer, json.dumps({"steps": steps, "file": path.name}))
+    for old, _ in folder.saved_checkpoints()[KEEP_CHECKPOINTS:]:  # the newest few suffice
+        folder.normalizer(old).unlink(missing_ok=True)
         old.unlink(missing_ok=True)
 
 
@@ -95,13 +95,7 @@ def saved_checkpoints(run_dir: Path) -> list[tuple[Path, int]]:
 
     Read from the file names (``latest.json`` is only a pointer for people), so a lost or
     corrupted pointer never hides the checkpoints themselves."""
-    out = []
-    for path in (run_dir / "checkpoints").glob("step_*.zip"):
-        try:
-            out.append((path, int(path.stem.removeprefix("step_"))))
-        except ValueError:
-            continue
-    return sorted(out, key=lambda item: item[1], reverse=True)
+    return RunFolder(run_dir).saved_checkpoints()
 
 
 def load_checkpoint(algo: str, run_dir: Path, base: UAVNetworkVecEnv):
@@ -111,7 +105,7 @@ def load_checkpoint(algo: str, run_dir: Path, base: UAVNetworkVecEnv):
     found = saved_checkpoints(run_dir)
     for path, steps in found:
         try:
-            venv = VecNormalize.load(str(path.with_suffix(".vecnormalize.pkl")), base)
+            venv = VecNormalize.load(str(RunFolder.normalizer(path)), base)
             from uavsim.runner.learners import load_model
 
             return load_model(algo, path, venv), steps
@@ -120,7 +114,7 @@ def load_checkpoint(algo: str, run_dir: Path, base: UAVNetworkVecEnv):
             print(f"warning: skipping unreadable checkpoint {path.name}: {reason}", file=sys.stderr)
     if found:
         raise UserError(
-            f"no checkpoint in {run_dir / 'checkpoints'} can be read; "
+            f"no checkpoint in {RunFolder(run_dir).checkpoints} can be read; "
             "train into another --out (this folder is left as it is)"
         )
     return None

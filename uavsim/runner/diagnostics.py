@@ -25,9 +25,9 @@ from pathlib import Path
 
 import pandas as pd
 
-from uavsim.result_files import atomic_write_text, read_result_csv
+from uavsim.result_files import RunFolder, atomic_write_text, read_result_csv
 
-DIAGNOSTICS_FILE = "diagnostics.csv"
+DIAGNOSTICS_FILE = RunFolder.DIAGNOSTICS
 FLOAT_FORMAT = "%.10g"  # as every CSV of a run folder
 # SB3's names (train/NAME), in the order of the file; other train/ entries SB3 may log
 # follow them in the order it records them
@@ -51,7 +51,7 @@ class TrainingDiagnostics:
     """Collects SB3's ``train/`` metrics after each update and writes them to the run."""
 
     def __init__(self, run_dir: Path):
-        self.path = Path(run_dir) / DIAGNOSTICS_FILE
+        self.path = RunFolder(run_dir).diagnostics
         self.rows: list[dict] = []
         self.columns: list[str] = []
         self.text = ""  # the file's contents; a new row formats one line, not all rows

@@ -32,6 +32,7 @@ from stable_baselines3.common.callbacks import BaseCallback
 
 from uavsim.config.models import Config
 from uavsim.envs.vec_env import UAVNetworkVecEnv
+from uavsim.result_files import RunFolder
 from uavsim.runner.run_folder import atomic_write_csv
 from uavsim.schemes.base import Controller
 
@@ -155,7 +156,9 @@ def warm_start(
             **{k: float(np.mean([s[k] for s in stats])) for k in stats[0]},
             "clone_loss": loss, "wall_time_s": round(time.perf_counter() - t0, 3),
         })  # fmt: skip
-        atomic_write_csv(pd.DataFrame(rows, columns=WARMSTART_COLUMNS), run_dir / "warmstart.csv")
+        atomic_write_csv(
+            pd.DataFrame(rows, columns=WARMSTART_COLUMNS), RunFolder(run_dir).warmstart
+        )
     if isinstance(log_std, torch.nn.Parameter):
         log_std.requires_grad_(True)
     return steps

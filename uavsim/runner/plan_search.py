@@ -23,7 +23,7 @@ import pandas as pd
 
 from uavsim.config.models import Config
 from uavsim.errors import UserError
-from uavsim.result_files import read_result_json
+from uavsim.result_files import RunFolder, read_result_json
 from uavsim.runner.checkpoints import TrainingInterrupted
 from uavsim.runner.evaluation import evaluate_controller
 from uavsim.runner.run_folder import (
@@ -39,8 +39,8 @@ from uavsim.schemes.base import Scheme
 from uavsim.schemes.plan_search import PlannedController
 from uavsim.sim.simulator import new_stream
 
-PLAN_FILE = "plan.json"
-CHECKPOINT = "search.pkl"
+PLAN_FILE = RunFolder.PLAN
+CHECKPOINT = RunFolder.SEARCH_STATE
 SEARCH_COLUMNS = [
     "generation", "env_steps", "sigma_m", "best_score", "mean_score", "centre_shift_m"
 ]  # fmt: skip
@@ -121,7 +121,8 @@ def train_plan_search(
     """Search ``cfg``'s plan offsets into ``run_dir`` (see module); ``stop`` is the
     trainer's :class:`~uavsim.runner.training.StopOnSignal`, checked after every
     generation. Returns ``run_dir``."""
-    ckpt = run_dir / "checkpoints" / CHECKPOINT
+    folder = RunFolder(run_dir)
+    ckpt = folder.search_state
     interrupted = f"search state in {ckpt.relative_to(run_dir)}" if ckpt.is_file() else None
     if check_training_folder(
         run_dir, cfg, resume=resume, model_file=PLAN_FILE, interrupted=interrupted,
@@ -180,24 +181,24 @@ def train_plan_search(
                 raise TrainingInterrupted(run_dir, g * per_gen, stop.signum)
     offsets = np.asarray(es.result.xfavorite).reshape(N, 3)
     plan = {"offsets_m": offsets.round(6).tolist(), "generations": int(es.countiter)}
-    atomic_write_text(run_dir / PLAN_FILE, json.dumps(plan, indent=1))
-    atomic_write_text(run_dir / "model.json", json.dumps({"steps": int(es.countiter * per_gen)}))
+    atomic_write_text(folder.plan, json.dumps(plan, indent=1))
+    atomic_write_text(folder.model_info, json.dumps({"steps": int(es.countiter * per_gen)}))
     return run_dir
 
 
 def _write_progress(run_dir: Path, es, rows: list[dict], diag: list[dict]) -> None:
-    atomic_write_csv(pd.DataFrame(rows, columns=CURVE_COLUMNS), run_dir / "curve.csv")
-    atomic_write_csv(pd.DataFrame(diag, columns=SEARCH_COLUMNS), run_dir / "search.csv")
-    ckpt = run_dir / "checkpoints"
-    ckpt.mkdir(exist_ok=True)
-    tmp = ckpt / f".{CHECKPOINT}.tmp"
+    folder = RunFolder(run_dir)
+    atomic_write_csv(pd.DataFrame(rows, columns=CURVE_COLUMNS), folder.curve)
+    atomic_write_csv(pd.DataFrame(diag, columns=SEARCH_COLUMNS), folder.search)
+    folder.checkpoints.mkdir(exist_ok=True)
+    tmp = folder.checkpoints / f".{CHECKPOINT}.tmp"
     tmp.write_bytes(pickle.dumps((es, rows, diag)))
-    tmp.replace(ckpt / CHECKPOINT)
+    tmp.replace(folder.search_state)
 
 
 def load_plan(run_dir: Path) -> np.ndarray:
     """The offsets (N, 3) m of a finished ``plan-search`` run."""
-    path = Path(run_dir) / PLAN_FILE
+    path = RunFolder(run_dir).plan
     if not path.is_file():
         raise UserError(f"{run_dir} has no {PLAN_FILE}; finish it with `uavsim train --resume`")
     info = read_result_json(path, "retrain the run or restore the file")

@@ -1,4 +1,5 @@
-"""Run folders: everything needed to reproduce a run, written atomically.
+"""Run folders: everything needed to reproduce a run, written atomically (its layout:
+:class:`~uavsim.result_files.RunFolder`).
 
 A run folder holds ``config.yaml`` (resolved), ``manifest.json`` (scheme, seed, command,
 git commit, package versions, and ``resumes``: each resume's step, command and commit),
@@ -22,11 +23,11 @@ import yaml
 from uavsim.config.loader import config_hash, config_to_dict
 from uavsim.config.models import Config
 from uavsim.errors import UserError
-from uavsim.result_files import (
+from uavsim.result_files import (  # read_run_config, trained_steps: re-exported
+    RunFolder,
     atomic_write_text,
-    read_result_json,
-    read_run_config,
-    trained_steps,
+    read_run_config,  # noqa: F401
+    trained_steps,  # noqa: F401
 )
 
 PACKAGES = ("uavsim", "numpy", "scipy", "torch", "stable-baselines3", "gymnasium", "pydantic")
@@ -85,7 +86,8 @@ def package_versions() -> dict[str, str]:
 
 
 def write_manifest(run_dir: Path, cfg: Config, scheme: str, extra: dict[str, Any]) -> None:
-    atomic_write_text(run_dir / "config.yaml", yaml.safe_dump(config_to_dict(cfg), sort_keys=False))
+    text = yaml.safe_dump(config_to_dict(cfg), sort_keys=False)
+    atomic_write_text(RunFolder(run_dir).config, text)
     manifest = {
         "scheme": scheme,
         "seed": cfg.seed,
@@ -99,7 +101,8 @@ def write_manifest(run_dir: Path, cfg: Config, scheme: str, extra: dict[str, Any
 
 
 def _write_manifest_file(run_dir: Path, manifest: dict[str, Any]) -> None:
-    atomic_write_text(run_dir / "manifest.json", json.dumps(manifest, indent=2, sort_keys=True))
+    text = json.dumps(manifest, indent=2, sort_keys=True)
+    atomic_write_text(RunFolder(run_dir).manifest, text)
 
 
 def record_resume(run_dir: Path, from_step: int) -> None:
@@ -120,10 +123,7 @@ def _command() -> str:
 
 
 def read_manifest(run_dir: Path) -> dict[str, Any]:
-    path = Path(run_dir) / "manifest.json"
-    if not path.is_file():
-        raise UserError(f"{run_dir} is not a run folder (no manifest.json); train one first")
-    return read_result_json(path, "retrain or restore it")
+    return RunFolder(run_dir).read_manifest()
 
 
 def check_training_folder(
@@ -143,32 +143,20 @@ def check_training_folder(
     what an interrupted run left (e.g. "checkpoint at step 2000"), or None; target_steps:
     the env steps this call would train to. Returns True when a resume finds the run
     finished (a final model of at least ``target_steps``): the caller leaves it as it is."""
-    if (run_dir / model_file).exists() and not resume:
+    folder = RunFolder(run_dir)
+    if (folder.path / model_file).exists() and not resume:
         raise UserError(f"{run_dir} already holds a trained model; use --resume or another --out")
-    if run_dir.exists() and any(run_dir.iterdir()) and not resume:
+    if folder.has_files() and not resume:
         if interrupted:
             raise UserError(
                 f"{run_dir} holds an interrupted run ({interrupted}); "
                 "add --resume to continue it, or use another --out"
             )
         raise UserError(f"{run_dir} is not empty; use --resume to continue it or another --out")
-    if resume and (run_dir / "config.yaml").is_file():
-        old = read_run_config(run_dir)
-        total = cfg.training.total_steps
-        same_budget = old.model_copy(
-            update={"training": old.training.model_copy(update={"total_steps": total})}
-        )
-        if same_budget != cfg:
-            from uavsim.config.loader import first_difference
-
-            raise UserError(
-                f"{run_dir} was trained with another config (differs at "
-                f"{first_difference(same_budget, cfg)}); resume it with that config "
-                "or train into another --out"
-            )
     if not resume:
         return False
-    done = trained_steps(run_dir)
+    folder.check_config(cfg, "resume")
+    done = folder.trained_steps()
     return done is not None and done >= target_steps
 
 
@@ -189,9 +177,9 @@ def announce_start(
             )
         )
         print(f"resuming {run_dir} from step {from_step}{note}", file=sys.stderr, flush=True)
-    elif resume and run_dir.is_dir() and any(run_dir.iterdir()):
+    elif resume and (folder := RunFolder(run_dir)).has_files():
         print(
-            f"no checkpoint in {run_dir / 'checkpoints'} to resume from; training from step 0",
+            f"no checkpoint in {folder.checkpoints} to resume from; training from step 0",
             file=sys.stderr,
             flush=True,
         )

@@ -20,7 +20,7 @@ from stable_baselines3.common.on_policy_algorithm import OnPolicyAlgorithm
 from uavsim.config.models import Config
 from uavsim.envs.vec_env import UAVNetworkVecEnv
 from uavsim.errors import UserError
-from uavsim.result_files import read_result_csv
+from uavsim.result_files import RunFolder, read_result_csv
 from uavsim.runner.checkpoints import (
     StopOnSignal,
     TrainingInterrupted,
@@ -52,6 +52,7 @@ class RunLogger(BaseCallback):
     def __init__(self, run_dir: Path, cfg: Config, rows: list[dict], progress):
         super().__init__()
         self.run_dir = run_dir
+        self.folder = RunFolder(run_dir)
         self.rows = rows
         self.progress = progress
         self.every = cfg.training.checkpoint_every
@@ -100,9 +101,7 @@ class RunLogger(BaseCallback):
             self.rows.append(row)
             self.returns[:] = 0.0
             self.violations[:] = 0.0
-            atomic_write_csv(
-                pd.DataFrame(self.rows, columns=CURVE_COLUMNS), self.run_dir / "curve.csv"
-            )
+            atomic_write_csv(pd.DataFrame(self.rows, columns=CURVE_COLUMNS), self.folder.curve)
             if not self.row_per_update:
                 self.diagnostics.write(self.num_timesteps)
             if self.num_timesteps >= self.next_ckpt:
@@ -131,6 +130,7 @@ def train(
             f"scheme {scheme.name!r} does not learn; run `uavsim evaluate {scheme.name}`"
         )
     run_dir = Path(run_dir)
+    folder = RunFolder(run_dir)
     if scheme.algo in SEARCH_LEARNERS:  # not SB3: its own loop and run files
         return SEARCH_LEARNERS[scheme.algo].train(
             scheme, cfg, run_dir, resume=resume, stop=StopOnSignal(),
@@ -140,7 +140,7 @@ def train(
     ckpts = saved_checkpoints(run_dir)
     interrupted = f"checkpoint at step {ckpts[0][1]}" if ckpts else None
     if check_training_folder(
-        run_dir, cfg, resume=resume, model_file="model.zip", interrupted=interrupted,
+        run_dir, cfg, resume=resume, model_file=RunFolder.MODEL, interrupted=interrupted,
         target_steps=total,
     ):  # fmt: skip
         return run_dir  # finished: the model, curve and checkpoints stay as they are
@@ -156,11 +156,11 @@ def train(
         model, steps = found
         model.num_timesteps = steps
         record_resume(run_dir, steps)
-        rows = _curve_rows_until(run_dir / "curve.csv", steps)
+        rows = _curve_rows_until(folder.curve, steps)
     else:
         run_dir.mkdir(parents=True, exist_ok=True)
         write_manifest(run_dir, cfg, scheme.name, {"algo": scheme.algo, **(extra_manifest or {})})
-        tb = run_dir / "tb" if tensorboard else None
+        tb = folder.tensorboard if tensorboard else None
         venv = reward_normalizer(base, cfg, scheme.algo)
         model = build_model(scheme.algo, cfg, venv, tb, scheme.network)
         rows = []
@@ -187,8 +187,8 @@ def train(
             raise TrainingInterrupted(run_dir, int(model.num_timesteps), stop.signum)
     tmp = run_dir / ".model.tmp.zip"
     model.save(tmp)
-    tmp.replace(run_dir / "model.zip")
-    atomic_write_text(run_dir / "model.json", json.dumps({"steps": int(model.num_timesteps)}))
+    tmp.replace(folder.model)
+    atomic_write_text(folder.model_info, json.dumps({"steps": int(model.num_timesteps)}))
     return run_dir
 
 
@@ -198,7 +198,7 @@ def _warm_callbacks(scheme: Scheme, cfg: Config, run_dir: Path) -> list[BaseCall
     step (``warmstart.csv``, so a resumed run freezes it as long as the first run did)."""
     if scheme.expert is None:
         return []
-    warm = read_result_csv(run_dir / "warmstart.csv", ["env_steps"], "retrain the run")
+    warm = read_result_csv(RunFolder(run_dir).warmstart, ["env_steps"], "retrain the run")
     return [CriticFirst(int(warm["env_steps"].iloc[-1]) + cfg.training.imitation.critic_steps)]
 
 
