@@ -16,7 +16,9 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-EVAL_FILES = ("metrics.csv", "trajectory.csv", "uds.csv")
+from uavsim.result_files import EvalFolder
+
+EVAL_FILES = EvalFolder.TABLES
 
 # Per file: the largest |committed − now| / max(|committed|, 1) a float column may show.
 # Measured between an Intel CPU with AVX-512 (where the committed runs were made) and an
@@ -26,7 +28,7 @@ EVAL_FILES = ("metrics.csv", "trajectory.csv", "uds.csv")
 # satisfaction, one rounding step; trajectory.csv 8.4e-5). Each bound is about ten times
 # the largest difference measured. Integer, boolean and text columns (serving UAV,
 # violation and failure counts, urgency) must be equal: none differed.
-CROSS_CPU_TOLERANCE = {"metrics.csv": 1e-4, "trajectory.csv": 1e-3, "uds.csv": 1e-3}
+CROSS_CPU_TOLERANCE = {EvalFolder.METRICS: 1e-4, EvalFolder.TRAJECTORY: 1e-3, EvalFolder.UDS: 1e-3}
 
 
 @dataclass(frozen=True)

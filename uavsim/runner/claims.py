@@ -24,6 +24,7 @@ import pandas as pd
 from uavsim.errors import UserError
 from uavsim.paper import PAPER_BASELINES, PAPER_SCHEMES, beyond_paper
 from uavsim.result_files import (
+    RunFolder,
     find_training_runs,
     manifest_preset,
     read_curve,
@@ -435,7 +436,7 @@ def results_presets(results: Path) -> list[str | None]:
     found = {
         manifest_preset(read_result_json(m, "retrain that run or restore the file"))
         for part in ("runs", "sweeps")
-        for m in (Path(results) / part).rglob("manifest.json")
+        for m in (Path(results) / part).rglob(RunFolder.MANIFEST)
     }
     return sorted(found, key=lambda p: (p is None, p or ""))
 

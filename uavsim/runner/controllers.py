@@ -13,6 +13,7 @@ from stable_baselines3.common.base_class import BaseAlgorithm
 from uavsim.config.loader import config_to_dict, load_config
 from uavsim.config.models import Config
 from uavsim.errors import UserError
+from uavsim.result_files import RunFolder
 from uavsim.runner.learners import LEARNERS, SEARCH_LEARNERS, load_model
 from uavsim.runner.run_folder import read_manifest, read_run_config
 from uavsim.schemes import get_scheme
@@ -125,9 +126,9 @@ def scheme_controller(scheme: Scheme, cfg: Config, run_dir: Path):
         return scheme.controller(cfg)
     if scheme.algo in SEARCH_LEARNERS:
         return SEARCH_LEARNERS[scheme.algo].controller(cfg, Path(run_dir))
-    path = Path(run_dir) / "model.zip"
+    path = RunFolder(run_dir).model
     if not path.is_file():
-        raise UserError(f"{run_dir} has no model.zip; finish it with `uavsim train --resume`")
+        raise UserError(f"{run_dir} has no {path.name}; finish it with `uavsim train --resume`")
     policy = PolicyController(load_model(scheme.algo, path), cfg.training.eval_policy)
     if scheme.base is not None:  # residual learning: the policy corrects its base
         return ResidualController(policy, scheme.base(cfg), cfg)

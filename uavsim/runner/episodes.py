@@ -14,7 +14,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from uavsim.result_files import eval_dir, find_runs, read_result_csv, read_result_json
+from uavsim.result_files import RunFolder, find_runs, read_result_csv, read_result_json
 from uavsim.runner.stats import MIN_SEEDS, mean_interval, score_matrix
 
 SUMMARY_COLUMNS = ["n_seeds", "episodes", "mean", "ci_low", "ci_high"]
@@ -23,10 +23,10 @@ SUMMARY_COLUMNS = ["n_seeds", "episodes", "mean", "ci_low", "ci_high"]
 def run_episodes(run_dir: Path, split: str = "test") -> pd.DataFrame:
     """The run's ``metrics.csv`` of its evaluation on ``split`` (``eval/`` for test) with
     the run's seed and manifest config hash."""
-    folder = eval_dir(run_dir, split)
+    folder = RunFolder(run_dir)
     fix = f"rerun `uavsim evaluate {run_dir}" + ("`" if split == "test" else f" --split {split}`")
-    m = read_result_csv(folder / "metrics.csv", ["episode"], fix)
-    manifest = read_result_json(Path(run_dir) / "manifest.json", fix)
+    m = read_result_csv(folder.metrics(split), ["episode"], fix)
+    manifest = read_result_json(folder.manifest, fix)
     m.insert(1, "seed", int(manifest.get("seed", 0)))
     m.insert(2, "config_hash", manifest.get("config_hash"))
     return m
@@ -58,8 +58,9 @@ def default_episodes(runs_root: Path) -> pd.DataFrame:
     frames = []
     if Path(runs_root).is_dir():
         for run in find_runs(runs_root):
-            manifest = read_result_json(run.path / "manifest.json")
-            if "policy" in manifest or not (run.path / "eval" / "metrics.csv").is_file():
+            folder = RunFolder(run.path)
+            manifest = read_result_json(folder.manifest)
+            if "policy" in manifest or not folder.metrics().is_file():
                 continue
             frames.append(run_episodes(run.path))
     return _concat(frames, [])

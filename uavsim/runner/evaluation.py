@@ -247,15 +247,17 @@ def summary_json(summary: dict) -> str:
 def write_evaluation(result: EvalResult, cfg: Config, out_dir: Path, scheme: str) -> Path:
     """``out_dir``/metrics.csv, trajectory.csv, uds.csv, layout.json and summary.json
     (atomic)."""
+    from uavsim.result_files import EvalFolder
     from uavsim.runner.run_folder import atomic_write_csv, atomic_write_text
 
-    out_dir.mkdir(parents=True, exist_ok=True)
+    out = EvalFolder(out_dir)
+    out.path.mkdir(parents=True, exist_ok=True)
     metrics = result.metrics.copy()
     metrics.insert(0, "scheme", scheme)
-    atomic_write_csv(metrics, out_dir / "metrics.csv")
-    atomic_write_csv(result.trajectory, out_dir / "trajectory.csv")
-    atomic_write_csv(result.uds, out_dir / "uds.csv")
-    atomic_write_text(out_dir / "layout.json", json.dumps(layout_record(cfg)))
+    atomic_write_csv(metrics, out.metrics)
+    atomic_write_csv(result.trajectory, out.trajectory)
+    atomic_write_csv(result.uds, out.uds)
+    atomic_write_text(out.layout, json.dumps(layout_record(cfg)))
     summary = {"scheme": scheme, "episodes": len(metrics), **result.summary()}
-    atomic_write_text(out_dir / "summary.json", summary_json(summary))
+    atomic_write_text(out.summary, summary_json(summary))  # last: the evaluation is complete
     return out_dir

@@ -22,6 +22,7 @@ import pandas as pd
 
 from uavsim.config.loader import preset_path
 from uavsim.errors import UserError, suggestion
+from uavsim.result_files import RunFolder
 from uavsim.runner.cost import REPORT_S, Cost
 from uavsim.runner.episodes import common_episodes, run_episodes, summarize
 from uavsim.runner.reproduce import default_specs, paired_table, points_table, write_table
@@ -69,7 +70,7 @@ def resumed_runs(specs: Sequence[RunSpec]) -> list[Path]:
     return [
         s.run_dir
         for s in specs
-        if (s.run_dir / "manifest.json").is_file() and read_manifest(s.run_dir).get("resumes")
+        if RunFolder(s.run_dir).manifest.is_file() and read_manifest(s.run_dir).get("resumes")
     ]
 
 
@@ -89,8 +90,9 @@ def copy_run(src: RunSpec, dst: RunSpec) -> None:
     folder it was copied from (``copy_of``, relative to ``dst``'s folder)."""
     if dst.run_dir.exists():
         shutil.rmtree(dst.run_dir)
-    shutil.copytree(src.run_dir, dst.run_dir, ignore=shutil.ignore_patterns("checkpoints"))
-    path = dst.run_dir / "manifest.json"
+    ignore = shutil.ignore_patterns(RunFolder.CHECKPOINTS)
+    shutil.copytree(src.run_dir, dst.run_dir, ignore=ignore)
+    path = RunFolder(dst.run_dir).manifest
     manifest = json.loads(path.read_text())
     manifest.update(dict(dst.tags))
     manifest["copy_of"] = os.path.relpath(src.run_dir, dst.run_dir)

@@ -47,13 +47,13 @@ def is_done(spec: RunSpec) -> bool:
     A finished folder of another config (say the same sweep rerun with another ``--set``)
     is a UserError, raised before anything runs: its numbers must not be reported under
     the new config, and it is never overwritten."""
-    from uavsim.config.loader import build_config, first_difference
+    from uavsim.config.loader import build_config
     from uavsim.errors import UserError
-    from uavsim.result_files import MODEL_FILES
-    from uavsim.runner.run_folder import read_run_config
+    from uavsim.result_files import RunFolder
 
+    folder = RunFolder(spec.run_dir)
     if read_summary(spec) is None:
-        trained = any((spec.run_dir / f).is_file() for f in MODEL_FILES)
+        trained = folder.has_model()
         if spec.split != "test" and read_summary(spec, "test") is not None and not trained:
             from uavsim.schemes import get_scheme
 
@@ -65,12 +65,7 @@ def is_done(spec: RunSpec) -> bool:
                 )
         return False
 
-    diff = first_difference(read_run_config(spec.run_dir), build_config(spec.config))
-    if diff is not None:
-        raise UserError(
-            f"{spec.run_dir} holds a finished run of another config (differs at {diff}); "
-            "pass another --results folder or move that one away"
-        )
+    folder.check_config(build_config(spec.config), "sweep")
     return True
 
 
@@ -78,15 +73,15 @@ def read_summary(spec: RunSpec, split: str | None = None) -> dict[str, Any] | No
     """The run's ``summary.json`` of the evaluation on ``split`` (default: the spec's),
     or None if it is missing or unreadable (a cut file is redone: evaluation is
     deterministic, so redoing it loses nothing)."""
-    from uavsim.result_files import eval_dir, read_eval_summary
+    from uavsim.result_files import RunFolder
 
-    return read_eval_summary(eval_dir(spec.run_dir, split or spec.split))
+    return RunFolder(spec.run_dir).eval(split or spec.split).read_summary()
 
 
 def execute(spec: RunSpec) -> dict[str, Any]:
     """Train (if the scheme learns and no model exists) and evaluate one run."""
     from uavsim.config.loader import build_config
-    from uavsim.result_files import eval_dir
+    from uavsim.result_files import RunFolder
     from uavsim.runner.controllers import scheme_controller
     from uavsim.runner.evaluation import evaluate_controller, write_evaluation
     from uavsim.runner.run_folder import write_manifest
@@ -100,12 +95,12 @@ def execute(spec: RunSpec) -> dict[str, Any]:
     extra = {"preset": spec.preset, **dict(spec.tags)}
     if scheme.learns:
         train(scheme, cfg, spec.run_dir, resume=True, extra_manifest=extra)
-    elif spec.split == "test" or not (spec.run_dir / "manifest.json").is_file():
+    elif spec.split == "test" or not RunFolder(spec.run_dir).manifest.is_file():
         # a validation evaluation of a finished run leaves its manifest as it is
         write_manifest(spec.run_dir, cfg, scheme.name, {"algo": None, **extra})
     controller = scheme_controller(scheme, cfg, spec.run_dir)
     res = evaluate_controller(cfg, controller, cfg.training.eval_episodes, split=spec.split)
-    write_evaluation(res, cfg, eval_dir(spec.run_dir, spec.split), scheme.name)
+    write_evaluation(res, cfg, RunFolder(spec.run_dir).eval_dir(spec.split), scheme.name)
     return read_summary(spec)
 
 
@@ -124,11 +119,11 @@ def in_flight(specs: Sequence[RunSpec], since: float) -> list[Progress]:
     ``time.time()``), i.e. those training now, on any backend whose run folders this
     process sees. Cheap: one stat per spec, and a read of the curves written since."""
     from uavsim.errors import UserError
-    from uavsim.result_files import read_result_csv
+    from uavsim.result_files import RunFolder, read_result_csv
 
     out = []
     for spec in specs:
-        curve = spec.run_dir / "curve.csv"
+        curve = RunFolder(spec.run_dir).curve
         try:
             if curve.stat().st_mtime < since or read_summary(spec) is not None:
                 continue

@@ -20,6 +20,7 @@ from uavsim.analysis.compare import (
     eval_diffs,
 )
 from uavsim.errors import UserError
+from uavsim.result_files import RunFolder
 from uavsim.runner.controllers import scheme_controller, torch_in_the_loop
 from uavsim.runner.evaluation import evaluate_controller, write_evaluation
 from uavsim.runner.run_folder import read_manifest, read_run_config
@@ -57,18 +58,19 @@ def verify_run(run_dir: Path) -> Verdict:
     """Re-evaluate ``run_dir`` on its own config and episodes and compare with its
     ``eval/`` files."""
     run_dir = Path(run_dir)
-    if not all((run_dir / "eval" / f).is_file() for f in EVAL_FILES):
+    ev = RunFolder(run_dir).eval()
+    if not ev.has_tables():
         raise UserError(
-            f"{run_dir} has no complete evaluation ({', '.join(EVAL_FILES)} in eval/) to "
-            f"verify; run `uavsim evaluate {run_dir}` first"
+            f"{run_dir} has no complete evaluation ({', '.join(EVAL_FILES)} in "
+            f"{ev.path.name}/) to verify; run `uavsim evaluate {run_dir}` first"
         )
     scheme = get_scheme(read_manifest(run_dir)["scheme"])
     cfg = read_run_config(run_dir)
-    episodes = len((run_dir / "eval" / "metrics.csv").read_text().splitlines()) - 1
+    episodes = len(ev.metrics.read_text().splitlines()) - 1
     res = evaluate_controller(cfg, scheme_controller(scheme, cfg, run_dir), episodes)
     with tempfile.TemporaryDirectory() as tmp:
         write_evaluation(res, cfg, Path(tmp), scheme.name)
-        diffs = eval_diffs(run_dir / "eval", Path(tmp))
+        diffs = eval_diffs(ev.path, Path(tmp))
     return Verdict(run_dir, scheme.name, torch_in_the_loop(scheme), diffs)
 
 
