@@ -71,10 +71,10 @@ def train_command(
     """
     with user_errors():
         from uavsim.errors import UserError
+        from uavsim.result_files import RunFolder
         from uavsim.runner.checkpoints import TrainingInterrupted
         from uavsim.runner.controllers import scheme_controller
         from uavsim.runner.evaluation import evaluate_controller
-        from uavsim.runner.run_folder import trained_steps
         from uavsim.runner.training import train
         from uavsim.schemes import get_scheme
 
@@ -88,6 +88,7 @@ def train_command(
             extra.append(f"seed={seed}")
         cfg = sch.load_config(config or [], extra or [], preset)
         run_dir = out or Path("runs") / f"{sch.name}-s{cfg.seed}"
+        folder = RunFolder(run_dir)
         again = [
             "uavsim", "train", "--scheme", scheme, *_config_args(preset, config, sets),
             *(["--steps", str(steps)] if steps is not None else []),
@@ -97,11 +98,11 @@ def train_command(
             *(["--no-evaluate"] if no_evaluate else []),
             "--resume",
         ]  # fmt: skip
-        if resume and not (run_dir.is_dir() and any(run_dir.iterdir())):
+        if resume and not folder.has_files():
             typer.echo(f"nothing to resume in {run_dir} (no checkpoint); training from step 0")
         try:
             with training_progress(cfg.training.total_steps, f"train {sch.name}") as progress:
-                before = trained_steps(run_dir) if resume else None
+                before = folder.trained_steps() if resume else None
                 train(
                     sch, cfg, run_dir, resume=resume, tensorboard=tensorboard,
                     progress=progress, extra_manifest={"preset": preset},
@@ -115,11 +116,11 @@ def train_command(
                 n = cfg.training.eval_episodes
                 with slot_progress(cfg.scene.n_slots, f"evaluate {sch.name} ({n} episodes)") as p:
                     res = evaluate_controller(cfg, controller, n, progress=p)
-                _write_evaluation(res, cfg, run_dir / "eval", sch.name)
+                _write_evaluation(res, cfg, folder.eval_dir(), sch.name)
         except KeyboardInterrupt as exc:
             stopped = isinstance(exc, TrainingInterrupted)
             saved = (
-                f" at step {exc.steps}; checkpoint saved in {run_dir / 'checkpoints'}"
+                f" at step {exc.steps}; checkpoint saved in {folder.checkpoints}"
                 if stopped
                 else "; finished results are kept"
             )
@@ -171,7 +172,7 @@ def evaluate_command(
     """
     with user_errors():
         from uavsim.errors import UserError
-        from uavsim.result_files import eval_dir
+        from uavsim.result_files import EvalFolder, RunFolder
         from uavsim.runner.evaluation import evaluate_controller
         from uavsim.schemes import get_scheme, scheme_names
 
@@ -192,14 +193,15 @@ def evaluate_command(
             raise UserError(f"no run folder at {target}; train one with `uavsim train --out`")
         else:
             get_scheme(target)  # raises: unknown scheme, listing the known ones
-        out_dir = eval_dir(run_dir, split)
+        out_dir = RunFolder(run_dir).eval_dir(split)
         n = episodes or cfg.training.eval_episodes
         what = f"{n} {split} episodes" if split != "test" else f"{n} episodes"
         with slot_progress(cfg.scene.n_slots, f"evaluate {sch.name} ({what})") as p:
             res = evaluate_controller(cfg, controller, n, progress=p, split=split)
         label = sch.name + (f" ({split} episodes)" if split != "test" else "")
         _write_evaluation(res, cfg, out_dir, sch.name, label)
-        typer.echo(f"wrote {out_dir}/metrics.csv, trajectory.csv and uds.csv")
+        ev = EvalFolder(out_dir)
+        typer.echo(f"wrote {ev.metrics}, {ev.TRAJECTORY} and {ev.UDS}")
 
 
 def _run_folder_target(
@@ -210,7 +212,7 @@ def _run_folder_target(
     own config into itself, or under a changed config into --out (which must be given)."""
     from uavsim.config.loader import first_difference
     from uavsim.errors import UserError
-    from uavsim.result_files import manifest_preset
+    from uavsim.result_files import RunFolder, manifest_preset
     from uavsim.runner.controllers import check_policy_fits, run_folder_config, scheme_controller
     from uavsim.runner.run_folder import read_manifest, read_run_config, write_manifest
 
@@ -221,12 +223,12 @@ def _run_folder_target(
             raise UserError(
                 "evaluating a run folder under a changed config "
                 f"({first_difference(own, cfg)}) needs --out DIR, "
-                f"so {path}/eval (its own evaluation) is kept"
+                f"so {RunFolder(path).eval_dir()} (its own evaluation) is kept"
             )
     controller = scheme_controller(sch, cfg, path)
     check_policy_fits(controller, cfg)
     if out is not None:
-        _refuse_other_config(out, cfg)
+        RunFolder(out).check_config(cfg, "evaluate")
         made_with = preset or manifest_preset(read_manifest(path))
         write_manifest(
             out, cfg, sch.name, {"algo": sch.algo, "policy": str(path), "preset": made_with}
@@ -239,13 +241,14 @@ def _untrained_target(
     out: Path | None,
 ) -> EvalTarget:  # fmt: skip
     """(scheme, config, controller, run folder) to evaluate a scheme without training."""
+    from uavsim.result_files import RunFolder
     from uavsim.runner.run_folder import write_manifest
     from uavsim.schemes import get_scheme
 
     sch = get_scheme(name)
     cfg = sch.load_config(config or [], sets or [], preset)
     run_dir = out or Path("runs") / f"{sch.name}-s{cfg.seed}"
-    _refuse_other_config(run_dir, cfg)
+    RunFolder(run_dir).check_config(cfg, "evaluate")
     write_manifest(run_dir, cfg, sch.name, {"algo": None, "preset": preset})
     return sch, cfg, sch.controller(cfg), run_dir
 
@@ -287,27 +290,15 @@ def _trained_run(scheme: str, cfg, options: list[str]) -> Path:
     )
 
 
-def _refuse_other_config(run_dir: Path, cfg) -> None:
-    from uavsim.config.loader import first_difference
-    from uavsim.errors import UserError
-    from uavsim.runner.run_folder import read_run_config
-
-    if (run_dir / "config.yaml").is_file() and (old := read_run_config(run_dir)) != cfg:
-        raise UserError(
-            f"{run_dir} holds an evaluation of another config (differs at "
-            f"{first_difference(old, cfg)}); pass another --out (the folder is left as it is)"
-        )
-
-
 def _write_evaluation(res, cfg, out_dir: Path, name: str, label: str | None = None) -> None:
     """Write an evaluation into ``out_dir``, print its summary (headed ``label``, default
     the scheme's name), and say which earlier evaluation of the folder, if any, it
     replaced."""
-    from uavsim.result_files import read_eval_summary
+    from uavsim.result_files import EvalFolder
     from uavsim.runner.evaluation import write_evaluation
 
-    had = (out_dir / "metrics.csv").is_file() or (out_dir / "summary.json").is_file()
-    old = read_eval_summary(out_dir) if had else None
+    had = EvalFolder(out_dir).holds_evaluation()
+    old = EvalFolder(out_dir).read_summary() if had else None
     write_evaluation(res, cfg, out_dir, name)
     _print_summary(label or name, res.summary())
     if had:

@@ -24,7 +24,7 @@ from uavsim.config.models import Config
 from uavsim.errors import UserError
 from uavsim.plotting.style import URGENCY_COLORS, apply_style
 from uavsim.plotting.training_figures import _draw_obstacles_2d
-from uavsim.result_files import atomic_write, read_result_csv, read_result_json
+from uavsim.result_files import RunFolder, atomic_write, read_result_csv, read_result_json
 
 TRAIL_SLOTS = 20  # slots of trail behind each UAV
 DPI = 100  # 700 × 620 px frames
@@ -63,32 +63,33 @@ def load_episode(run_dir: Path, episode: int) -> Episode:
     """Episode ``episode`` of ``run_dir``'s evaluation, or a UserError saying what to do."""
     run_dir = Path(run_dir)
     fix = f"evaluate the run again: uavsim evaluate {run_dir}"
-    ev = run_dir / "eval"
+    folder = RunFolder(run_dir)
+    ev = folder.eval()
     traj = read_result_csv(
-        ev / "trajectory.csv", ["episode", "slot", "uav", "x", "y", "z", "energy_j", "failed"], fix
+        ev.trajectory, ["episode", "slot", "uav", "x", "y", "z", "energy_j", "failed"], fix
     )
     uds = read_result_csv(
-        ev / "uds.csv",
+        ev.uds,
         ["episode", "slot", "ud", "x", "y", "indoor", "urgency", "serving", "satisfaction"],
         f"it is written by `uavsim evaluate` since `animate` exists; {fix}",
     )
     recorded = sorted(set(traj["episode"]) & set(uds["episode"]))
     if episode not in recorded:
         raise UserError(
-            f"episode {episode} is not recorded in {ev} (recorded: "
+            f"episode {episode} is not recorded in {ev.path} (recorded: "
             f"{', '.join(map(str, recorded)) or 'none'}); pass one of them with --episode"
         )
     try:
-        cfg = build_config(yaml.safe_load((run_dir / "config.yaml").read_text()))
+        cfg = build_config(yaml.safe_load(folder.config.read_text()))
     except (OSError, yaml.YAMLError, ConfigError) as exc:
-        raise UserError(f"cannot read {run_dir / 'config.yaml'} ({exc}); {fix}") from None
-    manifest = read_result_json(run_dir / "manifest.json", fix)
+        raise UserError(f"cannot read {folder.config} ({exc}); {fix}") from None
+    manifest = read_result_json(folder.manifest, fix)
     traj = traj[traj["episode"] == episode].sort_values(["slot", "uav"])
     uds = uds[uds["episode"] == episode].sort_values(["slot", "ud"])
     slots = np.unique(traj["slot"].to_numpy())
     T, N, K = len(slots), traj["uav"].nunique(), uds["ud"].nunique()
     if len(traj) != T * N or len(uds) != T * K:
-        raise UserError(f"{ev} has missing rows for episode {episode}; {fix}")
+        raise UserError(f"{ev.path} has missing rows for episode {episode}; {fix}")
 
     def grid(df: pd.DataFrame, col: str, n: int) -> np.ndarray:
         return df[col].to_numpy().reshape(T, n)
@@ -98,7 +99,7 @@ def load_episode(run_dir: Path, episode: int) -> Episode:
         scheme=str(manifest.get("scheme", run_dir.name)),
         episode=episode,
         cfg=cfg,
-        layout=read_result_json(ev / "layout.json", fix),
+        layout=read_result_json(ev.layout, fix),
         slots=slots,
         q=traj[["x", "y", "z"]].to_numpy().reshape(T, N, 3),
         energy=grid(traj, "energy_j", N),

@@ -12,7 +12,7 @@ import pandas as pd
 
 from uavsim.errors import UserError
 from uavsim.plotting.style import COLUMN_WIDTH_IN, apply_style
-from uavsim.result_files import read_result_csv, read_result_json
+from uavsim.result_files import RunFolder, read_result_csv, read_result_json
 
 NOT_METRICS = ("env_steps", "n_updates", "wall_time_s", "generation")
 LABELS = {
@@ -44,7 +44,7 @@ def untrained_reason(run: Path) -> str | None:
     """Why the run folder ``run`` has no training diagnostics, told by its manifest: a
     scheme that does not learn (``algo`` null), or a trained policy evaluated into another
     folder (``policy``); None if the manifest does not tell."""
-    manifest = Path(run) / "manifest.json"
+    manifest = RunFolder(run).manifest
     if not manifest.is_file():
         return None
     info = read_result_json(manifest, "retrain that run or restore the file")
@@ -62,8 +62,7 @@ def untrained_reason(run: Path) -> str | None:
 
 
 def read_diagnostics(run: Path) -> pd.DataFrame:
-    path = Path(run) / "diagnostics.csv"
-    search = Path(run) / "search.csv"
+    path, search = RunFolder(run).diagnostics, RunFolder(run).search
     if not path.is_file() and not search.is_file() and (why := untrained_reason(run)):
         raise UserError(why)
     if not path.is_file() and search.is_file():  # plan-search: CMA-ES's own diagnostics
@@ -126,7 +125,7 @@ def diagnostics_out(runs: list[Path], out: Path | None) -> Path:
     diagnostics.png), else the single run's ``RUN/diagnostics.png``."""
     need_runs(runs)
     if out is not None:
-        return out if out.suffix else out / "diagnostics.png"
+        return out if out.suffix else out / RunFolder.DIAGNOSTICS_FIGURE
     if len(runs) != 1:
         raise UserError("several runs: say where the figure goes with --out FILE.png")
-    return Path(runs[0]) / "diagnostics.png"
+    return RunFolder(runs[0]).diagnostics_figure

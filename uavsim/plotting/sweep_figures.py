@@ -25,7 +25,7 @@ from uavsim.errors import UserError
 from uavsim.paper import PAPER_SCHEMES, REFERENCE, beyond_paper  # line styles
 from uavsim.plotting.registry import FigureSpec, any_sweep_figure
 from uavsim.plotting.style import COLUMN_WIDTH_IN, apply_style, scheme_order, scheme_style
-from uavsim.result_files import read_result_csv, read_result_json
+from uavsim.result_files import RunFolder, read_result_csv, read_result_json
 
 SUMMARY_REQUIRED = ["x", "scheme", "n_seeds", "mean", "ci_low", "ci_high"]
 MS = 3.5  # marker size
@@ -80,7 +80,7 @@ def _learns(csv: Path, df: pd.DataFrame) -> dict[str, bool | None]:
     out: dict[str, bool | None] = {}
     for scheme, rows in df.groupby("scheme"):
         try:
-            manifest = csv.parent / str(rows["run_dir"].iloc[0]) / "manifest.json"
+            manifest = RunFolder(csv.parent / str(rows["run_dir"].iloc[0])).manifest
             out[scheme] = json.loads(manifest.read_text()).get("algo") is not None
         except (KeyError, OSError, ValueError, AttributeError):  # no run_dir, no folder
             out[scheme] = None

@@ -15,6 +15,7 @@ from uavsim.errors import UserError
 from uavsim.plotting.registry import FigureSpec
 from uavsim.plotting.style import COLUMN_WIDTH_IN, URGENCY_COLORS, apply_style, scheme_style
 from uavsim.result_files import (
+    RunFolder,
     RunRecord,
     SeedGroup,
     find_training_runs,
@@ -201,7 +202,7 @@ def _urgency_names(run_dir: Path, n: int) -> list[str]:
     import yaml
 
     try:
-        classes = yaml.safe_load((run_dir / "config.yaml").read_text())["users"]["classes"]
+        classes = yaml.safe_load(RunFolder(run_dir).config.read_text())["users"]["classes"]
         return [str(c["name"]) for c in classes]
     except (OSError, KeyError, TypeError, yaml.YAMLError):
         return [f"class {i}" for i in range(n)]
@@ -263,12 +264,11 @@ def _trajectory_column(ax3, ax2, scheme: str, run: RunRecord, episode: int) -> l
     from matplotlib.patches import Rectangle
 
     layout = read_layout(run)
-    traj = read_result_csv(
-        run.path / "eval" / "trajectory.csv", ["episode", "slot", "uav", "x", "y", "z", "failed"]
-    )
+    path = RunFolder(run.path).eval().trajectory
+    traj = read_result_csv(path, ["episode", "slot", "uav", "x", "y", "z", "failed"])
     traj = traj[traj["episode"] == episode]
     if traj.empty:
-        raise UserError(f"{run.path}/eval/trajectory.csv has no episode {episode}")
+        raise UserError(f"{path} has no episode {episode}")
     ud = np.array(layout["ud_xy"])
     indoor = np.array(layout["ud_obstacle"]) >= 0
     urgency = np.array(layout["urgency"])
