@@ -172,7 +172,7 @@ def evaluate_command(
     """
     with user_errors():
         from uavsim.errors import UserError
-        from uavsim.result_files import EvalFolder, RunFolder
+        from uavsim.result_files import RunFolder
         from uavsim.runner.evaluation import evaluate_controller
         from uavsim.schemes import get_scheme, scheme_names
 
@@ -193,14 +193,14 @@ def evaluate_command(
             raise UserError(f"no run folder at {target}; train one with `uavsim train --out`")
         else:
             get_scheme(target)  # raises: unknown scheme, listing the known ones
-        out_dir = RunFolder(run_dir).eval_dir(split)
+        ev = RunFolder(run_dir).eval(split)
+        out_dir = ev.path
         n = episodes or cfg.training.eval_episodes
         what = f"{n} {split} episodes" if split != "test" else f"{n} episodes"
         with slot_progress(cfg.scene.n_slots, f"evaluate {sch.name} ({what})") as p:
             res = evaluate_controller(cfg, controller, n, progress=p, split=split)
         label = sch.name + (f" ({split} episodes)" if split != "test" else "")
         _write_evaluation(res, cfg, out_dir, sch.name, label)
-        ev = EvalFolder(out_dir)
         typer.echo(f"wrote {ev.metrics}, {ev.TRAJECTORY} and {ev.UDS}")
 
 
@@ -297,8 +297,9 @@ def _write_evaluation(res, cfg, out_dir: Path, name: str, label: str | None = No
     from uavsim.result_files import EvalFolder
     from uavsim.runner.evaluation import write_evaluation
 
-    had = EvalFolder(out_dir).holds_evaluation()
-    old = EvalFolder(out_dir).read_summary() if had else None
+    ev = EvalFolder(out_dir)
+    had = ev.holds_evaluation()
+    old = ev.read_summary() if had else None
     write_evaluation(res, cfg, out_dir, name)
     _print_summary(label or name, res.summary())
     if had:
