@@ -137,7 +137,7 @@ def test_help_paragraphs_reflow_to_the_terminal_and_keep_each_example_line() -> 
     assert reflow_help(kept) == kept
     res = runner.invoke(app, ["evaluate", "--help"], env={"COLUMNS": "80"}, terminal_width=80)
     lines = [" ".join(line.split()) for line in res.output.splitlines()]
-    assert "A run folder is evaluated with its own config into RUN/eval; with" in lines
+    assert "A run folder is evaluated with its own config into RUN/eval (the test" in lines
     assert any(line.startswith("--set/--config it is evaluated under") for line in lines)
     group = typer.main.get_command(app)
     for name, cmd in group.commands.items():  # every subcommand's help is reflowed

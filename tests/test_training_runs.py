@@ -211,7 +211,8 @@ def test_training_figures_skip_evaluation_only_folders(trained, tmp_path) -> Non
 def test_multi_tensor_optimiser_steps_change_no_number(scheme, tmp_path, monkeypatch) -> None:
     """torch's foreach Adam (uavsim's default, for speed) trains to the same bits as the
     per-tensor loop it replaces: curves and SB3's losses equal, wall time aside."""
-    from uavsim.runner import training
+    from uavsim.runner import learners, training
+    from uavsim.runner.learners import load_model
     from uavsim.schemes import get_scheme
 
     s = get_scheme(scheme)
@@ -224,14 +225,14 @@ def test_multi_tensor_optimiser_steps_change_no_number(scheme, tmp_path, monkeyp
             training, "build_model", lambda *a, **k: built.append(build(*a, **k)) or built[-1]
         )
         training.train(s, cfg, tmp_path / "foreach")
-    loaded = training.load_model(s.algo, tmp_path / "foreach" / "model.zip")
+    loaded = load_model(s.algo, tmp_path / "foreach" / "model.zip")
     for model in (*built, loaded):  # the trained model and the one loaded to resume
         modules = (model.policy, getattr(model, "actor", None), getattr(model, "critic", None))
         optimizers = [m.optimizer for m in modules if hasattr(m, "optimizer")]
         groups = [g for o in optimizers for g in o.param_groups]
         assert groups and all(g["foreach"] for g in groups)
     assert len(built) == 1
-    monkeypatch.setattr(training, "multi_tensor_updates", lambda model: model)
+    monkeypatch.setattr(learners, "multi_tensor_updates", lambda model: model)
     training.train(s, cfg, tmp_path / "loop")
     for name in ("curve.csv", "diagnostics.csv"):
         a, b = (

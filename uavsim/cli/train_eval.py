@@ -159,7 +159,7 @@ def evaluate_command(
     ] = None,
     split: SplitOpt = None,
 ) -> None:
-    """Evaluate the deterministic policy over seeds disjoint from training.
+    """Evaluate a scheme or a trained run over episodes disjoint from training.
 
     A run folder is evaluated with its own config into RUN/eval (the test episodes) or,
     with --split validation, into RUN/eval-validation; with --set/--config it is
