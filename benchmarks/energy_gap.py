@@ -13,7 +13,7 @@ then sees E/E_UAV ≈ 1 all episode). Against the reference scheme (default
 - *energy*: the rest, (reference − scheme) − positioning, what the batteries cost the
   scheme beyond what they cost the reference,
 
-each paired over the same episodes with the 95 % interval of ``uavsim.runner.stats``.
+each paired over the same episodes with the 95 % interval of ``uavsim.analysis.stats``.
 Without ``--scheme`` it evaluates the committed runs: ``heuristic``, ``plan-search``,
 ``proposed`` at its 1 M-step plateau with 10 epochs (``results/quick/runs``), ``proposed``
 with 3 epochs to 8 and 16 M steps (the ``ppo-epochs-8m`` and ``ppo-epochs-16m``
@@ -44,11 +44,11 @@ from pathlib import Path
 
 import pandas as pd
 
+from uavsim.analysis.stats import estimate, mean_interval, score_matrix
 from uavsim.errors import UserError
 from uavsim.runner.controllers import check_policy_fits, run_folder_config, scheme_controller
 from uavsim.runner.evaluation import evaluate_controller
 from uavsim.runner.run_folder import atomic_write_csv
-from uavsim.runner.stats import estimate, mean_interval, score_matrix
 
 REPO = Path(__file__).resolve().parents[1]
 UNLIMITED_J = 1e9  # no UAV drains this in an episode (the default is 20 kJ)

@@ -21,7 +21,7 @@ column, one block per scheme); the other studies train ``proposed``. Writes
 wall-clock time), ``STUDY_paired.csv`` (studies of several points: per point, the final
 evaluation's satisfaction, UAV failures and boundary violations against the study's
 reference point, paired over the same seeds' evaluation episodes, with the 95 % interval
-of ``uavsim.runner.stats``) and ``STUDY.png`` (episode satisfaction against env steps and
+of ``uavsim.analysis.stats``) and ``STUDY.png`` (episode satisfaction against env steps and
 against wall-clock time, mean over seeds and the seeds' range, trailing 20 K-step
 average), with ``-`` as ``_`` in the names, into ``--out`` (default: the results folder).
 Nothing is trained here.
@@ -155,7 +155,7 @@ def paired(results: Path, study: str) -> pd.DataFrame:
     """Per point, its final evaluation minus the reference point's, paired over the same
     evaluation episodes of the same training seeds (the policies differ; the episodes,
     seeded alike, do not)."""
-    from uavsim.runner.episodes import sweep_episodes
+    from uavsim.analysis.episodes import sweep_episodes
 
     evals = sweep_episodes(results / "sweeps" / f"{study}.csv")
     if evals["scheme"].nunique() > 1:
@@ -174,7 +174,7 @@ def _per_scheme(df: pd.DataFrame, table) -> pd.DataFrame:
 
 
 def _paired(evals: pd.DataFrame, study: str) -> pd.DataFrame:
-    from uavsim.runner.stats import paired_difference, score_matrix
+    from uavsim.analysis.stats import paired_difference, score_matrix
 
     column, labels, _ = STUDIES[study]
     ref = next(iter(labels))

@@ -27,12 +27,12 @@ from pathlib import Path
 
 import pandas as pd
 
+from uavsim.analysis.stats import mean_interval, paired_difference, score_matrix
 from uavsim.errors import UserError
 from uavsim.result_files import read_result_csv
 from uavsim.runner.controllers import scheme_controller
 from uavsim.runner.evaluation import evaluate_controller
 from uavsim.runner.run_folder import atomic_write_csv, read_manifest, read_run_config
-from uavsim.runner.stats import mean_interval, paired_difference, score_matrix
 from uavsim.schemes import get_scheme
 
 MODES = ("mean", "sample")

@@ -9,7 +9,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from uavsim.runner.claims import (
+from uavsim.analysis.claims import (
     FAILS,
     HOLDS,
     INCONCLUSIVE,
@@ -97,6 +97,27 @@ def test_small_k_rule_gives_each_verdict() -> None:
     assert c4_small_k(sweep({"ddpg": 0.8}, noise=0.03)).verdict == INCONCLUSIVE
     # a learned scheme below 0.8 with one seed cannot fail the claim; a controller can
     assert c4_small_k(sweep({"ddpg": 0.5}, seeds=(0,))).verdict == INCONCLUSIVE
+
+
+def test_whether_a_scheme_learns_comes_from_its_runs_manifests(tmp_path) -> None:
+    """A run's manifest says whether its scheme learns (``algo``: null for a controller,
+    absent: counted as learned), so a controller with one seed below the level fails C4
+    while a learned scheme, or one no manifest speaks for, leaves it undecided."""
+    from uavsim.analysis.episodes import manifest_learns, run_episodes
+
+    paper = ("proposed", "pure-ppo", "ddpg", "fixed", "equal-bf")
+    means = {s: [0.5 if s == "fixed" else 0.9, 0.4] for s in paper}
+    df = episodes(means, xs=(10, 30), seeds=(0,))
+    assert c4_small_k(df).verdict == INCONCLUSIVE  # no manifests: all count as learned
+    assert c4_small_k(df.assign(learns=df["scheme"] != "fixed")).verdict == FAILS
+    assert c4_small_k(df.assign(learns=True)).verdict == INCONCLUSIVE
+    manifests = ({"algo": None}, {"algo": "cma"}, {})
+    assert [manifest_learns(m) for m in manifests] == [False, True, True]
+    run = tmp_path / "fixed-s0"
+    (run / "eval").mkdir(parents=True)
+    (run / "eval" / "metrics.csv").write_text("scheme,episode,mean_satisfaction\nfixed,0,0.5\n")
+    (run / "manifest.json").write_text('{"scheme": "fixed", "seed": 0, "algo": null}')
+    assert run_episodes(run)["learns"].tolist() == [False]
 
 
 def test_power_gain_rule_gives_each_verdict() -> None:
@@ -255,7 +276,7 @@ def test_manifest_preset_reads_the_field_or_else_the_recorded_command() -> None:
 
 
 def test_the_committed_results_name_their_preset() -> None:
-    from uavsim.runner.claims import results_presets
+    from uavsim.analysis.claims import results_presets
 
     assert results_presets(REPO / "results" / "quick") == ["quick"]
 

@@ -1,11 +1,11 @@
-"""Seed-level intervals against data with known answers (uavsim.runner.stats)."""
+"""Seed-level intervals against data with known answers (uavsim.analysis.stats)."""
 
 from __future__ import annotations
 
 import numpy as np
 import pytest
 
-from uavsim.runner.stats import (
+from uavsim.analysis.stats import (
     Estimate,
     estimate,
     fitted_change,

@@ -110,7 +110,7 @@ def reproduce_command(
 def _write_claims(root: Path) -> None:
     """claims.md, headed by the presets its files came from (their manifests); a
     UserError, and nothing written, for a folder without results."""
-    from uavsim.runner.claims import claims_markdown, judge_all, results_presets
+    from uavsim.analysis.claims import claims_markdown, judge_all, results_presets
     from uavsim.runner.run_folder import atomic_write_text
 
     claims = judge_all(root)

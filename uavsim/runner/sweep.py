@@ -21,6 +21,7 @@ import pandas as pd
 import yaml
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
 
+from uavsim.analysis.stats import METHOD
 from uavsim.config.loader import (
     EXPERIMENTS,
     ConfigError,
@@ -31,7 +32,6 @@ from uavsim.config.loader import (
 from uavsim.errors import UserError, did_you_mean, suggestion
 from uavsim.plotting.registry import SWEEP_FIGURE_NAMES
 from uavsim.runner.run_folder import atomic_write_csv, atomic_write_text, read_manifest
-from uavsim.runner.stats import METHOD
 from uavsim.runner.tasks import RunSpec
 from uavsim.schemes import get_scheme
 

@@ -20,11 +20,12 @@ from pathlib import Path
 
 import pandas as pd
 
+from uavsim.analysis.episodes import common_episodes, run_episodes, summarize
+from uavsim.analysis.tables import paired_table, points_table
 from uavsim.config.loader import preset_path
 from uavsim.errors import UserError, suggestion
 from uavsim.runner.cost import REPORT_S, Cost
-from uavsim.runner.episodes import common_episodes, run_episodes, summarize
-from uavsim.runner.reproduce import default_specs, paired_table, points_table, write_table
+from uavsim.runner.reproduce import default_specs, write_table
 from uavsim.runner.run_folder import (
     atomic_write_csv,
     atomic_write_text,

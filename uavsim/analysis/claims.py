@@ -1,6 +1,6 @@
 """The paper's claims C1–C10 (SPEC §10), judged from result files only.
 
-Each rule compares a statistic's 95 % interval (:mod:`uavsim.runner.stats`) with a fixed
+Each rule compares a statistic's 95 % interval (:mod:`uavsim.analysis.stats`) with a fixed
 threshold: the claim **holds** when the interval lies on the claimed side, **fails** when
 it lies on the other side, and is **inconclusive** when it spans the threshold, or when
 the data cannot decide (a learned scheme with fewer than ``MIN_SEEDS`` seeds, a trend
@@ -8,7 +8,7 @@ over fewer than ``MIN_POINTS`` points, missing runs). Every rule is fixed here, 
 looking at any result, and stated in one sentence (``Claim.rule``) in claims.md.
 
 The per-episode data comes from each run's ``eval/metrics.csv``
-(:mod:`uavsim.runner.episodes`): episode j is the same scenario for every scheme and seed,
+(:mod:`uavsim.analysis.episodes`): episode j is the same scenario for every scheme and seed,
 so differences between schemes are paired.
 """
 
@@ -21,22 +21,15 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from uavsim.errors import UserError
-from uavsim.paper import PAPER_BASELINES, PAPER_SCHEMES, beyond_paper
-from uavsim.result_files import (
-    find_training_runs,
-    manifest_preset,
-    read_curve,
-    read_result_json,
-)
-from uavsim.runner.episodes import (
+from uavsim.analysis.episodes import (
     cells,
     common_episodes,
     default_episodes,
+    learned,
     sweep_episodes,
     too_few_seeds,
 )
-from uavsim.runner.stats import (
+from uavsim.analysis.stats import (
     METHOD,
     MIN_SEEDS,
     Estimate,
@@ -44,6 +37,14 @@ from uavsim.runner.stats import (
     fitted_change,
     mean_interval,
     paired_difference,
+)
+from uavsim.errors import UserError
+from uavsim.paper import PAPER_BASELINES, PAPER_SCHEMES, beyond_paper
+from uavsim.result_files import (
+    find_training_runs,
+    manifest_preset,
+    read_curve,
+    read_result_json,
 )
 
 PAPER_SWEEPS = ("uav-count", "ud-count", "antennas", "power", "obstacle-height", "rect-count")
@@ -78,7 +79,7 @@ def _seeds(df: pd.DataFrame, schemes: tuple[str, ...] | list[str]) -> str:
     d = df[df["scheme"].isin(schemes)]
     keys = [k for k in ("x",) if k in d.columns]
     n = d.groupby([*keys, "scheme"])["seed"].nunique().groupby("scheme").min()
-    few = too_few_seeds(n.items())
+    few = too_few_seeds(n.items(), learned(d))
     if not few:
         return ""
     return "too few seeds: " + ", ".join(f"{s} {n[s]}" for s in few) + f" (need ≥ {MIN_SEEDS})"
@@ -156,7 +157,7 @@ def c1_convergence(curves: dict[str, list[pd.DataFrame]]) -> Claim:
         f"steps to 90 % of the rise, pure-ppo − proposed {faster:+.0f}; late std ddpg − "
         f"1.5 × proposed {unstable:+.4f}; " + ev
     )
-    few = too_few_seeds((s, len(curves[s])) for s in schemes)
+    few = too_few_seeds((s, len(curves[s])) for s in schemes)  # trained runs: all learn
     if few:
         return Claim("C1", text, INCONCLUSIVE, ev + f"; too few seeds of {', '.join(few)}", rule)
     side = _all_of([faster.side(0.0), unstable.side(0.0)])
@@ -252,7 +253,7 @@ def c4_small_k(df: pd.DataFrame | None, level: float = 0.8) -> Claim:
     sides, parts = [], []
     for (scheme,), m in cells(d, SAT, ["scheme"]).items():
         e = mean_interval(m)
-        counted = not too_few_seeds([(scheme, e.n_seeds)])
+        counted = not too_few_seeds([(scheme, e.n_seeds)], learned(d))
         side = e.side(level)
         sides.append(side if counted or side == 1 else 0)
         parts.append(f"{scheme} {e} (n={e.n_seeds}{'' if counted else ', too few seeds'})")
@@ -316,7 +317,8 @@ def c9_dominance(sweeps: dict[str, pd.DataFrame], default: pd.DataFrame | None) 
             seen.add((key, b))
             by = cells(g[g["scheme"].isin(("proposed", b))], SAT, ["scheme"])
             d = paired_difference(by[("proposed",)], by[(b,)])
-            few = too_few_seeds([("proposed", by[("proposed",)].shape[0]), (b, by[(b,)].shape[0])])
+            seeds = [("proposed", by[("proposed",)].shape[0]), (b, by[(b,)].shape[0])]
+            few = too_few_seeds(seeds, learned(g))
             side = d.side(0.0)
             item = f"{where} vs {b} {d.signed()}"
             if side == -1 and not few:

@@ -23,7 +23,7 @@ bootstrap`` resamples one level only. The generator is seeded (:data:`BOOT_SEED`
 the same result files give byte-identical intervals.
 
 A learned scheme with fewer than :data:`MIN_SEEDS` seeds has no seed part; the claim
-rules call such comparisons inconclusive (:mod:`uavsim.runner.claims`).
+rules call such comparisons inconclusive (:mod:`uavsim.analysis.claims`).
 """
 
 from __future__ import annotations

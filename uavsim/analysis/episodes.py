@@ -3,33 +3,41 @@
 Every finished run folder holds ``eval/metrics.csv`` (one row per evaluation episode) and
 ``manifest.json`` (its config hash). The claims, the evaluation table and the sweep
 summaries read those episodes, not the per-run means, so that their intervals see both
-the training seeds and the evaluation episodes (:mod:`uavsim.runner.stats`).
+the training seeds and the evaluation episodes (:mod:`uavsim.analysis.stats`).
 """
 
 from __future__ import annotations
 
-from collections.abc import Iterable, Sequence
+from collections.abc import Iterable, Mapping, Sequence
 from pathlib import Path
 
 import numpy as np
 import pandas as pd
 
+from uavsim.analysis.stats import MIN_SEEDS, mean_interval, score_matrix
 from uavsim.result_files import eval_dir, find_runs, read_result_csv, read_result_json
-from uavsim.runner.stats import MIN_SEEDS, mean_interval, score_matrix
 
 SUMMARY_COLUMNS = ["n_seeds", "episodes", "mean", "ci_low", "ci_high"]
 
 
 def run_episodes(run_dir: Path, split: str = "test") -> pd.DataFrame:
     """The run's ``metrics.csv`` of its evaluation on ``split`` (``eval/`` for test) with
-    the run's seed and manifest config hash."""
+    the run's seed, manifest config hash and whether it learns (:func:`manifest_learns`)."""
     folder = eval_dir(run_dir, split)
     fix = f"rerun `uavsim evaluate {run_dir}" + ("`" if split == "test" else f" --split {split}`")
     m = read_result_csv(folder / "metrics.csv", ["episode"], fix)
     manifest = read_result_json(Path(run_dir) / "manifest.json", fix)
     m.insert(1, "seed", int(manifest.get("seed", 0)))
     m.insert(2, "config_hash", manifest.get("config_hash"))
+    m.insert(3, "learns", manifest_learns(manifest))
     return m
+
+
+def manifest_learns(manifest: dict) -> bool:
+    """Whether a run's scheme learns: its manifest's ``algo`` (``ppo``, ``ddpg``, ``cma``;
+    null for a controller). A manifest without the key counts as learned (the cautious
+    side: its verdicts then need MIN_SEEDS seeds)."""
+    return manifest.get("algo", "unknown") is not None
 
 
 def table_split(csv: Path) -> str:
@@ -96,15 +104,23 @@ def summarize(df: pd.DataFrame, by: Sequence[str], metric: str = "mean_satisfact
     return pd.DataFrame(rows, columns=[*by, *SUMMARY_COLUMNS])
 
 
-def too_few_seeds(counts: Iterable[tuple[str, int]]) -> list[str]:
-    """The learned schemes among (scheme, seeds) with fewer than MIN_SEEDS seeds (an
-    unknown scheme, say of an uninstalled plugin, counts as learned)."""
-    from uavsim.schemes import get_scheme, scheme_names
+def learned(df: pd.DataFrame) -> dict[str, bool]:
+    """Per scheme of an episode table, whether it learns (its ``learns`` column, from the
+    runs' manifests); {} for a table without that column."""
+    if "learns" not in df.columns:
+        return {}
+    return {k: bool(v) for k, v in df.groupby("scheme")["learns"].any().items()}
 
-    known = set(scheme_names())
+
+def too_few_seeds(
+    counts: Iterable[tuple[str, int]], learns: Mapping[str, bool] | None = None
+) -> list[str]:
+    """The learned schemes among (scheme, seeds) with fewer than MIN_SEEDS seeds.
+    ``learns``: whether each scheme learns (:func:`learned`); a scheme it does not name
+    counts as learned."""
+    learns = learns or {}
     out = []
     for scheme, n in counts:
-        learns = get_scheme(scheme).learns if scheme in known else True
-        if learns and n < MIN_SEEDS and scheme not in out:
+        if learns.get(scheme, True) and n < MIN_SEEDS and scheme not in out:
             out.append(scheme)
     return out
