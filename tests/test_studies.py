@@ -3,12 +3,17 @@
 from __future__ import annotations
 
 import importlib.util
+import json
+import re
+import shutil
 from pathlib import Path
 
 import pandas as pd
+import pytest
 
-STUDIES = Path(__file__).resolve().parents[1] / "studies"
-RUNS = Path(__file__).resolve().parents[1] / "results" / "quick" / "runs"
+REPO = Path(__file__).resolve().parents[1]
+STUDIES = REPO / "studies"
+RUNS = REPO / "results" / "quick" / "runs"
 
 
 def load_study(name: str):
@@ -42,3 +47,187 @@ def test_plan_search_budget_compares_both_budgets_with_their_base(tmp_path: Path
     assert base["minus_heuristic_sat"] == 0.0
     episodes = pd.read_csv(tmp_path / "episodes.csv")
     assert set(episodes["episode"]) == {0, 1} and episodes["mean_satisfaction"].between(0, 1).all()
+
+
+@pytest.mark.parametrize(
+    "study",
+    [
+        "rollout-shape",
+        "ppo-epochs",
+        "ppo-epochs-plateau",
+        "ppo-epochs-4m",
+        "ppo-epochs-8m",
+        "ppo-epochs-16m",
+        "ppo-gamma",
+        "energy-shaping",
+        "cruise-actions",
+        "shared-sat-cruise",
+        "shared-sat-cruise-1m",
+        "residual-epochs",
+        "shared-sat-epochs",
+        "baselines-epochs",
+    ],
+)
+def test_learning_curves_rebuild_the_committed_study_files(tmp_path, study) -> None:
+    """From the committed run folders, the same curves, summary and (studies of several
+    points) paired table, byte for byte; each paired interval holds its difference."""
+    import pandas as pd
+
+    results = REPO / "results" / "benchmarks"
+    stem = study.replace("-", "_")
+    script = load_study("learning_curves")
+    script.main(["--study", study, "--out", str(tmp_path)])
+    pairs = len(script.STUDIES[study][1]) > 1
+    for part in ("curves", "summary", "paired")[: 3 if pairs else 2]:
+        name = f"{stem}_{part}.csv"
+        assert (tmp_path / name).read_bytes() == (results / name).read_bytes(), name
+    assert (tmp_path / f"{stem}.png").stat().st_size > 10_000
+    assert (tmp_path / f"{stem}_paired.csv").is_file() == pairs
+    if pairs:
+        paired = pd.read_csv(tmp_path / f"{stem}_paired.csv")
+        assert len(paired) and (paired.ci_low <= paired.difference).all()
+        assert (paired.difference <= paired.ci_high).all() and (paired.seeds == 3).all()
+
+
+def test_learning_curves_without_the_study_says_which_sweep_to_run(tmp_path, capsys) -> None:
+    with pytest.raises(SystemExit) as exc:
+        load_study("learning_curves").main(["--study", "ppo-epochs", "--results", str(tmp_path)])
+    assert exc.value.code == 2 and not any(tmp_path.iterdir())
+    err = capsys.readouterr().err.strip().splitlines()[-1]
+    assert "uavsim sweep experiments/studies/ppo-epochs.yaml" in err
+
+
+def test_energy_gap_splits_the_lead_into_positioning_and_energy(tmp_path, capsys) -> None:
+    """With a battery that runs out mid-episode (hovering `fixed` UAVs fail; the
+    heuristic, which plans its energy, does not), the 'own' evaluation is `uavsim
+    evaluate`'s, the unlimited one never fails, and total = positioning + energy."""
+    import pandas as pd
+    from typer.testing import CliRunner
+
+    from uavsim.cli.main import app
+    from uavsim.physics.energy import propulsion_power
+
+    sets = ["--set", "scene.duration=30", "--set", "energy.battery_j=3000"]
+    for scheme in ("heuristic", "fixed"):
+        res = CliRunner().invoke(app, [
+            "evaluate", scheme, "--preset", "smoke", "--episodes", "2",
+            "--out", str(tmp_path / scheme), *sets,
+        ])  # fmt: skip
+        assert res.exit_code == 0, res.output
+    out = load_study("energy_gap").main([
+        "--episodes", "2", "--out", str(tmp_path / "gap"),
+        "--scheme", f"heuristic={tmp_path / 'heuristic'}",
+        "--scheme", f"fixed={tmp_path / 'fixed'},{tmp_path / 'fixed'}",
+    ])  # fmt: skip
+    tab = out[""].set_index(["scheme", "battery"])
+    for scheme in ("heuristic", "fixed"):
+        own = pd.read_csv(tmp_path / scheme / "eval" / "metrics.csv")
+        assert tab.loc[(scheme, "own"), "mean_satisfaction"] == pytest.approx(
+            own.mean_satisfaction.mean(), abs=1e-9
+        )
+        assert tab.loc[(scheme, "unlimited"), "uav_failures"] == 0
+    assert tab.loc[("fixed", "own"), "uav_failures"] == 3  # 3 kJ last fewer than 30 slots
+    hover_w = float(propulsion_power(0.0))  # fixed UAVs hover while they serve
+    for battery in ("own", "unlimited"):
+        assert tab.loc[("fixed", battery), "mean_speed_mps"] == 0
+        assert tab.loc[("fixed", battery), "mean_power_w"] == pytest.approx(hover_w, rel=1e-9)
+    assert 0 < tab.loc[("heuristic", "own"), "mean_power_w"] < hover_w  # it cruises
+    slots = out["_slots"]
+    unlimited = slots[slots.battery == "unlimited"]
+    assert len(unlimited) == 2 * 30 and (unlimited.live_uavs == 3).all()
+    assert slots[slots.battery == "own"].live_uavs.min() < 3
+    (row,) = out["_split"].itertuples()
+    own_gap = tab.loc[("heuristic", "own")] - tab.loc[("fixed", "own")]
+    assert row.total == pytest.approx(own_gap.mean_satisfaction, abs=1e-12)
+    assert row.total == pytest.approx(row.positioning + row.energy, abs=1e-12)
+    assert row.seeds == 1 and row.episodes == 2
+    for name in ("total", "positioning", "energy"):
+        assert getattr(row, f"{name}_low") <= getattr(row, name) <= getattr(row, f"{name}_high")
+    assert (tmp_path / "gap" / "energy_gap.png").stat().st_size > 10_000
+    assert "heuristic − fixed: total" in capsys.readouterr().out
+    # --only re-evaluates one scheme (and the reference) and keeps every other row
+    gap = tmp_path / "gap"
+    before = {p.name: p.read_bytes() for p in gap.glob("*.csv")}
+    runs = [f"heuristic={tmp_path / 'heuristic'}", f"fixed={tmp_path / 'fixed'}"]
+    only = ["--episodes", "2", "--out", str(gap), "--only", "again"]
+    load_study("energy_gap").main([
+        *only, *(a for r in runs for a in ("--scheme", r)),
+        "--scheme", f"again={tmp_path / 'fixed'}",
+    ])  # fmt: skip
+    for name, text in before.items():  # the old rows unchanged, the new scheme appended
+        lines = (gap / name).read_bytes().splitlines(keepends=True)
+        assert b"".join(lines[: len(text.splitlines())]) == text, name
+    split = pd.read_csv(gap / "energy_gap_split.csv").set_index("scheme")
+    assert split.loc["again"].total == pytest.approx(split.loc["fixed"].total, abs=1e-12)
+    load_study("energy_gap").main([
+        *only, "--scheme", runs[0], "--scheme", f"again={tmp_path / 'fixed'}",
+    ])  # fmt: skip
+    split = pd.read_csv(gap / "energy_gap_split.csv")  # `fixed`, no longer a label, is gone
+    assert list(split.scheme) == ["again"]
+    assert "fixed" not in set(pd.read_csv(gap / "energy_gap.csv").scheme)
+    with pytest.raises(SystemExit) as exc:
+        load_study("energy_gap").main([*only[:-1], "nope", "--scheme", runs[0]])
+    assert exc.value.code == 2 and "--only 'nope' is not a scheme label" in capsys.readouterr().err
+    (tmp_path / "gap" / "energy_gap.png").unlink()
+    load_study("energy_gap").main(["--plot-only", "--out", str(tmp_path / "gap")])
+    assert (tmp_path / "gap" / "energy_gap.png").stat().st_size > 10_000  # from the CSV
+    with pytest.raises(SystemExit) as exc:
+        load_study("energy_gap").main(["--scheme", f"fixed={tmp_path / 'fixed'}"])
+    assert exc.value.code == 2 and "--reference 'heuristic'" in capsys.readouterr().err
+    # a learned run without its model (sweep runs commit none) stops before evaluating
+    untrained = tmp_path / "untrained"
+    shutil.copytree(tmp_path / "fixed", untrained)
+    manifest = json.loads((untrained / "manifest.json").read_text())
+    (untrained / "manifest.json").write_text(json.dumps(manifest | {"scheme": "proposed"}))
+    argv = ["--out", str(tmp_path / "none"), "--scheme", f"heuristic={tmp_path / 'heuristic'}"]
+    with pytest.raises(SystemExit) as exc:
+        load_study("energy_gap").main([*argv, "--scheme", f"proposed={untrained}"])
+    captured = capsys.readouterr()
+    assert exc.value.code == 2 and "has no model.zip" in captured.err
+    assert "uavsim sweep experiments/studies/" in captured.err
+    assert "[1/" not in captured.out and not (tmp_path / "none").exists()
+
+
+def test_the_committed_energy_gap_matches_the_runs_and_the_docs() -> None:
+    """energy_gap.csv's own-battery means are the committed evaluations of the same run
+    folders, and the README and docs/model.md quote its split."""
+    import numpy as np
+    import pandas as pd
+
+    repo = REPO
+    results = repo / "results" / "benchmarks"
+    script = load_study("energy_gap")
+    tab = pd.read_csv(results / "energy_gap.csv").set_index(["scheme", "battery"])
+    for label, runs in script.DEFAULT_SCHEMES.items():
+        evals = [pd.read_csv(repo / r / "eval" / "metrics.csv") for r in runs]
+        mean = np.mean([e.mean_satisfaction.mean() for e in evals])
+        assert tab.loc[(label, "own"), "mean_satisfaction"] == pytest.approx(mean, abs=1e-9)
+        assert tab.loc[(label, "unlimited"), "uav_failures"] == 0
+    # the energy budget: 20 kJ over 200 slots allow a mean draw of 100 W; above it a UAV
+    # runs dry by slot battery / power, so the first failure comes no later
+    own = tab.xs("own", level="battery")
+    budget_w = 20_000 / 200
+    assert (own[own.uav_failures == 0].mean_power_w <= budget_w).all()
+    failing = own[own.uav_failures == 3]
+    assert len(failing) == 6 and (failing.mean_power_w > budget_w).all()
+    assert (failing.first_failure_slot <= 20_000 / failing.mean_power_w + 1).all()
+    split = pd.read_csv(results / "energy_gap_split.csv").set_index("scheme")
+    readme = " ".join((repo / "README.md").read_text().split())
+    docs = " ".join((repo / "docs" / "model.md").read_text().split())
+    r = split.loc["proposed, 3 epochs, 8 M"]
+    for part in ("total", "positioning", "energy"):
+        quoted = f"{r[part]:.3f} [{r[part + '_low']:.3f}, {r[part + '_high']:.3f}]"
+        assert quoted in readme, quoted
+        assert f"+{quoted.replace(' [', ' [+').replace(', ', ', +')}" in docs, quoted
+
+
+def test_every_study_script_runs_in_this_file() -> None:
+    """Each script in studies/ is a Python module whose main(argv) a test here calls."""
+    scripts = {p.stem for p in STUDIES.iterdir() if p.is_file() and p.suffix != ".md"}
+    assert all((STUDIES / f"{s}.py").is_file() for s in scripts), scripts
+    called = set()
+    for test in Path(__file__).read_text().split("\ndef test_")[1:]:
+        called |= set(re.findall(r'load_study\("(\w+)"\)\.main\(', test))
+        if "script.main(" in test:  # script = load_study("…") … script.main(…)
+            called |= set(re.findall(r'script = load_study\("(\w+)"\)', test))
+    assert scripts <= called, f"study scripts whose main() no test calls: {scripts - called}"

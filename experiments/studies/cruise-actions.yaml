@@ -9,7 +9,7 @@
 # point is ppo-epochs' 3-epoch point retrained): the speed range ±50 % of V*, then the
 # speed fixed at V* (turns and climbs only). 3 seeds × 1 M steps (~0.6 CPU-h per point).
 # Run: uavsim sweep experiments/studies/cruise-actions.yaml --preset quick --results results/benchmarks --workers 2
-# The learning curves and the figure: python benchmarks/learning_curves.py --study cruise-actions
+# The learning curves and the figure: python studies/learning_curves.py --study cruise-actions
 label: "motion action (0 = acceleration, 1 = cruise ±50 %, 2 = cruise at V*)"
 points:
   - {x: 0, set: {training.ppo.n_epochs: 3}}

@@ -8,7 +8,7 @@
 # (the recommended setting; the w = 0 point is ppo-epochs' 3-epoch point retrained),
 # 3 seeds × 1 M steps (about 0.6 CPU-h per point).
 # Run: uavsim sweep experiments/studies/energy-shaping.yaml --preset quick --results results/benchmarks --workers 2
-# The learning curves and the figure: python benchmarks/learning_curves.py --study energy-shaping
+# The learning curves and the figure: python studies/learning_curves.py --study energy-shaping
 label: weight of the energy shaping
 points:
   - {x: 0, set: {training.ppo.n_epochs: 3}}

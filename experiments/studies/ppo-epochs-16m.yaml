@@ -5,7 +5,7 @@
 # linear lr decays over the budget); seed 2 was added in a later session (about 1.2 CPU-h),
 # so that the plateau budget of the next regeneration rests on 3 seeds.
 # Run: uavsim sweep experiments/studies/ppo-epochs-16m.yaml --preset quick --results results/benchmarks --workers 2
-# The learning curves and the figure: python benchmarks/learning_curves.py --study ppo-epochs-16m
+# The learning curves and the figure: python studies/learning_curves.py --study ppo-epochs-16m
 label: epochs per PPO update
 points:
   - {x: 3, set: {training.ppo.n_epochs: 3}}

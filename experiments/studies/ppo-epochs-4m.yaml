@@ -2,7 +2,7 @@
 # was still rising at 2 M steps (ppo-epochs-plateau.yaml, criterion +0.013 to +0.030). Does
 # it plateau by 4 M, and where? 3 seeds, new runs (the linear lr decays over the budget).
 # Run: uavsim sweep experiments/studies/ppo-epochs-4m.yaml --preset quick --results results/benchmarks
-# The learning curves and the figure: python benchmarks/learning_curves.py --study ppo-epochs-4m
+# The learning curves and the figure: python studies/learning_curves.py --study ppo-epochs-4m
 label: epochs per PPO update
 points:
   - {x: 3, set: {training.ppo.n_epochs: 3}}

@@ -3,7 +3,7 @@
 # plateau by 8 M, and where? The budget the next full regeneration needs if it adopts 3
 # epochs. 3 seeds, new runs (the linear lr decays over the budget).
 # Run: uavsim sweep experiments/studies/ppo-epochs-8m.yaml --preset quick --results results/benchmarks
-# The learning curves and the figure: python benchmarks/learning_curves.py --study ppo-epochs-8m
+# The learning curves and the figure: python studies/learning_curves.py --study ppo-epochs-8m
 label: epochs per PPO update
 points:
   - {x: 3, set: {training.ppo.n_epochs: 3}}

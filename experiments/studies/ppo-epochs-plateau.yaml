@@ -3,7 +3,7 @@
 # level? 3 epochs trained for 2 M steps (3 seeds; new runs, not continuations: the linear lr
 # decays over the whole budget), for the budget of the regeneration that would adopt 3 epochs.
 # Run: uavsim sweep experiments/studies/ppo-epochs-plateau.yaml --preset quick --results results/benchmarks
-# The learning curves and the figure: python benchmarks/learning_curves.py --study ppo-epochs-plateau
+# The learning curves and the figure: python studies/learning_curves.py --study ppo-epochs-plateau
 label: epochs per PPO update
 points:
   - {x: 3, set: {training.ppo.n_epochs: 3}}

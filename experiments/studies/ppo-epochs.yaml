@@ -6,7 +6,7 @@
 # Points 2 and 1 came later (after the approx KL of 0.17 per update at 3 epochs): a rerun
 # keeps the finished points' runs and trains only the new ones.
 # Run: uavsim sweep experiments/studies/ppo-epochs.yaml --preset quick --results results/benchmarks
-# The learning curves and the figure: python benchmarks/learning_curves.py --study ppo-epochs
+# The learning curves and the figure: python studies/learning_curves.py --study ppo-epochs
 # Throughput of each epoch count: python benchmarks/training_fps.py --scan-epochs 5 3 2 1
 label: epochs per PPO update
 points:

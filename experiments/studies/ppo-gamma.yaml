@@ -1,4 +1,4 @@
-# After the energy-gap analysis (docs/model.md §6, benchmarks/energy_gap.py): `proposed`
+# After the energy-gap analysis (docs/model.md §6, studies/energy_gap.py): `proposed`
 # never learns the energy-optimal cruise; every UAV fails near slot 170. Is the discount
 # why? A UAV's speed early in the episode costs satisfaction only ~150 slots later, which
 # γ = 0.99 weighs by 0.22 (γ = 0.999: 0.86). A diagnostic, not a candidate default: SPEC §7

@@ -4,7 +4,7 @@
 # seeds at its budget of the quick reproduction (1 M steps); the 10-epoch point is the
 # current default (10). Run:
 #   uavsim sweep experiments/studies/residual-epochs.yaml --preset quick --results results/benchmarks
-# The learning curves and the paired table: python benchmarks/learning_curves.py --study residual-epochs
+# The learning curves and the paired table: python studies/learning_curves.py --study residual-epochs
 label: epochs per PPO update
 key: training.ppo.n_epochs
 values: [10, 3]

@@ -2,7 +2,7 @@
 # `proposed`, the old default (8 envs × 256 steps) against 64 envs × 32 steps (the same
 # 2,048-step rollout, 10 epochs, minibatch 256), 3 training seeds, 200 K steps each.
 # Run: uavsim sweep experiments/studies/rollout-shape.yaml --preset quick --results results/benchmarks
-# The learning curves and the figure: python benchmarks/learning_curves.py --study rollout-shape
+# The learning curves and the figure: python studies/learning_curves.py --study rollout-shape
 label: envs per rollout
 points:
   - {x: 8, set: {training.n_envs: 8, training.ppo.n_steps: 256}}

@@ -8,7 +8,7 @@
 # config), copied into the study instead of retrained:
 #   for s in 0 1 2; do mkdir -p results/benchmarks/sweeps/shared-sat-cruise/shared-sat/x0-s$s && cp -a results/quick/runs/shared-sat-s$s/. results/benchmarks/sweeps/shared-sat-cruise/shared-sat/x0-s$s/; done
 # Run: uavsim sweep experiments/studies/shared-sat-cruise.yaml --preset quick --results results/benchmarks --workers 2
-# The learning curves and the figure: python benchmarks/learning_curves.py --study shared-sat-cruise
+# The learning curves and the figure: python studies/learning_curves.py --study shared-sat-cruise
 label: "motion action (0 = velocity command, 2 = cruise at V*)"
 points:
   - {x: 0, set: {}}

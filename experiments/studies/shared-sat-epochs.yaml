@@ -3,7 +3,7 @@
 # 3 training seeds at its budget of the quick reproduction (500 K steps); the 10-epoch
 # point is the current default (10). Run:
 #   uavsim sweep experiments/studies/shared-sat-epochs.yaml --preset quick --results results/benchmarks
-# The learning curves and the paired table: python benchmarks/learning_curves.py --study shared-sat-epochs
+# The learning curves and the paired table: python studies/learning_curves.py --study shared-sat-epochs
 label: epochs per PPO update
 key: training.ppo.n_epochs
 values: [10, 3]

@@ -1,7 +1,7 @@
 """Learning curves of the PPO training studies (issue 9's defaults, the discount) from runs.
 
     uavsim sweep experiments/studies/STUDY.yaml --preset quick --results results/benchmarks
-    python benchmarks/learning_curves.py --study STUDY [--results results/benchmarks] [--out DIR]
+    python studies/learning_curves.py --study STUDY [--results results/benchmarks] [--out DIR]
 
 STUDY is ``rollout-shape`` (8 envs × 256 steps against 64 × 32), ``ppo-epochs`` (10, 5,
 3, 2 and 1 epochs per update), ``ppo-epochs-plateau``, ``ppo-epochs-4m``,

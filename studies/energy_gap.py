@@ -1,6 +1,6 @@
 """Where a scheme's gap to the heuristic lies: positioning and service, or staying alive.
 
-    python benchmarks/energy_gap.py [--episodes 20] [--out results/benchmarks]
+    python studies/energy_gap.py [--episodes 20] [--out results/benchmarks]
         [--scheme LABEL=RUN[,RUN…]]… [--reference LABEL] [--only LABEL]…
 
 Each scheme (one run folder per training seed, learning-free schemes too) is evaluated
