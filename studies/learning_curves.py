@@ -3,6 +3,8 @@
     uavsim sweep experiments/studies/STUDY.yaml --preset quick --results results/benchmarks
     python studies/learning_curves.py --study STUDY [--results results/benchmarks] [--out DIR]
 
+The x column, the points' legend labels (the first point is the paired table's
+reference) and the figure's title come from the study's YAML (:func:`read_study`).
 STUDY is ``rollout-shape`` (8 envs × 256 steps against 64 × 32), ``ppo-epochs`` (10, 5,
 3, 2 and 1 epochs per update), ``ppo-epochs-plateau``, ``ppo-epochs-4m``,
 ``ppo-epochs-8m``, ``ppo-epochs-16m`` (3 epochs to 2, 4, 8 or 16 M steps) or
@@ -31,79 +33,52 @@ from __future__ import annotations
 
 import argparse
 from pathlib import Path
+from typing import NamedTuple
 
 import numpy as np
 import pandas as pd
 
+from uavsim.config.loader import EXPERIMENTS
+from uavsim.runner.sweep import load_sweep
+
 REPO = Path(__file__).resolve().parents[1]
 WINDOW = 20_000  # env steps of the trailing moving average (shapes log at other rates)
-# per study: the column its x is, the legend label of each point (the first is the
-# reference of the paired table), the figure's title
-STUDIES: dict[str, tuple[str, dict[int, str], str]] = {
-    "rollout-shape": (
-        "n_envs",
-        {8: "old: 8 envs × 256 steps", 64: "new: 64 envs × 32 steps"},
-        "rollout shape at the same budget",
-    ),
-    "ppo-epochs": (
-        "n_epochs",
-        {10: "10 epochs (default)", 5: "5 epochs", 3: "3 epochs", 2: "2 epochs", 1: "1 epoch"},
-        "epochs per update at the same budget",
-    ),
-    "ppo-epochs-plateau": (
-        "n_epochs",
-        {3: "3 epochs, to 2 M steps"},
-        "3 epochs per update, to 2 M steps",
-    ),
-    "ppo-epochs-4m": (
-        "n_epochs",
-        {3: "3 epochs, to 4 M steps"},
-        "3 epochs per update, to 4 M steps",
-    ),
-    "ppo-epochs-8m": (
-        "n_epochs",
-        {3: "3 epochs, to 8 M steps"},
-        "3 epochs per update, to 8 M steps",
-    ),
-    "ppo-epochs-16m": (
-        "n_epochs",
-        {3: "3 epochs, to 16 M steps"},
-        "3 epochs per update, to 16 M steps",
-    ),
-    "ppo-gamma": (
-        "gamma",
-        {0.99: "γ 0.99 (SPEC)", 0.995: "γ 0.995", 0.999: "γ 0.999"},
-        "discount γ at 3 epochs per update",
-    ),
-    "energy-shaping": (
-        "energy_shaping",
-        {0: "no energy shaping", 5: "energy shaping w = 5", 20: "energy shaping w = 20"},
-        "potential-based energy shaping at 3 epochs per update",
-    ),
-    "cruise-actions": (
-        "motion_mode",
-        {0: "acceleration (SPEC)", 1: "cruise, speed V* ± 50 %", 2: "cruise at V*"},
-        "the motion action at 3 epochs per update",
-    ),
-    "shared-sat-cruise": (
-        "motion_mode",
-        {0: "velocity command (shared-sat)", 2: "cruise at V*"},
-        "shared-sat's motion action",
-    ),
-    "shared-sat-cruise-1m": (
-        "motion_mode",
-        {2: "cruise at V*, to 1 M steps"},
-        "shared-sat with the cruise at V*, to 1 M steps",
-    ),
-    **dict.fromkeys(
-        ("residual-epochs", "shared-sat-epochs", "baselines-epochs"),
-        (
-            "n_epochs",
-            {10: "10 epochs (default)", 3: "3 epochs"},
-            "epochs per update at the same budget",
-        ),
-    ),
-}
+STUDY_FILES = EXPERIMENTS / "studies"
+
+
+class Study(NamedTuple):
+    """What a study's tables and figure take from its YAML: the column its x is (the
+    last part of its swept key), each point's legend label in the file's order (the
+    first point is the paired table's reference) and the figure's title."""
+
+    column: str
+    labels: dict[int | float, str]
+    title: str
+
+
+def read_study(name: str) -> Study:
+    """The :class:`Study` of ``experiments/studies/NAME.yaml``: a point without a
+    ``label`` is named by its x, a file without a ``title`` by its x label. The column:
+    the file's ``key``, else the first override whose value differs between its points
+    (of a single point: its first override)."""
+    _, sweep = load_sweep(str(STUDY_FILES / f"{name}.yaml"))
+    if sweep.key is not None:
+        key, points = sweep.key, [(x, None) for x in sweep.values or []]
+    else:
+        pts = sweep.points or []
+        keys = list(dict.fromkeys(k for p in pts for k in p.set))
+        varied = [k for k in keys if len({repr(p.set.get(k)) for p in pts}) > 1]
+        key, points = (varied or keys)[0], [(p.x, p.label) for p in pts]
+    column = key.rsplit(".", 1)[-1]
+    labels = {_num(x): label or f"{column} = {x:g}" for x, label in points}
+    return Study(column, labels, sweep.title or sweep.label)
+
+
+def _num(x: float) -> int | float:
+    """A whole x as an int, as the sweep CSV and the committed tables write it."""
+    return int(x) if float(x).is_integer() else x
+
+
 # metrics paired beyond satisfaction, failures and boundary violations, per study
 EXTRA_METRICS: dict[str, tuple[str, ...]] = {
     "ppo-gamma": ("first_failure_slot",),
@@ -113,9 +88,9 @@ EXTRA_METRICS: dict[str, tuple[str, ...]] = {
 }
 
 
-def collect(results: Path, sweep: pd.DataFrame, study: str) -> pd.DataFrame:
-    """Every run's curve.csv of the sweep table ``sweep`` (its CSV, read once by main)."""
-    column = STUDIES[study][0]
+def collect(results: Path, sweep: pd.DataFrame, column: str) -> pd.DataFrame:
+    """Every run's curve.csv of the sweep table ``sweep`` (its CSV, read once by main),
+    its x in ``column``."""
     parts = []
     for row in sweep.itertuples():
         run = (results / "sweeps" / row.run_dir).resolve()
@@ -151,7 +126,7 @@ def summary(curves: pd.DataFrame, column: str) -> pd.DataFrame:
     return pd.DataFrame(out)
 
 
-def paired(results: Path, study: str) -> pd.DataFrame:
+def paired(results: Path, study: str, spec: Study) -> pd.DataFrame:
     """Per point, its final evaluation minus the reference point's, paired over the same
     evaluation episodes of the same training seeds (the policies differ; the episodes,
     seeded alike, do not)."""
@@ -159,8 +134,8 @@ def paired(results: Path, study: str) -> pd.DataFrame:
 
     evals = sweep_episodes(results / "sweeps" / f"{study}.csv")
     if evals["scheme"].nunique() > 1:
-        return _per_scheme(evals, lambda g: _paired(g, study))
-    return _paired(evals, study)
+        return _per_scheme(evals, lambda g: _paired(g, study, spec))
+    return _paired(evals, study, spec)
 
 
 def _per_scheme(df: pd.DataFrame, table) -> pd.DataFrame:
@@ -173,10 +148,10 @@ def _per_scheme(df: pd.DataFrame, table) -> pd.DataFrame:
     return out[["scheme", *[c for c in out.columns if c != "scheme"]]]
 
 
-def _paired(evals: pd.DataFrame, study: str) -> pd.DataFrame:
+def _paired(evals: pd.DataFrame, study: str, spec: Study) -> pd.DataFrame:
     from uavsim.analysis.stats import paired_difference, score_matrix
 
-    column, labels, _ = STUDIES[study]
+    column, labels = spec.column, spec.labels
     ref = next(iter(labels))
     others = [x for x in labels if x != ref and x in set(evals.x)]
     out = []
@@ -207,13 +182,13 @@ def _paired(evals: pd.DataFrame, study: str) -> pd.DataFrame:
     return pd.DataFrame(out)
 
 
-def draw(curves: pd.DataFrame, study: str, scheme: str, out: Path) -> None:
+def draw(curves: pd.DataFrame, spec: Study, scheme: str, out: Path) -> None:
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    column, labels, title = STUDIES[study]
+    column, labels, title = spec.column, spec.labels, spec.title
     scale, unit = (1e6, "10⁶") if curves["env_steps"].max() > 1.5e6 else (1e3, "10³")
     fig, axes = plt.subplots(1, 2, figsize=(9.5, 3.6), sharey=True)
     keys = ["scheme", column] if "scheme" in curves else [column]
@@ -247,10 +222,14 @@ def draw(curves: pd.DataFrame, study: str, scheme: str, out: Path) -> None:
 
 def main(argv: list[str] | None = None) -> pd.DataFrame:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--study", choices=sorted(STUDIES), default="rollout-shape")
+    ap.add_argument("--study", default="rollout-shape", help="a study of experiments/studies")
     ap.add_argument("--results", type=Path, default=REPO / "results" / "benchmarks")
     ap.add_argument("--out", type=Path, default=None, help="default: the results folder")
     args = ap.parse_args(argv)
+    if not (STUDY_FILES / f"{args.study}.yaml").is_file():
+        known = ", ".join(sorted(p.stem for p in STUDY_FILES.glob("*.yaml")))
+        ap.error(f"no study {args.study!r} in {STUDY_FILES}; known: {known}")
+    spec = read_study(args.study)
     sweep_csv = args.results / "sweeps" / f"{args.study}.csv"
     if not sweep_csv.is_file():
         ap.error(
@@ -261,14 +240,14 @@ def main(argv: list[str] | None = None) -> pd.DataFrame:
     out.mkdir(parents=True, exist_ok=True)
     stem = args.study.replace("-", "_")
     sweep = pd.read_csv(sweep_csv)
-    curves = collect(args.results, sweep, args.study)
+    curves = collect(args.results, sweep, spec.column)
     curves.to_csv(out / f"{stem}_curves.csv", index=False)
-    table = summary(curves, STUDIES[args.study][0])
+    table = summary(curves, spec.column)
     table.to_csv(out / f"{stem}_summary.csv", index=False, float_format="%.4f")
-    draw(curves, args.study, ", ".join(sweep["scheme"].unique()), out / f"{stem}.png")
+    draw(curves, spec, ", ".join(sweep["scheme"].unique()), out / f"{stem}.png")
     print(table.to_string(index=False))
-    if len(STUDIES[args.study][1]) > 1:  # a single-point study has nothing to pair
-        diffs = paired(args.results, args.study)
+    if len(spec.labels) > 1:  # a single-point study has nothing to pair
+        diffs = paired(args.results, args.study, spec)
         diffs.to_csv(out / f"{stem}_paired.csv", index=False, float_format="%.4f")
         print(diffs.to_string(index=False))
     return table

@@ -77,7 +77,7 @@ def test_learning_curves_rebuild_the_committed_study_files(tmp_path, study) -> N
     stem = study.replace("-", "_")
     script = load_study("learning_curves")
     script.main(["--study", study, "--out", str(tmp_path)])
-    pairs = len(script.STUDIES[study][1]) > 1
+    pairs = len(script.read_study(study).labels) > 1
     for part in ("curves", "summary", "paired")[: 3 if pairs else 2]:
         name = f"{stem}_{part}.csv"
         assert (tmp_path / name).read_bytes() == (results / name).read_bytes(), name

@@ -5,6 +5,7 @@
 # sweep's own summary (mean over seeds and episodes with its 95 % interval). Run:
 #   uavsim sweep experiments/studies/baselines-epochs.yaml --preset quick --results results/benchmarks
 label: epochs per PPO update
+title: "epochs per update at the same budget"
 key: training.ppo.n_epochs
 values: [10, 3]
 schemes: [proposed-sat, proposed-shared, pure-ppo]

@@ -11,10 +11,11 @@
 # Run: uavsim sweep experiments/studies/cruise-actions.yaml --preset quick --results results/benchmarks --workers 2
 # The learning curves and the figure: python studies/learning_curves.py --study cruise-actions
 label: "motion action (0 = acceleration, 1 = cruise ±50 %, 2 = cruise at V*)"
+title: "the motion action at 3 epochs per update"
 points:
-  - {x: 0, set: {training.ppo.n_epochs: 3}}
-  - {x: 1, set: {training.ppo.n_epochs: 3, action.motion_mode: cruise}}
-  - {x: 2, set: {training.ppo.n_epochs: 3, action.motion_mode: cruise, action.cruise_speed_range: 0}}
+  - {x: 0, label: "acceleration (SPEC)", set: {training.ppo.n_epochs: 3}}
+  - {x: 1, label: "cruise, speed V* ± 50 %", set: {training.ppo.n_epochs: 3, action.motion_mode: cruise}}
+  - {x: 2, label: "cruise at V*", set: {training.ppo.n_epochs: 3, action.motion_mode: cruise, action.cruise_speed_range: 0}}
 schemes: [proposed]
 seeds: [0, 1, 2]
 presets:

@@ -10,10 +10,11 @@
 # Run: uavsim sweep experiments/studies/energy-shaping.yaml --preset quick --results results/benchmarks --workers 2
 # The learning curves and the figure: python studies/learning_curves.py --study energy-shaping
 label: weight of the energy shaping
+title: "potential-based energy shaping at 3 epochs per update"
 points:
-  - {x: 0, set: {training.ppo.n_epochs: 3}}
-  - {x: 5, set: {training.ppo.n_epochs: 3, reward.energy_shaping: 5}}
-  - {x: 20, set: {training.ppo.n_epochs: 3, reward.energy_shaping: 20}}
+  - {x: 0, label: "no energy shaping", set: {training.ppo.n_epochs: 3}}
+  - {x: 5, label: "energy shaping w = 5", set: {training.ppo.n_epochs: 3, reward.energy_shaping: 5}}
+  - {x: 20, label: "energy shaping w = 20", set: {training.ppo.n_epochs: 3, reward.energy_shaping: 20}}
 schemes: [proposed]
 seeds: [0, 1, 2]
 presets:

@@ -5,8 +5,9 @@
 # Run: uavsim sweep experiments/studies/ppo-epochs-8m.yaml --preset quick --results results/benchmarks
 # The learning curves and the figure: python studies/learning_curves.py --study ppo-epochs-8m
 label: epochs per PPO update
+title: "3 epochs per update, to 8 M steps"
 points:
-  - {x: 3, set: {training.ppo.n_epochs: 3}}
+  - {x: 3, label: "3 epochs, to 8 M steps", set: {training.ppo.n_epochs: 3}}
 schemes: [proposed]
 seeds: [0, 1, 2]
 presets:

@@ -9,12 +9,13 @@
 # The learning curves and the figure: python studies/learning_curves.py --study ppo-epochs
 # Throughput of each epoch count: python benchmarks/training_fps.py --scan-epochs 5 3 2 1
 label: epochs per PPO update
+title: "epochs per update at the same budget"
 points:
-  - {x: 10, set: {training.ppo.n_epochs: 10}}
-  - {x: 5, set: {training.ppo.n_epochs: 5}}
-  - {x: 3, set: {training.ppo.n_epochs: 3}}
-  - {x: 2, set: {training.ppo.n_epochs: 2}}
-  - {x: 1, set: {training.ppo.n_epochs: 1}}
+  - {x: 10, label: "10 epochs (default)", set: {training.ppo.n_epochs: 10}}
+  - {x: 5, label: "5 epochs", set: {training.ppo.n_epochs: 5}}
+  - {x: 3, label: "3 epochs", set: {training.ppo.n_epochs: 3}}
+  - {x: 2, label: "2 epochs", set: {training.ppo.n_epochs: 2}}
+  - {x: 1, label: "1 epoch", set: {training.ppo.n_epochs: 1}}
 schemes: [proposed]
 seeds: [0, 1, 2]
 presets:

@@ -7,10 +7,11 @@
 # the 0.99 point is ppo-epochs' 3-epoch point retrained), 3 seeds × 1 M steps.
 # Run: uavsim sweep experiments/studies/ppo-gamma.yaml --preset quick --results results/benchmarks --workers 2
 label: discount γ of PPO (and of the boundary shaping)
+title: "discount γ at 3 epochs per update"
 points:
-  - {x: 0.99, set: {training.ppo.n_epochs: 3}}
-  - {x: 0.995, set: {training.ppo.n_epochs: 3, training.ppo.gamma: 0.995, reward.shaping_gamma: 0.995}}
-  - {x: 0.999, set: {training.ppo.n_epochs: 3, training.ppo.gamma: 0.999, reward.shaping_gamma: 0.999}}
+  - {x: 0.99, label: "γ 0.99 (SPEC)", set: {training.ppo.n_epochs: 3}}
+  - {x: 0.995, label: "γ 0.995", set: {training.ppo.n_epochs: 3, training.ppo.gamma: 0.995, reward.shaping_gamma: 0.995}}
+  - {x: 0.999, label: "γ 0.999", set: {training.ppo.n_epochs: 3, training.ppo.gamma: 0.999, reward.shaping_gamma: 0.999}}
 schemes: [proposed]
 seeds: [0, 1, 2]
 presets:

@@ -6,6 +6,7 @@
 #   uavsim sweep experiments/studies/residual-epochs.yaml --preset quick --results results/benchmarks
 # The learning curves and the paired table: python studies/learning_curves.py --study residual-epochs
 label: epochs per PPO update
+title: "epochs per update at the same budget"
 key: training.ppo.n_epochs
 values: [10, 3]
 schemes: [residual-sat]

@@ -5,8 +5,9 @@
 #   uavsim sweep experiments/studies/shared-sat-cruise-1m.yaml --preset quick --results results/benchmarks --workers 2
 # The learning curves and the figure: python studies/learning_curves.py --study shared-sat-cruise-1m
 label: "motion action (2 = cruise at V*), to 1 M steps"
+title: "shared-sat with the cruise at V*, to 1 M steps"
 points:
-  - {x: 2, set: {action.motion_mode: cruise, action.cruise_speed_range: 0}}
+  - {x: 2, label: "cruise at V*, to 1 M steps", set: {action.motion_mode: cruise, action.cruise_speed_range: 0}}
 schemes: [shared-sat]
 seeds: [0, 1, 2]
 presets:

@@ -10,9 +10,10 @@
 # Run: uavsim sweep experiments/studies/shared-sat-cruise.yaml --preset quick --results results/benchmarks --workers 2
 # The learning curves and the figure: python studies/learning_curves.py --study shared-sat-cruise
 label: "motion action (0 = velocity command, 2 = cruise at V*)"
+title: "shared-sat's motion action"
 points:
-  - {x: 0, set: {}}
-  - {x: 2, set: {action.motion_mode: cruise, action.cruise_speed_range: 0}}
+  - {x: 0, label: "velocity command (shared-sat)", set: {}}
+  - {x: 2, label: "cruise at V*", set: {action.motion_mode: cruise, action.cruise_speed_range: 0}}
 schemes: [shared-sat]
 seeds: [0, 1, 2]
 presets:

@@ -5,6 +5,7 @@
 #   uavsim sweep experiments/studies/shared-sat-epochs.yaml --preset quick --results results/benchmarks
 # The learning curves and the paired table: python studies/learning_curves.py --study shared-sat-epochs
 label: epochs per PPO update
+title: "epochs per update at the same budget"
 key: training.ppo.n_epochs
 values: [10, 3]
 schemes: [shared-sat]
