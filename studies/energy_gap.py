@@ -1,7 +1,8 @@
 """Where a scheme's gap to the heuristic lies: positioning and service, or staying alive.
 
     python studies/energy_gap.py [--episodes 20] [--out results/benchmarks]
-        [--scheme LABEL=RUN[,RUN…]]… [--reference LABEL] [--only LABEL]…
+        [--scheme LABEL=SOURCE]… [--reference LABEL] [--only LABEL]…
+        [--preset quick] [--results results/PRESET] [--study-results results/benchmarks]
 
 Each scheme (one run folder per training seed, learning-free schemes too) is evaluated
 twice over the same evaluation episodes: under its run's own config, and with an
@@ -14,16 +15,19 @@ then sees E/E_UAV ≈ 1 all episode). Against the reference scheme (default
   scheme beyond what they cost the reference,
 
 each paired over the same episodes with the 95 % interval of ``uavsim.analysis.stats``.
-Without ``--scheme`` it evaluates the committed runs: ``heuristic``, ``plan-search``,
-``proposed`` at its 1 M-step plateau with 10 epochs (``results/quick/runs``), ``proposed``
-with 3 epochs to 8 and 16 M steps (the ``ppo-epochs-8m`` and ``ppo-epochs-16m``
-studies, whose models are not committed: ``uavsim sweep
-experiments/studies/ppo-epochs-8m.yaml --preset quick --results results/benchmarks``, and
-the same for 16m, retrain them bit for bit), ``shared-sat`` at its 500 K-step quick
-budget (``results/quick/runs``), with the cruise at V* to 500 K and 1 M steps (the
-``shared-sat-cruise`` and ``shared-sat-cruise-1m`` studies) and with the cruise speed
-free within ±50 % (``shared-sat-cruise-speed``), retrained the same way,
-``random`` and ``fixed``.
+A label's SOURCE names its runs by the file that made them: ``reproduce:SCHEME``, the
+runs of SCHEME in ``experiments/reproduce.yaml``'s plan for ``--preset`` (in
+``--results``, where ``uavsim reproduce`` writes them); ``STUDY@X``, every seed of point X
+of ``experiments/studies/STUDY.yaml`` (``STUDY@X:SCHEME`` for a study of several schemes;
+in ``--study-results``, where ``uavsim sweep experiments/studies/STUDY.yaml --preset
+quick --results results/benchmarks`` writes them); or ``RUN[,RUN…]``, run folders.
+Without ``--scheme`` it compares :data:`DEFAULT_SCHEMES`: ``heuristic``, ``plan-search``,
+``proposed`` at its 1 M-step plateau with 10 epochs, ``proposed`` with 3 epochs to 8 and
+16 M steps (the ``ppo-epochs-8m`` and ``ppo-epochs-16m`` studies, whose models are not
+committed: their sweeps retrain them bit for bit), ``shared-sat`` at its 500 K-step quick
+budget, with the cruise at V* to 500 K and 1 M steps (the ``shared-sat-cruise`` and
+``shared-sat-cruise-1m`` studies) and with the cruise speed free within ±50 %
+(``shared-sat-cruise-speed``), retrained the same way, ``random`` and ``fixed``.
 
 Writes into ``--out``: ``energy_gap.csv`` (per scheme and battery: mean satisfaction with
 its interval, UAV failures, first failure slot, violations, and the mean speed and power
@@ -40,38 +44,38 @@ from __future__ import annotations
 
 import argparse
 import sys
+from functools import lru_cache
 from pathlib import Path
 
 import pandas as pd
 
 from uavsim.analysis.stats import estimate, mean_interval, score_matrix
+from uavsim.config.loader import EXPERIMENTS
 from uavsim.errors import UserError
 from uavsim.runner.controllers import check_policy_fits, run_folder_config, scheme_controller
 from uavsim.runner.evaluation import evaluate_controller
+from uavsim.runner.reproduce import PLAN_FILE, default_specs
 from uavsim.runner.run_folder import atomic_write_csv
+from uavsim.runner.sweep import load_sweep, sweep_specs
 
 REPO = Path(__file__).resolve().parents[1]
 UNLIMITED_J = 1e9  # no UAV drains this in an episode (the default is 20 kJ)
 BATTERIES = ("own", "unlimited")
-QUICK = "results/quick/runs"
-EPOCHS_8M = "results/benchmarks/sweeps/ppo-epochs-8m/proposed"
-EPOCHS_16M = "results/benchmarks/sweeps/ppo-epochs-16m/proposed"
-CRUISE = "results/benchmarks/sweeps/shared-sat-cruise/shared-sat"
-CRUISE_1M = "results/benchmarks/sweeps/shared-sat-cruise-1m/shared-sat"
-CRUISE_SPEED = "results/benchmarks/sweeps/shared-sat-cruise-speed/shared-sat"
+# each label's runs by the file that made them (see the docstring's SOURCE)
 DEFAULT_SCHEMES = {
-    "heuristic": [f"{QUICK}/heuristic-s0"],
-    "plan-search": [f"{QUICK}/plan-search-s{s}" for s in range(3)],
-    "proposed, 10 epochs, 1 M": [f"{QUICK}/proposed-s{s}" for s in range(3)],
-    "proposed, 3 epochs, 8 M": [f"{EPOCHS_8M}/x3-s{s}" for s in range(3)],
-    "proposed, 3 epochs, 16 M": [f"{EPOCHS_16M}/x3-s{s}" for s in range(3)],
-    "shared-sat, 500 K": [f"{QUICK}/shared-sat-s{s}" for s in range(3)],
-    "shared-sat, cruise at V*, 500 K": [f"{CRUISE}/x2-s{s}" for s in range(3)],
-    "shared-sat, cruise at V*, 1 M": [f"{CRUISE_1M}/x2-s{s}" for s in range(3)],
-    "shared-sat, cruise V* ± 50 %, 500 K": [f"{CRUISE_SPEED}/x1-s{s}" for s in range(3)],
-    "random": [f"{QUICK}/random-s0"],
-    "fixed": [f"{QUICK}/fixed-s0"],
+    "heuristic": "reproduce:heuristic",
+    "plan-search": "reproduce:plan-search",
+    "proposed, 10 epochs, 1 M": "reproduce:proposed",
+    "proposed, 3 epochs, 8 M": "ppo-epochs-8m@3",
+    "proposed, 3 epochs, 16 M": "ppo-epochs-16m@3",
+    "shared-sat, 500 K": "reproduce:shared-sat",
+    "shared-sat, cruise at V*, 500 K": "shared-sat-cruise@2",
+    "shared-sat, cruise at V*, 1 M": "shared-sat-cruise-1m@2",
+    "shared-sat, cruise V* ± 50 %, 500 K": "shared-sat-cruise-speed@1",
+    "random": "reproduce:random",
+    "fixed": "reproduce:fixed",
 }
+STUDY_FILES = EXPERIMENTS / "studies"
 RETRAIN = (
     "retrain a study's with `uavsim sweep experiments/studies/STUDY.yaml --preset quick "
     "--results results/benchmarks`"
@@ -203,11 +207,66 @@ def plot(curves: pd.DataFrame, reference: str, out: Path) -> None:
     plt.close(fig)
 
 
-def parse_scheme(text: str) -> tuple[str, list[Path]]:
-    label, sep, runs = text.partition("=")
-    if not sep or not label or not runs:
-        raise argparse.ArgumentTypeError(f"expected LABEL=RUN[,RUN…], got {text!r}")
-    return label, [Path(r) for r in runs.split(",")]
+def parse_scheme(text: str) -> tuple[str, str]:
+    label, sep, source = text.partition("=")
+    if not sep or not label or not source:
+        raise argparse.ArgumentTypeError(f"expected LABEL=SOURCE, got {text!r}")
+    return label, source
+
+
+@lru_cache
+def _plan_runs(preset: str, results: Path) -> dict[str, list[Path]]:
+    """Per scheme, its run folders in reproduce's plan for ``preset`` under ``results``."""
+    out: dict[str, list[Path]] = {}
+    for spec in default_specs(preset, results):
+        out.setdefault(spec.scheme, []).append(spec.run_dir)
+    return out
+
+
+def runs_of(source: str, preset: str, results: Path, study_results: Path) -> list[Path]:
+    """The run folders a SOURCE names (the module docstring); a UserError for a scheme,
+    study or point that its file does not have."""
+    if source.startswith("reproduce:"):
+        scheme = source.removeprefix("reproduce:")
+        plan = _plan_runs(preset, Path(results))
+        if scheme not in plan:
+            raise UserError(f"{PLAN_FILE} has no scheme {scheme!r}: {', '.join(plan)}")
+        return plan[scheme]
+    study, at, point = source.partition("@")
+    if not at or "/" in study:
+        return [Path(r) for r in source.split(",")]
+    x, _, scheme = point.partition(":")
+    path = STUDY_FILES / f"{study}.yaml"
+    if not path.is_file():
+        raise UserError(f"no study {study!r} in {STUDY_FILES}")
+    try:
+        at = float(x)
+    except ValueError:
+        raise UserError(f"{source!r}: the point {x!r} is not a number") from None
+    name, sweep = load_sweep(str(path))
+    specs = [
+        s
+        for s in sweep_specs(name, sweep, preset, study_results)
+        if dict(s.tags)["x"] == at and scheme in ("", s.scheme)
+    ]
+    schemes = sorted({s.scheme for s in specs})
+    if not schemes:
+        of = f" of {scheme}" if scheme else ""
+        raise UserError(f"{source!r}: {path} has no runs at x = {x}{of}")
+    if len(schemes) > 1:
+        raise UserError(f"{source!r}: {path} runs {', '.join(schemes)} at x = {x}: add :SCHEME")
+    return [s.run_dir for s in specs]
+
+
+def resolve_schemes(
+    sources: dict[str, str],
+    preset: str = "quick",
+    results: Path | None = None,
+    study_results: Path = REPO / "results" / "benchmarks",
+) -> dict[str, list[Path]]:
+    """Each label's run folders (:func:`runs_of`); ``results``: default results/PRESET."""
+    results = REPO / "results" / preset if results is None else results
+    return {k: runs_of(v, preset, results, study_results) for k, v in sources.items()}
 
 
 def merge(old: pd.DataFrame, new: pd.DataFrame, known: set[str]) -> pd.DataFrame:
@@ -225,7 +284,13 @@ def merge(old: pd.DataFrame, new: pd.DataFrame, known: set[str]) -> pd.DataFrame
 def main(argv: list[str] | None = None) -> dict[str, pd.DataFrame]:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--episodes", type=int, default=20)
-    ap.add_argument("--scheme", type=parse_scheme, action="append", metavar="LABEL=RUN[,RUN…]")
+    ap.add_argument("--scheme", type=parse_scheme, action="append", metavar="LABEL=SOURCE")
+    ap.add_argument("--preset", default="quick", help="the preset the named runs were made with")
+    ap.add_argument("--results", type=Path, help="reproduce's runs (default: results/PRESET)")
+    ap.add_argument(
+        "--study-results", type=Path, default=REPO / "results" / "benchmarks",
+        help="where the studies were swept (--results of their `uavsim sweep`)",
+    )  # fmt: skip
     ap.add_argument("--reference", default="heuristic", help="the label the gaps are against")
     ap.add_argument("--out", type=Path, default=REPO / "results" / "benchmarks")
     ap.add_argument(
@@ -247,9 +312,11 @@ def main(argv: list[str] | None = None) -> dict[str, pd.DataFrame]:
         return {"_slots": slots}
     if args.episodes < 1:
         ap.error(f"--episodes must be at least 1 (got {args.episodes})")
-    schemes = dict(args.scheme) if args.scheme else {
-        k: [REPO / r for r in v] for k, v in DEFAULT_SCHEMES.items()
-    }  # fmt: skip
+    sources = dict(args.scheme) if args.scheme else DEFAULT_SCHEMES
+    try:
+        schemes = resolve_schemes(sources, args.preset, args.results, args.study_results)
+    except UserError as e:
+        ap.error(str(e))
     if args.reference not in schemes:
         ap.error(f"--reference {args.reference!r} is not a --scheme label: {sorted(schemes)}")
     if args.only:

@@ -198,8 +198,8 @@ def test_the_committed_energy_gap_matches_the_runs_and_the_docs() -> None:
     results = repo / "results" / "benchmarks"
     script = load_study("energy_gap")
     tab = pd.read_csv(results / "energy_gap.csv").set_index(["scheme", "battery"])
-    for label, runs in script.DEFAULT_SCHEMES.items():
-        evals = [pd.read_csv(repo / r / "eval" / "metrics.csv") for r in runs]
+    for label, runs in script.resolve_schemes(script.DEFAULT_SCHEMES).items():
+        evals = [pd.read_csv(r / "eval" / "metrics.csv") for r in runs]
         mean = np.mean([e.mean_satisfaction.mean() for e in evals])
         assert tab.loc[(label, "own"), "mean_satisfaction"] == pytest.approx(mean, abs=1e-9)
         assert tab.loc[(label, "unlimited"), "uav_failures"] == 0
@@ -219,6 +219,31 @@ def test_the_committed_energy_gap_matches_the_runs_and_the_docs() -> None:
         quoted = f"{r[part]:.3f} [{r[part + '_low']:.3f}, {r[part + '_high']:.3f}]"
         assert quoted in readme, quoted
         assert f"+{quoted.replace(' [', ' [+').replace(', ', ', +')}" in docs, quoted
+
+
+def test_energy_gap_names_its_runs_by_the_files_that_made_them(tmp_path) -> None:
+    """A label's runs: a scheme of reproduce's plan, a point of a study (each seed), or
+    run folders; a point or scheme its file does not have is a one-line error."""
+    from uavsim.errors import UserError
+
+    script = load_study("energy_gap")
+    runs = script.resolve_schemes(
+        {"h": "reproduce:heuristic", "p": "ppo-epochs-8m@3", "d": f"{tmp_path}/a,{tmp_path}/b"}
+    )
+    assert runs["h"] == [RUNS / "heuristic-s0"]
+    study = REPO / "results" / "benchmarks" / "sweeps" / "ppo-epochs-8m" / "proposed"
+    assert runs["p"] == [study / f"x3-s{s}" for s in range(3)]
+    assert runs["d"] == [tmp_path / "a", tmp_path / "b"]
+    for source, why in [
+        ("reproduce:nope", "has no scheme 'nope'"),
+        ("ppo-epochs-8m@4", "has no runs at x = 4"),
+        ("ppo-epochs-8m@3:ddpg", "has no runs at x = 3 of ddpg"),
+        ("baselines-epochs@3", "add :SCHEME"),
+        ("nope@3", "no study 'nope'"),
+    ]:
+        with pytest.raises(UserError, match=re.escape(why)):
+            script.resolve_schemes({"x": source})
+    assert len(script.resolve_schemes({"x": "baselines-epochs@3:pure-ppo"})["x"]) == 3
 
 
 def test_every_study_script_runs_in_this_file() -> None:
