@@ -8,12 +8,13 @@
 # (the recommended setting; the w = 0 point is ppo-epochs' 3-epoch point retrained),
 # 3 seeds × 1 M steps (about 0.6 CPU-h per point).
 # Run: uavsim sweep experiments/studies/energy-shaping.yaml --preset quick --results results/benchmarks --workers 2
-# The learning curves and the figure: python benchmarks/learning_curves.py --study energy-shaping
+# The learning curves and the figure: python studies/learning_curves.py --study energy-shaping
 label: weight of the energy shaping
+title: "potential-based energy shaping at 3 epochs per update"
 points:
-  - {x: 0, set: {training.ppo.n_epochs: 3}}
-  - {x: 5, set: {training.ppo.n_epochs: 3, reward.energy_shaping: 5}}
-  - {x: 20, set: {training.ppo.n_epochs: 3, reward.energy_shaping: 20}}
+  - {x: 0, label: "no energy shaping", set: {training.ppo.n_epochs: 3}}
+  - {x: 5, label: "energy shaping w = 5", set: {training.ppo.n_epochs: 3, reward.energy_shaping: 5}}
+  - {x: 20, label: "energy shaping w = 20", set: {training.ppo.n_epochs: 3, reward.energy_shaping: 20}}
 schemes: [proposed]
 seeds: [0, 1, 2]
 presets:

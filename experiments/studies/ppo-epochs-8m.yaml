@@ -3,10 +3,11 @@
 # plateau by 8 M, and where? The budget the next full regeneration needs if it adopts 3
 # epochs. 3 seeds, new runs (the linear lr decays over the budget).
 # Run: uavsim sweep experiments/studies/ppo-epochs-8m.yaml --preset quick --results results/benchmarks
-# The learning curves and the figure: python benchmarks/learning_curves.py --study ppo-epochs-8m
+# The learning curves and the figure: python studies/learning_curves.py --study ppo-epochs-8m
 label: epochs per PPO update
+title: "3 epochs per update, to 8 M steps"
 points:
-  - {x: 3, set: {training.ppo.n_epochs: 3}}
+  - {x: 3, label: "3 epochs, to 8 M steps", set: {training.ppo.n_epochs: 3}}
 schemes: [proposed]
 seeds: [0, 1, 2]
 presets:
