@@ -54,37 +54,74 @@ def test_the_scenario_fingerprint_changes_with_what_the_map_shows() -> None:
 
 
 # ------------------------------------------------------------------ one style per scheme
-def test_every_registered_scheme_wears_its_own_colour_and_marker() -> None:
-    """The style table lists exactly the schemes uavsim registers in a fresh process
-    (other tests here register plugins), each with a (colour, marker) pair of its own;
-    the plugins registered by now wear pairs none of them has."""
+BUILTIN = (
+    "import json; from uavsim.schemes import get_scheme, scheme_names; "
+    "print(json.dumps({n: get_scheme(n).meta.record() for n in scheme_names()}))"
+)
+
+
+def _builtin_metas() -> dict:
+    """Each scheme uavsim registers in a fresh process (other tests here register
+    plugins): its metadata as a manifest records it."""
+    import json
     import subprocess
     import sys
 
-    from uavsim.plotting.style import SCHEME_STYLES, scheme_style
+    run = subprocess.run([sys.executable, "-c", BUILTIN], capture_output=True, text=True,
+                         check=True)  # fmt: skip
+    return json.loads(run.stdout)
+
+
+def test_every_registered_scheme_wears_its_own_colour_and_marker() -> None:
+    """Every built-in scheme (imitation-sat too) names its colour, marker, paper role and
+    legend order on its Scheme, each (colour, marker) pair its own; the plugins
+    registered by now wear pairs none of them has."""
+    from uavsim.plotting.style import scheme_style
     from uavsim.schemes import scheme_names
 
-    code = "from uavsim.schemes import scheme_names; print('\\n'.join(scheme_names()))"
-    run = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
-    assert set(run.stdout.split()) == set(SCHEME_STYLES)
-    assert len(set(SCHEME_STYLES.values())) == len(SCHEME_STYLES)  # a distinct pair each
+    metas = _builtin_metas()
+    assert "imitation-sat" in metas
+    pairs = {(m["colour"], str(m["marker"])) for m in metas.values()}
+    assert len(pairs) == len(metas)  # a distinct pair each
+    assert sorted(m["order"] for m in metas.values()) == list(range(len(metas)))
+    roles = {n: m["role"] for n, m in metas.items()}
+    assert {n for n, r in roles.items() if r != "beyond"} == {
+        "proposed", "pure-ppo", "ddpg", "fixed", "equal-bf", "random"
+    }  # fmt: skip
+    assert roles["proposed"] == "proposed" and roles["random"] == "reference"
     names = scheme_names()
     assert len({scheme_style(n) for n in names}) == len(names)
 
 
+def test_the_figures_wear_the_styles_of_the_table_they_moved_from() -> None:
+    """The scheme styles are today's (the table that plotting/style.py kept before they
+    moved onto the Schemes): committed figures redraw the same."""
+    table = {
+        "proposed": ("#d62728", "o"), "pure-ppo": ("#1f77b4", "s"), "ddpg": ("#2ca02c", "D"),
+        "fixed": ("#7f7f7f", "^"), "equal-bf": ("#9467bd", "v"),
+        "heuristic": ("#ff7f0e", "<"), "proposed-sat": ("#17becf", ">"),
+        "proposed-shared": ("#8c564b", "p"), "random": ("#bcbd22", "h"),
+        "heuristic-sat": ("#000000", "H"), "residual-sat": ("#e377c2", "d"),
+        "plan-search": ("#006d2c", "8"), "shared-sat": ("#98df8a", [5, 0, 180]),
+    }  # fmt: skip
+    metas = _builtin_metas()
+    assert {n: (metas[n]["colour"], metas[n]["marker"]) for n in table} == table
+    assert sorted(table, key=lambda n: metas[n]["order"]) == list(table)
+
+
 def test_a_plugin_scheme_gets_a_fixed_style_that_no_listed_scheme_wears() -> None:
-    """A scheme outside the table (a plugin) gets a style from its name alone: the same
-    in every process (not Python's salted hash), and of a colour no listed scheme has."""
+    """A scheme that names no style (a plugin) gets one from its name alone: the same
+    in every process (not Python's salted hash), and of a colour no built-in scheme has."""
     import subprocess
     import sys
 
-    from uavsim.plotting.style import SCHEME_STYLES, scheme_style
+    from uavsim.plotting.style import scheme_style
 
     names = ["my-plugin", "proposed-v2", "zz"]
-    listed = {c for c, _ in SCHEME_STYLES.values()}
+    listed = {m["colour"] for m in _builtin_metas().values()}
     for name in names:
-        colour, marker = scheme_style(name)
-        assert colour not in listed and (colour, marker) not in SCHEME_STYLES.values()
+        colour, _ = scheme_style(name)
+        assert colour not in listed
     code = (
         f"from uavsim.plotting.style import scheme_style; print([scheme_style(n) for n in {names}])"
     )
@@ -94,6 +131,29 @@ def test_a_plugin_scheme_gets_a_fixed_style_that_no_listed_scheme_wears() -> Non
         for seed in ("1", "2")
     }  # fmt: skip
     assert outs == {f"{[scheme_style(n) for n in names]}\n"}
+
+
+def test_a_recorded_style_wins_and_travels_with_the_result_files(tmp_path) -> None:
+    """A run folder's manifest records its scheme's metadata: a sweep figure of a scheme
+    registered nowhere (a plugin not installed here) wears the recorded style, line and
+    role; without a record, a built-in scheme wears its registered one."""
+    import json
+
+    from uavsim.plotting.sweep_figures import any_sweep
+
+    csv = _sweep(tmp_path, "p", [(1, "gone-plugin", 0, 0.4), (2, "gone-plugin", 0, 0.5),
+                                 (1, "fixed", 0, 0.2), (2, "fixed", 0, 0.3)],
+                 {"key": "k", "label": "x"}, {"gone-plugin": "ppo"})  # fmt: skip
+    record = {"colour": "#123456", "marker": "X", "role": "reference", "order": None}
+    manifest = csv.parent / "p/gone-plugin/x1-s0/manifest.json"
+    manifest.write_text(json.dumps({"algo": "ppo", "scheme_meta": record}))
+    ax = any_sweep(tmp_path, "p").axes[0]
+    assert _drawn_style(ax, [0.4, 0.5])[:2] == ("#123456", "X")
+    assert _drawn_style(ax, [0.2, 0.3])[:2] == ("#7f7f7f", "^")
+    styles = {ln.get_linestyle() for ln in ax.get_lines() if ln.get_color() == "#123456"}
+    assert styles - {"None"} == {":"}  # its joining line: dotted, a reference's
+    note = ax.get_legend().get_title().get_text().replace("\n", " ")
+    assert "dotted: gone-plugin actions" in note and "dashed" not in note
 
 
 def _sweep(

@@ -18,15 +18,21 @@ name here and registered by the module that implements them (imported on first u
 this module, like the config, imports nothing above it. A plugin registers from its own
 module (:meth:`Registry.register`), or declares an entry point in its ``pyproject.toml``
 that is loaded when its name is first asked for.
+
+Schemes register in :mod:`uavsim.schemes`; what the layers below them need to know of a
+scheme (its colour and marker in figures, its role in the paper) is its
+:class:`SchemeMeta`, recorded in each of its run folders' manifests and mirrored here
+(:data:`SCHEME_META`) for result files that predate the record.
 """
 
 from __future__ import annotations
 
 import importlib
+import zlib
 from collections.abc import Callable, Iterable, Mapping
 from dataclasses import dataclass
 from importlib.metadata import EntryPoint, entry_points
-from typing import Any, Generic, TypeVar
+from typing import Any, Generic, Literal, TypeVar, get_args
 
 from pydantic import BaseModel, ConfigDict, ValidationError
 
@@ -73,6 +79,11 @@ class Registry(Generic[T]):
         section. Registering a name again replaces it (a reloaded plugin module)."""
         self._entries[name] = Entry(name, factory, options or NoOptions, summary)
         return factory
+
+    def unregister(self, name: str) -> None:
+        """Forget a registered ``name`` (a plugin unloaded, a test cleaning up); a
+        built-in one is registered again when next asked for."""
+        self._entries.pop(name, None)
 
     def names(self) -> list[str]:
         """Every name this registry can build: built-in, registered, or an installed
@@ -167,3 +178,98 @@ POLICY_NETWORKS: Registry[Any] = Registry(
     "policy network", "training.ppo.policy", "training.ppo.policy_options",
     "uavsim.policy_networks", dict.fromkeys(("mlp", "per-uav"), "uavsim.schemes.networks"),
 )  # fmt: skip
+
+
+# ------------------------------------------------------------------ scheme metadata
+# A scheme's role in the paper: its proposed scheme, one of its baselines, the reference
+# that any scheme should clear (uniform random actions), or beyond the paper.
+Role = Literal["proposed", "baseline", "reference", "beyond"]
+ROLES: tuple[str, ...] = get_args(Role)
+Marker = str | tuple[int, int, int]  # a matplotlib marker: "o", or (sides, style, angle)
+
+# The style of a scheme that names none (a plugin's), drawn from its name: colours that
+# no built-in scheme wears, and markers with an inside, so that a hollow one (one seed)
+# is told from a filled one.
+DRAWN_COLOURS = ("#aec7e8", "#ffbb78", "#ff9896", "#c49c94", "#f7b6d2", "#dbdb8d",
+                 "#9edae5", "#393b79", "#843c39", "#7b4173", "#637939", "#8c6d31")  # fmt: skip
+DRAWN_MARKERS = ("o", "s", "D", "^", "v", "<", ">", "p", "h", "H", "8", "d")
+
+
+@dataclass(frozen=True)
+class SchemeMeta:
+    """What figures and claims know of a scheme: its colour and marker (one in every
+    figure), its ``role`` in the paper and its ``order`` in figure legends (None: after
+    the ordered schemes, by name). ``Scheme.meta`` owns it; every run folder's manifest
+    records it (``scheme_meta``), so result files carry it to the layers that cannot
+    import the schemes."""
+
+    colour: str | None = None  # None: drawn from the name
+    marker: Marker | None = None  # None: drawn from the name
+    role: Role = "beyond"
+    order: int | None = None
+
+    def __post_init__(self) -> None:
+        if self.role not in ROLES:
+            raise ValueError(f"scheme role {self.role!r} is none of {', '.join(ROLES)}")
+
+    def complete(self, name: str) -> SchemeMeta:
+        """Itself with a missing colour or marker drawn from ``name`` (the same in every
+        process: not Python's salted hash)."""
+        colour, marker = divmod(zlib.crc32(name.encode()), len(DRAWN_MARKERS))
+        return SchemeMeta(
+            self.colour or DRAWN_COLOURS[colour % len(DRAWN_COLOURS)],
+            self.marker or DRAWN_MARKERS[marker],
+            self.role,
+            self.order,
+        )
+
+    def record(self) -> dict[str, Any]:
+        """As a manifest records it (JSON)."""
+        marker = list(self.marker) if isinstance(self.marker, tuple) else self.marker
+        return {"colour": self.colour, "marker": marker, "role": self.role, "order": self.order}
+
+    @classmethod
+    def from_record(cls, record: Any) -> SchemeMeta | None:
+        """The metadata a manifest records; None if it records none (or not readably)."""
+        if not isinstance(record, Mapping):
+            return None
+        marker = record.get("marker")
+        try:
+            return cls(
+                record.get("colour"),
+                tuple(marker) if isinstance(marker, list) else marker,
+                record.get("role", "beyond"),
+                record.get("order"),
+            )
+        except (TypeError, ValueError):
+            return None
+
+
+class SchemeMetas:
+    """Each registered scheme's metadata by name, filled by ``uavsim.schemes.register``.
+    A name it does not hold imports ``loader`` (the schemes, and their plugins) once."""
+
+    def __init__(self, loader: str) -> None:
+        self.loader = loader
+        self._metas: dict[str, SchemeMeta] = {}
+        self._loaded = False
+
+    def register(self, name: str, meta: SchemeMeta) -> None:
+        self._metas[name] = meta.complete(name)
+
+    def unregister(self, name: str) -> None:
+        self._metas.pop(name, None)
+
+    def get(self, name: str, manifest: Mapping[str, Any] | None = None) -> SchemeMeta:
+        """``name``'s metadata: what ``manifest`` (of one of its run folders) records,
+        else the registered scheme's, else a style drawn from its name, beyond the paper."""
+        recorded = SchemeMeta.from_record((manifest or {}).get("scheme_meta"))
+        if recorded is not None:
+            return recorded.complete(name)
+        if name not in self._metas and not self._loaded:
+            self._loaded = True
+            importlib.import_module(self.loader)
+        return self._metas.get(name) or SchemeMeta().complete(name)
+
+
+SCHEME_META = SchemeMetas("uavsim.schemes")

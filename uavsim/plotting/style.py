@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-import zlib
+import json
 from pathlib import Path
 
 import matplotlib
@@ -10,48 +10,44 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 
+from uavsim.registry import SCHEME_META, Marker, SchemeMeta
 from uavsim.result_files import atomic_write
 
 COLUMN_WIDTH_IN = 3.5  # IEEE single column
 
 URGENCY_COLORS = ("#4c9be8", "#f2a541", "#d64545", "#7d5ba6", "#3aa17e")
-# The one (colour, marker) of each scheme, in every figure; also the order in which
-# figures list the schemes. A scheme not in it (a plugin) gets :func:`scheme_style`'s
-# fallback, whose colours are none of these.
-SCHEME_STYLES: dict[str, tuple[str, str | tuple[int, int, int]]] = {
-    "proposed": ("#d62728", "o"),
-    "pure-ppo": ("#1f77b4", "s"),
-    "ddpg": ("#2ca02c", "D"),
-    "fixed": ("#7f7f7f", "^"),
-    "equal-bf": ("#9467bd", "v"),
-    "heuristic": ("#ff7f0e", "<"),
-    "proposed-sat": ("#17becf", ">"),
-    "proposed-shared": ("#8c564b", "p"),
-    "random": ("#bcbd22", "h"),
-    "heuristic-sat": ("#000000", "H"),
-    "residual-sat": ("#e377c2", "d"),
-    "plan-search": ("#006d2c", "8"),
-    "shared-sat": ("#98df8a", (5, 0, 180)),  # a pentagon, point down
-}
-FALLBACK_COLORS = ("#aec7e8", "#ffbb78", "#ff9896", "#c49c94", "#f7b6d2", "#dbdb8d",
-                   "#9edae5", "#393b79", "#843c39", "#7b4173", "#637939", "#8c6d31")  # fmt: skip
-# markers with an inside, so that a hollow one (one seed) is told from a filled one
-FALLBACK_MARKERS = ("o", "s", "D", "^", "v", "<", ">", "p", "h", "H", "8", "d")
 
 
-def scheme_style(scheme: str) -> tuple[str, str | tuple[int, int, int]]:
-    """(colour, marker) of ``scheme``: its entry in SCHEME_STYLES, else one drawn from its
-    name (the same in every run and figure; a colour no listed scheme wears)."""
-    if scheme in SCHEME_STYLES:
-        return SCHEME_STYLES[scheme]
-    colour, marker = divmod(zlib.crc32(scheme.encode()), len(FALLBACK_MARKERS))
-    return FALLBACK_COLORS[colour % len(FALLBACK_COLORS)], FALLBACK_MARKERS[marker]
+# Each scheme wears one colour and marker in every figure, and figures list the schemes
+# in one order: its SchemeMeta (``Scheme.meta``), as its run folders' manifests record it,
+# else the registered scheme's (files from before the record), else drawn from its name.
+def run_meta(scheme: str, run_dir: Path | None = None) -> SchemeMeta:
+    """``scheme``'s metadata as the manifest of its run folder ``run_dir`` records it
+    (:meth:`~uavsim.registry.SchemeMetas.get`)."""
+    manifest = None
+    if run_dir is not None:
+        try:
+            manifest = json.loads((Path(run_dir) / "manifest.json").read_text())
+        except (OSError, ValueError):  # no folder, or not readable: no record
+            manifest = None
+    return SCHEME_META.get(scheme, manifest if isinstance(manifest, dict) else None)
 
 
-def scheme_order(scheme: str) -> tuple[int, str]:
-    """Sort key: the listed schemes in SCHEME_STYLES' order, then the others by name."""
-    order = list(SCHEME_STYLES)
-    return (order.index(scheme), "") if scheme in SCHEME_STYLES else (len(order), scheme)
+def scheme_style(scheme: str, run_dir: Path | None = None) -> tuple[str, Marker]:
+    """(colour, marker) of ``scheme`` (:func:`run_meta`)."""
+    meta = run_meta(scheme, run_dir)
+    return meta.colour or "", meta.marker or "o"  # complete: both are set
+
+
+def scheme_order(scheme: str, meta: SchemeMeta | None = None) -> tuple[int, int, str]:
+    """Sort key: the schemes with a legend order by it, then the others by name."""
+    meta = meta or run_meta(scheme)
+    return (0, meta.order, "") if meta.order is not None else (1, 0, scheme)
+
+
+def line_style(meta: SchemeMeta) -> str:
+    """Solid for the paper's schemes, dotted for a reference, dashed beyond the paper."""
+    return {"proposed": "-", "baseline": "-", "reference": ":"}.get(meta.role, "--")
 
 
 def apply_style() -> None:

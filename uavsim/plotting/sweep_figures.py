@@ -1,7 +1,7 @@
 """Figs. 5–10, the spectrum study and any sweep or study: mean satisfaction over seeds per
 point, drawn from the sweep's result files only (``sweeps/NAME.csv``, ``NAME.summary.csv``,
-``NAME.json`` and, to tell learned schemes from learning-free ones, the manifests of the
-run folders the CSV names).
+``NAME.json`` and, to tell learned schemes from learning-free ones and for each scheme's
+style and role, the manifests of the run folders the CSV names).
 
 The 95 % intervals come from ``NAME.summary.csv``, which the sweep writes next to
 ``NAME.csv`` (method in ``NAME.json``). A point with ≥ 2 training seeds gets a filled
@@ -12,6 +12,7 @@ says what that means for learned and learning-free schemes.
 
 from __future__ import annotations
 
+import contextlib
 import json
 import textwrap
 from pathlib import Path
@@ -22,9 +23,9 @@ import pandas as pd
 from matplotlib.lines import Line2D
 
 from uavsim.errors import UserError
-from uavsim.paper import PAPER_SCHEMES, REFERENCE, beyond_paper  # line styles
 from uavsim.plotting.registry import FigureSpec, any_sweep_figure
-from uavsim.plotting.style import COLUMN_WIDTH_IN, apply_style, scheme_order, scheme_style
+from uavsim.plotting.style import COLUMN_WIDTH_IN, apply_style, line_style, run_meta, scheme_order
+from uavsim.registry import SchemeMeta
 from uavsim.result_files import read_result_csv, read_result_json
 
 SUMMARY_REQUIRED = ["x", "scheme", "n_seeds", "mean", "ci_low", "ci_high"]
@@ -51,9 +52,9 @@ def summary_path(csv: Path) -> Path:
 
 def point_means(csv: Path) -> pd.DataFrame:
     """Per (scheme, x): seeds ``n``, ``mean`` over seeds, ``low``/``high`` of its 95 %
-    interval (NaN when the summary file is missing or older than the CSV), and
-    ``learns`` (True, False, or None when no run folder says); schemes in the style
-    table's order."""
+    interval (NaN when the summary file is missing or older than the CSV), ``learns``
+    (True, False, or None when no run folder says) and ``meta`` (the scheme's
+    :class:`~uavsim.registry.SchemeMeta`); schemes in legend order."""
     df = read_result_csv(csv, ["x", "scheme", "seed", "mean_satisfaction"], sweep_command_hint(csv))
     if df.empty:
         raise UserError(f"{csv} has no finished runs yet; {sweep_command_hint(csv)}")
@@ -67,24 +68,32 @@ def point_means(csv: Path) -> pd.DataFrame:
         merged = out[["scheme", "x", "n"]].merge(s, on=["scheme", "x", "n"], how="left")
         if merged["mean"].notna().all():  # the summary describes exactly these runs
             out = merged[["scheme", "x", "mean", "n", "low", "high"]]
-    learns = _learns(csv, df)
-    out = out.assign(learns=out["scheme"].map(learns).astype(object))
+    learns, metas = _recorded(csv, df)
+    out = out.assign(
+        learns=out["scheme"].map(learns).astype(object),
+        meta=out["scheme"].map(metas).astype(object),
+    )
+    order = {s: scheme_order(s, m) for s, m in metas.items()}
     return out.sort_values(
-        ["scheme", "x"], key=lambda c: c.map(scheme_order) if c.name == "scheme" else c
+        ["scheme", "x"], key=lambda c: c.map(order) if c.name == "scheme" else c
     ).reset_index(drop=True)
 
 
-def _learns(csv: Path, df: pd.DataFrame) -> dict[str, bool | None]:
-    """Whether each scheme learns, from the manifest of its first run folder in the CSV
-    (``algo``: None for a scheme without training); None when no folder is at hand."""
-    out: dict[str, bool | None] = {}
+def _recorded(csv: Path, df: pd.DataFrame) -> tuple[dict[str, bool | None], dict[str, SchemeMeta]]:
+    """Per scheme, from the manifest of its first run folder in the CSV: whether it
+    learns (``algo``: None for a scheme without training; None when no folder is at
+    hand), and its metadata (:func:`~uavsim.plotting.style.run_meta`)."""
+    learns: dict[str, bool | None] = {}
+    metas: dict[str, SchemeMeta] = {}
     for scheme, rows in df.groupby("scheme"):
-        try:
-            manifest = csv.parent / str(rows["run_dir"].iloc[0]) / "manifest.json"
-            out[scheme] = json.loads(manifest.read_text()).get("algo") is not None
-        except (KeyError, OSError, ValueError, AttributeError):  # no run_dir, no folder
-            out[scheme] = None
-    return out
+        run = csv.parent / str(rows["run_dir"].iloc[0]) if "run_dir" in rows else None
+        metas[scheme] = run_meta(scheme, run)
+        learns[scheme] = None  # no run_dir, no folder
+        if run is not None:
+            with contextlib.suppress(OSError, ValueError, AttributeError):
+                manifest = json.loads((run / "manifest.json").read_text())
+                learns[scheme] = manifest.get("algo") is not None
+    return learns, metas
 
 
 def _seeds_label(n: pd.Series) -> str:
@@ -94,19 +103,16 @@ def _seeds_label(n: pd.Series) -> str:
     return f"n={lo}" if lo == hi else f"n={lo}–{hi}"
 
 
-def _line_style(scheme: str) -> str:
-    return "-" if scheme in PAPER_SCHEMES else (":" if scheme == REFERENCE else "--")
-
-
-def _marks(ax, x: np.ndarray, g: pd.DataFrame, scheme: str, joined: bool) -> None:
-    """One scheme's points at positions ``x``: the means, joined by its line if
+def _marks(ax, x: np.ndarray, g: pd.DataFrame, joined: bool) -> None:
+    """One scheme's points (``g``) at positions ``x``: the means, joined by its line if
     ``joined``, with filled marks and solid bars where ≥ 2 seeds give an interval over
     seeds and episodes, hollow marks and thin bars where one seed gives one over
     episodes only."""
-    color, marker = scheme_style(scheme)
+    meta: SchemeMeta = g["meta"].iloc[0]
+    color, marker = meta.colour, meta.marker
     mean, low, high = (g[c].to_numpy(float) for c in ("mean", "low", "high"))
     if joined:
-        ax.plot(x, mean, color=color, ls=_line_style(scheme), lw=1.0, zorder=2)
+        ax.plot(x, mean, color=color, ls=line_style(meta), lw=1.0, zorder=2)
     for many in (True, False):
         sel = (g["n"].to_numpy() >= 2) == many
         if not sel.any():
@@ -122,11 +128,12 @@ def _marks(ax, x: np.ndarray, g: pd.DataFrame, scheme: str, joined: bool) -> Non
 def _scheme_key(scheme: str, g: pd.DataFrame, joined: bool) -> Line2D:
     """The legend entry of a scheme: its colour, marker (filled if it has any point
     with ≥ 2 seeds) and line, and its seeds per point."""
-    color, marker = scheme_style(scheme)
+    meta: SchemeMeta = g["meta"].iloc[0]
+    color = meta.colour
     filled = bool((g["n"] >= 2).any())
     return Line2D(
-        [], [], color=color, marker=marker, ms=MS, mfc=color if filled else "white",
-        ls=_line_style(scheme) if joined else "none", lw=1.0,
+        [], [], color=color, marker=meta.marker, ms=MS, mfc=color if filled else "white",
+        ls=line_style(meta) if joined else "none", lw=1.0,
         label=f"{scheme} ({_seeds_label(g['n'])})",
     )  # fmt: skip
 
@@ -183,10 +190,11 @@ def _note(agg: pd.DataFrame, line_styles: bool) -> str:
         else "no intervals (the summary file is missing or older than the CSV)"
     )
     parts = [f"n: training seeds per point; {bars}", one_seed_note(agg)]
-    if line_styles and beyond_paper(agg["scheme"]):
+    roles = agg.drop_duplicates("scheme").set_index("scheme")["meta"].map(lambda m: m.role)
+    if line_styles and (roles == "beyond").any():
         parts.append("dashed: beyond the paper")
-    if line_styles and REFERENCE in set(agg["scheme"]):
-        parts.append(f"dotted: {REFERENCE} actions")
+    if line_styles and (refs := roles.index[roles == "reference"].tolist()):
+        parts.append(f"dotted: {', '.join(sorted(refs))} actions")
     return "; ".join(p for p in parts if p)
 
 
@@ -229,7 +237,7 @@ def sweep_figure(root: Path, spec: FigureSpec) -> plt.Figure:
     fig, ax = plt.subplots(figsize=(COLUMN_WIDTH_IN, 2.4))
     keys = []
     for scheme, g in agg.groupby("scheme", sort=False):
-        _marks(ax, g["x"].to_numpy(float), g, scheme, joined=True)
+        _marks(ax, g["x"].to_numpy(float), g, joined=True)
         keys.append(_scheme_key(scheme, g, joined=True))
     xs = np.sort(agg["x"].unique())
     if len(xs) <= 8:
@@ -262,7 +270,7 @@ def study_figure(root: Path, name: str, meta: dict) -> plt.Figure:
     for j, scheme in enumerate(schemes):
         g = agg[agg["scheme"] == scheme]
         offset = 0.5 * (j - (len(schemes) - 1) / 2) / max(len(schemes), 1)
-        _marks(ax, np.searchsorted(xs, g["x"].to_numpy()) + offset, g, scheme, joined=False)
+        _marks(ax, np.searchsorted(xs, g["x"].to_numpy()) + offset, g, joined=False)
         keys.append(_scheme_key(scheme, g, joined=False))
     tilt = max(map(len, ticks)) * len(xs) > 60  # long labels: slanted
     ax.set_xticks(np.arange(len(xs)), ticks)

@@ -113,7 +113,7 @@ def fig4a(root: Path, spec: FigureSpec, window: int = 10) -> plt.Figure:
     banded = False
     labels = []
     for scheme, groups in found.items():
-        color, marker = scheme_style(scheme)
+        color, marker = scheme_style(scheme, groups[0].runs[0].path)  # as its manifest says
         for group, ls in zip(groups, itertools.cycle(("-", "--", ":", "-.")), strict=False):
             grid, ys = _on_grid([_smoothed(read_curve(r), window) for r in group.runs])
             end = max(end, float(grid[-1]))

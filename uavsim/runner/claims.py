@@ -22,7 +22,7 @@ import numpy as np
 import pandas as pd
 
 from uavsim.errors import UserError
-from uavsim.paper import PAPER_BASELINES, PAPER_SCHEMES, beyond_paper
+from uavsim.paper import Metas, beyond_paper, paper_baselines, paper_schemes, recorded_metas
 from uavsim.result_files import (
     find_training_runs,
     manifest_preset,
@@ -238,7 +238,7 @@ def trend_claim(cid: str, text: str, df: pd.DataFrame | None, sign: int) -> Clai
     return Claim(cid, text, _verdict(_signed(change, sign).side(TREND)), ev, rule)
 
 
-def c4_small_k(df: pd.DataFrame | None, level: float = 0.8) -> Claim:
+def c4_small_k(df: pd.DataFrame | None, level: float = 0.8, metas: Metas | None = None) -> Claim:
     rule = (
         f"At the smallest K, holds if the interval of every paper scheme (proposed and its "
         f"four baselines) lies above {level}; fails if one lies below {level} (a learned "
@@ -248,7 +248,9 @@ def c4_small_k(df: pd.DataFrame | None, level: float = 0.8) -> Claim:
     if df is None:
         return Claim("C4", text, INCONCLUSIVE, "ud-count sweep not run", rule)
     k_min = df["x"].min()
-    d = common_episodes(df[(df["x"] == k_min) & df["scheme"].isin(PAPER_SCHEMES)])
+    d = common_episodes(
+        df[(df["x"] == k_min) & df["scheme"].isin(paper_schemes(df["scheme"], metas))]
+    )
     sides, parts = [], []
     for (scheme,), m in cells(d, SAT, ["scheme"]).items():
         e = mean_interval(m)
@@ -260,7 +262,7 @@ def c4_small_k(df: pd.DataFrame | None, level: float = 0.8) -> Claim:
     return Claim("C4", text, _verdict(_all_of(sides) if sides else 0), ev, rule)
 
 
-def c6_power_gain(df: pd.DataFrame | None) -> Claim:
+def c6_power_gain(df: pd.DataFrame | None, metas: Metas | None = None) -> Claim:
     rule = _trend_rule("proposed's gain over the mean of the paper baselines", +1)
     text = "the proposed scheme's gain over the baselines grows with P_max"
     if df is None or "proposed" not in set(df["scheme"]):
@@ -268,7 +270,7 @@ def c6_power_gain(df: pd.DataFrame | None) -> Claim:
     df = common_episodes(df)
     xs, pts = _points(df, "proposed")
     have = set(df[["x", "scheme"]].itertuples(index=False, name=None))
-    base = [b for b in PAPER_BASELINES if all((x, b) in have for x in xs)]
+    base = [b for b in paper_baselines(df["scheme"], metas) if all((x, b) in have for x in xs)]
     if not base:
         return Claim("C6", text, INCONCLUSIVE, "no paper baseline at every power", rule)
     by = cells(df, SAT, ["x", "scheme"])
@@ -288,7 +290,9 @@ def c6_power_gain(df: pd.DataFrame | None) -> Claim:
     return Claim("C6", text, _verdict(change.side(TREND)), ev, rule)
 
 
-def c9_dominance(sweeps: dict[str, pd.DataFrame], default: pd.DataFrame | None) -> Claim:
+def c9_dominance(
+    sweeps: dict[str, pd.DataFrame], default: pd.DataFrame | None, metas: Metas | None = None
+) -> Claim:
     rule = (
         "Over the unique (point, baseline) pairs of the six paper sweeps and the default "
         "scenario (runs of identical configs counted once), holds if the interval of the "
@@ -306,9 +310,7 @@ def c9_dominance(sweeps: dict[str, pd.DataFrame], default: pd.DataFrame | None) 
         g = common_episodes(g)
         if "proposed" not in set(g["scheme"]):
             continue
-        for b in PAPER_BASELINES:
-            if b not in set(g["scheme"]):
-                continue
+        for b in paper_baselines(g["scheme"], metas):
             key = tuple(sorted(set(g[g["scheme"].isin(("proposed", b))]["config_hash"])))
             if (key, b) in seen:
                 dup += 1
@@ -339,7 +341,7 @@ def c9_dominance(sweeps: dict[str, pd.DataFrame], default: pd.DataFrame | None) 
     if default is not None and not default.empty:
         g = common_episodes(default)
         by = cells(g, SAT, ["scheme"])
-        beyond = beyond_paper(s for (s,) in by) if ("proposed",) in by else []
+        beyond = beyond_paper((s for (s,) in by), metas) if ("proposed",) in by else []
         if beyond:
             ev += "; default scenario, beyond the paper: " + ", ".join(
                 f"{s} − proposed {paired_difference(by[(s,)], by[('proposed',)]).signed()}"
@@ -350,7 +352,10 @@ def c9_dominance(sweeps: dict[str, pd.DataFrame], default: pd.DataFrame | None) 
 
 
 def c10_obstacles(
-    default: pd.DataFrame | None, limit: float = 1.0, trained: frozenset[str] = frozenset()
+    default: pd.DataFrame | None,
+    limit: float = 1.0,
+    trained: frozenset[str] = frozenset(),
+    metas: Metas | None = None,
 ) -> Claim:
     """C10 for ``proposed``; the evidence also lists every scheme of ``trained`` (schemes
     with a training curve) beyond the paper."""
@@ -384,7 +389,7 @@ def c10_obstacles(
         return sides, ev
 
     sides, ev = evidence("proposed")
-    for other in beyond_paper(set(default["scheme"]) & trained):
+    for other in beyond_paper(set(default["scheme"]) & trained, metas):
         ev += "; beyond the paper, " + evidence(other)[1]
     side = _all_of(sides)
     if why := _seeds(default, ["proposed"]):
@@ -410,6 +415,7 @@ def judge_all(results: Path) -> list[Claim]:
             df = sweep_episodes(p)
             if not df.empty:
                 sweeps[name] = df
+    metas = recorded_metas(results)  # the schemes' roles, from their manifests
     if not curves and default is None and not sweeps:
         raise UserError(
             f"no results in {results} (no trained or evaluated run in runs/, no sweep CSV "
@@ -419,13 +425,13 @@ def judge_all(results: Path) -> list[Claim]:
         c1_convergence(curves),
         c2_seed_consistency(default),
         trend_claim("C3", "satisfaction rises with N", sweeps.get("uav-count"), +1),
-        c4_small_k(sweeps.get("ud-count")),
+        c4_small_k(sweeps.get("ud-count"), metas=metas),
         trend_claim("C5", "satisfaction rises with N_r", sweeps.get("antennas"), +1),
-        c6_power_gain(sweeps.get("power")),
+        c6_power_gain(sweeps.get("power"), metas),
         trend_claim("C7", "satisfaction falls with H_obs", sweeps.get("obstacle-height"), -1),
         trend_claim("C8", "satisfaction falls with J", sweeps.get("rect-count"), -1),
-        c9_dominance(sweeps, default),
-        c10_obstacles(default, trained=frozenset(curves)),
+        c9_dominance(sweeps, default, metas),
+        c10_obstacles(default, trained=frozenset(curves), metas=metas),
     ]
 
 

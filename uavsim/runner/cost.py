@@ -12,16 +12,11 @@ from uavsim.runner.tasks import RunSpec
 # committed quick runs (sweep points included) of env steps over the wall time in each
 # run's curve.csv, two workers on the 2-core machine of the README. Measured, and checked
 # against the committed runs, by benchmarks/run_rates.py (results/benchmarks/run_rates.json).
-# By learner, and for the schemes whose step costs more or less than their learner's
-# (residual-sat runs heuristic-sat's controller every step; pure-ppo has no water-filling;
-# shared-sat is the per-UAV actor with velocity commands).
+# By learner here; a scheme whose step costs more or less than its learner's says so in
+# its ``Scheme.cost`` (residual-sat runs heuristic-sat's controller every step, 1900;
+# pure-ppo has no water-filling, 3600; shared-sat is the per-UAV actor with velocity
+# commands, 300; plan-search makes batches of heuristic-sat scenarios, 5400).
 STEPS_PER_CPU_SECOND = {"ppo": 2200.0, "per-uav": 515.0}
-SCHEME_STEPS_PER_CPU_SECOND = {
-    "residual-sat": 1900.0,
-    "pure-ppo": 3600.0,
-    "shared-sat": 300.0,
-    "plan-search": 5400.0,  # no gradient updates: batches of heuristic-sat scenarios
-}
 # DDPG: a CPU time per env step plus one per gradient update, times the update-to-data
 # ratio (fitted to the runs at UTD 0.25 and 0.05: 300 and 1,200 steps/s)
 DDPG_SECONDS_PER_STEP = 2.1e-4
@@ -36,24 +31,17 @@ DDPG_SECONDS_PER_UPDATE = 1.25e-2
 PPO_SECONDS_PER_STEP_FIXED = 1.51e-4
 PPO_SECONDS_PER_STEP_EPOCH = 2.22e-5
 PPO_RATE_EPOCHS = 10
-# Per PPO rate class: the share of its CPU time per step at PPO_RATE_EPOCHS that each
-# epoch costs. The flat MLP's from the fit above; shared-sat's and residual-sat's from
-# the wall times of their 3- and 10-epoch studies (results/benchmarks/
-# shared_sat_epochs_summary.csv: 378 against 909 s per run; residual_epochs_summary.csv:
-# 299 against 468 s), share = (1 − t₃/t₁₀)/7. Not measured: proposed-shared's per-uav
-# class (priced as shared-sat, the same per-UAV actor) and pure-ppo (as the flat MLP).
-# plan-search makes no gradient updates.
+# Per PPO learner: the share of its CPU time per step at PPO_RATE_EPOCHS that each epoch
+# costs. The flat MLP's from the fit above; the per-UAV actor's from the wall times of
+# shared-sat's 3- and 10-epoch studies (results/benchmarks/shared_sat_epochs_summary.csv:
+# 378 against 909 s per run), share = (1 − t₃/t₁₀)/7; residual-sat's own share (its
+# ``Scheme.cost``, 0.0514) likewise from residual_epochs_summary.csv (299 against 468 s).
+# Not measured: proposed-shared (priced as shared-sat, the same per-UAV actor) and pure-ppo
+# (as the flat MLP). plan-search makes no gradient updates.
 _FLAT_SHARE = PPO_SECONDS_PER_STEP_EPOCH / (
     PPO_SECONDS_PER_STEP_FIXED + PPO_SECONDS_PER_STEP_EPOCH * PPO_RATE_EPOCHS
 )
-_PER_UAV_SHARE = 0.0834
-EPOCH_SHARE = {
-    "ppo": _FLAT_SHARE,
-    "pure-ppo": _FLAT_SHARE,
-    "shared-sat": _PER_UAV_SHARE,
-    "per-uav": _PER_UAV_SHARE,
-    "residual-sat": 0.0514,
-}
+EPOCH_SHARE = {"ppo": _FLAT_SHARE, "per-uav": 0.0834}
 # The fixed costs of a command besides training, measured on a 2-core VM with other work
 # on it (load 5–9) by benchmarks/run_overhead.py: it runs real commands (smoke sweeps, the
 # smoke reproduction, single runs) and keeps their CPU and wall times beside this model's
@@ -77,25 +65,22 @@ VEC_STEP_S = 7.5e-3
 RATE_N_ENVS = 64
 # Evaluation runs every episode at once in one batched simulator: a cost per slot, and a
 # smaller one per episode and slot (2 episodes of 200 slots took 0.76 CPU-s, 20 episodes
-# 1.5); the heuristic's hover-point planning takes PLAN_S once per evaluation, and
-# residual-sat and plan-search plan as heuristic-sat does.
+# 1.5); the heuristic's hover-point planning takes PLAN_S once per evaluation, in every
+# scheme that plans (``Scheme.cost.plans``: residual-sat and plan-search plan as
+# heuristic-sat does).
 EVAL_SECONDS_PER_SLOT = 3.5e-3
 EVAL_SECONDS_PER_EPISODE_SLOT = 0.3e-3
 PLAN_S = 1.5
-PLANNING_SCHEMES = frozenset({"heuristic", "heuristic-sat", "residual-sat", "plan-search"})
 # reproduce, after its runs: the evaluation table, 10 figures (matplotlib's import, and
 # Fig. 11's trajectories 5 s of it) and the claims
 REPORT_S = 16.0
 SB3_LEARNERS = ("ppo", "ddpg")  # their env steps go through the batched training env
 
 
-def rate_class(scheme: str, config: dict) -> str:
-    """Which measured rate prices ``scheme``'s training: a scheme of its own, or its
-    learner (``ppo``, ``per-uav``, ``ddpg``)."""
+def _learner_class(scheme: str, config: dict) -> str:
+    """The learner whose measured rate prices ``scheme``: ``ppo``, ``per-uav``, ``ddpg``."""
     from uavsim.schemes import get_scheme
 
-    if scheme in SCHEME_STEPS_PER_CPU_SECOND:
-        return scheme
     s = get_scheme(scheme)
     if s.algo == "ddpg":
         return "ddpg"
@@ -104,22 +89,55 @@ def rate_class(scheme: str, config: dict) -> str:
     return "ppo"
 
 
+def rate_class(scheme: str, config: dict) -> str:
+    """Which measured rate prices ``scheme``'s training: a scheme of its own (its
+    ``Scheme.cost`` gives a rate), or its learner (``ppo``, ``per-uav``, ``ddpg``)."""
+    from uavsim.schemes import get_scheme
+
+    if get_scheme(scheme).cost.steps_per_cpu_second is not None:
+        return scheme
+    return _learner_class(scheme, config)
+
+
+def epoch_share(rate_class: str, config: dict | None = None) -> float | None:
+    """The share of a PPO rate class's CPU time per step that each epoch costs: a PPO
+    learner's, or a scheme's own (else its learner's, under ``config``: the default
+    config's if None); None for a scheme without gradient updates."""
+    if rate_class in EPOCH_SHARE:
+        return EPOCH_SHARE[rate_class]
+    from uavsim.schemes import get_scheme
+
+    s = get_scheme(rate_class)
+    if s.algo != "ppo":
+        return None
+    if s.cost.epoch_share is not None:
+        return s.cost.epoch_share
+    if config is None:
+        from uavsim.config.loader import config_to_dict
+
+        config = config_to_dict(s.load_config())
+    return EPOCH_SHARE[_learner_class(rate_class, config)]
+
+
 def epoch_factor(n_epochs: int, rate_class: str = "ppo") -> float:
-    """CPU time per PPO env step at ``n_epochs`` over that at PPO_RATE_EPOCHS, for one of
-    the PPO rate classes of EPOCH_SHARE."""
-    return 1.0 - EPOCH_SHARE[rate_class] * (PPO_RATE_EPOCHS - n_epochs)
+    """CPU time per PPO env step at ``n_epochs`` over that at PPO_RATE_EPOCHS, for a PPO
+    rate class (a learner of EPOCH_SHARE, or a scheme of its own rate)."""
+    return 1.0 - (epoch_share(rate_class) or 0.0) * (PPO_RATE_EPOCHS - n_epochs)
 
 
 def assumed_rate(scheme: str, config: dict) -> float:
     """Training env steps per CPU second assumed for ``scheme`` under ``config``."""
+    from uavsim.schemes import get_scheme
+
     key = rate_class(scheme, config)
     if key == "ddpg":
         utd = config["training"]["ddpg"]["utd_ratio"]
         return 1.0 / (DDPG_SECONDS_PER_STEP + utd * DDPG_SECONDS_PER_UPDATE)
-    rate = SCHEME_STEPS_PER_CPU_SECOND.get(key) or STEPS_PER_CPU_SECOND[key]
-    if key not in EPOCH_SHARE:  # no gradient updates
+    rate = get_scheme(scheme).cost.steps_per_cpu_second or STEPS_PER_CPU_SECOND[key]
+    share = epoch_share(key, config)
+    if share is None:  # no gradient updates
         return rate
-    return rate / epoch_factor(config["training"]["ppo"]["n_epochs"], key)
+    return rate / (1.0 - share * (PPO_RATE_EPOCHS - config["training"]["ppo"]["n_epochs"]))
 
 
 def training_seconds(scheme: str, config: dict) -> float:
@@ -136,7 +154,9 @@ def evaluation_seconds(scheme: str, config: dict) -> float:
     """Rough CPU seconds of a run's evaluation (all episodes at once)."""
     slots = config["scene"]["duration"] / config["scene"]["dt"]
     episodes = config["training"]["eval_episodes"]
-    plan = PLAN_S if scheme in PLANNING_SCHEMES else 0.0
+    from uavsim.schemes import get_scheme
+
+    plan = PLAN_S if get_scheme(scheme).cost.plans else 0.0
     return plan + slots * (EVAL_SECONDS_PER_SLOT + episodes * EVAL_SECONDS_PER_EPISODE_SLOT)
 
 

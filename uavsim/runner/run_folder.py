@@ -1,7 +1,8 @@
 """Run folders: everything needed to reproduce a run, written atomically.
 
-A run folder holds ``config.yaml`` (resolved), ``manifest.json`` (scheme, seed, command,
-git commit, package versions, and ``resumes``: each resume's step, command and commit),
+A run folder holds ``config.yaml`` (resolved), ``manifest.json`` (scheme and its metadata,
+seed, command, git commit, package versions, and ``resumes``: each resume's step, command
+and commit),
 ``curve.csv`` (learning curve), ``checkpoints/`` and
 ``model.zip``; evaluation adds ``eval/metrics.csv`` and ``eval/trajectory.csv``.
 """
@@ -93,9 +94,21 @@ def write_manifest(run_dir: Path, cfg: Config, scheme: str, extra: dict[str, Any
         "command": _command(),
         "git": git_commit(),
         "packages": package_versions(),
+        "scheme_meta": _scheme_meta(scheme),
         **extra,
     }
     _write_manifest_file(run_dir, manifest)
+
+
+def _scheme_meta(scheme: str) -> dict[str, Any] | None:
+    """The registered scheme's metadata as the manifest records it, for plotting and
+    claims (which read result files, not the schemes)."""
+    from uavsim.schemes import get_scheme
+
+    try:
+        return get_scheme(scheme).meta.record()
+    except UserError:  # not a registered scheme: nothing to record
+        return None
 
 
 def _write_manifest_file(run_dir: Path, manifest: dict[str, Any]) -> None:

@@ -4,6 +4,8 @@ schemes of installed plugins: any package that declares an entry point in the gr
 
 from importlib.metadata import entry_points
 
+from uavsim.registry import SchemeMeta
+
 # importing these modules registers their schemes
 from uavsim.schemes import (  # noqa: F401
     baselines,
@@ -14,7 +16,15 @@ from uavsim.schemes import (  # noqa: F401
     satisfaction_aware,
     shared_actor,
 )
-from uavsim.schemes.base import Controller, Scheme, get_scheme, register, scheme_names
+from uavsim.schemes.base import (
+    Controller,
+    CostRate,
+    Scheme,
+    get_scheme,
+    register,
+    scheme_names,
+    unregister,
+)
 
 PLUGIN_GROUP = "uavsim.schemes"
 
@@ -29,4 +39,14 @@ def load_plugins(found=None) -> list[str]:
 
 load_plugins()
 
-__all__ = ["Controller", "Scheme", "get_scheme", "load_plugins", "register", "scheme_names"]
+__all__ = [
+    "Controller",
+    "CostRate",
+    "Scheme",
+    "SchemeMeta",
+    "get_scheme",
+    "load_plugins",
+    "register",
+    "scheme_names",
+    "unregister",
+]

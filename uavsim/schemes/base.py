@@ -2,7 +2,11 @@
 e.g. the beamformer), optional defaults (its tuned hyperparameters, which the user may
 override) plus either a learner (PPO/DDPG, trained by ``uavsim train``, with
 the algorithm's default network or the scheme's own) or a controller that needs no
-training. Register new schemes with :func:`register`."""
+training. Register new schemes with :func:`register`.
+
+A scheme also owns what the rest of uavsim knows of it: its :class:`SchemeMeta` (colour
+and marker in figures, role in the paper, legend order), which every run folder's
+manifest records for plotting and claims, and its :class:`CostRate` for ``--dry-run``."""
 
 from __future__ import annotations
 
@@ -14,6 +18,7 @@ from typing import Any, Literal
 from uavsim.config.loader import build_config, config_to_dict, deep_merge, load_config
 from uavsim.config.models import Config
 from uavsim.errors import UserError, suggestion
+from uavsim.registry import SCHEME_META, SchemeMeta
 from uavsim.schemes.controller import Controller
 from uavsim.schemes.networks import PolicySpec
 from uavsim.sim.simulator import Layouts
@@ -22,6 +27,18 @@ from uavsim.sim.simulator import Layouts
 # say where each part of the observation and the action lives (``layouts.obs_layout``,
 # ``layouts.action_layout``); schemes/networks.py holds the registered ones.
 NetworkFactory = Callable[[Layouts, Config], PolicySpec]
+
+
+@dataclass(frozen=True)
+class CostRate:
+    """What a run of the scheme costs in CPU time (``--dry-run``, runner/cost.py), where
+    it differs from its learner's measured rates."""
+
+    steps_per_cpu_second: float | None = None  # training env steps; None: its learner's
+    # share of the CPU time per step at PPO_RATE_EPOCHS that each PPO epoch costs
+    # (None: its learner's; without gradient updates, ignored)
+    epoch_share: float | None = None
+    plans: bool = False  # plans hover points once per evaluation (cost.PLAN_S)
 
 
 @dataclass(frozen=True)
@@ -42,6 +59,13 @@ class Scheme:
     # a warm start by imitation: the learner first clones this controller's actions
     # (behaviour cloning + DAgger, runner/imitation.py); it is not used at run time
     expert: Callable[[Config], Controller] | None = None
+    # colour, marker, paper role, legend order; a missing colour or marker is drawn
+    # from the name (a plugin need not pick one)
+    meta: SchemeMeta = field(default_factory=SchemeMeta)
+    cost: CostRate = field(default_factory=CostRate)
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "meta", self.meta.complete(self.name))
 
     @property
     def learns(self) -> bool:
@@ -83,7 +107,14 @@ def register(scheme: Scheme) -> Scheme:
     if scheme.expert is not None and scheme.algo != "ppo":
         raise ValueError(f"scheme {scheme.name!r} has an expert to imitate but is not PPO")
     _REGISTRY[scheme.name] = scheme
+    SCHEME_META.register(scheme.name, scheme.meta)
     return scheme
+
+
+def unregister(name: str) -> None:
+    """Forget the scheme ``name`` (a test's plugin, cleaning up)."""
+    _REGISTRY.pop(name, None)
+    SCHEME_META.unregister(name)
 
 
 def get_scheme(name: str) -> Scheme:

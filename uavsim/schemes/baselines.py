@@ -6,7 +6,7 @@ from __future__ import annotations
 import numpy as np
 
 from uavsim.config.models import Config
-from uavsim.schemes.base import Scheme, register
+from uavsim.schemes.base import CostRate, Scheme, SchemeMeta, register
 from uavsim.sim.view import SimView
 
 register(
@@ -17,6 +17,7 @@ register(
         # (another beamformer is another scheme: equal-bf, pure-ppo, proposed-sat)
         patch={"beamforming": {"method": "zf-wf"}},
         algo="ppo",
+        meta=SchemeMeta("#d62728", "o", "proposed", 0),
     )
 )
 register(
@@ -29,6 +30,8 @@ register(
         patch={"beamforming": {"method": "free"}},
         defaults={"training": {"ppo": {"target_kl": 0.05}}},
         algo="ppo",
+        meta=SchemeMeta("#1f77b4", "s", "baseline", 1),
+        cost=CostRate(steps_per_cpu_second=3600.0),  # no water-filling
     )
 )
 register(
@@ -37,6 +40,7 @@ register(
         "DDPG in place of PPO, same action and ZF water-filling.",
         patch={"beamforming": {"method": "zf-wf"}},
         algo="ddpg",
+        meta=SchemeMeta("#2ca02c", "D", "baseline", 2),
     )
 )
 register(
@@ -45,6 +49,7 @@ register(
         "PPO trained with equal beamforming (no CSI) instead of ZF water-filling.",
         patch={"beamforming": {"method": "equal"}},
         algo="ppo",
+        meta=SchemeMeta("#9467bd", "v", "baseline", 4),
     )
 )
 
@@ -82,6 +87,7 @@ register(
         "UAVs hover at their starts; association by channel gain; ZF water-filling.",
         patch={"action": {"motion": False, "association": "gain"}},
         controller=NullController,
+        meta=SchemeMeta("#7f7f7f", "^", "baseline", 3),
     )
 )
 register(
@@ -89,5 +95,6 @@ register(
         "random",
         "Uniformly random accelerations and association adjustments (calibration only).",
         controller=RandomController,
+        meta=SchemeMeta("#bcbd22", "h", "reference", 8),
     )
 )

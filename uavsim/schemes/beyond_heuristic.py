@@ -15,7 +15,7 @@
 
 from __future__ import annotations
 
-from uavsim.schemes.base import Scheme, register
+from uavsim.schemes.base import CostRate, Scheme, SchemeMeta, register
 from uavsim.schemes.heuristic import HeuristicController
 from uavsim.schemes.networks import per_uav_network
 
@@ -26,6 +26,8 @@ register(
         "without learning.",
         patch={"action": {"association": "gain"}, "beamforming": {"method": "zf-sat"}},
         controller=HeuristicController,
+        meta=SchemeMeta("#000000", "H", "beyond", 9),
+        cost=CostRate(plans=True),
     )
 )
 register(
@@ -40,6 +42,9 @@ register(
         defaults={"training": {"ppo": {"log_std_init": -1.5, "learning_rate": 3e-5}}},
         algo="ppo",
         base=HeuristicController,
+        meta=SchemeMeta("#e377c2", "d", "beyond", 10),
+        # heuristic-sat's controller runs every step (rates: runner/cost.py)
+        cost=CostRate(steps_per_cpu_second=1900.0, epoch_share=0.0514, plans=True),
     )
 )
 register(
@@ -52,5 +57,7 @@ register(
         defaults={"action": {"motion_mode": "velocity"}},
         algo="ppo",
         network=per_uav_network,
+        meta=SchemeMeta("#98df8a", (5, 0, 180), "beyond", 12),  # a pentagon, point down
+        cost=CostRate(steps_per_cpu_second=300.0),  # the per-UAV actor, velocity commands
     )
 )

@@ -55,7 +55,7 @@ from uavsim.physics.geometry import (
 )
 from uavsim.physics.rates import shannon_rate_mbps
 from uavsim.physics.satisfaction import satisfaction
-from uavsim.schemes.base import Scheme, register
+from uavsim.schemes.base import CostRate, Scheme, SchemeMeta, register
 from uavsim.sim.params import propulsion_params
 from uavsim.sim.phases import Links
 from uavsim.sim.service import ServiceSetup, serve
@@ -650,5 +650,7 @@ register(
         "link quality incl. blockage, circled at the energy-optimal speed; ZF water-filling.",
         patch={"action": {"association": "gain"}},
         controller=HeuristicController,
+        meta=SchemeMeta("#ff7f0e", "<", "beyond", 5),
+        cost=CostRate(plans=True),
     )
 )

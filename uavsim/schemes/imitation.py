@@ -12,7 +12,7 @@ has learnt the cloned policy's returns (``training.imitation``,
 from __future__ import annotations
 
 from uavsim.config.models import Config
-from uavsim.schemes.base import Scheme, register
+from uavsim.schemes.base import Scheme, SchemeMeta, register
 from uavsim.schemes.heuristic import HeuristicController
 
 
@@ -36,5 +36,6 @@ register(
         defaults={"training": {"ppo": {"learning_rate": 1e-4}}},
         algo="ppo",
         expert=heuristic_expert,
+        meta=SchemeMeta("#5254a3", "P", "beyond", 13),
     )
 )

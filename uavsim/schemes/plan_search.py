@@ -18,7 +18,7 @@ from __future__ import annotations
 import numpy as np
 
 from uavsim.config.models import Config
-from uavsim.schemes.base import Scheme, register
+from uavsim.schemes.base import CostRate, Scheme, SchemeMeta, register
 from uavsim.schemes.heuristic import HeuristicController, HeuristicParams
 
 
@@ -45,5 +45,8 @@ register(
         "simulator; zf-sat beams.",
         patch={"action": {"association": "gain"}, "beamforming": {"method": "zf-sat"}},
         algo="cma",
+        meta=SchemeMeta("#006d2c", "8", "beyond", 11),
+        # no gradient updates: batches of heuristic-sat scenarios (runner/cost.py)
+        cost=CostRate(steps_per_cpu_second=5400.0, plans=True),
     )
 )

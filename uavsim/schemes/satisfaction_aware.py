@@ -7,7 +7,7 @@ the cheapest UDs to their targets first, and zero-forcing only among them, targe
 objective directly (see :func:`uavsim.physics.beamforming.satisfaction_power`).
 """
 
-from uavsim.schemes.base import Scheme, register
+from uavsim.schemes.base import Scheme, SchemeMeta, register
 
 register(
     Scheme(
@@ -15,5 +15,6 @@ register(
         "Proposed PPO with satisfaction-aware power allocation (targets met cheapest first).",
         patch={"beamforming": {"method": "zf-sat"}},
         algo="ppo",
+        meta=SchemeMeta("#17becf", ">", "beyond", 6),
     )
 )

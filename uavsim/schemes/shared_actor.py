@@ -12,7 +12,7 @@ runs and the violation study use, on any PPO scheme); its factory is
 
 from __future__ import annotations
 
-from uavsim.schemes.base import Scheme, register
+from uavsim.schemes.base import Scheme, SchemeMeta, register
 
 register(
     Scheme(
@@ -20,5 +20,6 @@ register(
         "Proposed PPO with one actor shared by every UAV (own state + pooled UD/UAV context).",
         patch={"training": {"ppo": {"policy": "per-uav"}}},
         algo="ppo",
+        meta=SchemeMeta("#8c564b", "p", "beyond", 7),
     )
 )
