@@ -74,7 +74,7 @@ def test_every_subcommand_help_has_an_example(cmd):
 def test_one_figure_registry_draws_every_figure_and_names_the_sweep_figures():
     """plotting/registry.py is the only list of figures: each entry's drawing function
     exists, and the sweep files may name exactly its sweep figures."""
-    from uavsim.plotting.registry import FIGURES, SWEEP_FIGURE_NAMES
+    from uavsim.plotting.registry import FIGURES, sweep_figure_names
     from uavsim.runner.sweep import load_sweep, sweep_names
 
     for spec in FIGURES:
@@ -82,7 +82,7 @@ def test_one_figure_registry_draws_every_figure_and_names_the_sweep_figures():
         assert callable(getattr(importlib.import_module(module), func)), spec.name
     assert len({f.name for f in FIGURES}) == len(FIGURES)
     named = {load_sweep(n)[1].figure for n in sweep_names()} - {None}
-    assert named == set(SWEEP_FIGURE_NAMES)
+    assert named == set(sweep_figure_names())
     assert {f.sweep for f in FIGURES if f.sweep} <= set(sweep_names())
 
 

@@ -11,9 +11,9 @@ from uavsim.cli.common import complete_preset, figures_dir, user_errors
 
 
 def complete_figure(incomplete: str) -> list[str]:
-    from uavsim.plotting.registry import FIGURE_NAMES  # names only: no matplotlib
+    from uavsim.plotting.registry import figure_names  # names only: no matplotlib
 
-    return [n for n in (*FIGURE_NAMES, "all", "diagnostics") if n.startswith(incomplete)]
+    return [n for n in (*figure_names(), "all", "diagnostics") if n.startswith(incomplete)]
 
 
 def sweep_csv_names(root: Path) -> list[str]:
@@ -101,7 +101,7 @@ def plot_command(
     """
     with user_errors():
         from uavsim.errors import UserError, suggestion
-        from uavsim.plotting.registry import FIGURE_NAMES, get_figure
+        from uavsim.plotting.registry import figure_names, get_figure
         from uavsim.plotting.style import save_figure
         from uavsim.plotting.sweep_figures import any_sweep
 
@@ -116,13 +116,13 @@ def plot_command(
             raise UserError(f"only `plot diagnostics` takes run folders, not {figure!r}")
 
         root = results or Path("results") / preset
-        names = list(FIGURE_NAMES) if figure == "all" else [figure]
+        names = figure_names() if figure == "all" else [figure]
         for name in names:
             if get_figure(name) is None and not (root / "sweeps" / f"{name}.csv").is_file():
-                known = [*FIGURE_NAMES, "all", "diagnostics", *sweep_csv_names(root)]
+                known = [*figure_names(), "all", "diagnostics", *sweep_csv_names(root)]
                 raise UserError(
                     f"unknown figure {name!r}{suggestion(name, known)}; known: "
-                    f"{', '.join(FIGURE_NAMES)}, all, or the name of a sweep CSV in "
+                    f"{', '.join(figure_names())}, all, or the name of a sweep CSV in "
                     f"{root / 'sweeps'}"
                 )
         spec = get_figure(figure)

@@ -158,6 +158,9 @@ def _format_validation_error(exc: ValidationError) -> str:
         msg = f"unknown key ({hint})"
     elif msg.startswith("Value error, "):
         msg = msg.removeprefix("Value error, ")
+        key, sep, rest = msg.partition(": ")
+        if sep and key.startswith(f"{loc}.") and " " not in key:  # names a deeper key
+            loc, msg = key, rest  # say a component's option: channel.options.x
     more = len(exc.errors()) - 1
     tail = f" (+{more} more)" if more else ""
     got = err.get("input")

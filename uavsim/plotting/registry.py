@@ -2,14 +2,19 @@
 
 Importing this module does not import matplotlib (shell completion, ``--help`` and the
 sweep-file check use the names); :meth:`FigureSpec.draw` imports the drawing module.
-A new figure is one more entry: a drawing function ``f(root, spec) -> Figure`` that reads
-the results folder ``root`` only.
+A new figure is a drawing function ``f(root, spec) -> Figure`` that reads the results
+folder ``root`` only, and a :class:`FigureSpec` of it: a built-in one is an entry of
+:data:`FIGURES`; a plugin's is registered by :func:`register_figure` from its own module,
+or declared as an entry point of the group ``uavsim.figures`` (a FigureSpec, or a module
+that registers its figures on import), loaded when the figures are first listed.
 """
 
 from __future__ import annotations
 
 import importlib
+from collections.abc import Callable, Iterable
 from dataclasses import dataclass
+from importlib.metadata import EntryPoint, entry_points
 from pathlib import Path
 from typing import Any
 
@@ -18,7 +23,8 @@ from typing import Any
 class FigureSpec:
     name: str
     title: str  # what the figure shows, in its title (mathtext allowed)
-    draw_with: str  # "module:function", called as function(root, spec)
+    # "module:function" (imported when drawn) or the function, called as function(root, spec)
+    draw_with: str | Callable[[Path, FigureSpec], Any]
     sweep: str | None = None  # the sweep CSV it reads, RESULTS/sweeps/SWEEP.csv
     xlabel: str = ""  # sweep figures: the x axis
     integer_x: bool = False  # sweep figures: x takes integer values only
@@ -29,6 +35,8 @@ class FigureSpec:
         return self.sweep is None
 
     def draw(self, root: Path) -> Any:
+        if callable(self.draw_with):
+            return self.draw_with(Path(root), self)
         module, func = self.draw_with.split(":")
         return getattr(importlib.import_module(module), func)(Path(root), self)
 
@@ -42,6 +50,7 @@ def _sweep(name: str, sweep: str, what: str, integer: bool, unit: str = "") -> F
     return FigureSpec(name, title, _SWEEP, sweep, what + unit, integer)
 
 
+# the built-in figures, in the order `plot all` and `reproduce` draw them
 FIGURES: tuple[FigureSpec, ...] = (
     FigureSpec("fig4a", "Fig. 4a: satisfaction vs training steps", f"{_TRAINING}:fig4a"),
     FigureSpec("fig4b", "Fig. 4b: proposed, one curve per training seed", f"{_TRAINING}:fig4b"),
@@ -59,12 +68,57 @@ FIGURES: tuple[FigureSpec, ...] = (
         "spectrum",
     ),
 )
-FIGURE_NAMES: tuple[str, ...] = tuple(f.name for f in FIGURES)
-SWEEP_FIGURE_NAMES: tuple[str, ...] = tuple(f.name for f in FIGURES if f.sweep is not None)
+PLUGIN_GROUP = "uavsim.figures"
+_REGISTERED: dict[str, FigureSpec] = {}
+_plugins_loaded = False
+
+
+def register_figure(spec: FigureSpec) -> FigureSpec:
+    """Add a plugin's figure (``uavsim plot NAME``, ``plot all``, ``reproduce``); a
+    sweep figure's name may then be a sweep file's ``figure:``. Registering a name again
+    replaces it (a reloaded plugin module); a built-in name is refused."""
+    if any(f.name == spec.name for f in FIGURES):
+        raise ValueError(f"figure {spec.name!r} is built in")
+    _REGISTERED[spec.name] = spec
+    return spec
+
+
+def unregister_figure(name: str) -> None:
+    """Forget a registered figure (a test's plugin, cleaning up)."""
+    _REGISTERED.pop(name, None)
+
+
+def load_plugins(found: Iterable[EntryPoint] | None = None) -> list[str]:
+    """Load the entry points of :data:`PLUGIN_GROUP` (installed ones by default): each
+    names a FigureSpec, registered here, or a module that registers its own."""
+    global _plugins_loaded
+    _plugins_loaded = True
+    found = list(entry_points(group=PLUGIN_GROUP) if found is None else found)
+    for ep in found:
+        loaded = ep.load()
+        if isinstance(loaded, FigureSpec):
+            register_figure(loaded)
+    return [ep.name for ep in found]
+
+
+def figures() -> tuple[FigureSpec, ...]:
+    """Every figure: the built-in ones, then the registered ones (plugins loaded first)."""
+    if not _plugins_loaded:
+        load_plugins()
+    return (*FIGURES, *_REGISTERED.values())
+
+
+def figure_names() -> list[str]:
+    return [f.name for f in figures()]
+
+
+def sweep_figure_names() -> list[str]:
+    """The figures a sweep file's ``figure:`` may name: those drawn from a sweep."""
+    return [f.name for f in figures() if f.sweep is not None]
 
 
 def get_figure(name: str) -> FigureSpec | None:
-    return next((f for f in FIGURES if f.name == name), None)
+    return next((f for f in figures() if f.name == name), None)
 
 
 def any_sweep_figure(name: str, xlabel: str) -> FigureSpec:

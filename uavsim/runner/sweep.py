@@ -29,7 +29,7 @@ from uavsim.config.loader import (
     yaml_load,
 )
 from uavsim.errors import UserError, did_you_mean, suggestion
-from uavsim.plotting.registry import SWEEP_FIGURE_NAMES
+from uavsim.plotting.registry import sweep_figure_names
 from uavsim.runner.run_folder import atomic_write_csv, atomic_write_text, read_manifest
 from uavsim.runner.stats import METHOD
 from uavsim.runner.tasks import RunSpec
@@ -109,8 +109,8 @@ class SweepFile(_Strict):
     @model_validator(mode="after")
     def _shape(self) -> SweepFile:
         """A known figure, and exactly one of key + values or points."""
-        if self.figure is not None and self.figure not in SWEEP_FIGURE_NAMES:
-            names = ", ".join(SWEEP_FIGURE_NAMES)
+        if self.figure is not None and self.figure not in sweep_figure_names():
+            names = ", ".join(sweep_figure_names())
             raise ValueError(f"figure must be one of {names} (or omitted)")
         if (self.key is None) == (self.points is None):
             raise ValueError("give either key + values or points")

@@ -34,5 +34,6 @@ def channel_params(cfg: Config) -> ChannelParams:
 
 
 def channel_model(cfg: Config) -> ChannelModel:
-    """The ``channel.model`` of ``cfg`` on its channel parameters (UserError if unknown)."""
-    return make_channel_model(cfg.channel.model, channel_params(cfg))
+    """The ``channel.model`` of ``cfg`` on its channel parameters and its own
+    ``channel.options`` (UserError if unknown)."""
+    return make_channel_model(cfg.channel.model, channel_params(cfg), cfg.channel.options)
