@@ -93,3 +93,23 @@ def test_plotting_never_simulates() -> None:
         sim = {m for m in imports(path) if m.startswith("uavsim.sim")}
         assert sim <= {"uavsim.sim.layout", "uavsim.sim.layout.Layout"}, (path.name, sim)
     assert all(f.draw_with.startswith("uavsim.plotting.") for f in FIGURES)
+
+
+def test_the_readme_diagram_shows_each_part_at_its_rank() -> None:
+    """README "Layering" draws every part of RANK at its rank, and no other."""
+    import re
+
+    text = (PKG.parent / "README.md").read_text()
+    start = text.index("## Layering")
+    begin = text.index("```\n", start) + 4
+    block = text[begin : text.index("\n```", begin)]
+    drawn, rank = {}, None
+    for line in block.splitlines():
+        if m := re.match(r" (\d)  (\w+) ", line):
+            rank, part = int(m.group(1)), m.group(2)
+        elif m := re.match(r" {4}(\w+) +uavsim/", line):
+            part = m.group(1)
+        else:
+            continue
+        drawn[part] = rank
+    assert drawn == RANK

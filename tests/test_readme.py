@@ -1,47 +1,77 @@
-"""The README's code stays true: the 'Adding a scheme' snippet registers a working scheme."""
+"""The README's code stays true: each snippet of "Adding a component" registers a working
+component (and is forgotten after its test)."""
 
 from __future__ import annotations
 
 import re
 from pathlib import Path
 
-from uavsim.config import Config
+import numpy as np
+import pytest
+
+from uavsim.config import Config, ConfigError, load_config
 from uavsim.envs import UAVNetworkEnv
-from uavsim.schemes import get_scheme, scheme_names
+from uavsim.registry import BEAMFORMERS, CHANNEL_MODELS, MOTION_ACTIONS, POLICY_NETWORKS
+from uavsim.schemes import get_scheme, scheme_names, unregister
 
 README = Path(__file__).resolve().parents[1] / "README.md"
+SMALL = ["users.n_users=5", "scene.duration=10"]
 
 
-def test_adding_a_scheme_snippet_works() -> None:
+def snippets(heading: str) -> list[str]:
+    """The python blocks of ``### heading`` in the README's "Adding a component"."""
     text = README.read_text()
-    section = text[text.index("### Adding a scheme") :]
-    snippet = re.search(r"```python\n(.*?)```", section, re.S).group(1)
-    exec(compile(snippet, "README.md", "exec"), {})
-    assert "my-scheme" in scheme_names()
+    part = text[text.index("## Adding a component") :]
+    start = part.index(f"### {heading}\n")
+    end = min(i for i in (part.find("\n### ", start + 1), part.find("\n## ", start)) if i > 0)
+    return re.findall(r"```python\n(.*?)```", part[start:end], re.S)
+
+
+def run(snippet: str, name: str) -> dict:
+    namespace = {"__name__": name}
+    exec(compile(snippet, "README.md", "exec", dont_inherit=True), namespace)  # no __future__
+    return namespace
+
+
+@pytest.fixture
+def clean(monkeypatch):
+    """What a snippet registers is forgotten after the test."""
+    from uavsim.plotting import registry as figures
+
+    for reg in (CHANNEL_MODELS, BEAMFORMERS, MOTION_ACTIONS, POLICY_NETWORKS):
+        monkeypatch.setattr(reg, "_entries", dict(reg._entries))
+    monkeypatch.setattr(figures, "_REGISTERED", dict(figures._REGISTERED))
+    added = set(scheme_names())
+    yield
+    for name in set(scheme_names()) - added:
+        unregister(name)
+
+
+def test_every_component_kind_has_its_snippet() -> None:
+    for heading in ("A scheme", "A channel model", "A beamformer", "A motion action",
+                    "A policy network", "A figure"):  # fmt: skip
+        assert snippets(heading), heading
+
+
+def test_the_scheme_snippet_works(clean) -> None:
+    run(snippets("A scheme")[0], "readme_scheme")
     scheme = get_scheme("my-scheme")
     cfg = scheme.configure(Config())
     assert cfg.channel.spectrum == "shared" and cfg.action.assoc_scale_db == 20.0
     assert cfg.training.ppo.learning_rate == 1e-4
-    assert (
-        scheme.load_config(overrides=["training.ppo.learning_rate=3e-4"]).training.ppo.learning_rate
-        == 3e-4
-    )
-    assert scheme.learns
+    lr = scheme.load_config(overrides=["training.ppo.learning_rate=3e-4"]).training.ppo
+    assert lr.learning_rate == 3e-4
+    assert scheme.learns and scheme.meta.colour == "#3182bd" and scheme.meta.role == "beyond"
     env = UAVNetworkEnv(cfg)
     env.reset(seed=0)
     env.step(env.action_space.sample())
 
 
-def test_a_scheme_with_its_own_network_snippet_works() -> None:
-    """The second snippet of 'Adding a scheme': PPO built on the scheme's network."""
+def test_the_scheme_with_its_own_network_snippet_works(clean) -> None:
     from uavsim.envs import UAVNetworkVecEnv
     from uavsim.runner.learners import build_model, reward_normalizer
 
-    text = README.read_text()
-    start = text.index("### Adding a scheme")
-    section = text[start : text.index("\n## ", start)]
-    snippet = re.findall(r"```python\n(.*?)```", section, re.S)[1]
-    exec(compile(snippet, "README.md", "exec"), {"__name__": "readme_network"})
+    run(snippets("A scheme")[1], "readme_network")
     scheme = get_scheme("uav-only")
     cfg = scheme.configure(Config(**{"users": {"n_users": 5}}))
     venv = reward_normalizer(UAVNetworkVecEnv(cfg, n_envs=2, seed=0), cfg)
@@ -53,7 +83,7 @@ def test_a_scheme_with_its_own_network_snippet_works() -> None:
     model.learn(2 * cfg.training.ppo.n_steps)  # it trains
 
 
-def test_schemes_from_installed_plugins_are_registered(tmp_path, monkeypatch) -> None:
+def test_schemes_from_installed_plugins_are_registered(tmp_path, monkeypatch, clean) -> None:
     """A package of your own declares `[project.entry-points."uavsim.schemes"]
     mine = "my_pkg.schemes"`; importing uavsim.schemes loads it."""
     from importlib.metadata import EntryPoint
@@ -70,19 +100,10 @@ def test_schemes_from_installed_plugins_are_registered(tmp_path, monkeypatch) ->
     assert get_scheme("plugin-scheme").learns
 
 
-def test_adding_a_channel_model_snippet_works(monkeypatch) -> None:
-    """'Adding a channel model': the snippet's Rayleigh model drives a Simulator."""
-    import numpy as np
-
-    from uavsim.registry import CHANNEL_MODELS
+def test_the_channel_model_snippet_works(clean) -> None:
     from uavsim.sim.simulator import Simulator, make_streams
 
-    monkeypatch.setattr(CHANNEL_MODELS, "_entries", dict(CHANNEL_MODELS._entries))
-    text = README.read_text()
-    start = text.index("### Adding a channel model")
-    section = text[start : text.index("\n## ", start)]
-    snippet = re.search(r"```python\n(.*?)```", section, re.S).group(1)
-    exec(compile(snippet, "README.md", "exec"), {"__name__": "readme_channel"})
+    run(snippets("A channel model")[0], "readme_channel")
     sim = Simulator(Config(**{"channel": {"model": "rayleigh"}}), make_streams(0, 2))
     assert type(sim.channel).__name__ == "Rayleigh"
     dist, blocked = np.array([10.0, 100.0]), np.array([False, True])
@@ -94,3 +115,59 @@ def test_adding_a_channel_model_snippet_works(monkeypatch) -> None:
     sim.reset()
     _, reward, _, info = sim.step(np.zeros((2, sim.action_layout.size)))
     assert np.all(np.isfinite(reward)) and info["rate_mbps"].max() > 0
+    cfg = load_config(overrides=["channel.model=rayleigh", "channel.options.extra_loss_db=3"])
+    lossy = Simulator(cfg, make_streams(0, 1)).channel
+    np.testing.assert_allclose(lossy.large_scale_gain_db(dist, blocked), [-55.0, -87.0])
+    with pytest.raises(ConfigError, match=r"^config error at channel\.options\.extra_loss_db: "):
+        load_config(overrides=["channel.model=rayleigh", "channel.options.extra_loss_db=-3"])
+
+
+def _steps(overrides: list[str], n: int = 3):
+    env = UAVNetworkEnv(load_config(overrides=[*SMALL, *overrides]))
+    env.reset(seed=0)
+    for _ in range(n):
+        _, reward, *_ = env.step(env.action_space.sample())
+        assert np.isfinite(reward)
+    return env
+
+
+def test_the_beamformer_snippet_works(clean) -> None:
+    run(snippets("A beamformer")[0], "readme_beamformer")
+    env = _steps(["beamforming.method=zf-share", "beamforming.options.share=0.25"])
+    assert type(env.unwrapped.sim.beamformer).__name__ == "FunctionBeamformer"
+    with pytest.raises(ConfigError, match=r"at beamforming\.options\.shar: zf-share takes no"):
+        load_config(overrides=["beamforming.method=zf-share", "beamforming.options.shar=1"])
+
+
+def test_the_motion_action_snippet_works(clean) -> None:
+    run(snippets("A motion action")[0], "readme_motion")
+    env = _steps(["action.motion_mode=gentle", "action.motion_options.gain=0.25"])
+    assert type(env.unwrapped.sim.motion).__name__ == "Gentle"
+
+
+def test_the_policy_network_snippet_works(clean) -> None:
+    from uavsim.envs import UAVNetworkVecEnv
+    from uavsim.runner.learners import build_model, reward_normalizer
+
+    run(snippets("A policy network")[0], "readme_policy")
+    sets = ["training.ppo.policy=narrow", "training.ppo.policy_options.width=16"]
+    cfg = load_config(overrides=[*SMALL, *sets])
+    venv = reward_normalizer(UAVNetworkVecEnv(cfg, n_envs=1, seed=0), cfg)
+    assert build_model("ppo", cfg, venv).policy.mlp_extractor.policy_net[0].out_features == 16
+
+
+def test_the_figure_snippet_works(clean, tmp_path) -> None:
+    import json
+
+    from uavsim.plotting.registry import get_figure
+    from uavsim.plotting.style import save_figure
+
+    run(snippets("A figure")[0], "readme_figure")
+    for name, scheme, sat in (("fixed-s0", "fixed", 0.4), ("random-s0", "random", 0.2)):
+        (tmp_path / "runs" / name / "eval").mkdir(parents=True)
+        (tmp_path / "runs" / name / "manifest.json").write_text(json.dumps({"scheme": scheme}))
+        summary = json.dumps({"mean_satisfaction": sat})
+        (tmp_path / "runs" / name / "eval" / "summary.json").write_text(summary)
+    fig = get_figure("by-run").draw(tmp_path)
+    assert [round(p.get_height(), 3) for p in fig.axes[0].patches] == [0.4, 0.2]
+    assert save_figure(fig, tmp_path / "by-run.png")[0].stat().st_size > 0

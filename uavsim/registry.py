@@ -140,17 +140,23 @@ class Registry(Generic[T]):
         self.options(name, options)
 
     def options(self, name: str, raw: Mapping[str, Any]) -> BaseModel:
-        """``raw`` validated by ``name``'s options model (ValueError naming the key)."""
+        """``raw`` validated by ``name``'s options model (ValueError naming the key); a
+        key the model has no field for is an error even if the model allows extras."""
         model = self.get(name).options
+        known = ", ".join(model.model_fields) or "none"
+        fields = model.model_fields
+        for key in raw:
+            if key not in fields and key not in {f.alias for f in fields.values()}:
+                msg = f"{name} takes no such option (its options: {known})"
+                raise ValueError(f"{self.options_key}.{key}: {msg}")
         try:
             return model.model_validate(dict(raw))
         except ValidationError as exc:
             err = exc.errors()[0]
             where = ".".join([self.options_key, *(str(p) for p in err["loc"])])
             msg = err["msg"]
-            if err["type"] == "extra_forbidden":
-                known = ", ".join(model.model_fields) or "none"
-                msg = f"{name} takes no such option (its options: {known})"
+            if err["type"] == "extra_forbidden":  # a nested model's unknown key
+                msg = f"{name} takes no such option"
             raise ValueError(f"{where}: {msg}") from None
 
     def build(self, name: str, raw_options: Mapping[str, Any], *args: Any) -> T:
