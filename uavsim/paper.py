@@ -11,7 +11,7 @@ from collections.abc import Iterable, Mapping
 from pathlib import Path
 
 from uavsim.registry import SCHEME_META, SchemeMeta
-from uavsim.result_files import read_result_json
+from uavsim.result_files import RunFolder, read_result_json
 
 Metas = Mapping[str, SchemeMeta]
 
@@ -23,7 +23,7 @@ def recorded_metas(
     records it (:meth:`~uavsim.registry.SchemeMetas.get`)."""
     out: dict[str, SchemeMeta] = {}
     for part in parts:
-        for path in sorted((Path(results) / part).rglob("manifest.json")):
+        for path in sorted((Path(results) / part).rglob(RunFolder.MANIFEST)):
             manifest = read_result_json(path, "retrain that run or restore the file")
             name = manifest.get("scheme")
             if isinstance(name, str) and name not in out:

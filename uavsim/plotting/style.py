@@ -11,7 +11,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 
 from uavsim.registry import SCHEME_META, Marker, SchemeMeta
-from uavsim.result_files import atomic_write
+from uavsim.result_files import RunFolder, atomic_write
 
 COLUMN_WIDTH_IN = 3.5  # IEEE single column
 
@@ -27,7 +27,7 @@ def run_meta(scheme: str, run_dir: Path | None = None) -> SchemeMeta:
     manifest = None
     if run_dir is not None:
         try:
-            manifest = json.loads((Path(run_dir) / "manifest.json").read_text())
+            manifest = json.loads(RunFolder(run_dir).manifest.read_text())
         except (OSError, ValueError):  # no folder, or not readable: no record
             manifest = None
     return SCHEME_META.get(scheme, manifest if isinstance(manifest, dict) else None)
