@@ -19,8 +19,7 @@ presets:
   smoke:
     points: [1]
     seeds: [0]
-    set: {training.total_steps: 640, training.imitation.rounds: 2,
-          training.imitation.episodes: 2, training.n_envs: 2}
+    set: {training.imitation.rounds: 2, training.imitation.episodes: 2}
   quick:
     set: {training.total_steps: 200000}
     scheme_seeds: {heuristic-sat: [0]}
