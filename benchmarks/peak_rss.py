@@ -1,4 +1,4 @@
-"""Peak resident memory of one `uavsim train` run (issue 9: it must stay under 1 GB).
+"""Peak resident memory of one `uavsim train` run (it must stay under 1 GB).
 
 Runs the CLI in a child process (training on the defaults, 64 envs, then the evaluation
 that `train` does) in a temporary folder and reads the child's peak RSS from

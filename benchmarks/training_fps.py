@@ -39,7 +39,7 @@ from uavsim.result_files import atomic_write_text
 from uavsim.runner.learners import build_model, reward_normalizer
 from uavsim.schemes import get_scheme
 
-OLD_SHAPE = (8, 256, 10)  # n_envs, n_steps, n_epochs: the default before issue 9
+OLD_SHAPE = (8, 256, 10)  # n_envs, n_steps, n_epochs: the reference shape ``old`` (``--old``)
 
 
 class ZeroCostVecEnv(VecEnv):

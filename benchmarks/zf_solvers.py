@@ -1,8 +1,8 @@
-"""What the zero-forcing solve costs at B = 64, by every way of computing it (issue 9).
+"""What the zero-forcing solve costs at B = 64, by every way of computing it.
 
 Zero-forcing needs G⁻¹H for each UAV's Gram matrix G = H Hᴴ + δI (its active block, c × c
-with c ≤ 16 UDs). Issue 9 suggested Cholesky solves or an elimination vectorised over
-the batch axis instead of per-matrix inverses. This script takes the Gram matrices and
+with c ≤ 16 UDs). The alternatives to per-matrix inverses are Cholesky solves and an
+elimination vectorised over the batch axis. This script takes the Gram matrices and
 rows of a real slot at batch size B (default scenario, random actions, slot 50) and
 times, in one run:
 
@@ -54,7 +54,7 @@ from uavsim.result_files import atomic_write_text
 from uavsim.sim.simulator import Simulator, make_streams
 
 FACTOR_ONLY = "Cholesky factor only, padded"  # a lower bound: no G⁻¹H to compare
-TARGET_RATIO = 20.0  # issue 9: the batched simulator at ≥ 20× the single-env loop at B = 64
+TARGET_RATIO = 20.0  # the goal: the batched simulator at ≥ 20× the single-env loop at B = 64
 
 
 def slot_beam_inputs(

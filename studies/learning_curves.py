@@ -1,4 +1,4 @@
-"""Learning curves of the PPO training studies (issue 9's defaults, the discount) from runs.
+"""Learning curves of the PPO training studies (rollout shape, epochs, discount) from runs.
 
     uavsim sweep experiments/studies/STUDY.yaml --preset quick --results results/benchmarks
     python studies/learning_curves.py --study STUDY [--results results/benchmarks] [--out DIR]

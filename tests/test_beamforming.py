@@ -335,7 +335,7 @@ def test_free_beams_zero_raw_gives_zero_not_nan():
 
 
 def test_free_beam_action_box_expresses_the_zf_water_filling_beams_exactly(rng):
-    """Issue 10: pure-ppo's beam scaling is not what stops it. Any precoder that spends
+    """Pure-ppo's beam scaling is not what stops it. Any precoder that spends
     p_max, here ZF water-filling from full CSI, is one action in [−1, 1]^(2·N_r·K)
     away (divide by its largest entry), and any positive multiple of that action gives
     the same beams: magnitude is free, only the direction has to be learned."""

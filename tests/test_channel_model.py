@@ -1,4 +1,4 @@
-"""The ChannelModel interface (issue 12, item 10): ``channel.model`` picks a registered
+"""The ChannelModel interface: ``channel.model`` picks a registered
 model, and the simulator and the heuristic's link model both use it."""
 
 from __future__ import annotations

@@ -1,4 +1,4 @@
-"""SB3's training metrics in RUN/diagnostics.csv (issue 10, item 1) and their plot."""
+"""SB3's training metrics in RUN/diagnostics.csv and their plot."""
 
 from __future__ import annotations
 

@@ -1,4 +1,4 @@
-"""Figures a reader can read alone (issue 29 §4): one style per scheme, the committed
+"""Figures a reader can read alone: one style per scheme, the committed
 scenario map, study figures with labelled points, true footnotes."""
 
 from __future__ import annotations

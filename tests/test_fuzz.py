@@ -1,7 +1,7 @@
 """Hypothesis fuzz over the config space: every configuration is either rejected with a
 ConfigError/LayoutError (the CLI turns these into one-line errors) or runs full episodes
 of the simulator and of every controller scheme with finite observations, rewards and
-CSVs; and the extreme parameters of issue #5 run clean."""
+CSVs; and extreme parameters (EXTREMES) run clean."""
 
 from __future__ import annotations
 
@@ -196,7 +196,7 @@ EXTREMES = {
 @pytest.mark.parametrize("method", ["zf-wf", "zf-sat", "equal", "equal-ones", "free"])
 @pytest.mark.parametrize("extreme", list(EXTREMES), ids=list(EXTREMES))
 def test_extreme_parameters_with_a_ud_under_a_uav(extreme: str, method: str) -> None:
-    """Each extreme of issue #5 × each beamforming method, with UAV 0 placed directly
+    """Each extreme of EXTREMES × each beamforming method, with UAV 0 placed directly
     above UD 0 (distance h_min, elevation 90°) and UD 1 moved onto UD 0 (co-located)."""
     cfg = load_config(
         overrides=[*EXTREMES[extreme], f"beamforming.method={method}", "scene.duration=12"]

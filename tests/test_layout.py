@@ -205,7 +205,7 @@ def _layout(*overrides: str):
 
 @pytest.mark.parametrize("k_small", [10, 20, 25])
 def test_layouts_nest_across_k(k_small):
-    """The indoor and the outdoor UDs of K' < K are the first ones of K (issue 13), with
+    """The indoor and the outdoor UDs of K' < K are the first ones of K, with
     the same initial urgency; the obstacles do not change."""
     big, small = _layout("users.n_users=30"), _layout(f"users.n_users={k_small}")
     n_big, n_small = round(0.2 * 30), round(0.2 * k_small)

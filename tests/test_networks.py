@@ -1,4 +1,4 @@
-"""Extension points of the learners (issue 10, item 4): a scheme's own network, the
+"""Extension points of the learners: a scheme's own network, the
 algorithm table, and a plugin that ships a network."""
 
 from __future__ import annotations

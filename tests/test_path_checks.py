@@ -1,4 +1,4 @@
-"""Violations checked along the slot's path (issue 13): a UAV's chord against obstacle
+"""Violations checked along the slot's path: a UAV's chord against obstacle
 volumes and the closest approach of two UAVs, against hand cases and dense sampling."""
 
 from __future__ import annotations

@@ -1,4 +1,4 @@
-"""Every kind of component is added in at most 2 files (issue 30): its module, and an
+"""Every kind of component is added in at most 2 files: its module, and an
 entry point in its package's ``pyproject.toml`` (or, inside uavsim, one import). Each is
 defined here, in a test module, and registered from it as a plugin would: a channel model
 with a parameter of its own, a beamformer, a motion action, a policy network, a figure

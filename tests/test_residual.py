@@ -1,4 +1,4 @@
-"""Residual learning over a controller (schemes/residual.py, issue 10)."""
+"""Residual learning over a controller (schemes/residual.py)."""
 
 from __future__ import annotations
 

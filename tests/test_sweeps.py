@@ -1,4 +1,4 @@
-"""Sweeps end to end on a tiny budget: CSV schema, resume after a crash, bad files (issue 4)."""
+"""Sweeps end to end on a tiny budget: CSV schema, resume after a crash, bad files."""
 
 from __future__ import annotations
 
@@ -270,7 +270,7 @@ def test_reproduce_runs_on_ray_too(tmp_path) -> None:
 
 def test_same_sweep_twice_gives_byte_identical_csvs(tmp_path) -> None:
     """The sweep CSV has no timing column and stores run folders relative to itself, so
-    the same command in two results folders writes the same bytes (issue #5)."""
+    the same command in two results folders writes the same bytes."""
     csvs = []
     for name in ("a", "b"):
         args = tiny_sweep_args(tmp_path)
@@ -563,7 +563,7 @@ def test_every_sweep_and_study_file_keeps_the_smoke_preset_tiny(path, tmp_path) 
 def test_paper_sweeps_train_each_scheme_at_the_default_scenarios_paper_budget(
     path, tmp_path
 ) -> None:
-    """`--preset paper` is the full budget (issue 11): every learned scheme of a sweep gets
+    """`--preset paper` is the full budget: every learned scheme of a sweep gets
     the step budget that experiments/reproduce.yaml gives it on the default scenario (its
     plateau, or the paper's 200 K), so the two files cannot drift apart."""
     from uavsim.runner.reproduce import load_plan

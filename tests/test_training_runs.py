@@ -1,4 +1,4 @@
-"""Training, evaluation and plotting end to end on tiny budgets (issue 3)."""
+"""Training, evaluation and plotting end to end on tiny budgets."""
 
 from __future__ import annotations
 
@@ -304,7 +304,7 @@ def test_figures_redraw_byte_identical(tmp_path) -> None:
 
 
 def test_runs_of_one_seed_at_several_budgets_are_never_called_seeds(tmp_path, capsys) -> None:
-    """Issue 29: five proposed runs of seed 0 (twice 320 steps, twice 3,000, one
+    """Five proposed runs of seed 0 (twice 320 steps, twice 3,000, one
     unfinished 200 K) are not "5 seeds": Fig. 4a draws one seed at the larger of the two
     budgets with the most seeds, over its whole range, and says which budget it left
     out; Fig. 4b draws one curve; one printed line names every run left out and why."""

@@ -106,7 +106,7 @@ def steps_to_converge(curve: pd.DataFrame, frac: float = 0.9) -> tuple[float, fl
 
 
 def plateau_rise(curve: pd.DataFrame) -> float:
-    """The plateau criterion of issue 10: the mean episode satisfaction over the last 20 %
+    """The plateau criterion: the mean episode satisfaction over the last 20 %
     of the budget minus that over the preceding 20 % (a plateau: < 0.01)."""
     end = float(curve["env_steps"].max())
     sat, steps = curve["mean_satisfaction"], curve["env_steps"]

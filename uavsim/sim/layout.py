@@ -133,7 +133,7 @@ def draw_urgency(rng: np.random.Generator, probs: np.ndarray, size: int) -> np.n
 
 
 def layout_from_seed(cfg: Config, seed: int) -> Layout:
-    """The scenario layout of layout seed ``seed`` (SPEC §1, issue 13: nested layouts).
+    """The scenario layout of layout seed ``seed`` (SPEC §1), nested across counts.
 
     Each kind of object has its own stream (:data:`STREAM_KEYS`):
 
