@@ -1,13 +1,13 @@
-"""Schemes beyond the paper that build on the heuristic or aim past it (issue 10).
+"""Schemes beyond the paper that build on the heuristic or aim past it.
 
 - ``heuristic-sat``: the learning-free ``heuristic`` with satisfaction-aware power
   (``beamforming.method: zf-sat``). A baseline: the strongest scheme without learning.
 - ``residual-sat``: **residual learning** over ``heuristic-sat``. PPO's action is a
   correction to the heuristic's accelerations (±``training.residual.motion``·a_max)
   and gain-anchored association adjustments (±``training.residual.association``·10 dB),
-  with the paper's [256, 128] MLP (the shared per-UAV actor trains at a quarter of its
-  speed) and a 17× smaller learning rate (3e-5) than SPEC's, so that PPO's updates stay
-  small corrections; at r = 0 it is ``heuristic-sat`` (schemes/residual.py).
+  with the paper's [256, 128] MLP (faster to train than the shared per-UAV actor; rates
+  in runner/cost.py) and a 17× smaller learning rate (3e-5) than SPEC's, so that PPO's
+  updates stay small corrections; at r = 0 it is ``heuristic-sat`` (schemes/residual.py).
 - ``shared-sat``: the purely learned counterpart, reported beside it: the per-UAV shared
   actor with velocity-command actions (the same kinematics, another parametrisation) and
   zf-sat beams, learning everything from scratch.
@@ -36,9 +36,9 @@ register(
         "Residual learning: PPO corrects heuristic-sat's accelerations and adjusts its "
         "gain-anchored association.",
         patch={"action": {"association": "anchored"}, "beamforming": {"method": "zf-sat"}},
-        # small steps: at SPEC's lr 5e-4 the policy drifts from its base (median approx
-        # KL 1.6 per update, −0.014 satisfaction); at 3e-5 the KL is 0.016 and it stays
-        # at its base (experiments/studies/residual-tuning.yaml, docs/model.md §6)
+        # small steps, so that the policy stays near its base: at SPEC's lr 5e-4 it drifts
+        # away (the residual-tuning study: experiments/studies/residual-tuning.yaml,
+        # docs/model.md §6)
         defaults={"training": {"ppo": {"log_std_init": -1.5, "learning_rate": 3e-5}}},
         algo="ppo",
         base=HeuristicController,
