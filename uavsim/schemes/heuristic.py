@@ -17,9 +17,9 @@ knows: the layout, the UAV starts and the current urgency classes; never the fad
    the best few are scored again by Monte Carlo with the simulator's channel model
    (Rician UPA rows, ZF water-filling), drawn from the planner's own generator. The
    i.i.d. model ignores how correlated nearby UDs' line-of-sight steering vectors
-   are and overrates crowded clusters; the re-scoring measured +0.06 mean satisfaction
-   on the default layout (+0.02 over new layouts). The UAVs' hover points are chosen
-   jointly by coordinate ascent (each UAV's candidates scored with the others fixed).
+   are and overrates crowded clusters, which the re-scoring corrects. The UAVs' hover
+   points are chosen jointly by coordinate ascent (each UAV's candidates scored with the
+   others fixed).
 3. **Clusters → UAVs** by :func:`~scipy.optimize.linear_sum_assignment` on the
    distances from the UAV starts, so each UAV flies to a nearby hover point.
 
@@ -538,8 +538,8 @@ class HeuristicController:
     def transit_speed(self, sim: SimView, r: np.ndarray) -> np.ndarray:
         """Fastest transit speed (B, N) m/s in [v*, v_cap] the battery affords: flying the
         remaining distance at V, then circling at v* until T, must leave the reserve.
-        v_cap is the max-range speed (min P(V)/V); allowing up to v_max measured no
-        better (the time saved is a second or two)."""
+        v_cap is the max-range speed (min P(V)/V): above it each metre of transit costs
+        more energy for little time saved."""
         st, cfg, p = sim.state, sim.cfg, self.p
         assert st is not None and self.hover is not None
         grid = np.linspace(self.v_star, self.v_range, TRANSIT_SPEED_GRID)
