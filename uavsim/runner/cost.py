@@ -8,49 +8,47 @@ from pathlib import Path
 
 from uavsim.runner.tasks import RunSpec
 
-# Training env steps per CPU second of one single-threaded worker: the medians over the
-# committed quick runs (sweep points included) of env steps over the wall time in each
-# run's curve.csv, two workers on the 2-core machine of the README. Measured, and checked
-# against the committed runs, by benchmarks/run_rates.py (results/benchmarks/run_rates.json).
-# By learner here; a scheme whose step costs more or less than its learner's says so in
-# its ``Scheme.cost`` (residual-sat runs heuristic-sat's controller every step, 1900;
-# pure-ppo has no water-filling, 3600; shared-sat is the per-UAV actor with velocity
-# commands, 300; plan-search makes batches of heuristic-sat scenarios, 5400).
+# Training env steps per CPU second of one single-threaded worker, by learner: the median
+# over the committed quick runs (sweep points included) of env steps over the wall time in
+# each run's curve.csv, two workers on the 2-core machine of the README. Measured, and
+# checked against the committed runs, by benchmarks/run_rates.py
+# (results/benchmarks/run_rates.json). A scheme whose step costs more or less than its
+# learner's gives its own rate in its ``Scheme.cost`` (residual-sat runs heuristic-sat's
+# controller every step; pure-ppo has no water-filling; shared-sat is the per-UAV actor
+# with velocity commands; plan-search makes batches of heuristic-sat scenarios).
 STEPS_PER_CPU_SECOND = {"ppo": 2200.0, "per-uav": 515.0}
 # DDPG: a CPU time per env step plus one per gradient update, times the update-to-data
-# ratio (fitted to the runs at UTD 0.25 and 0.05: 300 and 1,200 steps/s)
+# ratio, fitted to the committed runs at two UTD ratios and checked by
+# benchmarks/run_rates.py
 DDPG_SECONDS_PER_STEP = 2.1e-4
 DDPG_SECONDS_PER_UPDATE = 1.25e-2
 # PPO's CPU time per env step: a part that the epochs do not change (the simulator, the
-# rollout) and a part per epoch of the update, fitted to `proposed`'s flat MLP at 64 envs ×
-# 32 steps by benchmarks/training_fps.py --scan-epochs 5 3 2 1 (results/benchmarks/
-# training_fps.json: 0.378, 0.253, 0.212, 0.197 and 0.180 ms per step at 10, 5, 3, 2 and 1
-# epochs, each within 4 % of the least-squares fit; the run before measured 0.380, 0.276,
-# 0.226, 0.208 and 0.177). The rate of the `ppo` class is measured at PPO_RATE_EPOCHS
-# (every committed run) and scaled by it.
+# rollout) and a part per epoch of the update, a least-squares fit over epoch counts for
+# `proposed`'s flat MLP at 64 envs × 32 steps, measured by benchmarks/training_fps.py
+# --scan-epochs (results/benchmarks/training_fps.json). The rate of the `ppo` class is
+# measured at PPO_RATE_EPOCHS (every committed run) and scaled by it.
 PPO_SECONDS_PER_STEP_FIXED = 1.51e-4
 PPO_SECONDS_PER_STEP_EPOCH = 2.22e-5
 PPO_RATE_EPOCHS = 10
 # Per PPO learner: the share of its CPU time per step at PPO_RATE_EPOCHS that each epoch
-# costs. The flat MLP's from the fit above; the per-UAV actor's from the wall times of
-# shared-sat's 3- and 10-epoch studies (results/benchmarks/shared_sat_epochs_summary.csv:
-# 378 against 909 s per run), share = (1 − t₃/t₁₀)/7; residual-sat's own share (its
-# ``Scheme.cost``, 0.0514) likewise from residual_epochs_summary.csv (299 against 468 s).
-# Not measured: proposed-shared (priced as shared-sat, the same per-UAV actor) and pure-ppo
-# (as the flat MLP). plan-search makes no gradient updates.
+# costs. The flat MLP's from the fit above; the per-UAV actor's from the wall times t₃, t₁₀
+# per run of shared-sat's 3- and 10-epoch studies
+# (results/benchmarks/shared_sat_epochs_summary.csv), share = (1 − t₃/t₁₀)/7; residual-sat's
+# own share (its ``Scheme.cost``) likewise from residual_epochs_summary.csv. Not measured:
+# proposed-shared (priced as shared-sat, the same per-UAV actor) and pure-ppo (as the flat
+# MLP). plan-search makes no gradient updates.
 _FLAT_SHARE = PPO_SECONDS_PER_STEP_EPOCH / (
     PPO_SECONDS_PER_STEP_FIXED + PPO_SECONDS_PER_STEP_EPOCH * PPO_RATE_EPOCHS
 )
 EPOCH_SHARE = {"ppo": _FLAT_SHARE, "per-uav": 0.0834}
-# The fixed costs of a command besides training, measured on a 2-core VM with other work
-# on it (load 5–9) by benchmarks/run_overhead.py: it runs real commands (smoke sweeps, the
-# smoke reproduction, single runs) and keeps their CPU and wall times beside this model's
-# estimates in results/benchmarks/run_overhead.json; a test keeps each estimate within 2×
-# of its measurement, and runs a tiny sweep to check. Priced by training steps and
-# evaluation slots only, the smoke sweep of `power` was put at 0.1 CPU-minutes (it takes
-# 24 CPU-s) and the smoke reproduction at 0.8 (100–110). That VM is slower than the one the
-# training rates above come from: it trains `proposed` at the quick preset at 860 steps
-# per CPU-second, not 2200.
+# The fixed costs of a command besides training, which dominate short commands (a smoke
+# sweep or reproduction priced by training steps and evaluation slots alone comes out far
+# too cheap). Measured by benchmarks/run_overhead.py: it runs real commands (smoke sweeps,
+# the smoke reproduction, single runs) and keeps their CPU and wall times, and the
+# machine's load and speed, beside this model's estimates in
+# results/benchmarks/run_overhead.json; a test keeps each estimate within 2× of its
+# measurement, and runs a tiny sweep to check. Its machine is slower than that of the
+# training rates above.
 PROCESS_START_S = 2.2  # a uavsim process: the interpreter, the CLI, the schemes, the config
 BATCH_START_S = 2.0  # sweep and reproduce: pandas, the runner, every run's config resolved
 RUN_STACK_S = 4.5  # torch and SB3, and a process's first training (one-time set-up)
@@ -59,20 +57,19 @@ RUN_OVERHEAD_S = 0.3  # per run: config, manifest (git, package versions), files
 TRAINING_OVERHEAD_S = 0.5  # per training: env, model, checkpoints, curve and diagnostics
 # Per step of the batched training env (all its envs together: the simulator's slot, the
 # policy's forward pass, SB3's bookkeeping). The rates above are at RATE_N_ENVS envs, which
-# share it; fewer envs share it less: 2 envs (the smoke preset) take 4 ms per env step, 8
-# envs 1.6 ms and 32 envs 0.9 ms, where the rates alone say 0.4.
+# share it; fewer envs (the smoke preset's 2) share it less, so an env step costs more than
+# the rates alone say.
 VEC_STEP_S = 7.5e-3
 RATE_N_ENVS = 64
 # Evaluation runs every episode at once in one batched simulator: a cost per slot, and a
-# smaller one per episode and slot (2 episodes of 200 slots took 0.76 CPU-s, 20 episodes
-# 1.5); the heuristic's hover-point planning takes PLAN_S once per evaluation, in every
-# scheme that plans (``Scheme.cost.plans``: residual-sat and plan-search plan as
-# heuristic-sat does).
+# smaller one per episode and slot; the heuristic's hover-point planning takes PLAN_S once
+# per evaluation, in every scheme that plans (``Scheme.cost.plans``: residual-sat and
+# plan-search plan as heuristic-sat does).
 EVAL_SECONDS_PER_SLOT = 3.5e-3
 EVAL_SECONDS_PER_EPISODE_SLOT = 0.3e-3
 PLAN_S = 1.5
-# reproduce, after its runs: the evaluation table, 10 figures (matplotlib's import, and
-# Fig. 11's trajectories 5 s of it) and the claims
+# reproduce, after its runs: the evaluation table, 10 figures (matplotlib's import
+# included) and the claims
 REPORT_S = 16.0
 SB3_LEARNERS = ("ppo", "ddpg")  # their env steps go through the batched training env
 
