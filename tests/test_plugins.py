@@ -385,3 +385,19 @@ def test_a_scheme(registered, scheme, tmp_path) -> None:
                                   "--out", str(tmp_path / "bad")])  # fmt: skip
         assert res.exit_code == 2 and key in res.output, res.output
         assert len(res.output.strip().splitlines()) == 1, res.output
+
+
+def test_a_config_of_built_in_components_never_scans_the_entry_points(monkeypatch) -> None:
+    """Scanning the installed distributions costs ~13 ms, and a sweep's dry run validates
+    hundreds of configs: built-in and registered names are found without it; an unknown
+    name still looks there."""
+    from uavsim import registry
+    from uavsim.config.loader import load_config
+
+    def scan(group: str):
+        raise AssertionError(f"entry points of {group} scanned")
+
+    monkeypatch.setattr(registry, "entry_points", scan)
+    assert load_config().channel.model
+    with pytest.raises(AssertionError, match="scanned"):
+        "no-such-model" in registry.CHANNEL_MODELS  # noqa: B015

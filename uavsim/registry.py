@@ -91,7 +91,13 @@ class Registry(Generic[T]):
         return sorted({*self.builtins, *self._entries, *(ep.name for ep in self.plugins())})
 
     def __contains__(self, name: object) -> bool:
-        return name in self.names()
+        # built-in and registered names first: scanning the installed entry points costs
+        # ~13 ms, and every config validation asks for each of its components
+        return (
+            name in self.builtins
+            or name in self._entries
+            or any(ep.name == name for ep in self.plugins())
+        )
 
     def plugins(self) -> Iterable[EntryPoint]:
         return entry_points(group=self.group) if self._plugins is None else self._plugins
@@ -123,7 +129,7 @@ class Registry(Generic[T]):
 
     def check_name(self, name: str) -> str:
         """``name``, or a ValueError (the config's message) if it is not registered."""
-        if name not in self.names():
+        if name not in self:
             raise ValueError(self.unknown(name, key=False))
         return name
 
@@ -131,7 +137,7 @@ class Registry(Generic[T]):
         """A ValueError (the config's message) if ``options`` do not fit ``name``'s
         options model. A built-in component takes none (its parameters are keys of its
         section), which is checked without importing it."""
-        if name not in self.names():
+        if name not in self:
             return  # the name's own check says so
         if name in self.builtins and name not in self._entries:
             if options:
