@@ -323,7 +323,8 @@ def test_runs_of_one_seed_at_several_budgets_are_never_called_seeds(tmp_path, ca
     np.testing.assert_allclose(line.get_ydata(), 0.5)
     assert line.get_xdata()[-1] == 3000 and ax.get_xlim() == (0, 3000)
     assert not ax.collections  # one seed: no band
-    (said,) = capsys.readouterr().err.strip().splitlines()
+    err = capsys.readouterr().err.splitlines()  # (a warning may go to stderr too)
+    (said,) = [line for line in err if line.startswith("fig4a:")]
     assert said.startswith("fig4a: left out 4 run(s): ")
     assert "runs/p200k (unfinished: no final model)" in said
     assert "runs/p3000b (seed 0 at 3,000 steps again, as runs/p3000a)" in said
