@@ -1,4 +1,4 @@
-"""The scaling figure and the README performance tables, from results/benchmarks/*.json.
+"""The scaling figure and the performance tables of docs/performance.md, from results/benchmarks/*.json.
 
 Reads what `env_throughput.py` and `training_fps.py` wrote (nothing is measured here):
 
@@ -7,7 +7,7 @@ Reads what `env_throughput.py` and `training_fps.py` wrote (nothing is measured 
 
 Left: env steps/s of the batched env against B (and the single-env loop). Right: PPO
 training env steps/s against n_envs at a fixed rollout size, with the old and the new
-default shapes marked. ``--markdown`` prints the README's performance tables.
+default shapes marked. ``--markdown`` prints docs/performance.md's performance tables.
 """
 
 from __future__ import annotations
@@ -30,7 +30,7 @@ def epochs(n: int) -> str:
 
 
 def markdown(env: dict, train: dict) -> str:
-    """The two README tables (env scaling, training throughput)."""
+    """The two tables of docs/performance.md (env scaling, training throughput)."""
     rows = env["rows"]
     single = rows[0]
     lines = [
@@ -128,7 +128,7 @@ def main(argv: list[str] | None = None) -> str:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--results", type=Path, default=REPO / "results" / "benchmarks")
     ap.add_argument("--out", type=Path, default=REPO / "figures" / "benchmarks" / "throughput.png")
-    ap.add_argument("--markdown", action="store_true", help="print the README tables")
+    ap.add_argument("--markdown", action="store_true", help="print the tables of docs/performance.md")
     args = ap.parse_args(argv)
     env, train = load(args.results)
     draw(env, train, args.out)

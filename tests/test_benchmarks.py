@@ -149,9 +149,10 @@ def test_step_profile_keeps_the_faster_row_of_each_batch_size_only_when_asked() 
     assert totals(merge(old, run("def", b1=1.2), True)) == {1: 1.2}  # other code: replaced
 
 
-def test_readme_performance_tables_come_from_the_committed_benchmark_files() -> None:
-    """The README's tables are exactly what plot_throughput prints from results/benchmarks."""
-    readme = (BENCHMARKS.parent / "README.md").read_text()
+def test_performance_doc_tables_come_from_the_committed_benchmark_files() -> None:
+    """docs/performance.md's tables are exactly what plot_throughput prints from
+    results/benchmarks."""
+    readme = (BENCHMARKS.parent / "docs" / "performance.md").read_text()
     start = readme.index("<!-- performance tables: generated -->") + len(
         "<!-- performance tables: generated -->"
     )
@@ -289,8 +290,8 @@ def test_peak_rss_measures_a_training_run_in_a_child_process(tmp_path) -> None:
     assert out["command"].startswith("uavsim train --scheme proposed --steps 64")
 
 
-def test_readme_quotes_the_committed_peak_rss() -> None:
-    readme = (BENCHMARKS.parent / "README.md").read_text()
+def test_performance_doc_quotes_the_committed_peak_rss() -> None:
+    readme = (BENCHMARKS.parent / "docs" / "performance.md").read_text()
     rss = json.loads((BENCHMARKS.parent / "results/benchmarks/peak_rss.json").read_text())
     assert f"peaks at {rss['peak_rss_mb']:.0f} MB resident" in readme
     assert rss["peak_rss_mb"] < rss["budget_mb"]

@@ -1,5 +1,6 @@
 """docs/model.md maps each equation to the code that computes it: every function it names
-next to a file (`uavsim/….py` · `name`) is defined in that file, so the map cannot rot."""
+next to a file (`uavsim/….py` · `name`) is defined in that file, so the map cannot rot;
+and every relative link of README.md and docs/*.md points to a file that exists."""
 
 from __future__ import annotations
 
@@ -47,3 +48,27 @@ def test_model_md_names_only_code_that_exists() -> None:
         if not (ROOT / path).is_file() or name not in defined_names(ROOT / path)
     ]
     assert not missing, missing
+
+
+LINK = re.compile(r"\]\(([^)\s]+)\)")
+
+
+def test_every_relative_link_of_the_readme_and_docs_resolves() -> None:
+    pages = [ROOT / "README.md", *sorted((ROOT / "docs").glob("*.md"))]
+    assert len(pages) > 5
+    broken, checked = [], 0
+    for page in pages:
+        for target in LINK.findall(page.read_text()):
+            if re.match(r"[a-z][a-z0-9+.-]*:", target) or target.startswith("#"):
+                continue  # a URL or an anchor of the same page
+            checked += 1
+            if not (page.parent / target.split("#")[0]).exists():
+                broken.append(f"{page.relative_to(ROOT)}: {target}")
+    assert checked > 50 and not broken, broken
+
+
+def test_the_readme_links_every_doc() -> None:
+    readme = (ROOT / "README.md").read_text()
+    docs = readme[readme.index("## Documentation") :]
+    for page in (ROOT / "docs").glob("*.md"):
+        assert f"](docs/{page.name})" in docs, page.name

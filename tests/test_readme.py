@@ -1,5 +1,5 @@
-"""The README's code stays true: each snippet of "Adding a component" registers a working
-component (and is forgotten after its test)."""
+"""The documented code stays true: each snippet of docs/extending.md ("Adding a component",
+linked from the README) registers a working component (and is forgotten after its test)."""
 
 from __future__ import annotations
 
@@ -14,22 +14,22 @@ from uavsim.envs import UAVNetworkEnv
 from uavsim.registry import BEAMFORMERS, CHANNEL_MODELS, MOTION_ACTIONS, POLICY_NETWORKS
 from uavsim.schemes import get_scheme, scheme_names, unregister
 
-README = Path(__file__).resolve().parents[1] / "README.md"
+EXTENDING = Path(__file__).resolve().parents[1] / "docs" / "extending.md"
 SMALL = ["users.n_users=5", "scene.duration=10"]
 
 
 def snippets(heading: str) -> list[str]:
-    """The python blocks of ``### heading`` in the README's "Adding a component"."""
-    text = README.read_text()
-    part = text[text.index("## Adding a component") :]
-    start = part.index(f"### {heading}\n")
-    end = min(i for i in (part.find("\n### ", start + 1), part.find("\n## ", start)) if i > 0)
-    return re.findall(r"```python\n(.*?)```", part[start:end], re.S)
+    """The python blocks of ``## heading`` in docs/extending.md ("Adding a component")."""
+    part = EXTENDING.read_text()
+    assert part.startswith("# Adding a component")
+    start = part.index(f"\n## {heading}\n")
+    end = part.find("\n## ", start + 1)
+    return re.findall(r"```python\n(.*?)```", part[start : end if end > 0 else None], re.S)
 
 
 def run(snippet: str, name: str) -> dict:
     namespace = {"__name__": name}
-    exec(compile(snippet, "README.md", "exec", dont_inherit=True), namespace)  # no __future__
+    exec(compile(snippet, "docs/extending.md", "exec", dont_inherit=True), namespace)  # no __future__
     return namespace
 
 
