@@ -1,4 +1,4 @@
-"""The scaling figure and the performance tables of docs/performance.md, from results/benchmarks/*.json.
+"""The scaling figure and docs/performance.md's tables, from results/benchmarks/*.json.
 
 Reads what `env_throughput.py` and `training_fps.py` wrote (nothing is measured here):
 
@@ -128,7 +128,9 @@ def main(argv: list[str] | None = None) -> str:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--results", type=Path, default=REPO / "results" / "benchmarks")
     ap.add_argument("--out", type=Path, default=REPO / "figures" / "benchmarks" / "throughput.png")
-    ap.add_argument("--markdown", action="store_true", help="print the tables of docs/performance.md")
+    ap.add_argument(
+        "--markdown", action="store_true", help="print the tables of docs/performance.md"
+    )
     args = ap.parse_args(argv)
     env, train = load(args.results)
     draw(env, train, args.out)

@@ -29,7 +29,8 @@ def snippets(heading: str) -> list[str]:
 
 def run(snippet: str, name: str) -> dict:
     namespace = {"__name__": name}
-    exec(compile(snippet, "docs/extending.md", "exec", dont_inherit=True), namespace)  # no __future__
+    # dont_inherit: the snippet runs without this module's __future__ imports
+    exec(compile(snippet, "docs/extending.md", "exec", dont_inherit=True), namespace)
     return namespace
 
 
