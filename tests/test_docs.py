@@ -72,3 +72,16 @@ def test_the_readme_links_every_doc() -> None:
     docs = readme[readme.index("## Documentation") :]
     for page in (ROOT / "docs").glob("*.md"):
         assert f"](docs/{page.name})" in docs, page.name
+
+
+def test_the_readme_results_table_is_the_committed_evaluation_table() -> None:
+    """The headline table is copied from results/quick/evaluation.md, which `uavsim
+    reproduce --preset quick` writes: a regenerated table the README has not caught up
+    with fails here (so does a hand-edited number)."""
+    readme = (ROOT / "README.md").read_text()
+    section = readme[readme.index("## Results") : readme.index("## Schemes")]
+    rows = [line for line in section.splitlines() if line.startswith("|")]
+    table = (ROOT / "results" / "quick" / "evaluation.md").read_text().splitlines()
+    start = table.index(rows[0])
+    assert len(rows) > 10 and table[start : start + len(rows)] == rows
+    assert not table[start + len(rows)].startswith("|")  # the whole table
