@@ -66,7 +66,7 @@ def reproduce_command(
     uavsim reproduce --preset paper --backend ray --ray-address auto   (on a Ray cluster)
     """
     with user_errors():
-        from uavsim.plotting.registry import figures
+        from uavsim.plotting.registry import figures as registered_figures
         from uavsim.plotting.style import save_figure
         from uavsim.runner.sweep_run import SweepRun
 
@@ -96,7 +96,7 @@ def reproduce_command(
             return
         batch.check_provenance(allow_dirty)
         table = batch.run(workers, backend, ray_address, echo=typer.echo)
-        for spec in figures():
+        for spec in registered_figures():
             if part != "all" and spec.reads_runs != (part == "default"):
                 continue  # --part default draws Figs. 4 and 11, --part sweeps the others
             paths = save_figure(spec.draw(root), fig_dir / f"{spec.name}.png")
