@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import re
 from pathlib import Path
 from types import SimpleNamespace
 
@@ -13,6 +14,9 @@ from uavsim.analysis.claims import (
     FAILS,
     HOLDS,
     INCONCLUSIVE,
+    LEARNED,
+    SYSTEM,
+    UNDECIDED,
     c1_convergence,
     c2_seed_consistency,
     c4_small_k,
@@ -97,6 +101,100 @@ def test_small_k_rule_gives_each_verdict() -> None:
     assert c4_small_k(sweep({"ddpg": 0.8}, noise=0.03)).verdict == INCONCLUSIVE
     # a learned scheme below 0.8 with one seed cannot fail the claim; a controller can
     assert c4_small_k(sweep({"ddpg": 0.5}, seeds=(0,))).verdict == INCONCLUSIVE
+
+
+def judged(evidence: str, scheme: str) -> tuple[float, str]:
+    """(fitted change, verdict) of ``scheme`` as the evidence of a claim reports them."""
+    pattern = rf"(?:^|; |, ){re.escape(scheme)} ([+-]\d\.\d+) \[[^\]]*\](?: (\w+))?"
+    m = re.search(pattern, evidence)
+    assert m, f"{scheme} not judged in: {evidence}"
+    return float(m.group(1)), m.group(2) or ""
+
+
+def test_a_trend_random_shares_is_system_level_and_one_it_lacks_is_learned() -> None:
+    """The label of a trend that holds for proposed: system-level when random meets the
+    same rule, learned when proposed − random (a paired fit) lies above 0, else undecided."""
+    shared = episodes({"proposed": line(0.3, 0.05), "random": line(0.3, 0.05)})
+    claim = trend_claim("C3", "rises", shared, +1)
+    assert (claim.verdict, claim.label) == (HOLDS, SYSTEM)
+    assert claim.shown == "holds (system-level)"
+    assert judged(claim.evidence, "random") == (pytest.approx(0.2, abs=0.01), HOLDS)
+    lacking = episodes({"proposed": line(0.3, 0.05), "random": [0.3] * 5})
+    claim = trend_claim("C3", "rises", lacking, +1)
+    assert (claim.verdict, claim.label) == (HOLDS, LEARNED)
+    assert judged(claim.evidence, "random") == (pytest.approx(0.0, abs=0.01), FAILS)
+    assert judged(claim.evidence, "proposed − random (paired)")[0] == pytest.approx(0.2, abs=0.01)
+    # falling trends are signed like the claim: random falling too → system-level
+    falls = episodes({"proposed": line(0.6, -0.05), "random": line(0.5, -0.05)})
+    assert trend_claim("C8", "falls", falls, -1).label == SYSTEM
+    falls = episodes({"proposed": line(0.6, -0.05), "random": line(0.5, 0.0)})
+    assert trend_claim("C8", "falls", falls, -1).label == LEARNED
+    # random at 3 of the 5 points: its trend is inconclusive and no paired fit exists
+    part = episodes({"proposed": line(0.3, 0.05), "random": line(0.3, 0.05)})
+    part = part[(part["scheme"] == "proposed") | part["x"].isin((1, 3, 5))]
+    claim = trend_claim("C3", "rises", part, +1)
+    assert (claim.verdict, claim.label) == (HOLDS, UNDECIDED)
+    assert judged(claim.evidence, "random")[1] == INCONCLUSIVE
+    assert "inconclusive (3 points)" in claim.evidence
+    # no random in the sweep: undecided; a verdict that does not hold carries no label
+    alone = episodes({"proposed": line(0.3, 0.05), "heuristic-sat": line(0.3, 0.05)})
+    claim = trend_claim("C3", "rises", alone, +1)
+    assert claim.label == UNDECIDED and "random not in the sweep" in claim.evidence
+    assert judged(claim.evidence, "heuristic-sat")[1] == HOLDS
+    flat = episodes({"proposed": [0.5] * 5, "random": [0.5] * 5}, noise=0.001)
+    assert trend_claim("C3", "rises", flat, +1).shown == FAILS
+
+
+def test_power_gain_is_labelled_against_randoms_gain_over_the_same_baselines() -> None:
+    xs = (20, 25, 30, 35, 40)
+    means = {"proposed": line(0.3, 0.1), "fixed": line(0.2, 0.05), "heuristic": line(0.2, 0.1)}
+    shared = episodes({**means, "random": line(0.2, 0.1)}, xs=xs)
+    claim = c6_power_gain(shared)
+    assert (claim.verdict, claim.label) == (HOLDS, SYSTEM)
+    assert judged(claim.evidence, "random's gain") == (pytest.approx(0.2, abs=0.02), HOLDS)
+    assert judged(claim.evidence, "heuristic's gain")[1] == HOLDS
+    lacking = episodes({**means, "random": line(0.2, 0.05)}, xs=xs)
+    claim = c6_power_gain(lacking)
+    assert (claim.verdict, claim.label) == (HOLDS, LEARNED)
+    assert judged(claim.evidence, "random's gain")[1] == FAILS  # as fixed: no gain
+    assert judged(claim.evidence, "proposed − random (paired)")[0] == pytest.approx(0.2, abs=0.02)
+
+
+def test_falling_satisfaction_is_judged_per_scheme() -> None:
+    xs = (105, 115, 125, 135, 145)
+    sweep = episodes(
+        {
+            "proposed": line(0.6, -0.05),
+            "heuristic": line(0.5, -0.05),
+            "fixed": line(0.4, 0.05),
+            "random": [0.3] * 5,
+            "ddpg": line(0.5, -0.05),
+        },
+        xs=xs,
+    )
+    ddpg_one_seed = sweep[(sweep["scheme"] != "ddpg") | (sweep["seed"] == 0)]
+    claim = trend_claim("C7", "falls", ddpg_one_seed, -1, per_scheme=True)
+    assert (claim.verdict, claim.label) == (HOLDS, LEARNED)
+    verdicts = {s: judged(claim.evidence, s)[1] for s in ("heuristic", "fixed", "random", "ddpg")}
+    assert verdicts == {"heuristic": HOLDS, "fixed": FAILS, "random": FAILS, "ddpg": INCONCLUSIVE}
+    assert "proposed (" in claim.evidence and "proposed −" in claim.evidence
+
+
+def test_small_k_ignores_a_scheme_with_too_few_seeds_both_ways() -> None:
+    """A learned scheme with fewer than MIN_SEEDS seeds counts toward neither verdict:
+    below the level it cannot make C4 fail, above it it cannot make C4 hold."""
+    paper = ("proposed", "pure-ppo", "ddpg", "fixed", "equal-bf")
+
+    def sweep(ddpg: float) -> pd.DataFrame:
+        df = episodes({s: [ddpg if s == "ddpg" else 0.9, 0.4] for s in paper}, xs=(10, 30))
+        return df[(df["scheme"] != "ddpg") | (df["seed"] == 0)]
+
+    assert c4_small_k(sweep(0.5)).verdict == INCONCLUSIVE
+    claim = c4_small_k(sweep(0.9))
+    assert claim.verdict == INCONCLUSIVE and "ddpg 0.9" in claim.evidence
+    assert "too few seeds" in claim.evidence
+    full = episodes({s: [0.9, 0.4] for s in paper}, xs=(10, 30))
+    assert c4_small_k(full).verdict == HOLDS
 
 
 def test_whether_a_scheme_learns_comes_from_its_runs_manifests(tmp_path) -> None:

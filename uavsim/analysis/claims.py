@@ -53,6 +53,9 @@ HOLDS, FAILS, INCONCLUSIVE = "holds", "fails", "inconclusive"
 MIN_POINTS = 5  # points of a sweep before a trend is judged
 TREND = 0.02  # smallest change of satisfaction over a sweep's range that counts as a trend
 SAT = "mean_satisfaction"
+SYSTEM, LEARNED, UNDECIDED = "system-level", "learned", "undecided"
+NULL = "random"  # the scheme a learned trend must beat: uniform random actions
+BESIDE = ("random", "heuristic-sat")  # judged beside proposed in every trend claim
 
 
 @dataclass
@@ -62,6 +65,12 @@ class Claim:
     verdict: str
     evidence: str
     rule: str = ""
+    label: str = ""  # of a verdict that holds: SYSTEM, LEARNED or UNDECIDED; else ""
+
+    @property
+    def shown(self) -> str:
+        """The verdict column: "holds (system-level)", "fails", …"""
+        return f"{self.verdict} ({self.label})" if self.label else self.verdict
 
 
 def _verdict(side: int) -> str:
@@ -196,13 +205,20 @@ def _points(df: pd.DataFrame, scheme: str) -> tuple[list[float], list[np.ndarray
     return [k[0] for k in by_x], list(by_x.values())
 
 
-def _trend_rule(what: str, sign: int) -> str:
+LABELS = (
+    f"A verdict that holds is labelled {SYSTEM} when {NULL} (uniform random actions) meets "
+    f"the same rule, else {LEARNED} when the paired interval of (proposed's − {NULL}'s "
+    f"fitted change), signed like the claim, lies above 0, else {UNDECIDED}."
+)
+
+
+def _trend_rule(what: str, sign: int, beside: str) -> str:
     way = "a rise" if sign > 0 else "a fall"
     return (
         f"Holds if the interval of the change in {what} over the sweep's range (least-"
         f"squares line through the point means) lies beyond {way} of {TREND}; fails if it "
         f"lies short of it; inconclusive otherwise, with < {MIN_POINTS} points or < "
-        f"{MIN_SEEDS} seeds of a learned scheme."
+        f"{MIN_SEEDS} seeds of a learned scheme. The same rule is applied to {beside}. " + LABELS
     )
 
 
@@ -213,38 +229,121 @@ def _signed(e: Estimate, sign: int) -> Estimate:
     return Estimate(-e.value, -e.high, -e.low, e.n_seeds, e.n_episodes)
 
 
-def trend_claim(cid: str, text: str, df: pd.DataFrame | None, sign: int) -> Claim:
-    """Proposed's satisfaction rises (sign +1) or falls (−1) with the swept x."""
-    rule = _trend_rule("proposed's satisfaction", sign)
+@dataclass
+class _Trend:
+    """One scheme's fitted change over a sweep (of its satisfaction, or of its gain over
+    ``base``) and the verdict of the trend rule on it."""
+
+    xs: list[float]
+    cells: list[np.ndarray]
+    change: Estimate | None
+    verdict: str
+    why: str = ""  # why the verdict is inconclusive although the interval decides
+
+
+def _trend(
+    df: pd.DataFrame, scheme: str, sign: int, base: Sequence[str] = (), xs_of: list | None = None
+) -> _Trend | None:
+    """None if ``scheme`` is not in the sweep; ``df``: common episodes only."""
+    if scheme not in set(df["scheme"]):
+        return None
+    xs, pts = _points(df, scheme)
+    if xs_of is not None:  # the points of the claim (those with every baseline)
+        keep = [i for i, x in enumerate(xs) if x in xs_of]
+        xs, pts = [xs[i] for i in keep], [pts[i] for i in keep]
+    if len(xs) < 2:
+        return _Trend(xs, pts, None, INCONCLUSIVE, f"{len(xs)} point")
+    by = cells(df[df["scheme"].isin(base)], SAT, ["x", "scheme"]) if base else {}
+    change = fitted_change(xs, pts, [[by[(x, b)] for b in base] for x in xs] if base else ())
+    why = f"{len(xs)} points" if len(xs) < MIN_POINTS else _seeds(df, [scheme, *base])
+    verdict = INCONCLUSIVE if why else _verdict(_signed(change, sign).side(TREND))
+    return _Trend(xs, pts, change, verdict, why)
+
+
+def _versus_null(
+    df: pd.DataFrame, main: _Trend, sign: int
+) -> tuple[Estimate | None, _Trend | None]:
+    """Proposed's fitted change minus ``NULL``'s: the line through the per-point paired
+    differences (episodes are shared, so the differences are paired), and NULL's trend."""
+    null = _trend(df, NULL, sign)
+    if null is None or main.change is None:
+        return None, null
+    have = dict(zip(*_points(df, NULL), strict=True))
+    if not all(x in have for x in main.xs):
+        return None, null
+    return fitted_change(main.xs, main.cells, [[have[x]] for x in main.xs]), null
+
+
+def _label(verdict: str, null: _Trend | None, diff: Estimate | None, sign: int) -> str:
+    if verdict != HOLDS:
+        return ""
+    if null is not None and null.verdict == HOLDS:
+        return SYSTEM
+    if diff is not None and _signed(diff, sign).side(0.0) == 1:
+        return LEARNED
+    return UNDECIDED
+
+
+def _beside(t: _Trend | None, scheme: str) -> str:
+    if t is None:
+        return f"{scheme} not in the sweep"
+    if t.change is None:
+        return f"{scheme} {t.verdict} ({t.why})"
+    return f"{scheme} {t.change.signed()} {t.verdict}" + (f" ({t.why})" if t.why else "")
+
+
+def _null_part(diff: Estimate | None) -> str:
+    if diff is None:
+        return f"proposed − {NULL}: no {NULL} at every point"
+    return f"proposed − {NULL} (paired) {diff.signed()}"
+
+
+def trend_claim(
+    cid: str, text: str, df: pd.DataFrame | None, sign: int, per_scheme: bool = False
+) -> Claim:
+    """Proposed's satisfaction rises (sign +1) or falls (−1) with the swept x; judged
+    beside it for BESIDE (or, with ``per_scheme``, for every scheme of the sweep) and
+    labelled against NULL (:func:`_label`)."""
+    beside = "every scheme of the sweep" if per_scheme else " and ".join(BESIDE)
+    rule = _trend_rule("proposed's satisfaction", sign, beside)
     if df is None or "proposed" not in set(df["scheme"]):
         return Claim(cid, text, INCONCLUSIVE, "sweep not run for proposed", rule)
     df = common_episodes(df)
-    xs, pts = _points(df, "proposed")
-    means = ", ".join(f"{x:g}: {m.mean():.3f}" for x, m in zip(xs, pts, strict=True))
-    if len(xs) < 2:
+    main = _trend(df, "proposed", sign)
+    assert main is not None
+    means = ", ".join(f"{x:g}: {m.mean():.3f}" for x, m in zip(main.xs, main.cells, strict=True))
+    if main.change is None:
         return Claim(cid, text, INCONCLUSIVE, f"proposed at {means} only", rule)
-    change = fitted_change(xs, pts)
-    others = []
-    for s in sorted(set(df["scheme"]) - {"proposed"}):
-        sx, sp = _points(df, s)
-        if len(sx) >= 2:
-            others.append(f"{s} {fitted_change(sx, sp).value:+.3f}")
+    change = main.change
     ev = (
-        f"proposed ({means}): fitted change {change.signed()} over x = {min(xs):g}…{max(xs):g}"
-        f" (n = {change.n_seeds} seed{'s' * (change.n_seeds != 1)}); others: " + ", ".join(others)
+        f"proposed ({means}): fitted change {change.signed()} over x = "
+        f"{min(main.xs):g}…{max(main.xs):g} (n = {change.n_seeds} "
+        f"seed{'s' * (change.n_seeds != 1)})"
     )
-    if len(xs) < MIN_POINTS:
-        return Claim(cid, text, INCONCLUSIVE, ev + f"; {len(xs)} points", rule)
-    if why := _seeds(df, ["proposed"]):
-        return Claim(cid, text, INCONCLUSIVE, ev + f"; {why}", rule)
-    return Claim(cid, text, _verdict(_signed(change, sign).side(TREND)), ev, rule)
+    if main.why:
+        ev += f"; {main.why}"
+    diff, null = _versus_null(df, main, sign)
+    shown = sorted(set(df["scheme"]) - {"proposed"}) if per_scheme else list(BESIDE)
+    ev += "; " + ", ".join(_beside(_trend(df, s, sign), s) for s in shown)
+    ev += "; " + _null_part(diff)
+    if not per_scheme:
+        rest = sorted(set(df["scheme"]) - {"proposed", *BESIDE})
+        others = []
+        for s in rest:
+            t = _trend(df, s, sign)
+            if t is not None and t.change is not None:
+                others.append(f"{s} {t.change.value:+.3f}")
+        if others:
+            ev += "; others: " + ", ".join(others)
+    return Claim(cid, text, main.verdict, ev, rule, _label(main.verdict, null, diff, sign))
 
 
 def c4_small_k(df: pd.DataFrame | None, level: float = 0.8, metas: Metas | None = None) -> Claim:
     rule = (
         f"At the smallest K, holds if the interval of every paper scheme (proposed and its "
-        f"four baselines) lies above {level}; fails if one lies below {level} (a learned "
-        f"scheme counts with ≥ {MIN_SEEDS} seeds); inconclusive otherwise."
+        f"four baselines) lies above {level}; fails if one lies below {level}; inconclusive "
+        f"otherwise. A learned scheme with < {MIN_SEEDS} seeds counts toward neither "
+        "verdict (while one is among them, the claim cannot hold)."
     )
     text = "at small K all schemes are near-optimal"
     if df is None:
@@ -258,38 +357,50 @@ def c4_small_k(df: pd.DataFrame | None, level: float = 0.8, metas: Metas | None 
         e = mean_interval(m)
         counted = not too_few_seeds([(scheme, e.n_seeds)], learned(d))
         side = e.side(level)
-        sides.append(side if counted or side == 1 else 0)
+        sides.append(side if counted else 0)
         parts.append(f"{scheme} {e} (n={e.n_seeds}{'' if counted else ', too few seeds'})")
     ev = f"K={k_min:g}: " + "; ".join(parts)
     return Claim("C4", text, _verdict(_all_of(sides) if sides else 0), ev, rule)
 
 
+C6_BESIDE = ("random", "heuristic")  # their gain over the same baselines, beside proposed's
+
+
 def c6_power_gain(df: pd.DataFrame | None, metas: Metas | None = None) -> Claim:
-    rule = _trend_rule("proposed's gain over the mean of the paper baselines", +1)
+    rule = _trend_rule(
+        "proposed's gain over the mean of the paper baselines",
+        +1,
+        "the gain of " + " and of ".join(C6_BESIDE) + " over the same baselines",
+    )
     text = "the proposed scheme's gain over the baselines grows with P_max"
     if df is None or "proposed" not in set(df["scheme"]):
         return Claim("C6", text, INCONCLUSIVE, "power sweep not run for proposed", rule)
     df = common_episodes(df)
-    xs, pts = _points(df, "proposed")
+    xs, _ = _points(df, "proposed")
     have = set(df[["x", "scheme"]].itertuples(index=False, name=None))
     base = [b for b in paper_baselines(df["scheme"], metas) if all((x, b) in have for x in xs)]
     if not base:
         return Claim("C6", text, INCONCLUSIVE, "no paper baseline at every power", rule)
     by = cells(df, SAT, ["x", "scheme"])
     gains = [by[(x, "proposed")].mean() - np.mean([by[(x, b)].mean() for b in base]) for x in xs]
-    change = fitted_change(xs, pts, [[by[(x, b)] for b in base] for x in xs])
+    main = _trend(df, "proposed", +1, base)
+    assert main is not None and main.change is not None
     ev = (
         "gain vs mean of "
         + "/".join(base)
         + ": "
         + ", ".join(f"{x:g} dBm {g:+.3f}" for x, g in zip(xs, gains, strict=True))
-        + f"; fitted change {change.signed()}"
+        + f"; fitted change {main.change.signed()}"
     )
-    if len(xs) < MIN_POINTS:
-        return Claim("C6", text, INCONCLUSIVE, ev + f"; {len(xs)} points", rule)
-    if why := _seeds(df, ["proposed", *base]):
-        return Claim("C6", text, INCONCLUSIVE, ev + f"; {why}", rule)
-    return Claim("C6", text, _verdict(change.side(TREND)), ev, rule)
+    if main.why:
+        ev += f"; {main.why}"
+    gain_of = {s: _trend(df, s, +1, base, xs_of=xs) for s in C6_BESIDE}
+    ev += "".join("; " + _beside(gain_of[s], f"{s}'s gain") for s in C6_BESIDE)
+    null = gain_of[NULL]
+    # proposed's gain − random's gain over the same baselines = proposed − random
+    diff, _ = _versus_null(df, main, +1) if null is not None and null.xs == xs else (None, None)
+    ev += "; " + _null_part(diff)
+    return Claim("C6", text, main.verdict, ev, rule, _label(main.verdict, null, diff, +1))
 
 
 def c9_dominance(
@@ -431,7 +542,13 @@ def judge_all(results: Path) -> list[Claim]:
         c4_small_k(sweeps.get("ud-count"), metas=metas),
         trend_claim("C5", "satisfaction rises with N_r", sweeps.get("antennas"), +1),
         c6_power_gain(sweeps.get("power"), metas),
-        trend_claim("C7", "satisfaction falls with H_obs", sweeps.get("obstacle-height"), -1),
+        trend_claim(
+            "C7",
+            "satisfaction falls with H_obs",
+            sweeps.get("obstacle-height"),
+            -1,
+            per_scheme=True,
+        ),
         trend_claim("C8", "satisfaction falls with J", sweeps.get("rect-count"), -1),
         c9_dominance(sweeps, default, metas),
         c10_obstacles(default, trained=frozenset(curves), metas=metas),
@@ -472,11 +589,14 @@ def claims_markdown(claims: list[Claim], presets: str | Sequence[str | None]) ->
         f"{METHOD}. A claim *holds* or *fails* when the interval lies on one side of its "
         "rule's threshold and is *inconclusive* when it spans it, or when the data cannot "
         f"decide (fewer than {MIN_SEEDS} seeds of a learned scheme, a trend over fewer than "
-        f"{MIN_POINTS} points).",
+        f"{MIN_POINTS} points). A trend that holds for proposed is labelled *{SYSTEM}* when "
+        f"`{NULL}` (uniform random actions) meets the same rule, so the simulator's "
+        f"mechanics alone give it, *{LEARNED}* when proposed's fitted change exceeds "
+        f"`{NULL}`'s by a paired interval above 0, and *{UNDECIDED}* otherwise.",
         "",
         "| claim | verdict | numbers [95 % interval] | rule |",
         "|---|---|---|---|",
     ]
     for c in claims:
-        lines.append(f"| **{c.cid}** {c.text} | {c.verdict} | {c.evidence} | {c.rule} |")
+        lines.append(f"| **{c.cid}** {c.text} | {c.shown} | {c.evidence} | {c.rule} |")
     return "\n".join(lines) + "\n"

@@ -115,7 +115,7 @@ def _write_claims(root: Path) -> None:
 
     claims = judge_all(root)
     atomic_write_text(root / "claims.md", claims_markdown(claims, results_presets(root)))
-    typer.echo(f"wrote {root}/claims.md: " + ", ".join(f"{c.cid} {c.verdict}" for c in claims))
+    typer.echo(f"wrote {root}/claims.md: " + ", ".join(f"{c.cid} {c.shown}" for c in claims))
 
 
 def claims_command(
