@@ -11,6 +11,7 @@ import pandas as pd
 import pytest
 
 from uavsim.analysis.claims import (
+    BOTH,
     FAILS,
     HOLDS,
     INCONCLUSIVE,
@@ -124,6 +125,9 @@ def test_a_trend_random_shares_is_system_level_and_one_it_lacks_is_learned() -> 
     assert (claim.verdict, claim.label) == (HOLDS, LEARNED)
     assert judged(claim.evidence, "random") == (pytest.approx(0.0, abs=0.01), FAILS)
     assert judged(claim.evidence, "proposed − random (paired)")[0] == pytest.approx(0.2, abs=0.01)
+    # random shares the trend and proposed's is steeper by a paired interval: both labels
+    steeper = episodes({"proposed": line(0.3, 0.08), "random": line(0.3, 0.04)})
+    assert trend_claim("C3", "rises", steeper, +1).label == BOTH
     # falling trends are signed like the claim: random falling too → system-level
     falls = episodes({"proposed": line(0.6, -0.05), "random": line(0.5, -0.05)})
     assert trend_claim("C8", "falls", falls, -1).label == SYSTEM

@@ -54,6 +54,7 @@ MIN_POINTS = 5  # points of a sweep before a trend is judged
 TREND = 0.02  # smallest change of satisfaction over a sweep's range that counts as a trend
 SAT = "mean_satisfaction"
 SYSTEM, LEARNED, UNDECIDED = "system-level", "learned", "undecided"
+BOTH = f"{SYSTEM} + {LEARNED}"  # random meets the rule, and proposed's trend exceeds it
 NULL = "random"  # the scheme a learned trend must beat: uniform random actions
 BESIDE = ("random", "heuristic-sat")  # judged beside proposed in every trend claim
 
@@ -65,7 +66,7 @@ class Claim:
     verdict: str
     evidence: str
     rule: str = ""
-    label: str = ""  # of a verdict that holds: SYSTEM, LEARNED or UNDECIDED; else ""
+    label: str = ""  # of a verdict that holds: SYSTEM, BOTH, LEARNED or UNDECIDED; else ""
 
     @property
     def shown(self) -> str:
@@ -207,8 +208,9 @@ def _points(df: pd.DataFrame, scheme: str) -> tuple[list[float], list[np.ndarray
 
 LABELS = (
     f"A verdict that holds is labelled {SYSTEM} when {NULL} (uniform random actions) meets "
-    f"the same rule, else {LEARNED} when the paired interval of (proposed's − {NULL}'s "
-    f"fitted change), signed like the claim, lies above 0, else {UNDECIDED}."
+    f"the same rule, {LEARNED} when the paired interval of (proposed's − {NULL}'s fitted "
+    f"change), signed like the claim, lies above 0, {BOTH} when both are true, else "
+    f"{UNDECIDED}."
 )
 
 
@@ -277,11 +279,10 @@ def _versus_null(
 def _label(verdict: str, null: _Trend | None, diff: Estimate | None, sign: int) -> str:
     if verdict != HOLDS:
         return ""
+    beyond = diff is not None and _signed(diff, sign).side(0.0) == 1
     if null is not None and null.verdict == HOLDS:
-        return SYSTEM
-    if diff is not None and _signed(diff, sign).side(0.0) == 1:
-        return LEARNED
-    return UNDECIDED
+        return BOTH if beyond else SYSTEM
+    return LEARNED if beyond else UNDECIDED
 
 
 def _beside(t: _Trend | None, scheme: str) -> str:
@@ -592,7 +593,8 @@ def claims_markdown(claims: list[Claim], presets: str | Sequence[str | None]) ->
         f"{MIN_POINTS} points). A trend that holds for proposed is labelled *{SYSTEM}* when "
         f"`{NULL}` (uniform random actions) meets the same rule, so the simulator's "
         f"mechanics alone give it, *{LEARNED}* when proposed's fitted change exceeds "
-        f"`{NULL}`'s by a paired interval above 0, and *{UNDECIDED}* otherwise.",
+        f"`{NULL}`'s by a paired interval above 0, *{BOTH}* when both are true (the "
+        f"mechanics give the trend and learning steepens it), and *{UNDECIDED}* otherwise.",
         "",
         "| claim | verdict | numbers [95 % interval] | rule |",
         "|---|---|---|---|",
