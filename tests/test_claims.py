@@ -12,6 +12,7 @@ import pytest
 
 from uavsim.analysis.claims import (
     BOTH,
+    C10_LIMIT,
     FAILS,
     HOLDS,
     INCONCLUSIVE,
@@ -287,9 +288,9 @@ def test_seed_consistency_rule_gives_each_verdict() -> None:
     assert c2_seed_consistency(seeds([0.50, 0.51])).verdict == INCONCLUSIVE
 
 
-def curve(values: list[float]) -> pd.DataFrame:
+def curve(values, every: int = 1000) -> pd.DataFrame:
     return pd.DataFrame(
-        {"env_steps": [1000 * (i + 1) for i in range(len(values))], "mean_satisfaction": values}
+        {"env_steps": [every * (i + 1) for i in range(len(values))], "mean_satisfaction": values}
     )
 
 
@@ -312,6 +313,60 @@ def test_convergence_step_and_rule() -> None:
     assert c1_convergence({"proposed": fast, "pure-ppo": flat, "ddpg": shaky}).verdict == (
         INCONCLUSIVE
     )
+
+
+def test_convergence_is_timed_at_the_common_budget() -> None:
+    """proposed is fast to its first plateau but, at twice pure-ppo's budget, climbs again;
+    over its own budget its 90 % point is late (the old rule: fails), cut to the common
+    budget it is early."""
+    rng = np.random.default_rng(1)
+
+    def runs(values: list[float], wobble: float = 0.001) -> list[pd.DataFrame]:
+        return [curve(np.r_[values] + wobble * rng.standard_normal(len(values))) for _ in range(3)]
+
+    proposed = runs([0.1] * 10 + [0.5] * 90 + list(np.linspace(0.5, 0.9, 100)))  # 200 K steps
+    pure_ppo = runs([0.1] * 50 + [0.5] * 50)  # 100 K steps
+    ddpg = runs([0.3] * 100, wobble=0.2)
+    claim = c1_convergence({"proposed": proposed, "pure-ppo": pure_ppo, "ddpg": ddpg})
+    assert claim.verdict == HOLDS
+    assert "common budget 100,000 steps" in claim.evidence
+    assert "cut at the smallest final budget" in claim.rule
+
+
+def test_ddpg_instability_is_the_raw_late_std() -> None:
+    """A short ddpg curve (15 rows) that wobbles ±0.02: smoothed by a window of 10 it is
+    flat (the old rule: fails); its raw late std is 0.02."""
+    rng = np.random.default_rng(2)
+    steady = [
+        curve(np.r_[[0.1] * 20, [0.5] * 180] + 0.001 * rng.standard_normal(200), every=1000)
+        for _ in range(3)
+    ]
+    slow = [
+        curve(np.r_[[0.1] * 120, [0.5] * 80] + 0.001 * rng.standard_normal(200)) for _ in range(3)
+    ]
+    ddpg = [
+        curve(0.3 + 0.02 * np.resize([1.0, -1.0], 15) * (1 + 0.1 * s), every=12_800)
+        for s in range(3)
+    ]  # 192 K steps: the common budget
+    claim = c1_convergence({"proposed": steady, "pure-ppo": slow, "ddpg": ddpg})
+    assert claim.verdict == HOLDS
+    assert "common budget 192,000 steps" in claim.evidence
+    assert "raw late std ddpg 0.02" in claim.evidence
+
+
+def test_obstacle_rule_counts_boundary_violations_against_a_near_zero_limit() -> None:
+    assert C10_LIMIT <= 0.1
+    assert c10_obstacles(default_runs(0.0, 0.5)).verdict == HOLDS
+    half = c10_obstacles(default_runs(0.5, 0.5))  # 0.5 per episode: not "zero"
+    assert half.verdict == FAILS
+    outside = default_runs(0.0, 0.5).assign(viol_boundary=lambda d: 0.5 + d.viol_obstacle)
+    claim = c10_obstacles(outside)  # no obstacle violation, but leaving the box
+    assert claim.verdict == FAILS
+    assert "boundary 0.50 [" in claim.evidence and "collision 0.00 [" in claim.evidence
+    crash = default_runs(0.0, 0.5).assign(viol_collision=lambda d: 0.5 + d.viol_obstacle)
+    assert c10_obstacles(crash).verdict == FAILS
+    near = default_runs(0.1, 0.5, noise=0.1)  # spans the limit
+    assert c10_obstacles(near).verdict == INCONCLUSIVE
 
 
 def test_holder_gap_is_the_nearest_live_uav_distance_to_ud_holding_obstacles() -> None:

@@ -57,6 +57,14 @@ SYSTEM, LEARNED, UNDECIDED = "system-level", "learned", "undecided"
 BOTH = f"{SYSTEM} + {LEARNED}"  # random meets the rule, and proposed's trend exceeds it
 NULL = "random"  # the scheme a learned trend must beat: uniform random actions
 BESIDE = ("random", "heuristic-sat")  # judged beside proposed in every trend claim
+# C10's "zero violations in evaluation", within evaluation noise: violations per episode of
+# each kind (obstacle, boundary, collision) whose interval must lie below it
+C10_LIMIT = 0.1
+VIOLATIONS = {
+    "viol_obstacle": "obstacle",
+    "viol_boundary": "boundary",
+    "viol_collision": "collision",
+}
 
 
 @dataclass
@@ -126,9 +134,20 @@ def plateau_rise(curve: pd.DataFrame) -> float:
 
 
 def late_instability(curve: pd.DataFrame) -> float:
-    """Std of the smoothed curve over the last 30 % of training."""
-    c = _smooth(curve)
-    return float(c["sat"].iloc[-max(2, int(0.3 * len(c))) :].std(ddof=0))
+    """Std of the raw (unsmoothed) curve over the last 30 % of its rows: smoothing a short
+    curve (e.g. 15 rows by a window of 10) would flatten the very wobble it measures."""
+    sat = curve["mean_satisfaction"]
+    return float(sat.iloc[-max(2, int(0.3 * len(sat))) :].std(ddof=0))
+
+
+def common_budget(curves: Sequence[pd.DataFrame]) -> float:
+    """The smallest final budget (last ``env_steps``) among ``curves``."""
+    return float(min(c["env_steps"].max() for c in curves))
+
+
+def cut_at(curve: pd.DataFrame, budget: float) -> pd.DataFrame:
+    """The rows of ``curve`` at or before ``budget`` environment steps."""
+    return curve[curve["env_steps"] <= budget].reset_index(drop=True)
 
 
 def _per_seed(values: list[float]) -> np.ndarray:
@@ -138,9 +157,11 @@ def _per_seed(values: list[float]) -> np.ndarray:
 
 def c1_convergence(curves: dict[str, list[pd.DataFrame]]) -> Claim:
     rule = (
-        "Holds if the interval over seeds of (pure-ppo's − proposed's steps to 90 % of the "
-        "rise of the smoothed curve) lies above 0 and that of (ddpg's late-training std − "
-        "1.5 × proposed's) lies above 0; fails if either lies below 0; inconclusive "
+        "Every curve of proposed, pure-ppo and ddpg is first cut at the smallest final budget "
+        "among their runs (equal budgets). Holds if the interval over seeds of (pure-ppo's − "
+        "proposed's steps to 90 % of the rise of the smoothed curve) lies above 0 and that of "
+        "(ddpg's late-training std − 1.5 × proposed's, the std of the raw, unsmoothed curve "
+        "over its last 30 %) lies above 0; fails if either lies below 0; inconclusive "
         f"otherwise, with < {MIN_SEEDS} seeds of a scheme, or if proposed or pure-ppo "
         "rises by < 0.02."
     )
@@ -148,16 +169,22 @@ def c1_convergence(curves: dict[str, list[pd.DataFrame]]) -> Claim:
     schemes = ("proposed", "pure-ppo", "ddpg")
     if not all(curves.get(s) for s in schemes):
         return Claim("C1", text, INCONCLUSIVE, "needs runs of proposed, pure-ppo and ddpg", rule)
-    conv = {s: [steps_to_converge(c) for c in curves[s]] for s in ("proposed", "pure-ppo")}
+    budget = common_budget([c for s in schemes for c in curves[s]])
+    finals = ", ".join(
+        f"{s} {'/'.join(f'{c.env_steps.max():,.0f}' for c in curves[s])}" for s in schemes
+    )
+    cut = {s: [cut_at(c, budget) for c in curves[s]] for s in schemes}
+    conv = {s: [steps_to_converge(c) for c in cut[s]] for s in ("proposed", "pure-ppo")}
     rise = {s: float(np.mean([r for _, r in v])) for s, v in conv.items()}
     steps = {s: _per_seed([x for x, _ in v]) for s, v in conv.items()}
-    inst = {s: _per_seed([late_instability(c) for c in curves[s]]) for s in ("proposed", "ddpg")}
+    inst = {s: _per_seed([late_instability(c) for c in cut[s]]) for s in ("proposed", "ddpg")}
     plateau = ", ".join(f"{plateau_rise(c):+.3f}" for c in curves["proposed"])
     ev = (
+        f"common budget {budget:,.0f} steps (final budgets per seed: {finals}); "
         f"rise proposed {rise['proposed']:+.3f}, pure-ppo {rise['pure-ppo']:+.3f}; "
-        f"late std ddpg {inst['ddpg'].mean():.4f} vs proposed {inst['proposed'].mean():.4f}; "
-        f"proposed's plateau criterion (last 20 % − preceding 20 % of the budget, < 0.01 "
-        f"is a plateau) per seed {plateau}"
+        f"raw late std ddpg {inst['ddpg'].mean():.4f} vs proposed {inst['proposed'].mean():.4f}"
+        f"; proposed's plateau criterion over its full budget (last 20 % − preceding 20 %, "
+        f"< 0.01 is a plateau) per seed {plateau}"
     )
     flat = [s for s, r in rise.items() if r < 0.02]
     if flat:
@@ -468,18 +495,21 @@ def c9_dominance(
 
 def c10_obstacles(
     default: pd.DataFrame | None,
-    limit: float = 1.0,
+    limit: float = C10_LIMIT,
     trained: frozenset[str] = frozenset(),
     metas: Metas | None = None,
 ) -> Claim:
     """C10 for ``proposed``; the evidence also lists every scheme of ``trained`` (schemes
     with a training curve) beyond the paper."""
     rule = (
-        f"On the default scenario, over every evaluation episode: holds if the interval of "
-        f"proposed's obstacle violations per episode lies below {limit:g} and that of its "
-        "approach ratio (UD-holding obstacles' distance to the nearest UAV, mean of the last "
-        "half / first slot) lies below 1; fails if either lies above; inconclusive "
-        f"otherwise or with < {MIN_SEEDS} seeds."
+        "On the default scenario, over every evaluation episode: holds if the upper end of "
+        "the interval of proposed's violations per episode lies below "
+        f"{limit:g} (the spec's zero violations, within evaluation noise) for each of "
+        "obstacle, boundary (avoiding obstacles includes staying in the box) and collision "
+        "violations, and that of its approach ratio (UD-holding obstacles' distance to the "
+        "nearest UAV, mean of the last half / first slot) lies below 1; fails if any "
+        f"violations' interval lies entirely above {limit:g} or the ratio's above 1; "
+        f"inconclusive otherwise or with < {MIN_SEEDS} seeds."
     )
     text = "trained UAVs avoid obstacles and approach obstacles that hold UDs"
     if default is None or "proposed" not in set(default["scheme"]):
@@ -487,19 +517,23 @@ def c10_obstacles(
 
     def evidence(scheme: str) -> tuple[list[int], str]:
         d = common_episodes(default[default["scheme"] == scheme])
-        viol = mean_interval(cells(d, "viol_obstacle", ["scheme"])[(scheme,)])
-        ev = (
-            f"{scheme} ({viol.n_seeds} seeds): obstacle violations {viol:.2f} per episode "
-            f"(boundary {d['viol_boundary'].mean():.1f}, collision "
-            f"{d['viol_collision'].mean():.2f})"
-        )
-        sides = [-viol.side(limit)]
+        sides, parts, n_seeds = [], [], int(d["seed"].nunique())
+        for col, name in VIOLATIONS.items():
+            if col not in d.columns:
+                parts.append(f"{name} not in eval/metrics.csv")
+                sides.append(0)
+                continue
+            viol = mean_interval(cells(d, col, ["scheme"])[(scheme,)])
+            n_seeds = viol.n_seeds
+            parts.append(f"{name} {viol:.2f}")
+            sides.append(-viol.side(limit))
+        ev = f"{scheme} ({n_seeds} seeds): violations per episode " + ", ".join(parts)
         if "approach_ratio" in d.columns:
             ratio = mean_interval(cells(d, "approach_ratio", ["scheme"])[(scheme,)])
-            ev += f", approach ratio {ratio:.2f}"
+            ev += f"; approach ratio {ratio:.2f}"
             sides.append(-ratio.side(1.0))
         else:
-            ev += ", no approach_ratio in eval/metrics.csv (rerun the evaluation)"
+            ev += "; no approach_ratio in eval/metrics.csv (rerun the evaluation)"
             sides.append(0)
         return sides, ev
 
