@@ -85,3 +85,17 @@ def test_the_readme_results_table_is_the_committed_evaluation_table() -> None:
     start = table.index(rows[0])
     assert len(rows) > 10 and table[start : start + len(rows)] == rows
     assert not table[start + len(rows)].startswith("|")  # the whole table
+
+
+def test_the_heuristics_description_quotes_its_config_defaults() -> None:
+    """docs/model.md describes `heuristic` by its config keys and their defaults
+    (`key` = value): each quoted value is the default of that key in heuristic:."""
+    from uavsim.config.loader import load_config
+
+    text = MODEL_MD.read_text()
+    part = text[text.index("**`heuristic`** (") : text.index("A failed UAV gets a zero command.")]
+    quoted = re.findall(r"`(\w+)` =\s+([\d.]+)", part)
+    defaults = load_config().heuristic.model_dump()
+    assert len(quoted) >= 15, quoted
+    wrong = [(k, v, defaults.get(k)) for k, v in quoted if defaults.get(k) != float(v)]
+    assert not wrong, wrong
