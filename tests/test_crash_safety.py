@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import contextlib
 import json
 import os
 import re
@@ -12,6 +13,7 @@ import time
 from pathlib import Path
 
 import pandas as pd
+import pytest
 from _helpers import TINY_SWEEP, TINY_TRAINING, set_args
 
 ARGS = [
@@ -96,6 +98,54 @@ def test_kill_9_during_sweep_keeps_finished_runs_and_rerun_completes(tmp_path: P
     kept = before.merge(after, on=["x", "scheme", "seed"], suffixes=("_old", ""))
     assert len(kept) == len(before)
     assert (kept["mean_satisfaction_old"] == kept["mean_satisfaction"]).all()
+
+
+def _pool_workers(parent: int) -> list[int]:
+    """The live (not zombie) process-pool workers whose parent is ``parent`` (Linux /proc)."""
+    out = []
+    for stat in Path("/proc").glob("[0-9]*/stat"):
+        try:
+            fields = stat.read_text().rsplit(")", 1)[1].split()
+            cmd = (stat.parent / "cmdline").read_bytes()
+        except OSError:
+            continue  # gone meanwhile
+        if int(fields[1]) == parent and fields[0] != "Z" and b"spawn_main" in cmd:
+            out.append(int(stat.parent.name))
+    return out
+
+
+def _alive(pid: int) -> bool:
+    try:
+        return Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()[0] != "Z"
+    except OSError:
+        return False
+
+
+def test_a_killed_sweeps_workers_stop_instead_of_training_on(tmp_path: Path) -> None:
+    """SIGKILL of the sweep process alone (not its group, as a `kill PID` or a dying
+    terminal can do) leaves no pool worker training into the run folders."""
+    if not Path("/proc/self/stat").is_file():
+        pytest.skip("needs Linux /proc")
+    cmd = sweep_cmd(tmp_path, "res")
+    cmd[cmd.index("--workers") + 1] = "2"
+    cmd += ["--set", "training.total_steps=1000000"]  # the workers are busy when it dies
+    proc = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
+                            start_new_session=True)  # fmt: skip
+    try:
+        deadline = time.time() + 120
+        while time.time() < deadline and len(workers := _pool_workers(proc.pid)) < 2:
+            time.sleep(0.2)
+        assert len(workers) == 2, "the sweep never started its two workers"
+        time.sleep(1.0)  # into their runs
+        proc.kill()
+        proc.wait()
+        deadline = time.time() + 20
+        while time.time() < deadline and any(_alive(w) for w in workers):
+            time.sleep(0.2)
+        assert not any(_alive(w) for w in workers), "workers outlived their sweep"
+    finally:
+        with contextlib.suppress(ProcessLookupError):
+            os.killpg(proc.pid, signal.SIGKILL)
 
 
 def test_kill_9_during_plot_never_leaves_a_broken_figure(tmp_path: Path) -> None:

@@ -166,10 +166,20 @@ class Heartbeat:
         self._thread.join()
 
 
-def _init_worker() -> None:
+def _init_worker(parent: int) -> None:
+    """One torch thread per worker; and a worker whose sweep process is gone (killed by
+    SIGKILL or SIGTERM, which the pool cannot see) exits within a second instead of
+    training on into run folders that a rerun would then resume from."""
     import torch
 
     torch.set_num_threads(1)
+
+    def exit_with_parent() -> None:
+        while os.getppid() == parent:  # reparented once the parent dies
+            time.sleep(1.0)
+        os._exit(1)
+
+    threading.Thread(target=exit_with_parent, name="exit-with-parent", daemon=True).start()
 
 
 Backend = Literal["local", "ray"]
@@ -232,7 +242,9 @@ def _pool(specs: Sequence[RunSpec], todo: list[int], workers: int) -> Outcome:
     saved = {v: os.environ.get(v) for v in THREAD_VARS}
     os.environ.update({v: "1" for v in THREAD_VARS})
     try:
-        with ProcessPoolExecutor(workers, get_context("spawn"), initializer=_init_worker) as pool:
+        with ProcessPoolExecutor(
+            workers, get_context("spawn"), initializer=_init_worker, initargs=(os.getpid(),)
+        ) as pool:
             pending = {pool.submit(execute, specs[i]): i for i in todo}
             while pending:
                 finished, _ = wait(pending, return_when=FIRST_COMPLETED)
