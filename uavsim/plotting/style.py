@@ -21,16 +21,22 @@ URGENCY_COLORS = ("#4c9be8", "#f2a541", "#d64545", "#7d5ba6", "#3aa17e")
 # Each scheme wears one colour and marker in every figure, and figures list the schemes
 # in one order: its SchemeMeta (``Scheme.meta``), as its run folders' manifests record it,
 # else the registered scheme's (files from before the record), else drawn from its name.
+def read_manifest(run_dir: Path | None) -> dict | None:
+    """The manifest of the run folder ``run_dir``; None without a folder, or if it is
+    missing or unreadable (a figure then draws without what it records)."""
+    if run_dir is None:
+        return None
+    try:
+        manifest = json.loads(RunFolder(run_dir).manifest.read_text())
+    except (OSError, ValueError):
+        return None
+    return manifest if isinstance(manifest, dict) else None
+
+
 def run_meta(scheme: str, run_dir: Path | None = None) -> SchemeMeta:
     """``scheme``'s metadata as the manifest of its run folder ``run_dir`` records it
     (:meth:`~uavsim.registry.SchemeMetas.get`)."""
-    manifest = None
-    if run_dir is not None:
-        try:
-            manifest = json.loads(RunFolder(run_dir).manifest.read_text())
-        except (OSError, ValueError):  # no folder, or not readable: no record
-            manifest = None
-    return SCHEME_META.get(scheme, manifest if isinstance(manifest, dict) else None)
+    return SCHEME_META.get(scheme, read_manifest(run_dir))
 
 
 def scheme_style(scheme: str, run_dir: Path | None = None) -> tuple[str, Marker]:

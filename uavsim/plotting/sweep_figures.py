@@ -12,8 +12,6 @@ says what that means for learned and learning-free schemes.
 
 from __future__ import annotations
 
-import contextlib
-import json
 import textwrap
 from pathlib import Path
 
@@ -24,9 +22,15 @@ from matplotlib.lines import Line2D
 
 from uavsim.errors import UserError
 from uavsim.plotting.registry import FigureSpec, any_sweep_figure
-from uavsim.plotting.style import COLUMN_WIDTH_IN, apply_style, line_style, run_meta, scheme_order
-from uavsim.registry import SchemeMeta
-from uavsim.result_files import RunFolder, read_result_csv, read_result_json
+from uavsim.plotting.style import (
+    COLUMN_WIDTH_IN,
+    apply_style,
+    line_style,
+    read_manifest,
+    scheme_order,
+)
+from uavsim.registry import SCHEME_META, SchemeMeta
+from uavsim.result_files import read_result_csv, read_result_json
 
 SUMMARY_REQUIRED = ["x", "scheme", "n_seeds", "mean", "ci_low", "ci_high"]
 MS = 3.5  # marker size
@@ -82,17 +86,14 @@ def point_means(csv: Path) -> pd.DataFrame:
 def _recorded(csv: Path, df: pd.DataFrame) -> tuple[dict[str, bool | None], dict[str, SchemeMeta]]:
     """Per scheme, from the manifest of its first run folder in the CSV: whether it
     learns (``algo``: None for a scheme without training; None when no folder is at
-    hand), and its metadata (:func:`~uavsim.plotting.style.run_meta`)."""
+    hand), and its metadata (:meth:`~uavsim.registry.SchemeMetas.get`)."""
     learns: dict[str, bool | None] = {}
     metas: dict[str, SchemeMeta] = {}
     for scheme, rows in df.groupby("scheme"):
         run = csv.parent / str(rows["run_dir"].iloc[0]) if "run_dir" in rows else None
-        metas[scheme] = run_meta(scheme, run)
-        learns[scheme] = None  # no run_dir, no folder
-        if run is not None:
-            with contextlib.suppress(OSError, ValueError, AttributeError):
-                manifest = json.loads(RunFolder(run).manifest.read_text())
-                learns[scheme] = manifest.get("algo") is not None
+        manifest = read_manifest(run)  # read once for both
+        metas[scheme] = SCHEME_META.get(scheme, manifest)
+        learns[scheme] = None if manifest is None else manifest.get("algo") is not None
     return learns, metas
 
 
