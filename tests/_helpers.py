@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import re
 from pathlib import Path
 
 import numpy as np
@@ -40,6 +41,21 @@ values: [1, 2]
 schemes: [fixed, proposed]
 seeds: [0]
 """
+
+
+def scripts_and_their_tests(
+    folder: Path, test_file: Path, loader: str
+) -> tuple[set[str], set[str]]:
+    """(the scripts of ``folder``, those whose ``main()`` a test of ``test_file`` calls:
+    ``loader("name").main(``, or ``script = loader("name")`` … ``script.main(``), so
+    that none can rot unnoticed. Every file but a README counts as a script."""
+    scripts = {p.stem for p in folder.iterdir() if p.is_file() and p.suffix != ".md"}
+    called: set[str] = set()
+    for test in test_file.read_text().split("\ndef test_")[1:]:
+        called |= set(re.findall(loader + r'\("(\w+)"\)\.main\(', test))
+        if "script.main(" in test:
+            called |= set(re.findall(r"script = " + loader + r'\("(\w+)"\)', test))
+    return scripts, called
 
 
 def set_args(overrides: dict) -> list[str]:

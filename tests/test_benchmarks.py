@@ -5,11 +5,11 @@ from __future__ import annotations
 import importlib.util
 import json
 import math
-import re
 from pathlib import Path
 
 import numpy as np
 import pytest
+from _helpers import scripts_and_their_tests
 
 BENCHMARKS = Path(__file__).resolve().parents[1] / "benchmarks"
 RESULTS = BENCHMARKS.parent / "results" / "benchmarks"
@@ -306,13 +306,8 @@ def test_plot_throughput_draws_the_figure_from_the_committed_files(tmp_path, cap
 def test_every_benchmark_script_runs_in_this_file() -> None:
     """Each script in benchmarks/ is a Python module whose main(argv) a test here calls,
     so none can rot unnoticed (a shell script cannot be called that way)."""
-    scripts = {p.stem for p in BENCHMARKS.iterdir() if p.is_file() and p.suffix != ".md"}
+    scripts, called = scripts_and_their_tests(BENCHMARKS, Path(__file__), "load_script")
     assert all((BENCHMARKS / f"{s}.py").is_file() for s in scripts), scripts
-    called = set()
-    for test in Path(__file__).read_text().split("\ndef test_")[1:]:
-        called |= set(re.findall(r'load_script\("(\w+)"\)\.main\(', test))
-        if "script.main(" in test:  # script = load_script("…") … script.main(…)
-            called |= set(re.findall(r'script = load_script\("(\w+)"\)', test))
     assert scripts <= called, f"benchmark scripts whose main() no test calls: {scripts - called}"
 
 

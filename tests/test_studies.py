@@ -10,6 +10,7 @@ from pathlib import Path
 
 import pandas as pd
 import pytest
+from _helpers import scripts_and_their_tests
 
 REPO = Path(__file__).resolve().parents[1]
 STUDIES = REPO / "studies"
@@ -271,11 +272,6 @@ def test_energy_gap_names_its_runs_by_the_files_that_made_them(tmp_path) -> None
 
 def test_every_study_script_runs_in_this_file() -> None:
     """Each script in studies/ is a Python module whose main(argv) a test here calls."""
-    scripts = {p.stem for p in STUDIES.iterdir() if p.is_file() and p.suffix != ".md"}
+    scripts, called = scripts_and_their_tests(STUDIES, Path(__file__), "load_study")
     assert all((STUDIES / f"{s}.py").is_file() for s in scripts), scripts
-    called = set()
-    for test in Path(__file__).read_text().split("\ndef test_")[1:]:
-        called |= set(re.findall(r'load_study\("(\w+)"\)\.main\(', test))
-        if "script.main(" in test:  # script = load_study("…") … script.main(…)
-            called |= set(re.findall(r'script = load_study\("(\w+)"\)', test))
     assert scripts <= called, f"study scripts whose main() no test calls: {scripts - called}"
