@@ -289,18 +289,16 @@ def _trend(
     return _Trend(xs, pts, change, verdict, why)
 
 
-def _versus_null(
-    df: pd.DataFrame, main: _Trend, sign: int
-) -> tuple[Estimate | None, _Trend | None]:
+def _versus_null(df: pd.DataFrame, main: _Trend) -> Estimate | None:
     """Proposed's fitted change minus ``NULL``'s: the line through the per-point paired
-    differences (episodes are shared, so the differences are paired), and NULL's trend."""
-    null = _trend(df, NULL, sign)
-    if null is None or main.change is None:
-        return None, null
+    differences (episodes are shared, so the differences are paired); None without NULL
+    at each of proposed's points."""
+    if NULL not in set(df["scheme"]) or main.change is None:
+        return None
     have = dict(zip(*_points(df, NULL), strict=True))
     if not all(x in have for x in main.xs):
-        return None, null
-    return fitted_change(main.xs, main.cells, [[have[x]] for x in main.xs]), null
+        return None
+    return fitted_change(main.xs, main.cells, [[have[x]] for x in main.xs])
 
 
 def _label(verdict: str, null: _Trend | None, diff: Estimate | None, sign: int) -> str:
@@ -350,20 +348,21 @@ def trend_claim(
     )
     if main.why:
         ev += f"; {main.why}"
-    diff, null = _versus_null(df, main, sign)
-    shown = sorted(set(df["scheme"]) - {"proposed"}) if per_scheme else list(BESIDE)
-    ev += "; " + ", ".join(_beside(_trend(df, s, sign), s) for s in shown)
+    trends = {s: _trend(df, s, sign) for s in sorted(set(df["scheme"]) - {"proposed"})}
+    diff = _versus_null(df, main)
+    shown = list(trends) if per_scheme else list(BESIDE)
+    ev += "; " + ", ".join(_beside(trends.get(s), s) for s in shown)
     ev += "; " + _null_part(diff)
     if not per_scheme:
-        rest = sorted(set(df["scheme"]) - {"proposed", *BESIDE})
-        others = []
-        for s in rest:
-            t = _trend(df, s, sign)
-            if t is not None and t.change is not None:
-                others.append(f"{s} {t.change.value:+.3f}")
+        others = [
+            f"{s} {t.change.value:+.3f}"
+            for s, t in trends.items()
+            if s not in BESIDE and t is not None and t.change is not None
+        ]
         if others:
             ev += "; others: " + ", ".join(others)
-    return Claim(cid, text, main.verdict, ev, rule, _label(main.verdict, null, diff, sign))
+    label = _label(main.verdict, trends.get(NULL), diff, sign)
+    return Claim(cid, text, main.verdict, ev, rule, label)
 
 
 def c4_small_k(df: pd.DataFrame | None, level: float = 0.8, metas: Metas | None = None) -> Claim:
@@ -426,7 +425,7 @@ def c6_power_gain(df: pd.DataFrame | None, metas: Metas | None = None) -> Claim:
     ev += "".join("; " + _beside(gain_of[s], f"{s}'s gain") for s in C6_BESIDE)
     null = gain_of[NULL]
     # proposed's gain − random's gain over the same baselines = proposed − random
-    diff, _ = _versus_null(df, main, +1) if null is not None and null.xs == xs else (None, None)
+    diff = _versus_null(df, main) if null is not None and null.xs == xs else None
     ev += "; " + _null_part(diff)
     return Claim("C6", text, main.verdict, ev, rule, _label(main.verdict, null, diff, +1))
 
