@@ -301,11 +301,6 @@ class RunFolder:
             )
 
 
-def eval_dir(run_dir: Path, split: str = "test") -> Path:
-    """Where a run's evaluation on ``split`` lives (:meth:`RunFolder.eval_dir`)."""
-    return RunFolder(run_dir).eval_dir(split)
-
-
 def atomic_write(path: Path, write: Callable[[str], None]) -> None:
     """``write(tmp)`` fills a temporary file next to ``path``, which is then renamed onto
     ``path``: a reader, or a process killed midway, never sees a partial file."""
@@ -367,12 +362,6 @@ def read_result_json(path: Path, fix: str = "") -> Any:
         raise UserError(f"{path} is corrupted; {fix}") from None
 
 
-def read_eval_summary(eval_dir: Path) -> dict[str, Any] | None:
-    """``eval_dir/summary.json`` (an evaluation's episodes and means), or None if it is
-    missing or unreadable (:meth:`EvalFolder.read_summary`)."""
-    return EvalFolder(eval_dir).read_summary()
-
-
 def manifest_preset(manifest: dict[str, Any]) -> str | None:
     """The budget preset a run was made with: its manifest's ``preset``, or (folders from
     before that field) the ``--preset`` of the command it records; None if none is named."""
@@ -417,9 +406,6 @@ def find_training_runs(root: Path, schemes: tuple[str, ...] | None = None) -> li
 def read_run_config(run_dir: Path) -> Config:
     """The resolved :class:`~uavsim.config.Config` of a run folder's ``config.yaml``."""
     return RunFolder(run_dir).read_config()
-
-
-MODEL_FILES = RunFolder.MODEL_FILES  # an SB3 model; plan-search's offsets
 
 
 def trained_steps(run_dir: Path) -> int | None:
