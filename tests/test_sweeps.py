@@ -792,3 +792,21 @@ def test_shipped_configs_are_found_in_the_checkout_or_where_the_user_says(
     assert (loader.EXPERIMENTS / "default.yaml").is_file()
     monkeypatch.setenv("UAVSIM_EXPERIMENTS", str(tmp_path))
     assert loader.experiments_dir() == tmp_path.resolve()
+
+
+def test_a_configs_folder_without_default_yaml_is_one_line_and_writes_nothing(
+    tmp_path, monkeypatch
+) -> None:
+    """A wrong $UAVSIM_EXPERIMENTS (or a broken install) is an error that says what to
+    do, not a silent fall-back to the models' own defaults."""
+    from uavsim.config import loader
+
+    monkeypatch.setattr(loader, "EXPERIMENTS", tmp_path / "nowhere")
+    monkeypatch.setattr(loader, "DEFAULT_CONFIG", tmp_path / "nowhere" / "default.yaml")
+    with pytest.raises(loader.ConfigError, match=r"no default\.yaml in .*UAVSIM_EXPERIMENTS"):
+        loader.load_config()
+    out = tmp_path / "out"
+    res = runner.invoke(app, ["evaluate", "fixed", "--episodes", "1", "--out", str(out)])
+    assert res.exit_code == 2 and "Traceback" not in res.output, res.output
+    assert len(res.output.strip().splitlines()) == 1 and "no default.yaml" in res.output
+    assert not out.exists()

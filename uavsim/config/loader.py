@@ -224,7 +224,12 @@ def load_config(
     its ``fixed`` keys (what makes the scheme that scheme) go over everything, and a user
     setting that contradicts one is a ConfigError."""
     if base is None:
-        base = _read_yaml(DEFAULT_CONFIG) if DEFAULT_CONFIG.is_file() else {}
+        if not DEFAULT_CONFIG.is_file():  # a wrong $UAVSIM_EXPERIMENTS, or a broken install
+            raise ConfigError(
+                f"no default.yaml in {EXPERIMENTS}; point UAVSIM_EXPERIMENTS at a copy of "
+                "uavsim's experiments/ folder, or unset it"
+            )
+        base = _read_yaml(DEFAULT_CONFIG)
     data: dict[str, Any] = dict(base)
     if preset is not None:
         data = deep_merge(data, _read_yaml(preset_path(preset)))
