@@ -7,10 +7,13 @@ import pytest
 
 from uavsim.analysis.stats import (
     Estimate,
+    difference_range,
     estimate,
     fitted_change,
+    interval_text,
     iqm,
     mean_interval,
+    metric_range,
     paired_difference,
 )
 
@@ -113,3 +116,32 @@ def test_iqm_is_the_mean_of_the_middle_half() -> None:
     assert e.value == pytest.approx(4.5) and e.low < 4.5 < e.high
     with pytest.raises(ValueError, match="different numbers of episodes"):
         estimate([np.zeros((2, 3)), np.zeros((2, 4))])
+
+
+def test_bounded_intervals_stay_inside_their_range_and_keep_their_coverage() -> None:
+    """Two seeds far apart: the t interval with ~1 dof leaves [0, 1] (the committed ddpg
+    row reached −0.096). Inside the range it stops at the bounds, and since the true mean
+    lies in the range the intersection covers it whenever the raw interval does."""
+    scores = np.array([[0.02] * 20, [0.6] * 20]) + np.linspace(0, 0.01, 20)
+    raw = mean_interval(scores)
+    bounded = mean_interval(scores, bounds=metric_range("mean_satisfaction"))
+    assert raw.low < 0 and raw.high > 1
+    assert (bounded.low, bounded.high, bounded.value) == (0.0, 1.0, raw.value)
+    counts = np.array([[0.0] * 19 + [3.0]])  # violations: one episode with 3
+    assert mean_interval(counts, bounds=metric_range("viol_obstacle")).low == 0.0
+    a, b = np.full((2, 5), 0.99), np.array([[0.0] * 5, [0.9] * 5])
+    d = paired_difference(a, b, difference_range("mean_satisfaction"))
+    assert -1.0 <= d.low <= d.high == 1.0
+    rng = np.random.default_rng(3)
+    for _ in range(100):
+        m = crossed(rng, 2, 20, 0.05, 0.02, 0.02, mu=0.03)
+        r, c = mean_interval(m), mean_interval(m, bounds=(0.0, 1.0))
+        assert 0.0 <= c.low <= c.high <= 1.0
+        assert (r.low <= 0.03 <= r.high) == (c.low <= 0.03 <= c.high)
+
+
+def test_a_learned_scheme_with_too_few_seeds_prints_no_interval() -> None:
+    assert interval_text(0.296, -0.096, 0.688, 2) == "0.296 (too few seeds: 2)"
+    assert interval_text(0.531, 0.509, 0.552, 3) == "0.531 [0.509, 0.552]"
+    # a controller plays the same policy with every seed: its episode interval is whole
+    assert interval_text(0.952, 0.944, 0.96, 1, learns=False) == "0.952 [0.944, 0.960]"

@@ -33,9 +33,11 @@ from uavsim.analysis.stats import (
     METHOD,
     MIN_SEEDS,
     Estimate,
+    difference_range,
     estimate,
     fitted_change,
     mean_interval,
+    metric_range,
     paired_difference,
 )
 from uavsim.errors import UserError
@@ -218,7 +220,7 @@ def c2_seed_consistency(default: pd.DataFrame | None, span: float = 0.05) -> Cla
     means = {k[0]: m.mean() for k, m in per_seed.items()}
     hi = max(means, key=means.get)
     lo = min(means, key=means.get)
-    diff = paired_difference(per_seed[(hi,)], per_seed[(lo,)])
+    diff = paired_difference(per_seed[(hi,)], per_seed[(lo,)], difference_range(SAT))
     ev = (
         "mean satisfaction per seed "
         + ", ".join(f"s{s} {v:.3f}" for s, v in means.items())
@@ -381,7 +383,7 @@ def c4_small_k(df: pd.DataFrame | None, level: float = 0.8, metas: Metas | None 
     )
     sides, parts = [], []
     for (scheme,), m in cells(d, SAT, ["scheme"]).items():
-        e = mean_interval(m)
+        e = mean_interval(m, bounds=metric_range(SAT))
         counted = not too_few_seeds([(scheme, e.n_seeds)], learned(d))
         side = e.side(level)
         sides.append(side if counted else 0)
@@ -457,7 +459,7 @@ def c9_dominance(
                 continue
             seen.add((key, b))
             by = cells(g[g["scheme"].isin(("proposed", b))], SAT, ["scheme"])
-            d = paired_difference(by[("proposed",)], by[(b,)])
+            d = paired_difference(by[("proposed",)], by[(b,)], difference_range(SAT))
             seeds = [("proposed", by[("proposed",)].shape[0]), (b, by[(b,)].shape[0])]
             few = too_few_seeds(seeds, learned(g))
             side = d.side(0.0)
@@ -484,9 +486,12 @@ def c9_dominance(
         by = cells(g, SAT, ["scheme"])
         beyond = beyond_paper((s for (s,) in by), metas) if ("proposed",) in by else []
         if beyond:
-            ev += "; default scenario, beyond the paper: " + ", ".join(
-                f"{s} − proposed {paired_difference(by[(s,)], by[('proposed',)]).signed()}"
+            gain = {
+                s: paired_difference(by[(s,)], by[("proposed",)], difference_range(SAT))
                 for s in beyond
+            }
+            ev += "; default scenario, beyond the paper: " + ", ".join(
+                f"{s} − proposed {gain[s].signed()}" for s in beyond
             )
     side = -1 if worse else (1 if len(better) == total else 0)
     return Claim("C9", text, _verdict(side), ev, rule)
@@ -522,13 +527,16 @@ def c10_obstacles(
                 parts.append(f"{name} not in eval/metrics.csv")
                 sides.append(0)
                 continue
-            viol = mean_interval(cells(d, col, ["scheme"])[(scheme,)])
+            viol = mean_interval(cells(d, col, ["scheme"])[(scheme,)], bounds=metric_range(col))
             n_seeds = viol.n_seeds
             parts.append(f"{name} {viol:.2f}")
             sides.append(-viol.side(limit))
         ev = f"{scheme} ({n_seeds} seeds): violations per episode " + ", ".join(parts)
         if "approach_ratio" in d.columns:
-            ratio = mean_interval(cells(d, "approach_ratio", ["scheme"])[(scheme,)])
+            ratio = mean_interval(
+                cells(d, "approach_ratio", ["scheme"])[(scheme,)],
+                bounds=metric_range("approach_ratio"),
+            )
             ev += f"; approach ratio {ratio:.2f}"
             sides.append(-ratio.side(1.0))
         else:

@@ -14,7 +14,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from uavsim.analysis.stats import MIN_SEEDS, mean_interval, score_matrix
+from uavsim.analysis.stats import MIN_SEEDS, mean_interval, metric_range, score_matrix
 from uavsim.result_files import RunFolder, find_runs, read_result_csv, read_result_json
 
 SUMMARY_COLUMNS = ["n_seeds", "episodes", "mean", "ci_low", "ci_high"]
@@ -97,10 +97,11 @@ def cells(df: pd.DataFrame, metric: str, by: Sequence[str]) -> dict[tuple, np.nd
 
 
 def summarize(df: pd.DataFrame, by: Sequence[str], metric: str = "mean_satisfaction"):
-    """Per group: seeds, episodes per seed, mean over seeds and its 95 % interval."""
+    """Per group: seeds, episodes per seed, mean over seeds and its 95 % interval (inside
+    the metric's range)."""
     rows = []
     for key, m in cells(df, metric, by).items():
-        e = mean_interval(m)
+        e = mean_interval(m, bounds=metric_range(metric))
         rows.append([*key, e.n_seeds, e.n_episodes, e.value, e.low, e.high])
     return pd.DataFrame(rows, columns=[*by, *SUMMARY_COLUMNS])
 

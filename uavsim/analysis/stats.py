@@ -22,14 +22,22 @@ one policy's episodes as independent runs and hide the seed spread. ``scipy.stat
 bootstrap`` resamples one level only. The generator is seeded (:data:`BOOT_SEED`), so
 the same result files give byte-identical intervals.
 
-A learned scheme with fewer than :data:`MIN_SEEDS` seeds has no seed part; the claim
-rules call such comparisons inconclusive (:mod:`uavsim.analysis.claims`).
+Bounded quantities keep their intervals inside their range: the interval of a mean is
+intersected with the range of its metric (:data:`METRIC_RANGE`; satisfaction in [0, 1],
+counts ≥ 0), and that of a paired difference with the range of a difference. The true
+value lies in that range, so the intersection covers it whenever the interval does: the
+coverage is kept.
+
+A learned scheme with fewer than :data:`MIN_SEEDS` seeds has no seed part worth the name
+(one seed: none; two: a t interval with one degree of freedom): the tables print "too few
+seeds" in place of its interval (:func:`interval_text`) and the claim rules call such
+comparisons inconclusive (:mod:`uavsim.analysis.claims`).
 """
 
 from __future__ import annotations
 
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 import pandas as pd
@@ -44,6 +52,30 @@ METHOD = (
     f"resampled separately, {N_BOOT} resamples each, seed {BOOT_SEED}; episodes shared "
     "across schemes; Welch–Satterthwaite degrees of freedom)"
 )
+
+
+INF = float("inf")
+# the range of each per-episode metric of metrics.csv (a metric not named: unbounded)
+METRIC_RANGE: dict[str, tuple[float, float]] = {
+    **{m: (0.0, 1.0) for m in ("mean_satisfaction", "sat_low", "sat_medium", "sat_high")},
+    "served_fraction": (0.0, 1.0),
+    **{m: (0.0, INF) for m in ("viol_boundary", "viol_obstacle", "viol_collision")},
+    "violations": (0.0, INF),
+    "uav_failures": (0.0, INF),
+    "energy_used_j": (0.0, INF),
+    "approach_ratio": (0.0, INF),
+}
+
+
+def metric_range(metric: str) -> tuple[float, float]:
+    """The range of a per-episode metric, hence of its mean."""
+    return METRIC_RANGE.get(metric, (-INF, INF))
+
+
+def difference_range(metric: str) -> tuple[float, float]:
+    """The range of a difference of two means of ``metric``: satisfaction in [−1, 1]."""
+    lo, hi = metric_range(metric)
+    return (lo - hi, hi - lo)
 
 
 @dataclass(frozen=True)
@@ -74,6 +106,21 @@ class Estimate:
 
     def signed(self) -> str:
         return format(self, "+.3f")
+
+    def within(self, bounds: tuple[float, float]) -> Estimate:
+        """The interval intersected with ``bounds`` (the range of the statistic)."""
+        lo, hi = bounds
+        return replace(self, low=min(max(self.low, lo), hi), high=max(min(self.high, hi), lo))
+
+
+def interval_text(
+    value: float, low: float, high: float, n_seeds: int, learns: bool = True, spec: str = ".3f"
+) -> str:
+    """ "0.531 [0.509, 0.552]", or "0.296 (too few seeds: 2)" for a learned scheme with
+    fewer than MIN_SEEDS seeds (its interval would not cover the seed spread)."""
+    if learns and n_seeds < MIN_SEEDS:
+        return f"{value:{spec}} (too few seeds: {n_seeds})"
+    return f"{value:{spec}} [{low:{spec}}, {high:{spec}}]"
 
 
 def iqm(scores: np.ndarray, axis: int | tuple[int, ...] | None = None) -> np.ndarray:
@@ -126,8 +173,10 @@ def estimate(
     cells: Sequence[np.ndarray],
     combine: Callable[[np.ndarray], np.ndarray] = lambda m: m[..., 0],
     statistic: str = "mean",
+    bounds: tuple[float, float] = (-INF, INF),
 ) -> Estimate:
-    """``combine`` (cell statistics (..., C) → (...)) with its 95 % interval (METHOD)."""
+    """``combine`` (cell statistics (..., C) → (...)) with its 95 % interval (METHOD),
+    intersected with ``bounds``, the range of the statistic."""
     mats = [np.atleast_2d(np.asarray(c, dtype=float)) for c in cells]
     point, seed_reps, ep_reps = bootstrap(mats, statistic)
     value = float(combine(point))
@@ -147,17 +196,24 @@ def estimate(
         half = float(stats.t.ppf(0.5 + LEVEL / 2, dof)) * np.sqrt(var)
     else:
         half = 0.0
-    return Estimate(value, value - half, value + half, min(m.shape[0] for m in mats), E)
+    n_seeds = min(m.shape[0] for m in mats)
+    return Estimate(value, value - half, value + half, n_seeds, E).within(bounds)
 
 
-def mean_interval(scores: np.ndarray, statistic: str = "mean") -> Estimate:
-    """The mean (or IQM) over seeds and episodes of one cell, with its interval."""
-    return estimate([scores], statistic=statistic)
+def mean_interval(
+    scores: np.ndarray, statistic: str = "mean", bounds: tuple[float, float] = (-INF, INF)
+) -> Estimate:
+    """The mean (or IQM) over seeds and episodes of one cell, with its interval inside
+    ``bounds`` (e.g. ``metric_range("mean_satisfaction")``)."""
+    return estimate([scores], statistic=statistic, bounds=bounds)
 
 
-def paired_difference(a: np.ndarray, b: np.ndarray) -> Estimate:
-    """mean(a) − mean(b) over the same evaluation episodes, with its interval."""
-    return estimate([a, b], lambda m: m[..., 0] - m[..., 1])
+def paired_difference(
+    a: np.ndarray, b: np.ndarray, bounds: tuple[float, float] = (-INF, INF)
+) -> Estimate:
+    """mean(a) − mean(b) over the same evaluation episodes, with its interval inside
+    ``bounds`` (e.g. ``difference_range("mean_satisfaction")``)."""
+    return estimate([a, b], lambda m: m[..., 0] - m[..., 1], bounds=bounds)
 
 
 def slope(x: np.ndarray, y: np.ndarray) -> np.ndarray:

@@ -10,8 +10,15 @@ from __future__ import annotations
 
 import pandas as pd
 
-from uavsim.analysis.episodes import cells, common_episodes, summarize
-from uavsim.analysis.stats import METHOD, paired_difference, score_matrix
+from uavsim.analysis.episodes import cells, common_episodes, learned, summarize
+from uavsim.analysis.stats import (
+    METHOD,
+    MIN_SEEDS,
+    difference_range,
+    interval_text,
+    paired_difference,
+    score_matrix,
+)
 
 TABLE_COLUMNS = [
     "mean_satisfaction",
@@ -41,6 +48,8 @@ def evaluation_table(episodes: pd.DataFrame) -> pd.DataFrame:
     table.insert(3, "std_satisfaction", g["mean_satisfaction"].std(ddof=0))
     table.insert(0, "episodes", g.size())
     table.insert(0, "seeds", g["seed"].nunique())
+    learns = learned(episodes)
+    table.insert(0, "learns", [learns.get(s, True) for s in table.index])
     return table.sort_values("mean_satisfaction", ascending=False).reset_index()
 
 
@@ -53,15 +62,19 @@ def paired_table(df: pd.DataFrame, order: list[str]) -> pd.DataFrame:
     random numbers), with its 95 % interval, for every scheme (in ``order``) and every
     reference present."""
     by = cells(df, "mean_satisfaction", ["scheme"])
+    learns = learned(df)
     rows = []
     for ref in (r for r in REFERENCES if (r,) in by):
         for scheme in order:
             if scheme == ref or (scheme,) not in by:
                 continue
-            d = paired_difference(by[(scheme,)], by[(ref,)])
-            rows.append([scheme, ref, d.n_seeds, d.value, d.low, d.high])
+            d = paired_difference(by[(scheme,)], by[(ref,)], difference_range("mean_satisfaction"))
+            # the fewest seeds of a learned side (a side that does not learn: any count)
+            sides = [(s, by[(s,)].shape[0]) for s in (scheme, ref) if learns.get(s, True)]
+            n = min((k for _, k in sides), default=MIN_SEEDS)
+            rows.append([scheme, ref, n, d.value, d.low, d.high])
     return pd.DataFrame(
-        rows, columns=["scheme", "reference", "min_seeds", "diff", "ci_low", "ci_high"]
+        rows, columns=["scheme", "reference", "learned_seeds", "diff", "ci_low", "ci_high"]
     )
 
 
@@ -86,7 +99,9 @@ def points_table(episodes: pd.DataFrame, reference: float) -> pd.DataFrame:
             seeds = sorted(set(at["seed"]) & set(ref["seed"]))
             a, b = at[at["seed"].isin(seeds)], ref[ref["seed"].isin(seeds)]
             for metric in POINT_METRICS:
-                d = paired_difference(score_matrix(a, metric), score_matrix(b, metric))
+                d = paired_difference(
+                    score_matrix(a, metric), score_matrix(b, metric), difference_range(metric)
+                )
                 rows.append([scheme, x, reference, metric, d.n_seeds, d.value, d.low, d.high])
     columns = ["scheme", "x", "reference", "metric", "seeds", "diff", "ci_low", "ci_high"]
     return pd.DataFrame(rows, columns=columns)
@@ -101,14 +116,15 @@ def paired_markdown(t: pd.DataFrame) -> str:
     rows = []
     for scheme, g in t.groupby("scheme", sort=False):
         cell = {
-            r.reference: f"{r.diff:+.3f} [{r.ci_low:+.3f}, {r.ci_high:+.3f}]"
+            r.reference: interval_text(r.diff, r.ci_low, r.ci_high, r.learned_seeds, spec="+.3f")
             for r in g.itertuples()
         }
         rows.append(f"| {scheme} | " + " | ".join(cell.get(r, "–") for r in refs) + " |")
     foot = (
         "\nPaired differences of mean satisfaction over the same evaluation episodes (every "
         "scheme plays the same starts, fading and urgency changes), same interval method; an "
-        "interval above 0 means the scheme beats the reference on this scenario.\n"
+        'interval above 0 means the scheme beats the reference on this scenario. "Too few '
+        f'seeds": a learned side with fewer than {MIN_SEEDS} training seeds.\n'
     )
     return head + "\n".join(rows) + "\n" + foot
 
@@ -124,15 +140,17 @@ def table_markdown(t: pd.DataFrame) -> str:
         ff = "–" if pd.isna(r.first_failure_slot) else f"{r.first_failure_slot:.0f}"
         rows.append(
             f"| {r.scheme} | {r.seeds} × {r.episodes // max(r.seeds, 1)} | "
-            f"{r.mean_satisfaction:.3f} [{r.ci_low:.3f}, {r.ci_high:.3f}] | "
+            f"{interval_text(r.mean_satisfaction, r.ci_low, r.ci_high, r.seeds, r.learns)} | "
             f"{r.sat_low:.2f} / {r.sat_medium:.2f} / {r.sat_high:.2f} | {r.served_fraction:.2f} | "
             f"{r.viol_boundary:.1f} / {r.viol_obstacle:.1f} / {r.viol_collision:.1f} | "
             f"{r.uav_failures:.2f} | {ff} |"
         )
     foot = (
         "\nMean satisfaction: S_total/(K·T), the mean over seeds of each run's mean over the "
-        f"evaluation episodes. 95 % interval: {METHOD}. With one seed of a learned scheme the "
-        "interval covers the evaluation episodes only, not the seed-to-seed spread. "
-        "Violations: UAV-slots per episode.\n"
+        f"evaluation episodes. 95 % interval: {METHOD}, inside [0, 1]. A learned scheme "
+        f'with fewer than {MIN_SEEDS} training seeds shows "too few seeds" instead: its '
+        "interval would not cover the seed-to-seed spread. A scheme that does not learn "
+        "plays the same policy with every seed, so its interval covers the evaluation "
+        "episodes. Violations: UAV-slots per episode.\n"
     )
     return head + "\n".join(rows) + "\n" + foot
