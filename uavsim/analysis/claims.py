@@ -21,6 +21,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
+from uavsim.analysis.budgets import plateau_rise
 from uavsim.analysis.episodes import (
     cells,
     common_episodes,
@@ -123,16 +124,6 @@ def steps_to_converge(curve: pd.DataFrame, frac: float = 0.9) -> tuple[float, fl
     rise = s1 - s0
     reached = c["env_steps"][c["sat"] >= s0 + frac * rise]
     return (float(reached.iloc[0]) if len(reached) else float("nan")), float(rise)
-
-
-def plateau_rise(curve: pd.DataFrame) -> float:
-    """The plateau criterion: the mean episode satisfaction over the last 20 %
-    of the budget minus that over the preceding 20 % (a plateau: < 0.01)."""
-    end = float(curve["env_steps"].max())
-    sat, steps = curve["mean_satisfaction"], curve["env_steps"]
-    last = sat[steps > 0.8 * end].mean()
-    before = sat[(steps > 0.6 * end) & (steps <= 0.8 * end)].mean()
-    return float(last - before)
 
 
 def late_instability(curve: pd.DataFrame) -> float:

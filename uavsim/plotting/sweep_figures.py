@@ -3,6 +3,10 @@ point, drawn from the sweep's result files only (``sweeps/NAME.csv``, ``NAME.sum
 ``NAME.json`` and, to tell learned schemes from learning-free ones and for each scheme's
 style and role, the manifests of the run folders the CSV names).
 
+The footnote of a sweep figure states the budget of its learned schemes, DDPG's update
+ratio and how many runs of each learned scheme had not plateaued
+(:mod:`uavsim.analysis.budgets`).
+
 The 95 % intervals come from ``NAME.summary.csv``, which the sweep writes next to
 ``NAME.csv`` (method in ``NAME.json``). A point with ≥ 2 training seeds gets a filled
 marker and a solid bar (interval over seeds and episodes); a point with one seed a hollow
@@ -20,6 +24,7 @@ import numpy as np
 import pandas as pd
 from matplotlib.lines import Line2D
 
+from uavsim.analysis.budgets import budget_note, learned_runs
 from uavsim.errors import UserError
 from uavsim.plotting.registry import FigureSpec, any_sweep_figure
 from uavsim.plotting.style import (
@@ -233,7 +238,8 @@ def sweep_figure(root: Path, spec: FigureSpec) -> plt.Figure:
     """Mean satisfaction vs x for every scheme, joined by its line; bars: the 95 %
     interval of each point (over seeds and episodes, or over episodes only for one
     seed, drawn apart)."""
-    agg = point_means(root / "sweeps" / f"{spec.sweep}.csv")
+    csv = root / "sweeps" / f"{spec.sweep}.csv"
+    agg = point_means(csv)
     apply_style()
     fig, ax = plt.subplots(figsize=(COLUMN_WIDTH_IN, 2.4))
     keys = []
@@ -250,8 +256,17 @@ def sweep_figure(root: Path, spec: FigureSpec) -> plt.Figure:
     ax.set_title(spec.title)
     _y_limits(ax, agg, from_zero=True)
     ax.grid(alpha=0.3)
-    _legend(ax, keys + _mark_keys(agg), _note(agg, line_styles=True))
+    note = "; ".join(p for p in (_note(agg, line_styles=True), sweep_budget(csv)) if p)
+    _legend(ax, keys + _mark_keys(agg), note)
     return fig
+
+
+def sweep_budget(csv: Path) -> str:
+    """The budget at which the sweep compares its learned schemes, DDPG's update ratio,
+    and how many runs of each learned scheme had not plateaued
+    (:func:`uavsim.analysis.budgets.budget_note`)."""
+    df = read_result_csv(csv, ["x", "scheme", "seed", "run_dir"], sweep_command_hint(csv))
+    return budget_note(learned_runs(csv, df))
 
 
 def study_figure(root: Path, name: str, meta: dict) -> plt.Figure:
@@ -328,5 +343,6 @@ def spectrum_study(root: Path, spec: FigureSpec) -> plt.Figure:
     note = _note(agg, line_styles=False).replace(
         "bars: 95 % intervals", "error bars: 95 % intervals (thin, capless: n = 1)"
     )
+    note = "; ".join(p for p in (note, sweep_budget(root / "sweeps" / f"{spec.sweep}.csv")) if p)
     _legend(ax, None, note)
     return fig
