@@ -322,3 +322,16 @@ def test_peak_rss_rejects_bad_input_in_one_line(tmp_path, capsys, argv, reason) 
     assert exc.value.code == 2 and not path.exists()
     err = capsys.readouterr().err.strip().splitlines()
     assert ": error: " in err[-1] and reason in err[-1]
+
+
+def test_the_dry_run_prices_the_imitation_warm_start_as_its_committed_runs_took() -> None:
+    """The clone's rounds (warmstart.csv's wall time at its last round) of the committed
+    imitation-warmstart study (the flat MLP) against the cost model, within 15 %."""
+    from uavsim.config.loader import config_to_dict
+    from uavsim.result_files import RunFolder, read_result_csv
+    from uavsim.runner.cost import imitation_seconds
+
+    run = BENCHMARKS.parent / "results/quick/sweeps/imitation-warmstart/imitation-sat/x0-s0"
+    took = read_result_csv(run / "warmstart.csv", ["wall_time_s"], "")["wall_time_s"].iloc[-1]
+    config = config_to_dict(RunFolder(run).read_config())
+    assert abs(imitation_seconds("imitation-sat", config) / took - 1) < 0.15

@@ -72,6 +72,15 @@ PLAN_S = 1.5
 # included) and the claims
 REPORT_S = 16.0
 SB3_LEARNERS = ("ppo", "ddpg")  # their env steps go through the batched training env
+# The imitation warm start (imitation-sat, training.imitation) before PPO: each of its
+# rounds flies its episodes (a rollout, IMITATION_ROLLOUT_S per env step) and then fits the
+# clone for its epochs over all data so far (per sample and epoch, by policy class), so
+# round r costs rollout + epochs · (r + 1) · samples per round · that. Fitted to the
+# rounds' wall times in warmstart.csv of the committed imitation studies (5 rounds × 64
+# episodes, 20 epochs): the flat MLP's clone 229 s (imitation-warmstart), the per-UAV
+# actor's 1,029–1,037 s (imitation-shared).
+IMITATION_ROLLOUT_S = 1.5e-4
+IMITATION_FIT_S = {"ppo": 5.7e-5, "per-uav": 2.65e-4}
 
 
 def _learner_class(scheme: str, config: dict) -> str:
@@ -144,7 +153,22 @@ def training_seconds(scheme: str, config: dict) -> float:
     per_step = 1.0 / assumed_rate(scheme, config)
     if get_scheme(scheme).algo in SB3_LEARNERS:
         per_step += VEC_STEP_S * (1.0 / config["training"]["n_envs"] - 1.0 / RATE_N_ENVS)
-    return config["training"]["total_steps"] * per_step + TRAINING_OVERHEAD_S
+    total = config["training"]["total_steps"] * per_step + TRAINING_OVERHEAD_S
+    if get_scheme(scheme).expert is not None:
+        total += imitation_seconds(scheme, config)
+    return total
+
+
+def imitation_seconds(scheme: str, config: dict) -> float:
+    """Rough CPU seconds of the imitation warm start (behaviour cloning and DAgger rounds)
+    of a scheme with an expert, under ``config``."""
+    im = config["training"]["imitation"]
+    slots = config["scene"]["duration"] / config["scene"]["dt"]
+    samples = im["episodes"] * slots  # per round
+    rounds = im["rounds"]
+    fit = IMITATION_FIT_S["per-uav" if _learner_class(scheme, config) == "per-uav" else "ppo"]
+    rollout = rounds * samples * IMITATION_ROLLOUT_S
+    return rollout + im["epochs"] * samples * fit * rounds * (rounds + 1) / 2
 
 
 def evaluation_seconds(scheme: str, config: dict) -> float:
