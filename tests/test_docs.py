@@ -99,3 +99,55 @@ def test_the_heuristics_description_quotes_its_config_defaults() -> None:
     assert len(quoted) >= 15, quoted
     wrong = [(k, v, defaults.get(k)) for k, v in quoted if defaults.get(k) != float(v)]
     assert not wrong, wrong
+
+
+LAYER_LINE = re.compile(r"^\s*(\d)?\s+([a-z_]+)\s+uavsim/")
+
+
+def drawn_layers(text: str) -> dict[str, int]:
+    """The part → rank of the layer drawing in ``text`` (a line without a rank shares the
+    rank above it)."""
+    drawing = text.split("```")[1]  # the first code block
+    ranks, rank = {}, None
+    for line in drawing.splitlines():
+        if m := LAYER_LINE.match(line):
+            rank = int(m.group(1)) if m.group(1) else rank
+            ranks[m.group(2)] = rank
+    return ranks
+
+
+def test_the_layer_drawings_are_the_layering_tests_ranks() -> None:
+    """README's Layering and docs/architecture.md draw the ranks that
+    tests/test_layering.py enforces: a part moved in one must move in the others."""
+    import test_layering
+
+    readme = (ROOT / "README.md").read_text().split("## Layering")[1]
+    page = (ROOT / "docs" / "architecture.md").read_text().split("## Layers")[1]
+    assert drawn_layers(readme) == test_layering.RANK
+    assert drawn_layers(page) == test_layering.RANK
+
+
+def test_the_architecture_page_names_modules_that_exist() -> None:
+    """Every `runner.x`, `analysis.x`, … module and `module.Name` the page names exists."""
+    text = (ROOT / "docs" / "architecture.md").read_text()
+    names = set(
+        re.findall(
+            r"`((?:config|sim|envs|schemes|runner|analysis|plotting|result_files)"
+            r"(?:\.\w+)*)`",
+            text,
+        )
+    )
+    names = {n for n in names if n.rsplit(".", 1)[-1] not in {"yaml", "csv", "json", "md"}}
+    assert len(names) > 15
+    for name in sorted(names):
+        parts = name.split(".")
+        for cut in range(len(parts), 0, -1):
+            mod = ROOT / "uavsim" / Path(*parts[:cut])
+            if mod.with_suffix(".py").is_file() or (mod / "__init__.py").is_file():
+                break
+        else:
+            raise AssertionError(f"{name}: no such module")
+        path = mod.with_suffix(".py") if mod.with_suffix(".py").is_file() else mod / "__init__.py"
+        rest = parts[cut:]
+        if rest:
+            assert rest[0] in defined_names(path), f"{name}: {rest[0]} not in {path}"
