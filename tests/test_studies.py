@@ -61,6 +61,29 @@ def test_eval_modes_chooses_sampling_only_over_enough_seeds(tmp_path: Path) -> N
     assert table["chosen_on_validation"].tolist() == kept["chosen_on_validation"].tolist()
 
 
+def test_unseen_layouts_evaluates_a_trained_run_on_each_layout_beside_the_planners(
+    tmp_path: Path,
+) -> None:
+    """A committed trained run stands in for the study's (SCHEME/xX-sS below --runs). On
+    the default layout the planners play the committed test episodes: heuristic-sat's
+    first two are its committed run's, number for number."""
+    runs = tmp_path / "runs" / "proposed" / "x0-s0"
+    shutil.copytree(RUNS / "proposed-s0", runs)
+    out = tmp_path / "out"
+    args = ["--runs", str(tmp_path / "runs"), "--layouts", "2018", "1", "--episodes", "2"]
+    table = load_study("unseen_layouts").main([*args, "--out", str(out)])
+    episodes = pd.read_csv(out / "episodes.csv")
+    assert set(episodes["layout"]) == {2018, 1}
+    assert set(episodes["scheme"]) == {"proposed", "heuristic", "heuristic-sat"}
+    assert set(table["reference"]) == {"heuristic", "heuristic-sat"}  # plan-search: 20 eps
+    assert set(table["verdict"]) == {"too few seeds"}  # one trained seed
+    mine = episodes[(episodes["scheme"] == "heuristic-sat") & (episodes["layout"] == 2018)]
+    committed = pd.read_csv(RUNS / "heuristic-sat-s0" / "eval" / "metrics.csv").head(2)
+    assert mine["mean_satisfaction"].tolist() == committed["mean_satisfaction"].tolist()
+    other = episodes[(episodes["scheme"] == "heuristic-sat") & (episodes["layout"] == 1)]
+    assert other["mean_satisfaction"].tolist() != committed["mean_satisfaction"].tolist()
+
+
 def test_plan_search_budget_compares_both_budgets_with_their_base(tmp_path: Path) -> None:
     results = RUNS.parent
     table = load_study("plan_search_budget").main(
