@@ -11,7 +11,7 @@ Measures, in one run and one process (one torch thread, as every training run, u
 - optionally (``--scan-n-envs``) PPO at several n_envs with the rollout size of the new
   setting kept (n_steps = rollout / n_envs), for the scaling figure;
 - optionally (``--scan-epochs``) the new rollout shape at other epoch counts, each with
-  its floor and its speedup over old: what fewer epochs would buy (SPEC §7 leaves the
+  its floor and its speedup over old: what fewer epochs would buy (docs/model.md §8.7 leaves the
   epochs open; whether they learn as well is the study ``experiments/studies/ppo-epochs.yaml``).
 
     python benchmarks/training_fps.py --json results/benchmarks/training_fps.json \\

@@ -1,4 +1,4 @@
-"""Greedy capacity-constrained association (SPEC §5) against the literal greedy loop."""
+"""Greedy capacity-constrained association (docs/model.md §8.5) against the literal greedy loop."""
 
 from __future__ import annotations
 

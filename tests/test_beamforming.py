@@ -1,5 +1,5 @@
 """Water-filling (exact and bisection), ZF precoding and the baseline beamformers
-(SPEC §5) against hand-computed cases, KKT conditions and linear-algebra identities."""
+(docs/model.md §8.5) against hand-computed cases, KKT conditions and linear-algebra identities."""
 
 from __future__ import annotations
 
@@ -147,8 +147,9 @@ def test_water_filling_permutation_equivariant(n):
 @pytest.mark.parametrize("solve", SOLVERS)
 @pytest.mark.parametrize("ratio", [1e2, 1e6, 1e8])
 def test_water_filling_single_active_ud_gets_exactly_p_max(solve, ratio):
-    """One active UD must get exactly P_max (Σp = P_max, SPEC §5, ε = 1e−9·P_max) whatever
-    its noise-to-gain ratio n. n/P_max = 1e8 is P_max = −30 dBm (the low end of the
+    """One active UD must get exactly P_max (Σp = P_max, docs/model.md §8.5,
+    ε = 1e−9·P_max) whatever its noise-to-gain ratio n. n/P_max = 1e8 is P_max = −30 dBm (the low
+    end of the
     P_max sweep) and n = 100 W, i.e. a −115 dB effective gain at σ² = −65 dBm: a blocked
     (−10 dB) link at ~700 m in a −10 dB Rayleigh fade on a single-antenna UAV. Both
     solvers compute p = L − n with L ≈ n, which loses ~n/P_max·1e−16 relative accuracy."""
@@ -223,7 +224,7 @@ def test_zf_nulls_intra_uav_interference_and_gain_formula(problem):
         diag = np.abs(np.diag(R))
         off = np.abs(R - np.diag(np.diag(R)))
         assert np.all(off <= 1e-7 * diag.max())
-        # Effective gain g_k = 1/[(H Hᴴ)⁻¹]_kk of the active rows (SPEC §5).
+        # Effective gain g_k = 1/[(H Hᴴ)⁻¹]_kk of the active rows (docs/model.md §8.5).
         Ginv = np.linalg.inv(Ha @ Ha.conj().T)
         np.testing.assert_allclose(gain[idx][m], 1.0 / np.real(np.diag(Ginv)), rtol=1e-6)
         np.testing.assert_allclose(gain[idx][m], diag**2, rtol=1e-9)

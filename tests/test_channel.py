@@ -1,4 +1,4 @@
-"""UPA steering, Rician channel rows with blockage, and SINR / rate (SPEC §4)."""
+"""UPA steering, Rician channel rows with blockage, and SINR / rate (docs/model.md §8.4)."""
 
 from __future__ import annotations
 

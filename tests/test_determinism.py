@@ -66,8 +66,8 @@ def test_reset_with_same_seed_replays_episode():
 
 
 def test_fading_does_not_depend_on_actions():
-    """Common random numbers (SPEC / simulator docstring): the draws never depend on the
-    actions, so urgency classes follow the same path under any policy."""
+    """Common random numbers (docs/model.md §8.1, the simulator's docstring): the draws
+    never depend on the actions, so urgency classes follow the same path under any policy."""
     cfg = load_config(overrides=[*SMALL_OVERRIDES, "users.switch_prob=0.5"])
     e1, e2 = UAVNetworkEnv(cfg), UAVNetworkEnv(cfg)
     e1.reset(seed=5)

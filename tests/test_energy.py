@@ -1,4 +1,4 @@
-"""Rotary-wing propulsion power (SPEC §3) against the spec's check values and a
+"""Rotary-wing propulsion power (docs/model.md §8.3) against the spec's check values and a
 term-by-term hand computation."""
 
 from __future__ import annotations
@@ -17,7 +17,7 @@ BATTERY_J = 20_000.0
 
 
 def test_hover_power_is_p0_plus_pi():
-    # P(0) = P0 + Pi = 59.03 + 79.07 = 138.10 W (SPEC §3 check value).
+    # P(0) = P0 + Pi = 59.03 + 79.07 = 138.10 W (docs/model.md §8.3 check value).
     assert float(propulsion_power(0.0)) == pytest.approx(138.1, abs=0.05)
     assert float(propulsion_power(0.0)) == pytest.approx(59.03 + 79.07, abs=1e-9)
 
@@ -31,7 +31,7 @@ def test_minimum_power_and_energy_optimal_speed():
     assert v_star == pytest.approx(9.7, abs=0.1)
     p_min = float(propulsion_power(v_star))
     assert p_min == pytest.approx(97.7, abs=0.05)
-    # Maximum endurance ≈ 205 s (SPEC §3).
+    # Maximum endurance ≈ 205 s (docs/model.md §8.3).
     assert BATTERY_J / p_min == pytest.approx(205.0, abs=1.0)
     # It is a minimum: both neighbours 0.5 m/s away cost more.
     assert float(propulsion_power(v_star - 0.5)) > p_min
@@ -60,7 +60,7 @@ def test_zero_parasite_and_blade_speed_terms_leave_induced_term():
 
 
 def test_induced_term_falls_with_speed():
-    # SPEC §3 erratum: the correct induced term decreases with speed.
+    # docs/model.md §8.3 erratum: the correct induced term decreases with speed.
     p = PropulsionParams(p_blade=0.0, drag_ratio=1e-300)
     v = np.linspace(0.0, 20.0, 41)
     assert np.all(np.diff(propulsion_power(v, p)) < 0)
@@ -100,7 +100,7 @@ def test_slot_mean_speed_turning_slot_matches_quadrature():
 
 def test_slot_mean_speed_reversing_slot():
     """A feasible slot (‖Δv‖ = 5 m/s = a_max·δt) that reverses through zero speed:
-    ‖v(τ)‖ = 2.5·|1 − 2τ|, whose mean is exactly 1.25 m/s (SPEC §3 bills a slot's energy
+    ‖v(τ)‖ = 2.5·|1 − 2τ|, whose mean is exactly 1.25 m/s (docs/model.md §8.3 bills a slot's energy
     at its mean speed). Simpson's rule on the three points would give 0.833 m/s."""
     v0, v1 = np.array([2.5, 0.0, 0.0]), np.array([-2.5, 0.0, 0.0])
     assert float(slot_mean_speed(v0, v1)) == pytest.approx(1.25, rel=1e-9)
@@ -126,7 +126,7 @@ def test_slot_mean_speed_random_feasible_slots(seed, reverse):
 
 def test_hovering_uav_fails_at_slot_145():
     """With motion off, each slot costs P(0)·δt = 138.1 J: after 144 slots 113.6 J remain,
-    the 145th empties the battery (SPEC §3: a hovering UAV dies at ≈ 145 s)."""
+    the 145th empties the battery (docs/model.md §8.3: a hovering UAV dies at ≈ 145 s)."""
     cfg = load_config(overrides=["action.motion=false", "action.association=gain"])
     env = UAVNetworkEnv(cfg)
     env.reset(seed=0)

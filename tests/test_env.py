@@ -60,7 +60,7 @@ def test_gymnasium_make():
 def test_spaces_sizes_default():
     env = UAVNetworkEnv()
     N, K = 3, 30
-    # SPEC §7: fixed length, at least t/T, per UAV q, v, energy and per UD xy, class, S.
+    # docs/model.md §8.7: fixed length, at least t/T, per UAV q, v, energy and per UD xy, class, S.
     assert len(env.observation_space.shape) == 1
     assert env.observation_space.shape[0] >= 1 + 7 * N + 4 * K
     # 3N accelerations + N·K association adjustments (anchored scores).
@@ -97,7 +97,7 @@ def test_satisfaction_info_matches_sigmoid_of_rate():
             f = 1 / (1 + math.exp(-lam[c] * (info["rate_mbps"][k] - tgt[c]) - 8.0))
             expected = f if info["serving"][k] >= 0 else 0.0
             assert info["satisfaction"][k] == pytest.approx(expected, rel=1e-12, abs=1e-300)
-        # The reward's satisfaction term is the UD mean (SPEC §6).
+        # The reward's satisfaction term is the UD mean (docs/model.md §8.6).
         assert info["reward_terms"]["satisfaction"] == pytest.approx(
             np.mean(info["satisfaction"]), rel=1e-12
         )

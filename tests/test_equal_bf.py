@@ -1,4 +1,4 @@
-"""Equal beamforming as SPEC §5 reads it: each UD gets a
+"""Equal beamforming as docs/model.md §8.5 reads it: each UD gets a
 constant-modulus beam √(P_max/(|U| N_r))·a(u) steered to its line of sight, with equal
 power per antenna element and no CSI; ``equal-ones`` keeps the identical all-ones beams."""
 

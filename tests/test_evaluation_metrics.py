@@ -43,7 +43,7 @@ def test_the_first_failure_is_the_slot_the_hover_power_empties_the_battery():
     assert (m["uav_failures"] == 3).all()
     np.testing.assert_allclose(m["energy_used_j"], 3 * battery)  # every battery emptied
     # every UD is served until the batteries empty; a UAV that fails in a slot serves
-    # no one in it (SPEC §3), so slots 1–14 of 20
+    # no one in it (docs/model.md §8.3), so slots 1–14 of 20
     assert m["served_fraction"].to_numpy() == pytest.approx(14 / 20)
 
 

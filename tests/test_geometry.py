@@ -1,4 +1,4 @@
-"""Obstacle geometry (SPEC §2, §4): signed distances, depths, overshoot, blockage."""
+"""Obstacle geometry (docs/model.md §8.2, §8.4): signed distances, depths, overshoot, blockage."""
 
 from __future__ import annotations
 

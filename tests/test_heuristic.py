@@ -1,4 +1,4 @@
-"""The ``heuristic`` scheme: a strong, honest, learning-free baseline (SPEC §8).
+"""The ``heuristic`` scheme: a strong, honest, learning-free baseline (docs/model.md §8.8).
 
 If it does not beat ``fixed``, or breaks the constraints, the heuristic is broken and
 "beats heuristic" would mean nothing."""

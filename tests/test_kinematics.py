@@ -1,4 +1,4 @@
-"""UAV kinematics with limits and box clamping (SPEC §2)."""
+"""UAV kinematics with limits and box clamping (docs/model.md §8.2)."""
 
 from __future__ import annotations
 

@@ -1,4 +1,4 @@
-"""Seeded scenario layouts (SPEC §1): obstacles, UDs, UAV starts."""
+"""Seeded scenario layouts (docs/model.md §8.1): obstacles, UDs, UAV starts."""
 
 from __future__ import annotations
 

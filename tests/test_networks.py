@@ -47,7 +47,7 @@ def test_the_schemes_network_gets_the_layouts_and_reaches_sb3(venv) -> None:
     assert isinstance(model, PPO)
     assert model.policy.mlp_extractor.policy_net[0].out_features == 16
     assert (model.policy.log_std.detach() == -2.0).all()
-    # without one, the config's training.ppo.policy picks the network (SPEC's MLP here)
+    # without one, the config's training.ppo.policy picks the network (the paper's MLP here)
     default = build_model("ppo", cfg, env)
     assert default.policy.mlp_extractor.policy_net[0].out_features == 256
 

@@ -38,7 +38,7 @@ class Options(BaseModel):
 
 # ------------------------------------------------------------------ a channel model
 class ExtraLoss:
-    """SPEC's Rician UPA channel with an extra loss of its own on every link."""
+    """The default Rician UPA channel with an extra loss of its own on every link."""
 
     class Options(Options):
         loss_db: float = Field(10.0, ge=0)  # dB on every link

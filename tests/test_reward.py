@@ -1,4 +1,4 @@
-"""Reward terms (SPEC §6) by hand, directly and through the simulator."""
+"""Reward terms (docs/model.md §8.6) by hand, directly and through the simulator."""
 
 from __future__ import annotations
 

@@ -1,4 +1,4 @@
-"""Satisfaction sigmoid (SPEC §6)."""
+"""Satisfaction sigmoid (docs/model.md §8.6)."""
 
 from __future__ import annotations
 
@@ -11,7 +11,7 @@ from hypothesis import strategies as st
 
 from uavsim.physics import satisfaction
 
-CLASSES = [(6.0, 2.0), (8.0, 3.0), (12.0, 4.0)]  # (λ, R_target) of SPEC §6
+CLASSES = [(6.0, 2.0), (8.0, 3.0), (12.0, 4.0)]  # (λ, R_target) of docs/model.md §8.6
 
 
 @settings(max_examples=300)
@@ -53,7 +53,7 @@ def test_satisfaction_exactly_half_at_target_minus_c_over_lambda(lam, target):
     ("lam", "target", "half_at"), [(6.0, 2.0, 2 / 3), (8.0, 3.0, 2.0), (12.0, 4.0, 10 / 3)]
 )
 def test_half_points_of_spec_classes(lam, target, half_at):
-    # SPEC §6: f = ½ at 0.67, 2.0 and 3.33 Mbit/s for the three classes.
+    # docs/model.md §8.6: f = ½ at 0.67, 2.0 and 3.33 Mbit/s for the three classes.
     assert float(satisfaction(half_at, lam, target)) == pytest.approx(0.5, abs=1e-12)
 
 

@@ -1,4 +1,4 @@
-"""The paper's claims C1–C10 (SPEC §10), judged from result files only.
+"""The paper's claims C1–C10 (docs/model.md §8.9), judged from result files only.
 
 Each rule compares a statistic's 95 % interval (:mod:`uavsim.analysis.stats`) with a fixed
 threshold: the claim **holds** when the interval lies on the claimed side, **fails** when

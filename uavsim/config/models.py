@@ -1,4 +1,4 @@
-"""Typed configuration (SPEC §1–7). Every default here is mirrored, with its unit, in
+"""Typed configuration (docs/model.md §8.1–8.7). Every default here is mirrored, with its unit, in
 ``experiments/default.yaml``; derived quantities are properties, never stored keys."""
 
 from __future__ import annotations
@@ -43,7 +43,7 @@ class SceneConfig(_Strict):
 
     @property
     def n_slots(self) -> int:
-        """Slots per episode, T/δt (the paper's EL = 500 contradicts this; SPEC §1)."""
+        """Slots per episode, T/δt (the paper's EL = 500 contradicts this; docs/model.md §8.1)."""
         return round(self.duration / self.dt)
 
 
@@ -113,7 +113,7 @@ class KinematicsConfig(_Strict):
 
 
 class EnergyConfig(_Strict):
-    """Zeng et al. 2019 rotary-wing model; SPEC §3 fixes the swapped Table II labels."""
+    """Zeng et al. 2019 rotary-wing model; docs/model.md §8.3 fixes the swapped Table II labels."""
 
     p_blade: PosFloat = 59.03  # P0, W
     p_induced: PosFloat = 79.07  # Pi, W
@@ -190,7 +190,7 @@ class BeamformingConfig(_Strict):
 
 
 class RewardConfig(_Strict):
-    """Reward weights (SPEC §6); distances are measured in units of ``distance_unit``."""
+    """Reward weights (docs/model.md §8.6); distances are measured in units of ``distance_unit``."""
 
     kappa0: NonNegFloat = 0.5  # flat cost per violating UAV-slot
     kappa1: NonNegFloat = 0.2  # boundary overshoot²
@@ -210,7 +210,7 @@ class RewardConfig(_Strict):
 
 class ActionConfig(_Strict):
     motion: bool = True  # False: UAVs never move (the `fixed` scheme)
-    # acceleration: the action is a/a_max (SPEC §2). velocity: the action is a commanded
+    # acceleration: the action is a/a_max (docs/model.md §8.2). velocity: the action is a commanded
     # velocity v/v_max that the autopilot tracks with a = (v_cmd − v)/δt, ‖a‖ ≤ a_max.
     # cruise: (turn, speed, climb) about a level flight at the energy-optimal speed V*
     # (physics.kinematics.cruise_acceleration), tracked the same way (beyond the paper).

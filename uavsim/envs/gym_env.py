@@ -13,7 +13,7 @@ from uavsim.sim.simulator import Simulator, make_streams
 
 
 class UAVNetworkEnv(gym.Env):
-    """N UAVs serving K UDs among obstacles for T/δt slots (SPEC §1–7).
+    """N UAVs serving K UDs among obstacles for T/δt slots (docs/model.md §8.1–8.7).
 
     ``reset(seed=s)`` draws the episode from stream ``stream`` of seed ``s``; scenario i of
     :class:`~uavsim.envs.vec_env.UAVNetworkVecEnv` with the same seed is this env with

@@ -1,4 +1,4 @@
-"""Capacity-constrained UAV–UD association (eqs. alpha1, alpha2; SPEC §5).
+"""Capacity-constrained UAV–UD association (eqs. alpha1, alpha2; docs/model.md §8.5).
 
 Each UD is served by at most one UAV (Σ_n α ≤ 1: the paper's "= 1" is infeasible when
 Σ K_n < K), each UAV by at most K_n UDs, failed UAVs by none.

@@ -79,7 +79,7 @@ class FunctionBeamformer:
 
 
 def zf_wf(s: BeamSetup) -> Beamformer:
-    """ZF with water-filling (SPEC §5): the paper's beamformer."""
+    """ZF with water-filling (docs/model.md §8.5): the paper's beamformer."""
     return FunctionBeamformer(
         lambda x: zf_water_filling(
             x.H_slots, x.p_max, x.noise_w, x.valid, s.solver, s.tolerance, s.regularization
@@ -98,7 +98,7 @@ def zf_sat(s: BeamSetup) -> Beamformer:
 
 
 def equal(s: BeamSetup) -> Beamformer:
-    """Constant-modulus beams steered by geometry (no CSI; SPEC §5's revised reading)."""
+    """Constant-modulus beams steered by geometry (no CSI; docs/model.md §8.5's revised reading)."""
     return FunctionBeamformer(lambda x: equal_beams(x.steering, x.valid, x.p_max), True)
 
 

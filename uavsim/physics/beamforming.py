@@ -104,7 +104,7 @@ def zf_precoder(
     H Hᴴ) (δ = 0 is pure ZF and raises ``LinAlgError`` on linearly dependent rows; the
     default keeps co-located UDs finite). Returns ``(W_dir, gain)``: W_dir (..., N_r, K)
     with unit-norm active columns (inactive columns 0) and gain (..., K) = |H_k w_k|²,
-    which is 1/[(H Hᴴ)^−1]_kk for pure ZF (SPEC §5 erratum: the water level uses σ²/g_k).
+    which is 1/[(H Hᴴ)^−1]_kk for pure ZF (docs/model.md §8.5 erratum: the water level uses σ²/g_k).
 
     Each matrix is inverted at its own size (its number of active rows), so the result
     for one matrix never depends on the others of the batch, and padding costs nothing.
@@ -187,8 +187,9 @@ def zf_water_filling(
 
 
 def equal_beams(steering: np.ndarray, mask: np.ndarray, p_max: np.ndarray | float) -> np.ndarray:
-    """Equal beamforming baseline (SPEC §5, revised reading): w_k = √(P_max/(|U| N_r))·a_k,
-    a constant-modulus beam steered to each active UD's line-of-sight direction.
+    """Equal beamforming baseline (docs/model.md §8.5, revised reading):
+    w_k = √(P_max/(|U| N_r))·a_k, a constant-modulus beam steered to each active UD's
+    line-of-sight direction.
 
     No CSI: a_k is the array response a(u_k) (|a_i| = 1) from the geometry alone, no
     fading and no blockage. Rows are h_kᴴ and a LoS row is ∝ a_kᴴ, so UD k's own beam adds

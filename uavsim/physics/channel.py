@@ -1,4 +1,4 @@
-"""UPA steering, Rician channel with obstacle blockage (eq. channel, SPEC §4), and the
+"""UPA steering, Rician channel with obstacle blockage (eq. channel, docs/model.md §8.4), and the
 :class:`ChannelModel` interface through which the simulator and the heuristic use it.
 
 Channel *rows*: ``H[..., n, k, :]`` is h_{n,k}ᴴ, so UD k receives ``H[..., n, k, :] @ w``
@@ -34,7 +34,7 @@ def upa_steering(direction: np.ndarray, antennas_x: int, antennas_y: int) -> np.
     """Steering vectors of a horizontal half-wavelength UPA facing the ground.
 
     Element (a_x, a_y) has phase −π(u_x a_x + u_y a_y), u the unit vector from the UAV to
-    the UD (its direction cosines; SPEC §4 erratum: b f_c / c = ½ with c the speed of
+    the UD (its direction cosines; docs/model.md §8.4 erratum: b f_c / c = ½ with c the speed of
     light). Element index = a_x·A_y + a_y (x ⊗ y). direction: (..., 3) → (..., A_x·A_y).
     The per-axis factors e^(−iπ u a) are powers of one complex exponential per axis.
     """
@@ -102,7 +102,7 @@ def channel_rows(
     fading: np.ndarray,
     p: ChannelParams,
 ) -> np.ndarray:
-    """Rician channel rows h_{n,k}ᴴ (SPEC §4).
+    """Rician channel rows h_{n,k}ᴴ (docs/model.md §8.4).
 
     h = √(ρ d^−β L) (√(ς/(1+ς)) a + √(1/(1+ς)) g), with ς → 0 and L = −L_block dB on
     blocked links. dist: (..., N, K) m; direction: (..., N, K, 3); blocked: (..., N, K)
@@ -158,7 +158,8 @@ class ChannelModel(Protocol):
 
 @dataclass(frozen=True)
 class RicianUPA:
-    """SPEC §4: Rician fading with UPA steering, path loss and blockage (``rician-upa``)."""
+    """Rician fading with UPA steering, path loss and blockage (``rician-upa``;
+    docs/model.md §8.4)."""
 
     p: ChannelParams
 

@@ -1,4 +1,4 @@
-"""Rotary-wing propulsion power (Zeng, Xu & Zhang 2019), SPEC §3.
+"""Rotary-wing propulsion power (Zeng, Xu & Zhang 2019), docs/model.md §8.3.
 
 P(V) = P0 (1 + 3V²/U_tip²) + Pi (√(1 + V⁴/(4v0⁴)) − V²/(2v0²))^½ + ½ d0 ρ s A V³
 
@@ -15,7 +15,7 @@ import numpy as np
 
 @dataclass(frozen=True)
 class PropulsionParams:
-    """Zeng's rotary-wing constants; defaults are SPEC §3 (Table II labels corrected)."""
+    """Zeng's rotary-wing constants; defaults are docs/model.md §8.3 (Table II labels corrected)."""
 
     p_blade: float = 59.03  # P0, W
     p_induced: float = 79.07  # Pi, W

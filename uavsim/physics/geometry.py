@@ -1,4 +1,4 @@
-"""Obstacle geometry (paper Sec. II-B, SPEC §2): intrusion depths, footprint distances,
+"""Obstacle geometry (paper Sec. II-B, docs/model.md §8.2): intrusion depths, footprint distances,
 boundary overshoot and UAV–UD line-of-sight blockage.
 
 Conventions: obstacles are vertical prisms from the ground to ``h_obs`` (m).
@@ -26,7 +26,7 @@ def cylinder_signed_distance(xy: np.ndarray, cylinders: np.ndarray) -> np.ndarra
 def rect_signed_distance(xy: np.ndarray, rects: np.ndarray) -> np.ndarray:
     """Horizontal signed distance from points to axis-aligned rectangles (negative inside).
 
-    Outside means max(|dx| − w, |dy| − h) ≥ 0 (SPEC §2 erratum: the paper's element-wise
+    Outside means max(|dx| − w, |dy| − h) ≥ 0 (docs/model.md §8.2 erratum: the paper's element-wise
     |q̃ − c| ⪰ d is wrong). Outside, the value is the Euclidean distance to the rectangle;
     inside, minus the distance to the nearest edge. xy: (..., P, 2); rects: (..., J, 4).
     Returns (..., P, J) m.
@@ -262,7 +262,7 @@ def los_blocked(
     rects: np.ndarray,
     h_obs: float,
 ) -> np.ndarray:
-    """Whether the UAV→UD segment crosses any obstacle volume (SPEC §4 blockage).
+    """Whether the UAV→UD segment crosses any obstacle volume (docs/model.md §8.4 blockage).
 
     The segment descends linearly from the UAV altitude z to the ground; only its part
     below h_obs can meet an obstacle, i.e. the horizontal segment from the point where

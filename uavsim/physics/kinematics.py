@@ -1,4 +1,4 @@
-"""UAV kinematics with limits (eqs. position_update … max_acceleration, SPEC §2)."""
+"""UAV kinematics with limits (eqs. position_update … max_acceleration, docs/model.md §8.2)."""
 
 from __future__ import annotations
 

@@ -46,7 +46,7 @@ class MotionAction(Protocol):
 
 @dataclass(frozen=True)
 class Acceleration:
-    """SPEC §2: the action is a/a_max."""
+    """docs/model.md §8.2: the action is a/a_max."""
 
     s: MotionSetup
 

@@ -1,4 +1,5 @@
-"""Downlink SINR and rate (eqs. SINR, rate; SPEC §4 erratum on the interference terms)."""
+"""Downlink SINR and rate (eqs. SINR, rate; docs/model.md §8.4: the erratum on the
+interference terms)."""
 
 from __future__ import annotations
 

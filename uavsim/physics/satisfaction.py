@@ -1,4 +1,4 @@
-"""User satisfaction (eq. satisfaction mapping, SPEC §6)."""
+"""User satisfaction (eq. satisfaction mapping, docs/model.md §8.6)."""
 
 from __future__ import annotations
 

@@ -1,4 +1,4 @@
-"""The paper's schemes (SPEC §8): proposed, pure-ppo, ddpg, equal-bf, fixed, and a
+"""The paper's schemes (docs/model.md §8.8): proposed, pure-ppo, ddpg, equal-bf, fixed, and a
 uniformly random controller used for calibration."""
 
 from __future__ import annotations

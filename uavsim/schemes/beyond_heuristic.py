@@ -6,7 +6,7 @@
   correction to the heuristic's accelerations (±``training.residual.motion``·a_max)
   and gain-anchored association adjustments (±``training.residual.association``·10 dB),
   with the paper's [256, 128] MLP (faster to train than the shared per-UAV actor; rates
-  in runner/cost.py) and a 17× smaller learning rate (3e-5) than SPEC's, so that PPO's
+  in runner/cost.py) and a 17× smaller learning rate (3e-5) than the paper's, so that PPO's
   updates stay small corrections; at r = 0 it is ``heuristic-sat`` (schemes/residual.py).
 - ``shared-sat``: the purely learned counterpart, reported beside it: the per-UAV shared
   actor with velocity-command actions (the same kinematics, another parametrisation) and
@@ -36,7 +36,7 @@ register(
         "Residual learning: PPO corrects heuristic-sat's accelerations and adjusts its "
         "gain-anchored association.",
         patch={"action": {"association": "anchored"}, "beamforming": {"method": "zf-sat"}},
-        # small steps, so that the policy stays near its base: at SPEC's lr 5e-4 it drifts
+        # small steps, so that the policy stays near its base: at the paper's lr 5e-4 it drifts
         # away (the residual-tuning study: experiments/studies/residual-tuning.yaml,
         # docs/model.md §6)
         defaults={"training": {"ppo": {"log_std_init": -1.5, "learning_rate": 3e-5}}},

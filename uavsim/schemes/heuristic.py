@@ -1,4 +1,4 @@
-"""The ``heuristic`` scheme (SPEC §8): a strong, learning-free baseline.
+"""The ``heuristic`` scheme (docs/model.md §8.8): a strong, learning-free baseline.
 
 Plan once per episode (on its first slot, from ``sim.state``), from what a planner
 knows: the layout, the UAV starts and the current urgency classes; never the fading.
@@ -485,7 +485,7 @@ class HeuristicController:
     # -------------------------------------------------------------------- flight
     def act(self, obs: np.ndarray, sim: SimView) -> np.ndarray:
         """The commanded velocities as actions of the configured motion mode, (B,
-        action_size) in [−1, 1]: the accelerations towards them (SPEC), the velocities
+        action_size) in [−1, 1]: the accelerations towards them (docs/model.md §8.2), the velocities
         themselves (``velocity``) or the cruise command that flies them (``cruise``)."""
         st, cfg = sim.state, sim.cfg
         assert st is not None

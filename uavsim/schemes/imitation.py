@@ -2,7 +2,7 @@
 ``heuristic-sat``, then fine-tuned by PPO; no planner at run time.
 
 The env is ``heuristic-sat``'s (gain-anchored association, zf-sat beams), so the action
-is the UAVs' accelerations only, and the policy is SPEC's [256, 128] MLP. Before PPO,
+is the UAVs' accelerations only, and the policy is the paper's [256, 128] MLP. Before PPO,
 the policy clones the heuristic's accelerations (behaviour cloning, then DAgger rounds
 on the states it visits itself) and PPO starts with its actor frozen until the critic
 has learnt the cloned policy's returns (``training.imitation``,

@@ -22,8 +22,9 @@ PolicySpec = tuple[Any, dict[str, Any]]
 
 
 def mlp_network(layouts: Layouts, cfg: Config) -> PolicySpec:
-    """SPEC §7's PPO policy: separate π and V MLPs (``training.ppo.net_arch``) on the flat
-    observation, a diagonal Gaussian with one log std per action dimension."""
+    """The paper's PPO policy (docs/model.md §8.7): separate π and V MLPs
+    (``training.ppo.net_arch``) on the flat observation, a diagonal Gaussian with one log std per
+    action dimension."""
     p = cfg.training.ppo
     net = {"pi": list(p.net_arch), "vf": list(p.net_arch)}
     return "MlpPolicy", {"net_arch": net, "log_std_init": p.log_std_init}
@@ -58,5 +59,5 @@ def ppo_network(layouts: Layouts, cfg: Config) -> PolicySpec:
     return POLICY_NETWORKS.build(p.policy, p.policy_options, layouts, cfg)
 
 
-POLICY_NETWORKS.register("mlp", mlp_network, summary="SPEC §7's [256, 128] MLPs")
+POLICY_NETWORKS.register("mlp", mlp_network, summary="docs/model.md §8.7's [256, 128] MLPs")
 POLICY_NETWORKS.register("per-uav", per_uav_network, summary="one actor shared by every UAV")

@@ -1,8 +1,9 @@
 """``proposed-shared`` (beyond the paper): the proposed scheme with one PPO actor shared
 by every UAV (:class:`uavsim.schemes.policies.PerUAVPolicy`).
 
-SPEC fixes the paper's actor as one [256, 128] MLP on the flat observation; at the quick
-budget that actor keeps pushing UAVs against the box (docs/model.md §6). Sharing the
+docs/model.md §8.7 fixes the paper's actor as one [256, 128] MLP on the flat
+observation; at the quick budget that actor keeps pushing UAVs against the box (docs/model.md §6).
+Sharing the
 actor across UAVs lets what one UAV learns near a face serve all of them.
 
 The network is chosen by the config key ``training.ppo.policy: per-uav`` (which saved

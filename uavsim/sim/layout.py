@@ -1,4 +1,4 @@
-"""Seeded scenario layouts (SPEC §1): obstacles, UD positions, urgency, UAV starts.
+"""Seeded scenario layouts (docs/model.md §8.1): obstacles, UD positions, urgency, UAV starts.
 
 Pure numpy; every draw comes from the explicit ``np.random.Generator`` passed in.
 """
@@ -133,7 +133,7 @@ def draw_urgency(rng: np.random.Generator, probs: np.ndarray, size: int) -> np.n
 
 
 def layout_from_seed(cfg: Config, seed: int) -> Layout:
-    """The scenario layout of layout seed ``seed`` (SPEC §1), nested across counts.
+    """The scenario layout of layout seed ``seed`` (docs/model.md §8.1), nested across counts.
 
     Each kind of object has its own stream (:data:`STREAM_KEYS`):
 
@@ -191,7 +191,7 @@ def seeded_layout(cfg: Config) -> Layout:
 
 def sample_uav_starts(cfg: Config, layout: Layout, rng: np.random.Generator) -> np.ndarray:
     """(N, 3) start positions: uniform in the area, altitude U[H_min, H_max], not inside an
-    obstacle volume, pairwise ≥ d_min apart (SPEC §1)."""
+    obstacle volume, pairwise ≥ d_min apart (docs/model.md §8.1)."""
     s, d_min = cfg.scene, cfg.kinematics.d_min
     out = np.zeros((s.n_uavs, 3))
     for n in range(s.n_uavs):

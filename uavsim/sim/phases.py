@@ -12,7 +12,8 @@ import numpy as np
 
 
 class SlotNoise(NamedTuple):
-    """Every random draw of one slot (SPEC §4, §6), drawn before the slot is simulated."""
+    """Every random draw of one slot (docs/model.md §8.4, §8.6), drawn before the slot
+    is simulated."""
 
     fading: np.ndarray  # (B, K, N_r) or, shared spectrum, (B, N, K, N_r) CN(0, 1)
     switch: np.ndarray  # (B, K) bool, the UD redraws its urgency class this slot
@@ -20,7 +21,7 @@ class SlotNoise(NamedTuple):
 
 
 class Motion(NamedTuple):
-    """The slot's flight (SPEC §2): where the UAVs end and how fast they flew."""
+    """The slot's flight (docs/model.md §8.2): where the UAVs end and how fast they flew."""
 
     q_start: np.ndarray  # (B, N, 3) m, positions at the start of the slot
     q: np.ndarray  # (B, N, 3) m, positions at the end (clamped to the box)
@@ -30,7 +31,7 @@ class Motion(NamedTuple):
 
 
 class Energy(NamedTuple):
-    """Batteries after the slot (SPEC §3)."""
+    """Batteries after the slot (docs/model.md §8.3)."""
 
     energy: np.ndarray  # (B, N) J
     failed: np.ndarray  # (B, N) bool, failed by the end of this slot
@@ -43,7 +44,7 @@ class Energy(NamedTuple):
 
 
 class Links(NamedTuple):
-    """Large-scale UAV–UD link state from the slot-end positions (SPEC §4)."""
+    """Large-scale UAV–UD link state from the slot-end positions (docs/model.md §8.4)."""
 
     dist: np.ndarray  # (B, N, K) m, ≥ 1
     direction: np.ndarray  # (B, N, K, 3) unit vectors UAV → UD
@@ -52,7 +53,8 @@ class Links(NamedTuple):
 
 
 class Beams(NamedTuple):
-    """Each UAV's served UDs in beam slots, their channel rows and precoders (SPEC §5)."""
+    """Each UAV's served UDs in beam slots, their channel rows and precoders
+    (docs/model.md §8.5)."""
 
     ud_idx: np.ndarray  # (B, N, K_n) int, the UD in each beam slot (0 where invalid)
     valid: np.ndarray  # (B, N, K_n) bool
@@ -62,7 +64,7 @@ class Beams(NamedTuple):
 
 
 class Service(NamedTuple):
-    """What each UD got this slot (SPEC §4–6)."""
+    """What each UD got this slot (docs/model.md §8.4–8.6)."""
 
     serving: np.ndarray  # (B, K) int, serving UAV or −1
     rate: np.ndarray  # (B, K) Mbit/s
@@ -70,7 +72,7 @@ class Service(NamedTuple):
 
 
 class Violations(NamedTuple):
-    """Constraint violations of the slot (SPEC §2), for UAVs that flew in it."""
+    """Constraint violations of the slot (docs/model.md §8.2), for UAVs that flew in it."""
 
     overshoot: np.ndarray  # (B, N) m, boundary overshoot before clamping
     cyl_depth: np.ndarray  # (B, N, I) m, intrusion into each cylinder

@@ -1,5 +1,5 @@
-"""Reward shaping (paper eq. reward, SPEC §6): satisfaction minus violation penalties plus
-a bonus for approaching obstacles that hold served UDs. All terms apply together."""
+"""Reward shaping (paper eq. reward, docs/model.md §8.6): satisfaction minus violation
+penalties plus a bonus for approaching obstacles that hold served UDs. All terms apply together."""
 
 from __future__ import annotations
 

@@ -1,4 +1,4 @@
-"""One slot of service: association → channel rows → beams → SINR → rate (SPEC §4–5).
+"""One slot of service: association → channel rows → beams → SINR → rate (docs/model.md §8.4–8.5).
 
 :func:`serve` is a pure function of the links, the slot's fading, which UAVs are alive
 and the association scores. The simulator calls it every slot; the heuristic's planner

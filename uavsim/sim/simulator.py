@@ -274,7 +274,7 @@ class Simulator:
 
     # ---------------------------------------------------------------- observe
     def observe(self) -> np.ndarray:
-        """Normalised observation (B, obs_size), every entry in [−1, 1] (SPEC §7)."""
+        """Normalised observation (B, obs_size), every entry in [−1, 1] (docs/model.md §8.7)."""
         st = self.state
         B = self.B
         span = self.hi - self.lo
@@ -332,7 +332,7 @@ class Simulator:
         return self.observe(), terms.total, done, info
 
     def _move(self, act: np.ndarray) -> Motion:
-        """Kinematics of the slot (SPEC §2) under the motion action; failed UAVs stay
+        """Kinematics of the slot (docs/model.md §8.2) under the motion action; failed UAVs stay
         frozen, and without a motion action (``action.motion: false``) no UAV moves."""
         st = self.state
         if self.motion is None:
@@ -347,7 +347,7 @@ class Simulator:
 
     def _spend_energy(self, motion: Motion) -> Energy:
         """E −= P(V̄)·δt (+ the climb power with ``energy.climb: linear``); a UAV whose
-        battery empties fails in this slot (SPEC §3)."""
+        battery empties fails in this slot (docs/model.md §8.3)."""
         st = self.state
         power = propulsion_power(motion.mean_speed, self.prop)
         if self.climb_weight_n is not None:  # energy.climb: linear
@@ -406,7 +406,8 @@ class Simulator:
     def _reward(
         self, motion: Motion, energy: Energy, service: Service, violations: Violations
     ) -> tuple[RewardTerms, np.ndarray, np.ndarray]:
-        """The reward terms (SPEC §6) and the new shaping potentials Φ(s′), Φ_E(s′) (B,)."""
+        """The reward terms (docs/model.md §8.6) and the new shaping potentials Φ(s′),
+        Φ_E(s′) (B,)."""
         st, r = self.state, self.reward_cfg
         bonus_cyl, bonus_rect = self._approach_bonus(motion.q, service.serving, energy.alive)
         terminal = st.t + 1 >= self.n_slots
@@ -515,9 +516,9 @@ class Simulator:
 
 def _association_rule(mode: str, scale_db: float):
     """The association scores (B, N, K) of ``action.association`` as a function of the
-    large-scale gains (B, N, K) dB, the clipped action and its association part (SPEC
-    §7): the gain (``gain``), the policy's adjustment alone (``raw``), or the gain plus
-    the adjustment scaled to ±``scale_db`` (``anchored``)."""
+    large-scale gains (B, N, K) dB, the clipped action and its association part
+    (docs/model.md §8.7): the gain (``gain``), the policy's adjustment alone (``raw``),
+    or the gain plus the adjustment scaled to ±``scale_db`` (``anchored``)."""
 
     def adjustment(gain_db: np.ndarray, act: np.ndarray, part: slice) -> np.ndarray:
         """The association part of the action as (B, N, K) adjustments."""
