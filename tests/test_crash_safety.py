@@ -100,6 +100,37 @@ def test_kill_9_during_sweep_keeps_finished_runs_and_rerun_completes(tmp_path: P
     assert (kept["mean_satisfaction_old"] == kept["mean_satisfaction"]).all()
 
 
+def test_restart_unfinished_trains_an_interrupted_run_again_in_one_go(tmp_path: Path) -> None:
+    """A sweep killed while a run trains leaves its checkpoints (a plain rerun would
+    resume from them, statistically alike only); rerun with --restart-unfinished, the run
+    trains from step 0, records no resume, and the sweep gives the uninterrupted sweep's
+    numbers bit for bit."""
+    cmd = [*sweep_cmd(tmp_path, "res"), "--set", "training.total_steps=2000"]
+    proc = subprocess.Popen(
+        cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, start_new_session=True
+    )
+    runs = tmp_path / "res" / "sweeps" / "uav-count" / "proposed"
+    deadline = time.time() + 180
+    while time.time() < deadline and not list(runs.glob("*/checkpoints/latest.json")):
+        time.sleep(0.1)
+    os.killpg(proc.pid, signal.SIGKILL)
+    proc.wait()
+    (cut,) = [p.parents[1] for p in runs.glob("*/checkpoints/latest.json")]
+    assert not (cut / "model.zip").exists()
+    res = subprocess.run([*cmd, "--restart-unfinished"], capture_output=True, text=True,
+                         timeout=300)  # fmt: skip
+    assert res.returncode == 0, res.stderr
+    assert f"restarting 1 unfinished run(s) from step 0: {cut}" in res.stdout
+    assert "resumes" not in json.loads((cut / "manifest.json").read_text())
+    clean = [*sweep_cmd(tmp_path, "clean"), "--set", "training.total_steps=2000"]
+    assert subprocess.run(clean, capture_output=True, timeout=300).returncode == 0
+    a = pd.read_csv(tmp_path / "res" / "sweeps" / "uav-count.csv")
+    b = pd.read_csv(tmp_path / "clean" / "sweeps" / "uav-count.csv")
+    key = ["x", "scheme", "seed"]
+    both = a.merge(b, on=key, suffixes=("", "_clean"))
+    assert len(both) == 4 and (both["mean_satisfaction"] == both["mean_satisfaction_clean"]).all()
+
+
 def _pool_workers(parent: int) -> list[int]:
     """The live (not zombie) process-pool workers whose parent is ``parent`` (Linux /proc)."""
     out = []

@@ -54,12 +54,21 @@ def reproduce_command(
             "--allow-dirty", help="Write into a committed results folder from uncommitted code."
         ),
     ] = False,
+    restart_unfinished: Annotated[
+        bool,
+        typer.Option(
+            "--restart-unfinished",
+            help="Train runs an interrupted call left unfinished from step 0, not from "
+            "their last checkpoint (bit-exact results).",
+        ),
+    ] = False,
 ) -> None:
     """Reproduce a preset: every run, the table, Figs. 4–11 and claims.md.
 
     Trains and evaluates every scheme on the default scenario and over every sweep, then
     writes results/PRESET/evaluation.{csv,md}, the sweep CSVs, figures/PRESET/ and
-    results/PRESET/claims.md. Finished runs are skipped, so an interrupted call resumes.
+    results/PRESET/claims.md. Finished runs are skipped, so an interrupted call resumes;
+    with --restart-unfinished its unfinished runs train again from step 0.
 
     Example: uavsim reproduce --preset smoke   (about 2 minutes on 2 cores);
     uavsim reproduce --preset quick --dry-run   (runs and CPU time, nothing is run);
@@ -95,6 +104,8 @@ def reproduce_command(
                 )
             return
         batch.check_provenance(allow_dirty)
+        if restart_unfinished:
+            batch.restart_unfinished(typer.echo)
         table = batch.run(workers, backend, ray_address, echo=typer.echo)
         for spec in registered_figures():
             if part != "all" and spec.reads_runs != (part == "default"):

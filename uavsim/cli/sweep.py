@@ -32,6 +32,7 @@ def run_sweep(
     dry_run: bool = False,
     allow_dirty: bool = False,
     split: str | None = None,
+    restart_unfinished: bool = False,
 ) -> Path:
     from uavsim.runner.sweep import table_stem
     from uavsim.runner.sweep_run import SweepRun
@@ -60,6 +61,8 @@ def run_sweep(
             )
         return csv
     batch.check_provenance(allow_dirty)
+    if restart_unfinished:
+        batch.restart_unfinished(lambda line: echo("  " + line))
     batch.run(workers, backend, ray_address, echo=lambda line: echo("  " + line))
     return csv
 
@@ -98,6 +101,14 @@ def sweep_command(
         ),
     ] = False,
     split: SplitOpt = None,
+    restart_unfinished: Annotated[
+        bool,
+        typer.Option(
+            "--restart-unfinished",
+            help="Train runs an interrupted call left unfinished from step 0, not from "
+            "their last checkpoint (bit-exact results).",
+        ),
+    ] = False,
 ) -> None:
     """Run every point × scheme × seed of a sweep; finished runs are skipped.
 
@@ -122,4 +133,5 @@ def sweep_command(
             dry_run=dry_run,
             allow_dirty=allow_dirty,
             split=split,
+            restart_unfinished=restart_unfinished,
         )

@@ -81,7 +81,8 @@ def resumed_note(folders: Sequence[Path]) -> str:
     return (
         f"note: {len(folders)} run(s) resumed from a checkpoint (their manifest's `resumes`): "
         "they match an uninterrupted run statistically, not bit for bit; for bit-exact "
-        f"results (a committed results folder needs them) delete and rerun: {listed}"
+        "results (a committed results folder needs them) rerun with --restart-unfinished "
+        f"after an interruption, or delete and rerun: {listed}"
     )
 
 
@@ -214,6 +215,32 @@ class SweepRun:
                 todo.append(s)
                 clash.append(s)
         return todo, clash
+
+    def unfinished(self) -> list[RunSpec]:
+        """The runs to execute whose folder holds a training that never finished (no final
+        model: an earlier call was interrupted), of this spec's config."""
+        from uavsim.config.loader import build_config
+        from uavsim.schemes import get_scheme
+
+        out = []
+        for spec in self.todo():
+            folder = RunFolder(spec.run_dir)
+            if get_scheme(spec.scheme).learns and folder.has_files() and not folder.has_model():
+                folder.check_config(build_config(spec.config), "resume")  # never another's
+                out.append(spec)
+        return out
+
+    def restart_unfinished(self, echo: Callable[[str], None] = print) -> list[Path]:
+        """Empty the folders of :meth:`unfinished` runs, so that each trains from step 0 in
+        one go instead of resuming from its last checkpoint (a committed results folder
+        needs runs trained in one go: bit for bit what an uninterrupted call makes)."""
+        folders = [s.run_dir for s in self.unfinished()]
+        for folder in folders:
+            shutil.rmtree(folder)
+        if folders:
+            listed = ", ".join(str(f) for f in folders[:5]) + (" …" if len(folders) > 5 else "")
+            echo(f"restarting {len(folders)} unfinished run(s) from step 0: {listed}")
+        return folders
 
     def cost(self, specs: Sequence[RunSpec] | None = None) -> Cost:
         report = REPORT_S if self.reports else 0.0
