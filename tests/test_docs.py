@@ -151,3 +151,16 @@ def test_the_architecture_page_names_modules_that_exist() -> None:
         rest = parts[cut:]
         if rest:
             assert rest[0] in defined_names(path), f"{name}: {rest[0]} not in {path}"
+
+
+def test_docs_results_md_is_what_uavsim_report_writes_from_the_committed_files() -> None:
+    """docs/results.md is generated (`uavsim report --preset quick`): a changed result
+    file, or an edit by hand, fails here until the page is regenerated."""
+    from uavsim.analysis.report import report_markdown
+
+    doc = ROOT / "docs" / "results.md"
+    text = report_markdown(
+        ROOT / "results" / "quick", "quick", doc, ROOT / "figures" / "quick",
+        ROOT / "experiments" / "studies",
+    )  # fmt: skip
+    assert text == doc.read_text(), "run `uavsim report --preset quick`"

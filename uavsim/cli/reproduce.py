@@ -149,3 +149,32 @@ def claims_command(
         if not root.is_dir():
             raise UserError(f"no results at {root}; run `uavsim reproduce --preset {preset}` first")
         _write_claims(root)
+
+
+def report_command(
+    preset: Annotated[
+        str,
+        typer.Option(
+            "--preset", "-p", help="Which results to report.", autocompletion=complete_preset
+        ),
+    ] = "quick",
+    results: Annotated[Path | None, typer.Option(help="Default results/PRESET.")] = None,
+    out: Annotated[Path, typer.Option(help="The page to write.")] = Path("docs/results.md"),
+    figures: Annotated[Path | None, typer.Option(help="Default figures/PRESET.")] = None,
+) -> None:
+    """Write docs/results.md from the result files: the evaluation table, the claims,
+    every sweep's means and an index of the studies. Nothing is simulated.
+
+    Example: uavsim report --preset quick   (after uavsim reproduce --preset quick)
+    """
+    with user_errors():
+        from uavsim.analysis.report import write_report
+        from uavsim.config.loader import experiments_dir
+        from uavsim.errors import UserError
+
+        root = results or Path("results") / preset
+        if not root.is_dir():
+            raise UserError(f"no results at {root}; run `uavsim reproduce --preset {preset}` first")
+        fig_dir = figures or Path("figures") / preset
+        path = write_report(root, preset, out, fig_dir, experiments_dir() / "studies")
+        typer.echo(f"wrote {path}")

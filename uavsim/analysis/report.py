@@ -1,0 +1,184 @@
+"""``docs/results.md`` from the result files of one preset (``uavsim report``): the
+evaluation table of the default scenario, the claims with their labels, the sweeps (every
+point's mean with its interval, the budget and which runs had plateaued) and an index of
+the studies. Nothing in it is typed by hand; a test regenerates it and compares.
+"""
+
+from __future__ import annotations
+
+import os
+from pathlib import Path
+
+import pandas as pd
+
+from uavsim.analysis.budgets import budget_note, learned_runs
+from uavsim.analysis.stats import MIN_SEEDS, interval_text
+from uavsim.config.loader import yaml_load
+from uavsim.errors import UserError
+from uavsim.result_files import RunFolder, read_result_csv, read_result_json
+
+PAPER_SWEEPS = ("uav-count", "ud-count", "antennas", "power", "obstacle-height", "rect-count")
+BEYOND_SWEEPS = ("spectrum",)
+
+
+def _link(path: Path, doc: Path, text: str | None = None) -> str:
+    """A markdown link from ``doc`` to ``path``."""
+    rel = os.path.relpath(path, doc.parent)
+    return f"[{text or f'`{rel}`'}]({rel})"
+
+
+def provenance(results: Path) -> str:
+    """How many run folders made the files, from how many commits, and whether every
+    manifest is clean and trained in one go."""
+    manifests = [
+        read_result_json(m, "retrain that run or restore the file")
+        for part in ("runs", "sweeps")
+        for m in sorted((results / part).rglob(RunFolder.MANIFEST))
+    ]
+    commits = {(m.get("git") or {}).get("commit") for m in manifests}
+    dirty = sum(bool((m.get("git") or {}).get("dirty")) for m in manifests)
+    resumed = sum(bool(m.get("resumes")) for m in manifests)
+    return (
+        f"{len(manifests)} run folders (`runs/` and `sweeps/`), made from {len(commits)} "
+        f"commit(s); {dirty} from a dirty tree, {resumed} resumed from a checkpoint."
+    )
+
+
+def claims_table(results: Path) -> list[str]:
+    """Claim, statement and verdict of each row of ``claims.md`` (its numbers and rules
+    stay there)."""
+    path = results / "claims.md"
+    if not path.is_file():
+        return ["No `claims.md` yet: `uavsim claims --results RESULTS` writes it."]
+    rows = ["| claim | verdict |", "|---|---|"]
+    for line in path.read_text().splitlines():
+        if line.startswith("| **C"):
+            cells = [c.strip() for c in line.strip("|").split(" | ")]
+            rows.append(f"| {cells[0]} | {cells[1]} |")
+    return rows
+
+
+def _learns(csv: Path, df: pd.DataFrame) -> dict[str, bool]:
+    """Per scheme of a sweep CSV, whether it learns (its first run's manifest)."""
+    out = {}
+    for scheme, rows in df.groupby("scheme"):
+        manifest = RunFolder(csv.parent / str(rows["run_dir"].iloc[0])).read_manifest()
+        out[scheme] = manifest.get("algo") is not None
+    return out
+
+
+def sweep_section(results: Path, name: str, doc: Path, figures: Path) -> list[str]:
+    """One sweep: what it varies, its figure, seeds and budget, and a table of every
+    scheme's mean satisfaction per point with its interval."""
+    csv = results / "sweeps" / f"{name}.csv"
+    meta = read_result_json(csv.with_suffix(".json"), f"run `uavsim sweep {name}`")
+    df = read_result_csv(csv, ["x", "scheme", "seed", "run_dir"], f"run `uavsim sweep {name}`")
+    summary = read_result_csv(
+        csv.with_suffix(".summary.csv"), ["x", "scheme", "n_seeds", "mean", "ci_low", "ci_high"]
+    )
+    learns = _learns(csv, df)
+    label = str(meta.get("label", "x")).replace("$", "")
+    fig = figures / f"{meta.get('figure') or name}.png"
+    head = f"### {name}: {label} ({meta.get('key')})"
+    lines = [head, ""]
+    where = _link(fig, doc, "figure") if fig.is_file() else "no figure"
+    lines.append(
+        f"{len(df)} runs, {_link(csv, doc)} ({where}); " + budget_note(learned_runs(csv, df)) + "."
+    )
+    xs = sorted(summary["x"].unique())
+    lines += ["", "| scheme | " + " | ".join(f"{x:g}" for x in xs) + " |"]
+    lines.append("|---|" + "---|" * len(xs))
+    for scheme, g in summary.groupby("scheme", sort=False):
+        by = g.set_index("x")
+        cells = [
+            interval_text(
+                by.at[x, "mean"], by.at[x, "ci_low"], by.at[x, "ci_high"],
+                int(by.at[x, "n_seeds"]), learns.get(scheme, True),
+            )
+            if x in by.index else "–"
+            for x in xs
+        ]  # fmt: skip
+        lines.append(f"| {scheme} | " + " | ".join(cells) + " |")
+    return lines
+
+
+def study_index(results: Path, studies: Path, doc: Path, figures: Path) -> list[str]:
+    """Every study file of ``studies`` with its question (title), the episodes it reads
+    and its result files in ``results`` (or that it has none yet)."""
+    rows = ["| study | question | episodes | result files |", "|---|---|---|---|"]
+    for path in sorted(studies.glob("*.yaml")):
+        spec = yaml_load(path.read_text()) or {}
+        split = spec.get("split", "test")
+        stem = path.stem + ("" if split == "test" else f".{split}")
+        # a study runs into results/PRESET or, for the long ones, results/benchmarks
+        found = [r / "sweeps" / f"{stem}.csv" for r in (results, results.parent / "benchmarks")]
+        csv = next((c for c in found if c.is_file()), found[0])
+        files = []
+        for suffix in (".csv", ".summary.csv", ".paired.csv", ".points.csv"):
+            p = csv.with_suffix(suffix) if suffix != ".csv" else csv
+            if p.is_file():
+                files.append(_link(p, doc, suffix.lstrip(".")))
+        fig = figures / f"{path.stem}.png"
+        if fig.is_file():
+            files.append(_link(fig, doc, "figure"))
+        title = str(spec.get("title") or spec.get("label") or path.stem).replace("|", "/")
+        rows.append(
+            f"| {_link(path, doc, path.stem)} | {title} | {split} | "
+            + (", ".join(files) or "not run into these results")
+            + " |"
+        )
+    scripted = sorted(p for p in (results / "studies").glob("*") if p.is_dir())
+    if scripted:
+        rows += ["", "Studies made by a script of `studies/` (their folders):", ""]
+        rows += [f"- {_link(p, doc, p.name)}" for p in scripted]
+    return rows
+
+
+def report_markdown(results: Path, preset: str, doc: Path, figures: Path, studies: Path) -> str:
+    """The whole of ``doc`` (docs/results.md) from ``results`` (results/PRESET)."""
+    evaluation = results / "evaluation.md"
+    if not evaluation.is_file():
+        raise UserError(f"no {evaluation}; run `uavsim reproduce --preset {preset}` first")
+    lines = [
+        f"# Results of the {preset} preset",
+        "",
+        f"Generated by `uavsim report --preset {preset}` from the files in "
+        f"{_link(results, doc)}; do not edit: a test regenerates this page and compares. "
+        f"What the numbers mean, scheme by scheme and study by study: "
+        f"[model.md §6](model.md#6-known-limitations). {provenance(results)}",
+        "",
+        "## Default scenario",
+        "",
+        f"From {_link(evaluation, doc)} (and {_link(results / 'evaluation_paired.csv', doc)}).",
+        "",
+        evaluation.read_text().strip(),
+        "",
+        "## The paper's claims",
+        "",
+        f"Verdicts from {_link(results / 'claims.md', doc)}, which gives each rule and its "
+        f"numbers. A learned scheme with fewer than {MIN_SEEDS} training seeds cannot "
+        "decide a claim.",
+        "",
+        *claims_table(results),
+        "",
+        "## Sweeps",
+        "",
+    ]
+    for name in (*PAPER_SWEEPS, *BEYOND_SWEEPS):
+        if (results / "sweeps" / f"{name}.csv").is_file():
+            lines += [*sweep_section(results, name, doc, figures), ""]
+    lines += [
+        "## Studies",
+        "",
+        "Each study file changes one thing per point; run it by `uavsim sweep "
+        f"experiments/studies/NAME.yaml --preset {preset}`.",
+        "",
+        *study_index(results, studies, doc, figures),
+    ]
+    return "\n".join(lines).rstrip() + "\n"
+
+
+def write_report(results: Path, preset: str, doc: Path, figures: Path, studies: Path) -> Path:
+    doc.parent.mkdir(parents=True, exist_ok=True)
+    doc.write_text(report_markdown(results, preset, doc, figures, studies))
+    return doc
