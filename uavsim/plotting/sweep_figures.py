@@ -265,7 +265,9 @@ def sweep_budget(csv: Path) -> str:
     """The budget at which the sweep compares its learned schemes, DDPG's update ratio,
     and how many runs of each learned scheme had not plateaued
     (:func:`uavsim.analysis.budgets.budget_note`)."""
-    df = read_result_csv(csv, ["x", "scheme", "seed", "run_dir"], sweep_command_hint(csv))
+    df = read_result_csv(csv, ["x", "scheme", "seed"], sweep_command_hint(csv))
+    if "run_dir" not in df.columns:  # a table without its run folders: nothing to read
+        return ""
     return budget_note(learned_runs(csv, df))
 
 
