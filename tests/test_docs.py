@@ -164,3 +164,17 @@ def test_docs_results_md_is_what_uavsim_report_writes_from_the_committed_files()
         ROOT / "experiments" / "studies",
     )  # fmt: skip
     assert text == doc.read_text(), "run `uavsim report --preset quick`"
+
+
+def test_docs_studies_md_is_what_uavsim_report_writes_from_the_committed_files() -> None:
+    """docs/studies.md (one section per study file: question, file, results, answer) is
+    generated too; a new study file or result fails here until it is regenerated."""
+    from uavsim.analysis.report import studies_markdown
+
+    doc = ROOT / "docs" / "studies.md"
+    text = studies_markdown(
+        ROOT / "results" / "quick", "quick", doc, ROOT / "figures" / "quick",
+        ROOT / "experiments" / "studies",
+    )  # fmt: skip
+    assert text == doc.read_text(), "run `uavsim report --preset quick`"
+    assert text.count("\n## ") == len(list((ROOT / "experiments" / "studies").glob("*.yaml")))

@@ -162,8 +162,9 @@ def report_command(
     out: Annotated[Path, typer.Option(help="The page to write.")] = Path("docs/results.md"),
     figures: Annotated[Path | None, typer.Option(help="Default figures/PRESET.")] = None,
 ) -> None:
-    """Write docs/results.md from the result files: the evaluation table, the claims,
-    every sweep's means and an index of the studies. Nothing is simulated.
+    """Write docs/results.md and docs/studies.md from the result files: the evaluation
+    table, the claims, every sweep's means, and each study's question and answer.
+    Nothing is simulated.
 
     Example: uavsim report --preset quick   (after uavsim reproduce --preset quick)
     """
@@ -176,5 +177,5 @@ def report_command(
         if not root.is_dir():
             raise UserError(f"no results at {root}; run `uavsim reproduce --preset {preset}` first")
         fig_dir = figures or Path("figures") / preset
-        path = write_report(root, preset, out, fig_dir, experiments_dir() / "studies")
-        typer.echo(f"wrote {path}")
+        paths = write_report(root, preset, out, fig_dir, experiments_dir() / "studies")
+        typer.echo("wrote " + " and ".join(str(p) for p in paths))
