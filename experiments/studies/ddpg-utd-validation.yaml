@@ -12,5 +12,5 @@ points:
 schemes: [ddpg]
 seeds: [0, 1, 2]
 presets:
-  smoke: {seeds: [0], set: {training.n_envs: 2, training.total_steps: 400}}
+  smoke: {seeds: [0], set: {training.n_envs: 2}}
   quick: {set: {training.total_steps: 200000}}

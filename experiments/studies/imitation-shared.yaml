@@ -18,7 +18,7 @@ schemes: [imitation-sat, heuristic-sat]
 seeds: [0, 1, 2]
 presets:
   smoke:
-    points: [1]
+    points: [2]
     seeds: [0]
     set: {training.imitation.rounds: 2, training.imitation.episodes: 2, training.n_envs: 2, training.ppo.n_steps: 40}
   quick:
