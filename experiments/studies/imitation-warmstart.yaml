@@ -23,3 +23,25 @@ presets:
   quick:
     set: {training.total_steps: 200000}
     scheme_seeds: {heuristic-sat: [0]}
+answer: |
+  A warm start by imitation into SPEC's flat actor does not carry the planner's score.
+  The clone (5 rounds of 64 episodes: 1 expert round, 4 DAgger rounds) scores
+  {{ ci @summary x=0 scheme=imitation-sat }} against the expert's
+  {{ ci @summary x=0 scheme=heuristic-sat }}: every UAV fails
+  ({{ avg @csv x=0 scheme=imitation-sat col=uav_failures fmt=.0f }} per episode, the first
+  near slot {{ avg @csv x=0 scheme=imitation-sat col=first_failure_slot fmt=.0f }}), with
+  {{ min @csv x=0 scheme=imitation-sat col=viol_boundary fmt=.0f }}–{{ max @csv x=0 scheme=imitation-sat col=viol_boundary fmt=.0f }}
+  boundary and {{ min @csv x=0 scheme=imitation-sat col=viol_obstacle fmt=.0f }}–{{ max @csv x=0 scheme=imitation-sat col=viol_obstacle fmt=.0f }}
+  obstacle violations per episode across seeds. Fine-tuning changes it by
+  {{ ci @points x=1 scheme=imitation-sat metric=mean_satisfaction }} in satisfaction and
+  {{ ci @points x=1 scheme=imitation-sat metric=violations fmt=+.0f }} violations per episode.
+  What each run's `warmstart.csv` shows: while the expert flies, the states are the
+  planner's and its episodes keep its score with no failure; as soon as the clone flies
+  (round 1) it fails every UAV, and the cloning loss on the growing DAgger data rises
+  from the expert's states to the clone's own: the memoryless [256, 128] MLP cannot fit
+  the expert's labels on the states it reaches itself. The planner's actions depend on a
+  plan made at t = 0 (cluster centres, matched hover points, the latched orbit phase)
+  that the observation does not carry. Re-matching the hover points every slot
+  (`training.imitation.expert_rematch`, on) makes the labels a function of the state, but
+  not one this network learns from 64 K samples. The per-UAV actor shared by every UAV
+  is what the next study (imitation-shared) tries.

@@ -11,6 +11,7 @@ from pathlib import Path
 
 import pandas as pd
 
+from uavsim.analysis.answers import fill_answer
 from uavsim.analysis.budgets import budget_note, learned_runs
 from uavsim.analysis.stats import MIN_SEEDS, interval_text
 from uavsim.config.loader import yaml_load
@@ -64,6 +65,19 @@ def _learns(csv: Path, df: pd.DataFrame) -> dict[str, bool]:
     for scheme, rows in df.groupby("scheme"):
         manifest = RunFolder(csv.parent / str(rows["run_dir"].iloc[0])).read_manifest()
         out[scheme] = manifest.get("algo") is not None
+    return out
+
+
+def learned_schemes(results: Path) -> dict[str, bool]:
+    """Per scheme in any sweep of ``results``, whether it learns (one manifest each)."""
+    out: dict[str, bool] = {}
+    for csv in sorted((results / "sweeps").glob("*.csv")):
+        if csv.name.count(".") > 1 and not csv.name.endswith(".validation.csv"):
+            continue  # a summary, paired or points file
+        df = read_result_csv(csv, ["scheme", "run_dir"], "rerun the sweep")
+        todo = df[~df["scheme"].isin(list(out))]
+        if not todo.empty:
+            out.update(_learns(csv, todo))
     return out
 
 
@@ -207,7 +221,11 @@ def studies_markdown(results: Path, preset: str, doc: Path, figures: Path, studi
         fig = figures / f"{path.stem}.png"
         lines += ["", "**Results.** " + ", ".join(files)
                   + (f"; {_link(fig, doc, 'figure')}" if fig.is_file() else "") + "."]  # fmt: skip
-        lines += ["", "**Answer.**", "", *_answer(csv)]
+        answer = (yaml_load(path.read_text()) or {}).get("answer")
+        lines += ["", "**Answer.**", ""]
+        if answer:
+            lines += [fill_answer(str(answer), path, csv, results, learned_schemes(results)), ""]
+        lines += _answer(csv)
     return "\n".join(lines).rstrip() + "\n"
 
 

@@ -105,6 +105,9 @@ class SweepFile(_Strict):
     # the evaluation episodes its runs are scored on: a study that decides something
     # reads validation episodes; tables, figures and claims read test episodes
     split: Literal["test", "validation"] = "test"
+    # the study's written answer, its numbers as placeholders that ``uavsim report`` fills
+    # from the result files (uavsim.analysis.answers): no result typed by hand
+    answer: str | None = None
 
     @model_validator(mode="after")
     def _shape(self) -> SweepFile:
