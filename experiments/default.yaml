@@ -72,6 +72,7 @@ beamforming:
   regularization: 1.0e-10 # δ of H Hᴴ + δI, relative to its mean diagonal
   options: {}            # a plugin beamformer's own parameters
   capacity: null         # K_n, UDs per UAV; null means N_r
+  free_anchor: none      # free beams only: the zero action's beams (none, or steering: equal's)
 
 reward:
   kappa0: 0.5       # per violating UAV-slot

@@ -11,8 +11,10 @@ from hypothesis import strategies as st
 from hypothesis.extra import numpy as hnp
 
 from uavsim.physics import (
+    equal_beams,
     equal_ones_beams,
     free_beams,
+    steered_free_beams,
     water_filling,
     water_filling_bisection,
     water_filling_exact,
@@ -333,6 +335,31 @@ def test_free_beams_scaled_to_p_max(rng):
 def test_free_beams_zero_raw_gives_zero_not_nan():
     W = free_beams(np.zeros((4, 2), dtype=complex), np.array([True, True]), 1.0)
     assert np.all(W == 0)
+
+
+def test_steered_free_beams_zero_action_is_equal_bf_and_the_action_reshapes_them(rng):
+    """free_anchor steering: the zero action gives equal's geometric beams exactly; a
+    full-scale action can cancel the anchor entry by entry (the box still holds −a_i),
+    and every non-zero result spends p_max exactly."""
+    phase = rng.uniform(0, 2 * np.pi, size=(3, 2, 4, 9))
+    steering = np.exp(1j * phase)  # (B, N, K, N_r), |a_i| = 1
+    mask = rng.uniform(size=(3, 2, 4)) < 0.7
+    mask[0, 0] = False
+    p_max = np.array([[2.0, 1.0]] * 3)
+    W0 = steered_free_beams(np.zeros((3, 2, 9, 4), dtype=complex), steering, mask, p_max)
+    np.testing.assert_allclose(W0, equal_beams(steering, mask, p_max), rtol=1e-12, atol=1e-15)
+    raw = complex_normal(rng, (3, 2, 9, 4)) * 0.3
+    W = steered_free_beams(raw, steering, mask, p_max)
+    fro = np.sum(np.abs(W) ** 2, axis=(-2, -1))
+    served = mask.any(-1)
+    np.testing.assert_allclose(fro[served], p_max[served], rtol=1e-12)
+    assert np.all(fro[~served] == 0)
+    # cancelling column 0 of UAV (1, 0) entry by entry leaves the other served columns
+    cancel = raw.copy()
+    cancel[1, 0, :, 0] = -np.swapaxes(steering, -1, -2)[1, 0, :, 0]
+    assert np.all(np.abs(cancel.real) <= 1) and np.all(np.abs(cancel.imag) <= 1)
+    W1 = steered_free_beams(cancel, steering, mask, p_max)
+    np.testing.assert_allclose(W1[1, 0, :, 0], 0, atol=1e-15)
 
 
 def test_free_beam_action_box_expresses_the_zf_water_filling_beams_exactly(rng):

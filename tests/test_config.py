@@ -45,6 +45,13 @@ def test_field_errors_name_key_path(override, key):
     assert key in msg
 
 
+def test_a_free_beam_anchor_without_free_beams_is_refused_with_what_to_do():
+    msg = config_error("beamforming.free_anchor=steering")
+    assert "beamforming" in msg and "free_anchor" in msg and "set method: free" in msg
+    cfg = load_config(overrides=["beamforming.method=free", "beamforming.free_anchor=steering"])
+    assert cfg.beamforming.free_anchor == "steering"
+
+
 @pytest.mark.parametrize("override", ['scene.x_max="500"', 'scene.n_uavs="3"'])
 def test_strings_are_not_coerced_to_numbers(override):
     """models._Strict documents 'type coercion from strings [is] rejected': a quoted

@@ -187,6 +187,19 @@ class BeamformingConfig(_Strict):
     tolerance: Annotated[float, Field(gt=0, lt=1)] = 1e-9  # ε / P_max
     regularization: Annotated[float, Field(ge=0, lt=1)] = 1e-10  # δ relative to mean Gram diag
     capacity: Annotated[int, Field(ge=1)] | None = None  # K_n; None means K_n = N_r
+    # free beams (pure-ppo) only: what the zero action means. none: the action is the
+    # matrix itself (the paper's); steering: it is added to each served UD's LoS steering
+    # vector first, so the zero action gives equal's beams (beyond the paper)
+    free_anchor: Literal["none", "steering"] = "none"
+
+    @model_validator(mode="after")
+    def _anchor(self) -> BeamformingConfig:
+        if self.free_anchor != "none" and self.method != "free":
+            raise ValueError(
+                f"free_anchor: {self.free_anchor} applies to method free only "
+                f"(method is {self.method}); remove it or set method: free"
+            )
+        return self
 
 
 class RewardConfig(_Strict):

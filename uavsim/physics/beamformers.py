@@ -20,6 +20,7 @@ from uavsim.physics.beamforming import (
     equal_beams,
     equal_ones_beams,
     free_beams,
+    steered_free_beams,
     zf_satisfaction,
     zf_water_filling,
 )
@@ -47,6 +48,7 @@ class BeamSetup:
     solver: str
     tolerance: float
     regularization: float
+    free_anchor: str = "none"  # free beams: the zero action's beams (none, or steering)
 
 
 class Beamformer(Protocol):
@@ -109,15 +111,20 @@ def equal_ones(s: BeamSetup) -> Beamformer:
 
 def free(s: BeamSetup) -> Beamformer:
     """Pure-PPO: the action holds each UAV's complex N_r × K_n matrix (real, imaginary
-    parts), scaled to P_max."""
+    parts), scaled to P_max; with ``free_anchor: steering`` it is added to the LoS
+    steering vectors first (the zero action is ``equal``'s beams)."""
     per_uav = s.n_antennas * s.capacity * 2
+    steered = s.free_anchor == "steering"
 
     def beams(x: BeamInputs) -> np.ndarray:
         B, N = x.valid.shape[:2]
         raw = x.action.reshape(B, N, s.n_antennas, s.capacity, 2)
-        return free_beams(raw[..., 0] + 1j * raw[..., 1], x.valid, x.p_max)
+        raw = raw[..., 0] + 1j * raw[..., 1]
+        if steered:
+            return steered_free_beams(raw, x.steering, x.valid, x.p_max)
+        return free_beams(raw, x.valid, x.p_max)
 
-    return FunctionBeamformer(beams, action_entries_per_uav=per_uav)
+    return FunctionBeamformer(beams, needs_steering=steered, action_entries_per_uav=per_uav)
 
 
 for _name, _factory in {

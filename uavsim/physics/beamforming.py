@@ -226,6 +226,22 @@ def free_beams(raw: np.ndarray, mask: np.ndarray, p_max: np.ndarray | float) -> 
     return W * np.where(fro > 1e-12, scale, 0.0)[..., None, None]
 
 
+def steered_free_beams(
+    raw: np.ndarray, steering: np.ndarray, mask: np.ndarray, p_max: np.ndarray | float
+) -> np.ndarray:
+    """Free beams anchored to the line of sight (``beamforming.free_anchor: steering``,
+    beyond the paper): the policy's complex matrix is added to each served UD's LoS array
+    response before :func:`free_beams` scales it, so the zero action is
+    :func:`equal_beams` and the action reshapes a beam instead of having to find one.
+
+    raw: (..., N_r, K) complex, entries of real and imaginary parts in [−1, 1] (|a_i| = 1,
+    so a full-scale action can cancel a steering entry); steering: (..., K, N_r);
+    mask: (..., K) bool. Returns (..., N_r, K) with ‖W‖²_F = p_max where a UD is served
+    (0 where the sum cancels to 0).
+    """
+    return free_beams(raw + np.swapaxes(steering, -1, -2), mask, p_max)
+
+
 def satisfaction_power(
     noise_over_gain: np.ndarray, p_max: np.ndarray | float, snr_needed: np.ndarray
 ) -> np.ndarray:

@@ -154,7 +154,9 @@ class Simulator:
         bf = cfg.beamforming
         self.beamformer: Beamformer = BEAMFORMERS.build(
             bf.method, bf.options,
-            BeamSetup(self.Nr, self.cap, bf.solver, bf.tolerance, bf.regularization),
+            BeamSetup(
+                self.Nr, self.cap, bf.solver, bf.tolerance, bf.regularization, bf.free_anchor
+            ),
         )  # fmt: skip
         self.prop = propulsion_params(cfg)
         a = cfg.action

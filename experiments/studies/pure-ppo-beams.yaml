@@ -1,0 +1,27 @@
+# Why does pure-ppo learn nothing, and does the zero action's meaning matter? Trained for
+# 500 K steps its satisfaction stays at 0.02, what random actions in its action space
+# give, because a random complex matrix per UAV points every beam in a random direction
+# (SINR ≪ 1 for every UD) and the observation carries no channel state from which to
+# find better ones. The paper's Pure-PPO embeds the beams in the action "without any
+# prior knowledge or beamforming optimization"; the specification anchors the policy's
+# association scores to the channel gain for the same reason (a raw score is not
+# learnable). Point 1 anchors the beams the same way: the action is added to each served
+# UD's line-of-sight steering vector before the power scaling
+# (beamforming.free_anchor: steering), so the zero action is equal's geometric beams and
+# the policy reshapes a beam instead of having to find one; still no ZF and no
+# water-filling. One change against pure-ppo's defaults (point 0), 3 seeds × 500 K steps
+# (pure-ppo's quick budget), validation episodes.
+# Run:
+#   uavsim sweep experiments/studies/pure-ppo-beams.yaml --preset quick --results results/quick
+title: "pure-ppo: free beams, and free beams anchored to the line of sight"
+label: "free beams"
+split: validation
+points:
+  - {x: 0, label: "the action is the matrix (paper)", set: {}}
+  - {x: 1, label: "the action reshapes LoS steering", set: {beamforming.free_anchor: steering}}
+schemes: [pure-ppo]
+seeds: [0, 1, 2]
+presets:
+  smoke: {seeds: [0], set: {training.n_envs: 2, training.ppo.n_steps: 40}}
+  quick:
+    set: {training.total_steps: 500000}
