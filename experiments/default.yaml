@@ -88,6 +88,8 @@ reward:
   shaping_margin: 20.0 # m, band along each face (at most a quarter of the box side)
   shaping_gamma: 0.99 # γ of the shaping; set it to the learner's discount
   energy_shaping: 0.0 # potential-based shaping on each UAV's energy shortfall, same γ (0: off; beyond the paper)
+  failure_cost: 0.0  # reward cost per UAV that fails in the slot (0: off; beyond the paper)
+  shaping_dead: drop # a failed UAV's boundary-potential term: drop (0 from its failure on) or keep
 
 action:
   motion: true             # false: UAVs stay where they start (fixed scheme)

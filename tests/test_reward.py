@@ -180,3 +180,42 @@ def test_energy_shaping_telescopes_and_prices_a_failure_when_it_happens():
     for (_, r_on, *_, i_on), (_, r_off, *_, i_off) in zip(on_steps, off_steps, strict=True):
         assert i_off["reward_terms"]["energy"] == 0.0
         assert r_on == pytest.approx(r_off + i_on["reward_terms"]["energy"])
+
+
+def test_failure_cost_is_charged_once_per_uav_in_the_slot_it_fails():
+    """The two hovering UAVs of 1.5 kJ fail together in slot 11 (index 10): with
+    failure_cost 2 that slot costs 2·2 = 4 more than without it, and no other slot
+    changes."""
+    base = ["scene.duration=20", "energy.battery_j=1500"]
+    on, off = _fixed_env([*base, "reward.failure_cost=2"]), _fixed_env(base)
+    zero = np.zeros(on.action_space.shape, dtype=np.float32)
+    for t in range(20):
+        _, r_on, *_, info = on.step(zero)
+        _, r_off, *_ = off.step(zero)
+        cost = 4.0 if t == 10 else 0.0
+        assert info["reward_terms"]["failure"] == cost
+        assert r_on == pytest.approx(r_off - cost)
+
+
+@pytest.mark.parametrize(("dead", "pays"), [("drop", True), ("keep", False)])
+def test_a_uav_that_fails_near_a_face_gains_shaping_only_when_its_term_is_dropped(
+    dead: str, pays: bool
+) -> None:
+    """One UAV 10 m inside the x = 0 face (Φ = −0.25) fails in slot 11. Dropping its term
+    makes the failure slot's shaping 0.5·(0.99·0 − (−0.25)) = +0.125: dying pays. Keeping
+    it (it hovers where it failed) leaves 0.5·(0.99 − 1)·(−0.25) every slot, as alive."""
+    env = _one_uav_one_cylinder(
+        ["scene.duration=20", "energy.battery_j=1500", f"reward.shaping_dead={dead}"]
+    )
+    st = env.sim.state
+    st.q[0] = [[10.0, env.sim.hi[1] / 2, 125.0]]
+    st.phi[:] = -0.25
+    zero = np.zeros(env.action_space.shape, dtype=np.float32)
+    steps = [env.step(zero) for _ in range(12)]
+    fail = next(t for t, (*_, info) in enumerate(steps) if info["failed"].all())
+    assert fail == 10
+    shaping = steps[fail][-1]["reward_terms"]["shaping"]
+    after = steps[fail + 1][-1]["reward_terms"]["shaping"]
+    still = 0.5 * (0.99 - 1.0) * -0.25
+    assert shaping == pytest.approx(0.125 if pays else still)
+    assert after == pytest.approx(0.0 if pays else still)

@@ -219,6 +219,13 @@ class RewardConfig(_Strict):
     shaping_gamma: Annotated[float, Field(gt=0, le=1)] = 0.99  # γ of F = γΦ(s') − Φ(s)
     # weight of the potential-based energy shaping (beyond the paper; 0: off), same γ
     energy_shaping: NonNegFloat = 0.0
+    # beyond the paper: a cost per UAV that fails in the slot (0: off), so that a failure
+    # is felt when it happens and not only as the satisfaction it loses afterwards
+    failure_cost: NonNegFloat = 0.0
+    # a failed UAV's term in the boundary potential Φ: drop (0 from its failure on, so
+    # a UAV that dies near a face gains γΦ' − Φ > 0: dying pays) or keep (it hovers where
+    # it failed and keeps its term, so dying never pays)
+    shaping_dead: Literal["drop", "keep"] = "drop"
 
 
 class ActionConfig(_Strict):

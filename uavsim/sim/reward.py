@@ -21,6 +21,7 @@ class RewardTerms(NamedTuple):
     bonus: np.ndarray  # (B,) κ5/κ6 Σ exp(−gap/d_safe)
     shaping: np.ndarray  # (B,) potential-based boundary shaping γΦ(s') − Φ(s)
     energy: np.ndarray  # (B,) potential-based energy shaping γΦ_E(s') − Φ_E(s)
+    failure: np.ndarray  # (B,) failure_cost · UAVs that failed in the slot
 
     @property
     def total(self) -> np.ndarray:
@@ -34,6 +35,7 @@ class RewardTerms(NamedTuple):
             + self.bonus
             + self.shaping
             + self.energy
+            - self.failure
         )
 
 
@@ -84,11 +86,13 @@ def compute_reward(
     bonus_rect: np.ndarray,
     shaping: np.ndarray | None = None,
     energy_shaping: np.ndarray | None = None,
+    newly_failed: np.ndarray | None = None,
 ) -> RewardTerms:
     """sat (B, K) per-UD satisfaction; ``violations`` of the slot (distances in m);
     bonus_cyl (B, N, I), bonus_rect (B, N, J) exp(−gap/d_safe) of eligible pairs, 0
     elsewhere; shaping, energy_shaping (B,) the boundary and energy shaping terms,
-    already weighted (None: off)."""
+    already weighted (None: off); newly_failed (B, N) bool, the UAVs that failed in the
+    slot (None: none)."""
     u = cfg.distance_unit
     v = violations
     n = v.pair_dist.shape[-1]
@@ -104,4 +108,9 @@ def compute_reward(
         bonus=cfg.kappa5 * bonus_cyl.sum((-2, -1)) + cfg.kappa6 * bonus_rect.sum((-2, -1)),
         shaping=np.zeros(sat.shape[:-1]) if shaping is None else shaping,
         energy=np.zeros(sat.shape[:-1]) if energy_shaping is None else energy_shaping,
+        failure=(
+            np.zeros(sat.shape[:-1])
+            if newly_failed is None
+            else cfg.failure_cost * newly_failed.sum(-1)
+        ),
     )

@@ -416,7 +416,8 @@ class Simulator:
         if r.shaping == 0 or terminal:  # Φ(terminal) = 0, so shaping never moves the optimum
             phi = np.zeros(self.B)
         else:
-            phi = boundary_potential(motion.q, self.lo, self.hi, r.shaping_margin, energy.alive)
+            counted = energy.alive if r.shaping_dead == "drop" else np.ones_like(energy.alive)
+            phi = boundary_potential(motion.q, self.lo, self.hi, r.shaping_margin, counted)
         shaping = r.shaping * (r.shaping_gamma * phi - st.phi) if r.shaping else None
         slots_left = self.n_slots - (st.t + 1)
         phi_e = (  # Φ_E(terminal) = 0 too
@@ -430,8 +431,9 @@ class Simulator:
             else None
         )
         terms = compute_reward(
-            r, service.sat, violations, bonus_cyl, bonus_rect, shaping, e_shaping
-        )
+            r, service.sat, violations, bonus_cyl, bonus_rect, shaping, e_shaping,
+            energy.newly_failed,
+        )  # fmt: skip
         return terms, phi, phi_e
 
     def _energy_potential(
