@@ -10,7 +10,8 @@
 # (beamforming.free_anchor: steering), so the zero action is equal's geometric beams and
 # the policy reshapes a beam instead of having to find one; still no ZF and no
 # water-filling. One change against pure-ppo's defaults (point 0), 3 seeds × 500 K steps
-# (pure-ppo's quick budget), validation episodes.
+# (pure-ppo's quick budget), validation episodes, beside random actions in the same
+# action space (random with free beams: what an untrained policy scores).
 # Run:
 #   uavsim sweep experiments/studies/pure-ppo-beams.yaml --preset quick --results results/quick
 title: "pure-ppo: free beams, and free beams anchored to the line of sight"
@@ -19,9 +20,14 @@ split: validation
 points:
   - {x: 0, label: "the action is the matrix (paper)", set: {}}
   - {x: 1, label: "the action reshapes LoS steering", set: {beamforming.free_anchor: steering}}
-schemes: [pure-ppo]
+schemes: [pure-ppo, random]
 seeds: [0, 1, 2]
 presets:
-  smoke: {seeds: [0], set: {training.n_envs: 2, training.ppo.n_steps: 40}}
+  smoke:
+    seeds: [0]
+    set: {training.n_envs: 2, training.ppo.n_steps: 40}
+    scheme_set: {random: {beamforming.method: free}}
   quick:
     set: {training.total_steps: 500000}
+    scheme_seeds: {random: [0]}
+    scheme_set: {random: {beamforming.method: free}}

@@ -39,7 +39,7 @@ STATISTICS = {"avg": "mean", "median": "median", "min": "min", "max": "max"}
 KINDS = ("ci", "cell", "count", *STATISTICS)
 OWN_FILES = {"@csv": ".csv", "@summary": ".summary.csv", "@paired": ".paired.csv",
              "@points": ".points.csv"}  # fmt: skip
-SEED_COLUMNS = ("n_seeds", "min_seeds", "seeds")  # how many seeds a row's interval rests on
+SEED_COLUMNS = ("n_seeds", "min_seeds", "seeds", "learned_seeds")  # seeds a row's interval rests on
 
 
 def _table(name: str, csv: Path, results: Path) -> pd.DataFrame:
