@@ -50,6 +50,17 @@ def study(tmp_path: Path) -> tuple[Path, Path]:
             "ci_high": [0.2],
         }
     ).to_csv(csv.with_suffix(".points.csv"), index=False)
+    pd.DataFrame(
+        {
+            "x": [1],
+            "scheme": ["a"],
+            "reference": ["b"],
+            "min_seeds": [1],
+            "diff": [-0.2],
+            "ci_low": [-0.3],
+            "ci_high": [-0.1],
+        }
+    ).to_csv(csv.with_suffix(".paired.csv"), index=False)
     for seed, kl in ((0, [1.0, 3.0]), (1, [2.0, 10.0])):
         run = sweeps / "s" / "a" / f"x1-s{seed}"
         run.mkdir()
@@ -79,6 +90,14 @@ def test_a_learned_scheme_with_one_seed_prints_too_few_seeds_and_a_planner_its_i
 ) -> None:
     assert fill("{{ ci @summary x=1 scheme=b }}", study) == "0.900 (too few seeds: 1)"
     assert fill("{{ ci @summary x=1 scheme=b }}", study, {"b": False}) == "0.900 [0.850, 0.950]"
+
+
+def test_a_paired_row_against_a_planner_counts_the_learned_sides_seeds_only(study) -> None:
+    """The sweep's paired row says min_seeds 1 (the planner b's one seed); a's own 3 seeds
+    at that point (the summary) are what its interval rests on."""
+    text = "{{ ci @paired x=1 scheme=a reference=b }}"
+    assert fill(text, study, {"a": True, "b": False}) == "-0.200 [-0.300, -0.100]"
+    assert fill(text, study, {"a": True, "b": True}) == "-0.200 (too few seeds: 1)"
 
 
 def test_paragraphs_are_joined_into_lines_and_kept_apart(study) -> None:

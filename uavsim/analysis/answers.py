@@ -80,6 +80,14 @@ def _one(rows: pd.DataFrame, text: str) -> pd.Series:
     return rows.iloc[0]
 
 
+def _own_seeds(csv: Path, row: pd.Series) -> int:
+    """The seeds of a paired row's own scheme at its point (the study's summary): its
+    ``min_seeds`` also counts the reference's, one for a planner."""
+    summary = pd.read_csv(csv.with_suffix(".summary.csv"))
+    own = _select(summary, {"x": str(row["x"]), "scheme": str(row["scheme"])})
+    return int(own["n_seeds"].iloc[0]) if len(own) == 1 else int(row["min_seeds"])
+
+
 def fill_placeholder(
     text: str, csv: Path, results: Path, learns: Mapping[str, bool] | None = None
 ) -> str:
@@ -105,6 +113,8 @@ def fill_placeholder(
         fmt = fmt or ("+.3f" if col == "diff" else ".3f")
         seeds = next((int(row[c]) for c in SEED_COLUMNS if c in row.index), 99)
         learned = (learns or {}).get(str(row.get("scheme")), True)
+        if name == "@paired" and not (learns or {}).get(str(row.get("reference")), True):
+            seeds = _own_seeds(csv, row)  # a planner's one seed is no shortage of seeds
         return interval_text(row[col], row["ci_low"], row["ci_high"], seeds, learned, fmt)
     if col is None:
         raise ValueError(f"{kind} needs col=COLUMN")
