@@ -20,3 +20,18 @@ seeds: [0, 1, 2]
 presets:
   smoke: {seeds: [0], set: {training.n_envs: 2, training.ppo.n_steps: 40}}
   quick: {set: {training.total_steps: 200000}}
+answer: |
+  A pilot with one seed (the other two were stopped for time; the command above finishes
+  them): neither change moves anything in this seed. Against proposed's defaults, the failure cost
+  changes satisfaction by {{ ci @points x=1 scheme=proposed metric=mean_satisfaction }}
+  and keeping a failed UAV's potential by
+  {{ ci @points x=2 scheme=proposed metric=mean_satisfaction }}. Every UAV still fails
+  at every point ({{ avg @csv x=0 col=uav_failures fmt=.0f }},
+  {{ avg @csv x=1 col=uav_failures fmt=.0f }} and {{ avg @csv x=2 col=uav_failures fmt=.0f }}
+  per episode), the first near slot {{ avg @csv x=0 col=first_failure_slot fmt=.0f }},
+  {{ avg @csv x=1 col=first_failure_slot fmt=.0f }} and
+  {{ avg @csv x=2 col=first_failure_slot fmt=.0f }}. A cost charged at the failure slot
+  arrives as late as the satisfaction the failure loses, so it adds no earlier signal;
+  what is missing at 200 K steps is a policy that flies the sustainable cruise at all,
+  which a penalty at the failure slot does not teach (energy-shaping and cruise-actions
+  studied the earlier signal and the action). Neither option is adopted.
