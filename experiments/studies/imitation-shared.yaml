@@ -24,3 +24,31 @@ presets:
   quick:
     set: {training.total_steps: 200000}
     scheme_seeds: {heuristic-sat: [0]}
+answer: |
+  The per-UAV actor clones the planner almost exactly, but not above it. The per-UAV
+  clone scores {{ ci @summary x=0 scheme=imitation-sat }} against heuristic-sat's
+  {{ ci @summary x=0 scheme=heuristic-sat }} on the same validation episodes, paired
+  {{ ci @paired x=0 scheme=imitation-sat reference=heuristic-sat }}, where SPEC's flat
+  actor cloned it to {{ ci sweeps/imitation-warmstart.validation.summary.csv x=0 scheme=imitation-sat }}
+  (imitation-warmstart). It is not yet the planner's equal in safety: a UAV fails in some
+  episodes ({{ avg @csv x=0 scheme=imitation-sat col=uav_failures fmt=.2f }} failures per
+  episode, the planner none) and it has {{ avg @csv x=0 scheme=imitation-sat col=viol_boundary fmt=.2f }}
+  boundary and {{ avg @csv x=0 scheme=imitation-sat col=viol_obstacle fmt=.2f }} obstacle
+  violations per episode.
+
+  Cruise actions change the clone by
+  {{ ci @points x=1 scheme=imitation-sat metric=mean_satisfaction }} (paired against
+  heuristic-sat flying the same cruise action:
+  {{ ci @paired x=1 scheme=imitation-sat reference=heuristic-sat }}), with fewer failures
+  ({{ ci @points x=1 scheme=imitation-sat metric=uav_failures fmt=+.2f }}) and more
+  violations ({{ ci @points x=1 scheme=imitation-sat metric=violations fmt=+.2f }}).
+  Fine-tuning the cruise clone by PPO (100 K critic and 100 K PPO steps) ends at
+  {{ ci @summary x=2 scheme=imitation-sat }} ({{ ci @points x=2 scheme=imitation-sat metric=mean_satisfaction }}
+  against the per-UAV clone; its third seed was stopped for time): with two seeds, PPO from
+  the clone looks to drift down, as residual-tuning's did, even with the critic trained
+  first.
+
+  The best neural policy without a planner at run time is therefore the per-UAV clone
+  with acceleration actions and no fine-tuning. It does not meet the goal of a paired
+  interval above heuristic-sat: imitation reproduces the expert, and nothing here adds
+  to it.
