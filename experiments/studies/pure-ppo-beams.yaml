@@ -31,3 +31,27 @@ presets:
     set: {training.total_steps: 500000}
     scheme_seeds: {random: [0]}
     scheme_set: {random: {beamforming.method: free}}
+answer: |
+  pure-ppo learns nothing beyond random actions. With the paper's free beams it scores
+  {{ ci @summary x=0 scheme=pure-ppo }} after 500 K steps, and uniformly random actions in
+  the same action space score {{ ci @summary x=0 scheme=random }}. Its policy is pinned
+  against the box ({{ avg @csv x=0 scheme=pure-ppo col=viol_boundary fmt=.0f }} boundary
+  violations per episode) and its action std never leaves its initial value (from
+  {{ min sweeps/pure-ppo-beams/pure-ppo/x0-s*/diagnostics.csv col=std fmt=.4f }} to
+  {{ max sweeps/pure-ppo-beams/pure-ppo/x0-s*/diagnostics.csv col=std fmt=.4f }} over every
+  update of every seed): the KL stop that keeps the log-ratio over its 1,635 dimensions finite ends each
+  update early (SB3's n_updates in `RUN/diagnostics.csv`), and a random direction for each of 16 antennas leaves every UD at SINR ≪ 1,
+  where no small change of one beam changes any satisfaction.
+
+  Anchoring the beams to the line of sight changes it by
+  {{ ci @points x=1 scheme=pure-ppo metric=mean_satisfaction }}, to
+  {{ ci @summary x=1 scheme=pure-ppo }}, against {{ ci @summary x=1 scheme=random }} for
+  uniformly random actions with the same anchor (wider noise than the policy's). The
+  gain is the anchor's (equal's geometric beams), not learning: the training curve starts
+  at {{ avg sweeps/pure-ppo-beams/pure-ppo/x1-s*/curve.csv episode=1 col=mean_satisfaction }}
+  in its first logged episode and ends at
+  {{ avg sweeps/pure-ppo-beams/pure-ppo/x1-s*/curve.csv episode=39 col=mean_satisfaction }}
+  (means over seeds), and every UAV still fails
+  ({{ avg @csv x=1 scheme=pure-ppo col=uav_failures fmt=.0f }} per episode). The paper's
+  Pure-PPO cannot be reproduced with its network and budget either way; the anchor is
+  kept as an option (`beamforming.free_anchor`), not as pure-ppo's default.
