@@ -103,6 +103,8 @@ def test_a_paired_row_against_a_planner_counts_the_learned_sides_seeds_only(stud
 def test_paragraphs_are_joined_into_lines_and_kept_apart(study) -> None:
     text = "One\n{{ count @csv }} rows.\n\nTwo."
     assert fill(text, study) == "One 4 rows.\n\nTwo."
+    table = "Rows:\n\n  | x | n |\n  |---|---|\n  | 1 | {{ count @csv x=1 }} |\n\nEnd."
+    assert fill(table, study) == "Rows:\n\n| x | n |\n|---|---|\n| 1 | 2 |\n\nEnd."
 
 
 @pytest.mark.parametrize(

@@ -131,7 +131,8 @@ def fill_answer(
     answer: str, study: Path, csv: Path, results: Path, learns: Mapping[str, bool] | None = None
 ) -> str:
     """``answer`` with every placeholder filled from the files of the study ``study``
-    (its sweep CSV ``csv``, results folder ``results``), its paragraphs each on one line.
+    (its sweep CSV ``csv``, results folder ``results``), its paragraphs each on one line
+    (a markdown table keeps its rows).
     A placeholder that does not resolve is an error naming the study and the placeholder."""
 
     def one(match: re.Match[str]) -> str:
@@ -141,4 +142,12 @@ def fill_answer(
             raise UserError(f"{study.name}: answer: {match.group(0)}: {exc}") from None
 
     paragraphs = re.split(r"\n\s*\n", PLACEHOLDER.sub(one, answer).strip())
-    return "\n\n".join(" ".join(p.split()) for p in paragraphs)
+    return "\n\n".join(_paragraph(p) for p in paragraphs)
+
+
+def _paragraph(text: str) -> str:
+    """A paragraph on one line; a markdown table (every line starts with |) keeps its rows."""
+    lines = [line.strip() for line in text.strip().splitlines()]
+    if all(line.startswith("|") for line in lines):
+        return "\n".join(lines)
+    return " ".join(text.split())
