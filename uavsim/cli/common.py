@@ -210,6 +210,21 @@ SplitOpt = Annotated[
     ),
 ]
 
+AllowDirtyOpt = Annotated[
+    bool,
+    typer.Option(
+        "--allow-dirty", help="Write into a committed results folder from uncommitted code."
+    ),
+]
+RestartUnfinishedOpt = Annotated[
+    bool,
+    typer.Option(
+        "--restart-unfinished",
+        help="Train runs an interrupted call left unfinished from step 0, not from "
+        "their last checkpoint (bit-exact results).",
+    ),
+]
+
 
 def check_split(split: str | None) -> None:
     """A one-line UserError for a split that is neither test nor validation."""

@@ -8,7 +8,9 @@ from typing import Annotated, Literal
 import typer
 
 from uavsim.cli.common import (
+    AllowDirtyOpt,
     ConfigOpt,
+    RestartUnfinishedOpt,
     SetOpt,
     check_batch_options,
     complete_preset,
@@ -48,20 +50,8 @@ def reproduce_command(
             ],
         ),
     ] = "all",
-    allow_dirty: Annotated[
-        bool,
-        typer.Option(
-            "--allow-dirty", help="Write into a committed results folder from uncommitted code."
-        ),
-    ] = False,
-    restart_unfinished: Annotated[
-        bool,
-        typer.Option(
-            "--restart-unfinished",
-            help="Train runs an interrupted call left unfinished from step 0, not from "
-            "their last checkpoint (bit-exact results).",
-        ),
-    ] = False,
+    allow_dirty: AllowDirtyOpt = False,
+    restart_unfinished: RestartUnfinishedOpt = False,
 ) -> None:
     """Reproduce a preset: every run, the table, Figs. 4–11 and claims.md.
 

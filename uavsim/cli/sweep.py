@@ -8,7 +8,9 @@ from typing import Annotated, Literal
 import typer
 
 from uavsim.cli.common import (
+    AllowDirtyOpt,
     ConfigOpt,
+    RestartUnfinishedOpt,
     SetOpt,
     SplitOpt,
     check_batch_options,
@@ -94,21 +96,9 @@ def sweep_command(
     dry_run: Annotated[
         bool, typer.Option("--dry-run", help="Only print the number of runs and CPU time.")
     ] = False,
-    allow_dirty: Annotated[
-        bool,
-        typer.Option(
-            "--allow-dirty", help="Write into a committed results folder from uncommitted code."
-        ),
-    ] = False,
+    allow_dirty: AllowDirtyOpt = False,
     split: SplitOpt = None,
-    restart_unfinished: Annotated[
-        bool,
-        typer.Option(
-            "--restart-unfinished",
-            help="Train runs an interrupted call left unfinished from step 0, not from "
-            "their last checkpoint (bit-exact results).",
-        ),
-    ] = False,
+    restart_unfinished: RestartUnfinishedOpt = False,
 ) -> None:
     """Run every point × scheme × seed of a sweep; finished runs are skipped.
 
