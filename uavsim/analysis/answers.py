@@ -74,7 +74,7 @@ def _select(df: pd.DataFrame, where: dict[str, str]) -> pd.DataFrame:
     return df[keep]
 
 
-def _one(rows: pd.DataFrame, text: str) -> pd.Series:
+def _one(rows: pd.DataFrame) -> pd.Series:
     if len(rows) != 1:
         raise ValueError(f"selects {len(rows)} rows, not 1: narrow it with COLUMN=VALUE")
     return rows.iloc[0]
@@ -108,7 +108,7 @@ def fill_placeholder(
     if kind == "count":
         return f"{len(rows):{fmt or '.0f'}}"
     if kind == "ci":
-        row = _one(rows, text)
+        row = _one(rows)
         col = col or ("mean" if "mean" in row.index else "diff")
         fmt = fmt or ("+.3f" if col == "diff" else ".3f")
         seeds = next((int(row[c]) for c in SEED_COLUMNS if c in row.index), 99)
@@ -121,7 +121,7 @@ def fill_placeholder(
     if col not in rows.columns:
         raise ValueError(f"no column {col!r} (columns: {', '.join(rows.columns)})")
     if kind == "cell":
-        return f"{_one(rows, text)[col]:{fmt or '.3f'}}"
+        return f"{_one(rows)[col]:{fmt or '.3f'}}"
     if rows.empty:
         raise ValueError("selects no rows")
     return f"{getattr(rows[col], STATISTICS[kind])():{fmt or '.3f'}}"

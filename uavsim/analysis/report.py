@@ -206,6 +206,7 @@ def studies_markdown(results: Path, preset: str, doc: Path, figures: Path, studi
         "page and compares. Each study changes one thing per point; what each answer "
         "means: [model.md §6](model.md#6-known-limitations) and §7.",
     ]
+    learns: dict[str, bool] | None = None
     for path in sorted(studies.glob("*.yaml")):
         csv, split = study_files(path, results)
         lines += ["", f"## {path.stem}", "", f"**Question.** {_question(path)}", ""]
@@ -224,7 +225,9 @@ def studies_markdown(results: Path, preset: str, doc: Path, figures: Path, studi
         answer = (yaml_load(path.read_text()) or {}).get("answer")
         lines += ["", "**Answer.**", ""]
         if answer:
-            lines += [fill_answer(str(answer), path, csv, results, learned_schemes(results)), ""]
+            if learns is None:  # read once per page, and only if a study has an answer
+                learns = learned_schemes(results)
+            lines += [fill_answer(str(answer), path, csv, results, learns), ""]
         lines += _answer(csv)
     return "\n".join(lines).rstrip() + "\n"
 
