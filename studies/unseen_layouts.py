@@ -136,7 +136,7 @@ def main(argv: list[str] | None = None) -> pd.DataFrame:
     ap.add_argument("--episodes", type=int, default=20)
     ap.add_argument("--out", type=Path, default=Path("results/quick/studies/unseen-layouts"))
     args = ap.parse_args(argv)
-    frames, trained = [], []
+    frames = []
     runs = trained_runs(args.runs)
     for layout in args.layouts:
         for folder in runs:
@@ -151,9 +151,10 @@ def main(argv: list[str] | None = None) -> pd.DataFrame:
     episodes = episodes[[*front, *COLUMNS]].sort_values(front)
     table = paired(episodes, trained)
     atomic_write_csv(episodes, args.out / "episodes.csv")
-    atomic_write_csv(summary(episodes), args.out / "summary.csv")
+    means = summary(episodes)
+    atomic_write_csv(means, args.out / "summary.csv")
     atomic_write_csv(table, args.out / "paired.csv")
-    print(summary(episodes).to_string(index=False, float_format=lambda v: f"{v:.3f}"))
+    print(means.to_string(index=False, float_format=lambda v: f"{v:.3f}"))
     print(table.to_string(index=False, float_format=lambda v: f"{v:+.3f}"))
     return table
 
