@@ -124,6 +124,8 @@ training:
     policy: mlp            # mlp (the paper) | per-uav (one actor shared by every UAV)
     policy_options: {}     # a plugin network's own parameters
     per_uav_ids: true      # per-uav: the UAV index is an input (breaks UAV symmetry)
+    value_epochs: null     # beyond the paper: critic epochs per update (null: n_epochs; more: value-only epochs after them)
+    motion_std_final: null # beyond the paper: the acceleration std scheduled linearly from exp(log_std_init) to this (null: learned)
   ddpg:
     learning_rate: 0.0005
     gamma: 0.99

@@ -273,12 +273,24 @@ class PPOConfig(_Strict):
     policy: str = "mlp"
     policy_options: dict[str, Any] = Field(default_factory=dict)
     per_uav_ids: bool = True  # per-uav: the UAV index is an input (breaks UAV symmetry)
+    # beyond the paper (uavsim.runner.ppo_variants): the critic's epochs per update (None:
+    # n_epochs; more: value-only epochs after the joint ones), and the acceleration
+    # entries' std scheduled linearly from exp(log_std_init) to this value, not learned
+    value_epochs: Annotated[int, Field(ge=1)] | None = None
+    motion_std_final: PosFloat | None = None
 
     _policy = field_validator("policy")(lambda v: POLICY_NETWORKS.check_name(v))
 
     @model_validator(mode="after")
     def _options(self) -> PPOConfig:
         POLICY_NETWORKS.check_options(self.policy, self.policy_options)
+        if self.value_epochs is not None and self.value_epochs < self.n_epochs:
+            raise ValueError(
+                f"value_epochs ({self.value_epochs}) must be at least n_epochs "
+                f"({self.n_epochs}): the critic takes part in every joint epoch"
+            )
+        if self.motion_std_final is not None and self.use_sde:
+            raise ValueError("motion_std_final schedules a plain Gaussian's std; not with use_sde")
         return self
 
 

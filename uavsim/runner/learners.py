@@ -11,7 +11,7 @@ from typing import Any
 
 import numpy as np
 import torch
-from stable_baselines3 import DDPG, PPO
+from stable_baselines3 import DDPG
 from stable_baselines3.common.base_class import BaseAlgorithm
 from stable_baselines3.common.noise import OrnsteinUhlenbeckActionNoise, VectorizedActionNoise
 from stable_baselines3.common.utils import LinearSchedule
@@ -21,6 +21,7 @@ from uavsim.config.models import Config
 from uavsim.envs.vec_env import UAVNetworkVecEnv
 from uavsim.errors import UserError
 from uavsim.runner.plan_search import load_plan, train_plan_search
+from uavsim.runner.ppo_variants import ScheduledPPO
 from uavsim.schemes.base import NetworkFactory
 from uavsim.schemes.networks import PolicySpec, ppo_network
 from uavsim.schemes.plan_search import PlannedController
@@ -38,10 +39,11 @@ def learning_rate(initial: float, schedule: str):
     return initial
 
 
-def make_ppo(cfg: Config, venv, layouts: Layouts, spec: PolicySpec, tb: str | None) -> PPO:
+def make_ppo(cfg: Config, venv, layouts: Layouts, spec: PolicySpec, tb: str | None) -> ScheduledPPO:
     p = cfg.training.ppo
     policy, policy_kwargs = spec
-    model = PPO(
+    motion = layouts.action_layout.motion
+    model = ScheduledPPO(
         policy,
         venv,
         learning_rate=learning_rate(p.learning_rate, p.lr_schedule),
@@ -59,6 +61,9 @@ def make_ppo(cfg: Config, venv, layouts: Layouts, spec: PolicySpec, tb: str | No
         device="cpu",
         tensorboard_log=tb,
         verbose=0,
+        value_epochs=p.value_epochs,
+        motion_std_final=p.motion_std_final,
+        motion_slice=(motion.start, motion.stop),
     )
     if p.log_std_init_association is not None:
         if not isinstance(getattr(model.policy, "log_std", None), torch.nn.Parameter):
@@ -113,7 +118,7 @@ class Learner:
 
 
 LEARNERS: dict[str, Learner] = {
-    "ppo": Learner(PPO, ppo_network, make_ppo),
+    "ppo": Learner(ScheduledPPO, ppo_network, make_ppo),
     "ddpg": Learner(DDPG, ddpg_network, make_ddpg),
 }
 
