@@ -167,16 +167,17 @@ def study_files(path: Path, results: Path) -> tuple[Path | None, str]:
     return None, split
 
 
-def _answer(csv: Path) -> list[str]:
-    """Each scheme's mean satisfaction per point with its interval (labels from the
-    study's JSON), and, where the study writes them, each point against its first."""
+def _answer(csv: Path, points: list[dict] | None) -> list[str]:
+    """Each scheme's mean satisfaction per point with its interval (labels from the study
+    file's ``points``, else from the JSON its run wrote), and, where the study writes
+    them, each point against its first."""
     meta = read_result_json(csv.with_suffix(".json"), "rerun the study")
     summary = read_result_csv(
         csv.with_suffix(".summary.csv"), ["x", "scheme", "n_seeds", "mean", "ci_low", "ci_high"]
     )
     df = read_result_csv(csv, ["x", "scheme", "seed", "run_dir"], "rerun the study")
     learns = _learns(csv, df)
-    labels = {float(q["x"]): q.get("label") for q in meta.get("points") or []}
+    labels = {float(q["x"]): q.get("label") for q in points or meta.get("points") or []}
     name = lambda x: labels.get(float(x)) or f"{meta.get('key') or 'x'} = {x:g}"  # noqa: E731
     lines = ["| point | scheme | seeds | mean satisfaction [95 %] |", "|---|---|---|---|"]
     for r in summary.sort_values(["x", "scheme"]).itertuples():
@@ -222,13 +223,14 @@ def studies_markdown(results: Path, preset: str, doc: Path, figures: Path, studi
         fig = figures / f"{path.stem}.png"
         lines += ["", "**Results.** " + ", ".join(files)
                   + (f"; {_link(fig, doc, 'figure')}" if fig.is_file() else "") + "."]  # fmt: skip
-        answer = (yaml_load(path.read_text()) or {}).get("answer")
+        spec = yaml_load(path.read_text()) or {}
+        answer = spec.get("answer")
         lines += ["", "**Answer.**", ""]
         if answer:
             if learns is None:  # read once per page, and only if a study has an answer
                 learns = learned_schemes(results)
             lines += [fill_answer(str(answer), path, csv, results, learns), ""]
-        lines += _answer(csv)
+        lines += _answer(csv, spec.get("points"))
     return "\n".join(lines).rstrip() + "\n"
 
 
