@@ -15,3 +15,17 @@ seeds: [0, 1]
 presets:
   smoke: {points: [0, 2], seeds: [0]}
   quick: {set: {training.total_steps: 500000}}
+answer: |
+  A curriculum over the battery does not teach proposed to save energy. Evaluated with
+  the full battery (each run's means over the same 20 episodes):
+
+  | point | satisfaction (2 seeds) | UAV failures per episode | first failure (slot) | violations per episode (boundary / obstacle) |
+  |---|---|---|---|---|
+  | none | {{ cell @summary x=0 scheme=proposed col=mean }} | {{ avg @csv x=0 col=uav_failures fmt=.1f }} | {{ avg @csv x=0 col=first_failure_slot fmt=.0f }} | {{ avg @csv x=0 col=viol_boundary fmt=.1f }} / {{ avg @csv x=0 col=viol_obstacle fmt=.1f }} |
+  | 2× battery first | {{ cell @summary x=1 scheme=proposed col=mean }} | {{ avg @csv x=1 col=uav_failures fmt=.1f }} | {{ avg @csv x=1 col=first_failure_slot fmt=.0f }} | {{ avg @csv x=1 col=viol_boundary fmt=.1f }} / {{ avg @csv x=1 col=viol_obstacle fmt=.1f }} |
+  | ½ battery first | {{ cell @summary x=2 scheme=proposed col=mean }} | {{ avg @csv x=2 col=uav_failures fmt=.1f }} | {{ avg @csv x=2 col=first_failure_slot fmt=.0f }} | {{ avg @csv x=2 col=viol_boundary fmt=.1f }} / {{ avg @csv x=2 col=viol_obstacle fmt=.1f }} |
+
+  Starting with half the battery gives an early energy signal (failures mid-episode), and
+  delays the failures a few slots, but does not prevent them: every UAV still fails.
+  With two seeds per point no difference prints an interval; the curriculum is an option
+  (`training.curriculum`), off by default.

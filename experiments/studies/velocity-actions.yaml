@@ -13,3 +13,15 @@ seeds: [0, 1]
 presets:
   smoke: {seeds: [0]}
   quick: {set: {training.total_steps: 500000}}
+answer: |
+  Velocity commands, tracked by the unchanged kinematics, do not help proposed find the
+  battery's cruise either (each run's means over the same 20 episodes):
+
+  | point | satisfaction (2 seeds) | UAV failures per episode | first failure (slot) | violations per episode (boundary / obstacle) |
+  |---|---|---|---|---|
+  | acceleration | {{ cell @summary x=0 scheme=proposed col=mean }} | {{ avg @csv x=0 col=uav_failures fmt=.1f }} | {{ avg @csv x=0 col=first_failure_slot fmt=.0f }} | {{ avg @csv x=0 col=viol_boundary fmt=.1f }} / {{ avg @csv x=0 col=viol_obstacle fmt=.1f }} |
+  | velocity command | {{ cell @summary x=1 scheme=proposed col=mean }} | {{ avg @csv x=1 col=uav_failures fmt=.1f }} | {{ avg @csv x=1 col=first_failure_slot fmt=.0f }} | {{ avg @csv x=1 col=viol_boundary fmt=.1f }} / {{ avg @csv x=1 col=viol_obstacle fmt=.1f }} |
+
+  With two seeds per point no difference prints an interval. `action.motion_mode:
+  velocity` stays an option; the cruise action (cruise-actions, shared-sat-cruise) is
+  the motion action that carries the speed.
