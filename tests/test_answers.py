@@ -105,6 +105,8 @@ def test_paragraphs_are_joined_into_lines_and_kept_apart(study) -> None:
     assert fill(text, study) == "One 4 rows.\n\nTwo."
     table = "Rows:\n\n  | x | n |\n  |---|---|\n  | 1 | {{ count @csv x=1 }} |\n\nEnd."
     assert fill(table, study) == "Rows:\n\n| x | n |\n|---|---|\n| 1 | 2 |\n\nEnd."
+    items = "  1. **One** of\n     {{ count @csv }}.\n  2. Two\n     lines.\n\n- a\n  b\n- c"
+    assert fill(items, study) == "1. **One** of 4.\n2. Two lines.\n\n- a b\n- c"
 
 
 @pytest.mark.parametrize(

@@ -132,7 +132,7 @@ def fill_answer(
 ) -> str:
     """``answer`` with every placeholder filled from the files of the study ``study``
     (its sweep CSV ``csv``, results folder ``results``), its paragraphs each on one line
-    (a markdown table keeps its rows).
+    (a markdown table keeps its rows, a list its items).
     A placeholder that does not resolve is an error naming the study and the placeholder."""
 
     def one(match: re.Match[str]) -> str:
@@ -145,9 +145,20 @@ def fill_answer(
     return "\n\n".join(_paragraph(p) for p in paragraphs)
 
 
+LIST_ITEM = re.compile(r"(?:\d+\.|[-*]) ")
+
+
 def _paragraph(text: str) -> str:
-    """A paragraph on one line; a markdown table (every line starts with |) keeps its rows."""
+    """A paragraph on one line; a markdown table (every line starts with |) keeps its rows;
+    a list (its first line starts with ``1. `` or ``- ``) keeps one line per item."""
     lines = [line.strip() for line in text.strip().splitlines()]
     if all(line.startswith("|") for line in lines):
         return "\n".join(lines)
+    if LIST_ITEM.match(lines[0]):
+        items: list[list[str]] = []
+        for line in lines:
+            if LIST_ITEM.match(line) or not items:
+                items.append([])
+            items[-1].append(line)
+        return "\n".join(" ".join(" ".join(item).split()) for item in items)
     return " ".join(text.split())
