@@ -20,3 +20,27 @@ seeds: [0, 1, 2]
 presets:
   smoke: {points: [0, 20], seeds: [0], set: {training.n_envs: 2, training.ppo.n_steps: 40}}
   quick: {set: {training.total_steps: 1000000}}
+answer: |
+  Nor is the delay of the energy signal what stops proposed. The shaping
+  (`reward.energy_shaping`, model.md §2) charges power drawn above the budget that lasts
+  to the end of the episode in the slot it is drawn, and a failure at once. Paired over
+  the same seeds' evaluation episodes (`python studies/learning_curves.py --study
+  energy-shaping`):
+
+  | point | satisfaction [95 %] | − no shaping [95 %] | first failure, − no shaping (slots) [95 %] | UAV failures per episode | last 20 % of training |
+  |---|---|---|---|---|---|
+  | no energy shaping | {{ ci @summary x=0 scheme=proposed }} |  |  | {{ avg @csv x=0 col=uav_failures fmt=.1f }} | {{ cell ../benchmarks/energy_shaping_summary.csv energy_shaping=0 col=late_satisfaction }} |
+  | w = 5 | {{ ci @summary x=5 scheme=proposed }} | {{ ci ../benchmarks/energy_shaping_paired.csv energy_shaping=5 metric=mean_satisfaction col=difference fmt=+.3f }} | {{ ci ../benchmarks/energy_shaping_paired.csv energy_shaping=5 metric=first_failure_slot col=difference fmt=+.1f }} | {{ avg @csv x=5 col=uav_failures fmt=.1f }} | {{ cell ../benchmarks/energy_shaping_summary.csv energy_shaping=5 col=late_satisfaction }} |
+  | w = 20 | {{ ci @summary x=20 scheme=proposed }} | {{ ci ../benchmarks/energy_shaping_paired.csv energy_shaping=20 metric=mean_satisfaction col=difference fmt=+.3f }} | {{ ci ../benchmarks/energy_shaping_paired.csv energy_shaping=20 metric=first_failure_slot col=difference fmt=+.1f }} | {{ avg @csv x=20 col=uav_failures fmt=.1f }} | {{ cell ../benchmarks/energy_shaping_summary.csv energy_shaping=20 col=late_satisfaction }} |
+
+  Every UAV still fails in every episode, and no later. At w = 20 three UAVs drawing
+  115 W (the 8 M-step policies' mean, `results/benchmarks/energy_gap.csv`) lose about
+  0.05 reward per slot to the shaping, a tenth of the satisfaction they earn, so the
+  signal is not too weak to see. Being potential-based, it cannot change the optimal
+  policy, only how soon the critic's errors about the battery stop misleading the
+  advantages. That it changes nothing suggests that the critic already prices the
+  battery about as well as the shaping would, and that what is missing is a policy that
+  finds the cruise: accelerations with Gaussian noise on them, chosen slot by slot,
+  rarely hold the max-endurance speed for long (the PPO review later measured this:
+  sampled policies fly faster and fail later than their mean). The w = 0 point is
+  ppo-epochs' 3-epoch point, byte for byte (the option off changes no bit).

@@ -17,3 +17,18 @@ seeds: [0, 1, 2]
 presets:
   smoke: {points: [0.99, 0.999], seeds: [0], set: {training.n_envs: 2, training.ppo.n_steps: 40}}
   quick: {set: {training.total_steps: 1000000}}
+answer: |
+  The discount is not what stops proposed. Paired over the same seeds' evaluation
+  episodes (`python studies/learning_curves.py --study ppo-gamma` writes the paired table
+  and `results/benchmarks/ppo_gamma.png`):
+
+  | point | satisfaction [95 %] | − γ 0.99 [95 %] | first failure, − γ 0.99 (slots) [95 %] | UAV failures per episode | last 20 % of training |
+  |---|---|---|---|---|---|
+  | γ 0.99 (the specification's) | {{ ci @summary x=0.99 scheme=proposed }} |  |  | {{ avg @csv x=0.99 col=uav_failures fmt=.1f }} | {{ cell ../benchmarks/ppo_gamma_summary.csv gamma=0.99 col=late_satisfaction }} |
+  | γ 0.995 | {{ ci @summary x=0.995 scheme=proposed }} | {{ ci ../benchmarks/ppo_gamma_paired.csv gamma=0.995 metric=mean_satisfaction col=difference fmt=+.3f }} | {{ ci ../benchmarks/ppo_gamma_paired.csv gamma=0.995 metric=first_failure_slot col=difference fmt=+.1f }} | {{ avg @csv x=0.995 col=uav_failures fmt=.1f }} | {{ cell ../benchmarks/ppo_gamma_summary.csv gamma=0.995 col=late_satisfaction }} |
+  | γ 0.999 | {{ ci @summary x=0.999 scheme=proposed }} | {{ ci ../benchmarks/ppo_gamma_paired.csv gamma=0.999 metric=mean_satisfaction col=difference fmt=+.3f }} | {{ ci ../benchmarks/ppo_gamma_paired.csv gamma=0.999 metric=first_failure_slot col=difference fmt=+.1f }} | {{ avg @csv x=0.999 col=uav_failures fmt=.1f }} | {{ cell ../benchmarks/ppo_gamma_summary.csv gamma=0.999 col=late_satisfaction }} |
+
+  Every UAV still fails in every episode, no sooner or later, and the learning curves
+  coincide: a longer horizon alone does not make the critic price the battery within 1 M
+  steps. A diagnostic only, since the specification fixes γ = 0.99. The γ 0.99 point is
+  ppo-epochs' 3-epoch point, byte for byte.
