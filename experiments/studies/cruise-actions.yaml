@@ -21,3 +21,23 @@ seeds: [0, 1, 2]
 presets:
   smoke: {points: [0, 1], seeds: [0], set: {training.n_envs: 2, training.ppo.n_steps: 40}}
   quick: {set: {training.total_steps: 1000000}}
+answer: |
+  Cruise actions do not help proposed. Paired over the same seeds' evaluation episodes
+  (`python studies/learning_curves.py --study cruise-actions`):
+
+  | motion action | satisfaction [95 %] | − acceleration [95 %] | UAV failures per episode, − acceleration | boundary violations per episode, − acceleration | first failure, − acceleration (slots) | last 20 % of training |
+  |---|---|---|---|---|---|---|
+  | acceleration (the specification's) | {{ ci @summary x=0 scheme=proposed }} |  |  |  |  | {{ cell ../benchmarks/cruise_actions_summary.csv motion_mode=0 col=late_satisfaction }} |
+  | cruise, speed V* ± 50 % | {{ ci @summary x=1 scheme=proposed }} | {{ ci ../benchmarks/cruise_actions_paired.csv motion_mode=1 metric=mean_satisfaction col=difference fmt=+.3f }} | {{ ci ../benchmarks/cruise_actions_paired.csv motion_mode=1 metric=uav_failures col=difference fmt=+.1f }} | {{ ci ../benchmarks/cruise_actions_paired.csv motion_mode=1 metric=viol_boundary col=difference fmt=+.0f }} | {{ ci ../benchmarks/cruise_actions_paired.csv motion_mode=1 metric=first_failure_slot col=difference fmt=+.0f }} | {{ cell ../benchmarks/cruise_actions_summary.csv motion_mode=1 col=late_satisfaction }} |
+  | cruise at V* | {{ ci @summary x=2 scheme=proposed }} | {{ ci ../benchmarks/cruise_actions_paired.csv motion_mode=2 metric=mean_satisfaction col=difference fmt=+.3f }} | {{ ci ../benchmarks/cruise_actions_paired.csv motion_mode=2 metric=uav_failures col=difference fmt=+.1f }} | {{ ci ../benchmarks/cruise_actions_paired.csv motion_mode=2 metric=viol_boundary col=difference fmt=+.0f }} | no failure | {{ cell ../benchmarks/cruise_actions_summary.csv motion_mode=2 col=late_satisfaction }} |
+
+  With the speed held at V* no UAV ever fails, but the flat actor does not learn to steer
+  a vehicle that turns at most 0.51 rad per slot (a 19 m radius) away from the walls:
+  the boundary violations rise, the training curve stays flat from a higher start, and
+  the critic fits the returns far worse (median explained variance
+  {{ median ../benchmarks/sweeps/cruise-actions/proposed/x2-s*/diagnostics.csv col=explained_variance fmt=.2f }} against
+  {{ median ../benchmarks/sweeps/cruise-actions/proposed/x0-s*/diagnostics.csv col=explained_variance fmt=.2f }} with accelerations). Where the speed is
+  free it learns to slow down, and its UAVs fail again. The heuristic flies the cruise
+  action within 0.01 of its own satisfaction with no violation and no failure
+  (`tests/test_heuristic.py`): the action can express the cruise that lasts; the flat PPO
+  actor does not find it in 1 M steps.

@@ -13,3 +13,15 @@ seeds: [0, 1, 2]
 presets:
   smoke: {seeds: [0], set: {training.n_envs: 2, training.ppo.n_steps: 40}}
   quick: {set: {training.total_steps: 1000000}}
+answer: |
+  To 1 M steps shared-sat with the cruise at V* scores {{ ci @summary x=2 scheme=shared-sat }}
+  (seeds {{ min @csv col=mean_satisfaction }} to {{ max @csv col=mean_satisfaction }}); at
+  most {{ max @csv col=uav_failures fmt=.1f }} UAV failures per episode, and at most
+  {{ max @csv col=viol_boundary fmt=.2f }} boundary, {{ max @csv col=viol_obstacle fmt=.2f }}
+  obstacle and {{ max @csv col=viol_collision fmt=.2f }} collision violations per episode
+  (per seed). The last 20 % of training average
+  {{ cell ../benchmarks/shared_sat_cruise_1m_summary.csv motion_mode=2 col=late_satisfaction }}. It is the best
+  purely neural policy before the imitation studies, still below heuristic
+  ({{ cell evaluation.csv scheme=heuristic col=mean_satisfaction }} on the default scenario)
+  and far below heuristic-sat ({{ cell evaluation.csv scheme=heuristic-sat col=mean_satisfaction }}),
+  whose zf-sat beams it shares.

@@ -12,3 +12,10 @@ seeds: [0, 1, 2]
 presets:
   smoke: {set: {training.n_envs: 2, training.ppo.n_steps: 40}}
   quick: {set: {training.total_steps: 500000}}
+answer: |
+  With the speed free within ±50 % of V* no UAV fails either (at most
+  {{ max @csv col=uav_failures fmt=.1f }} per episode; unlike proposed, the per-UAV actor does not
+  slow down into failures), but it is no better than at V* (shared-sat-cruise):
+  {{ ci @summary x=1 scheme=shared-sat }} (seeds {{ min @csv col=mean_satisfaction }} to
+  {{ max @csv col=mean_satisfaction }}), with up to {{ max @csv col=viol_collision fmt=.1f }}
+  collision violations per episode on one seed.

@@ -19,3 +19,17 @@ seeds: [0, 1, 2]
 presets:
   smoke: {seeds: [0], set: {training.n_envs: 2, training.ppo.n_steps: 40}}
   quick: {set: {training.total_steps: 500000}}
+answer: |
+  The cruise at V* does help shared-sat, the per-UAV actor. Paired over the same seeds'
+  evaluation episodes (`python studies/learning_curves.py --study shared-sat-cruise`):
+  {{ ci @summary x=2 scheme=shared-sat }} against {{ ci @summary x=0 scheme=shared-sat }}
+  with velocity commands, {{ ci ../benchmarks/shared_sat_cruise_paired.csv motion_mode=2 metric=mean_satisfaction col=difference fmt=+.3f }}; UAV failures
+  per episode change by {{ ci ../benchmarks/shared_sat_cruise_paired.csv motion_mode=2 metric=uav_failures col=difference fmt=+.1f }} (none is left) and
+  boundary violations by {{ ci ../benchmarks/shared_sat_cruise_paired.csv motion_mode=2 metric=viol_boundary col=difference fmt=+.2f }}.
+  `python studies/energy_gap.py` splits each policy's gap to heuristic into positioning
+  and energy (`results/benchmarks/energy_gap_split.csv`): the cruise removes the energy
+  part, and a positioning part is left. Its deterministic evaluation, not its training
+  episodes, counts here: the last 20 % of training average
+  {{ cell ../benchmarks/shared_sat_cruise_summary.csv motion_mode=0 col=late_satisfaction }} with velocity
+  commands (stochastic actions) and {{ cell ../benchmarks/shared_sat_cruise_summary.csv motion_mode=2 col=late_satisfaction }}
+  with the cruise. The x = 0 point is the committed quick runs, copied in.
