@@ -1,4 +1,4 @@
-# uavsim default configuration: every default of ../shared/SPEC.md §1–7 with its unit.
+# uavsim default configuration: every default of the specification (docs/model.md §8) with its unit.
 # Derived values (N_r = antennas_x·antennas_y, slots = duration/dt, linear noise and
 # power) are computed by the code and must not be written here.
 # Override any key from the command line: --set channel.p_max_dbm=35
@@ -60,7 +60,7 @@ channel:
   antennas_x: 4          # A_x
   antennas_y: 4          # A_y
   spectrum: orthogonal   # orthogonal | shared (co-channel UAVs interfere)
-  model: rician-upa      # channel model: rician-upa (SPEC §4) or a registered plugin
+  model: rician-upa      # channel model: rician-upa (docs/model.md §8.4) or a registered plugin
   options: {}            # a plugin channel model's own parameters
 
 beamforming:
@@ -93,7 +93,7 @@ reward:
 
 action:
   motion: true             # false: UAVs stay where they start (fixed scheme)
-  motion_mode: acceleration # acceleration (a/a_max, SPEC) | velocity (tracked v_cmd/v_max)
+  motion_mode: acceleration # acceleration (a/a_max, the specification's) | velocity (tracked v_cmd/v_max)
                            # | cruise (turn, speed, climb about level flight at V*)
   motion_options: {}       # a plugin motion action's own parameters
   cruise_speed_range: 0.5  # cruise: speed V*·(1 ± this); 0 fixes it at V*
@@ -102,7 +102,7 @@ action:
 
 training:
   total_steps: 200000      # env steps over all envs (1,000 episodes of 200 slots)
-  n_envs: 64               # scenarios stepped together by the batched env (issue 9 study)
+  n_envs: 64               # scenarios stepped together by the batched env (the rollout-shape study)
   eval_episodes: 20        # evaluation episodes (seeds disjoint from training)
   checkpoint_every: 20000  # env steps between checkpoints
   normalize_reward: true   # scale rewards by a running return std (SB3 VecNormalize)
@@ -115,7 +115,7 @@ training:
     gae_lambda: 0.95
     clip_range: 0.2
     target_kl: null        # early-stop an update's epochs past this KL (null: never)
-    lr_schedule: linear    # constant | linear (learning_rate decays linearly to 0 over the run; issue 10 study)
+    lr_schedule: linear    # constant | linear (learning_rate decays linearly to 0 over the run; the ppo-tuning study)
     ent_coef: 0.0
     log_std_init: -1.0     # initial log std of the Gaussian policy (std 0.37 of the ±1 range)
     log_std_init_association: null  # initial log std of the association adjustments (null: same)

@@ -1,4 +1,4 @@
-# Issue 9, item 4, for the paper's other PPO schemes: do proposed-sat, proposed-shared
+# For the paper's other PPO schemes: do proposed-sat, proposed-shared
 # and pure-ppo learn as well at 3 epochs per update as at the current default of 10?
 # (proposed: ppo-epochs.yaml; residual-sat, shared-sat: their own studies.) 3 training
 # seeds at their quick budgets (200 K steps; pure-ppo 500 K); compare the points in the

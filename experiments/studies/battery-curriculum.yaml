@@ -1,4 +1,4 @@
-# Issue 10, item 3 (curricula): does a curriculum over the battery let the paper's
+# Curricula: does a curriculum over the battery let the paper's
 # `proposed` learn to save energy (docs/model.md §6: every UAV still fails, the energy
 # signal arrives only after slot ~145)? One change per point, 2 seeds × 500 K steps.
 # Training episodes start with battery_start × energy.battery_j, moving linearly to 1 over

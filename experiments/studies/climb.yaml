@@ -1,4 +1,4 @@
-# Issue 13, item 3: climb power as an option. The default scenario with energy.climb none
+# Climb power as an option. The default scenario with energy.climb none
 # (the paper's horizontal model fed the 3-D speed) against linear (+ W·max(v_z, 0),
 # W = 20 N): the heuristic, its zf-sat variant and the learned residual-sat, 1 seed, and
 # the best learned scheme, plan-search, 3 seeds searched as in the paper sweeps (8 × 8).

@@ -13,7 +13,7 @@
 label: "motion action (0 = acceleration, 1 = cruise ±50 %, 2 = cruise at V*)"
 title: "the motion action at 3 epochs per update"
 points:
-  - {x: 0, label: "acceleration (SPEC)", set: {training.ppo.n_epochs: 3}}
+  - {x: 0, label: "acceleration (the specification's)", set: {training.ppo.n_epochs: 3}}
   - {x: 1, label: "cruise, speed V* ± 50 %", set: {training.ppo.n_epochs: 3, action.motion_mode: cruise}}
   - {x: 2, label: "cruise at V*", set: {training.ppo.n_epochs: 3, action.motion_mode: cruise, action.cruise_speed_range: 0}}
 schemes: [proposed]

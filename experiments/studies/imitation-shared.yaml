@@ -1,4 +1,4 @@
-# imitation-sat cloned heuristic-sat into SPEC's flat [256, 128] actor and scored 0.682
+# imitation-sat cloned heuristic-sat into the specification's flat [256, 128] actor and scored 0.682
 # against the expert's 0.957 (imitation-warmstart). Does the per-UAV actor shared by
 # every UAV (training.ppo.policy: per-uav, with the UAV index; shared-sat's actor) clone
 # it better, and the cruise action (action.motion_mode: cruise, speed within ±50 % of V*)
@@ -28,7 +28,7 @@ answer: |
   The per-UAV actor clones the planner almost exactly, but not above it. The per-UAV
   clone scores {{ ci @summary x=0 scheme=imitation-sat }} against heuristic-sat's
   {{ ci @summary x=0 scheme=heuristic-sat }} on the same validation episodes, paired
-  {{ ci @paired x=0 scheme=imitation-sat reference=heuristic-sat }}, where SPEC's flat
+  {{ ci @paired x=0 scheme=imitation-sat reference=heuristic-sat }}, where the specification's flat
   actor cloned it to {{ ci sweeps/imitation-warmstart.validation.summary.csv x=0 scheme=imitation-sat }}
   (imitation-warmstart). It is not yet the planner's equal in safety: a UAV fails in some
   episodes ({{ avg @csv x=0 scheme=imitation-sat col=uav_failures fmt=.2f }} failures per

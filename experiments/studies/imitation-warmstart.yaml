@@ -1,4 +1,4 @@
-# imitation-sat (beyond the paper, issue "a neural policy that beats the planner"): does
+# imitation-sat (beyond the paper): does
 # a policy cloned from heuristic-sat (behaviour cloning + 4 DAgger rounds, its critic
 # trained first with the actor frozen for 100 K steps) hold the planner's score without
 # the planner, and does PPO fine-tuning keep or improve it? Point 0 stops after one PPO
@@ -24,7 +24,7 @@ presets:
     set: {training.total_steps: 200000}
     scheme_seeds: {heuristic-sat: [0]}
 answer: |
-  A warm start by imitation into SPEC's flat actor does not carry the planner's score.
+  A warm start by imitation into the specification's flat actor does not carry the planner's score.
   The clone (5 rounds of 64 episodes: 1 expert round, 4 DAgger rounds) scores
   {{ ci @summary x=0 scheme=imitation-sat }} against the expert's
   {{ ci @summary x=0 scheme=heuristic-sat }}: every UAV fails

@@ -1,4 +1,4 @@
-# Issue 10, item 3: does plan-search's gain over heuristic-sat hold on other layouts, or
+# Does plan-search's gain over heuristic-sat hold on other layouts, or
 # only on the default one? Five fixed layouts (users.layout_seed; 2018 is the default
 # scenario's), heuristic-sat and plan-search trained per layout (2 seeds × 1 M steps),
 # paired over the same 20 evaluation episodes in NAME.paired.csv. x is the layout seed.

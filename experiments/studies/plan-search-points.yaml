@@ -1,4 +1,4 @@
-# Issue 10, item 3: does plan-search's gain over heuristic-sat hold away from the default
+# Does plan-search's gain over heuristic-sat hold away from the default
 # parameters? The two end points of each paper sweep (Figs. 5–10), one change per point
 # from the default scenario; heuristic-sat and plan-search (2 seeds × 1 M steps, as on the
 # default scenario), paired over the same 20 evaluation episodes in NAME.paired.csv.

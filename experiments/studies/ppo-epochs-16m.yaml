@@ -1,4 +1,4 @@
-# Issue 9, item 4, fourth follow-up of ppo-epochs.yaml: at 3 epochs per update `proposed`
+# Fourth follow-up of ppo-epochs.yaml: at 3 epochs per update `proposed`
 # was still rising at 8 M steps (ppo-epochs-8m.yaml, criterion +0.006 to +0.020, 0.667
 # [0.631, 0.702] against heuristic's 0.821). Does doubling the budget again close the gap,
 # or plateau? A pilot of 2 seeds (the CPU of one session: about 2.4 CPU-h), new runs (the

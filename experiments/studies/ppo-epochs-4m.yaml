@@ -1,4 +1,4 @@
-# Issue 9, item 4, second follow-up of ppo-epochs.yaml: at 3 epochs per update `proposed`
+# Second follow-up of ppo-epochs.yaml: at 3 epochs per update `proposed`
 # was still rising at 2 M steps (ppo-epochs-plateau.yaml, criterion +0.013 to +0.030). Does
 # it plateau by 4 M, and where? 3 seeds, new runs (the linear lr decays over the budget).
 # Run: uavsim sweep experiments/studies/ppo-epochs-4m.yaml --preset quick --results results/benchmarks

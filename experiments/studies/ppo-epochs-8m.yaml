@@ -1,4 +1,4 @@
-# Issue 9, item 4, third follow-up of ppo-epochs.yaml: at 3 epochs per update `proposed`
+# Third follow-up of ppo-epochs.yaml: at 3 epochs per update `proposed`
 # was still rising at 4 M steps (ppo-epochs-4m.yaml, criterion +0.018 to +0.024). Does it
 # plateau by 8 M, and where? The budget the next full regeneration needs if it adopts 3
 # epochs. 3 seeds, new runs (the linear lr decays over the budget).

@@ -1,4 +1,4 @@
-# Issue 9, item 4, follow-up of ppo-epochs.yaml: at 3 epochs per update `proposed` had not
+# Follow-up of ppo-epochs.yaml: at 3 epochs per update `proposed` had not
 # plateaued by 1 M steps (criterion +0.011 to +0.030). Where does it plateau, and at what
 # level? 3 epochs trained for 2 M steps (3 seeds; new runs, not continuations: the linear lr
 # decays over the whole budget), for the budget of the regeneration that would adopt 3 epochs.

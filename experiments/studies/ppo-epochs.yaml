@@ -1,4 +1,4 @@
-# Issue 9, item 4: would fewer PPO epochs buy throughput without learning less? SPEC §7
+# Would fewer PPO epochs buy throughput without learning less? model.md §8.7
 # leaves the epochs open. `proposed` on its defaults (64 envs × 32 steps, minibatch 256,
 # linear lr) at 10 (the default), 5, 3, 2 and 1 epochs per update, 3 training seeds each,
 # at its plateau budget of the quick reproduction (1 M steps). The 10-epoch point is the

@@ -1,4 +1,4 @@
-# Issue 10, item 2: the paper's `proposed` given its best chance within SPEC §7. One change
+# The paper's `proposed` given its best chance within model.md §8.7. One change
 # per point to what §7 leaves open (the flat [256, 128] MLP, the action, ZF water-filling,
 # lr 5e-4, γ, minibatch 256, GAE and clip stay), 64 envs × 32 steps, 2 seeds, 200 K steps.
 # x is only a label. Diagnostics (approx KL, clip fraction, explained variance) are in each

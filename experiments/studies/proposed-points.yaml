@@ -1,4 +1,4 @@
-# Issue 11: the sweeps train `proposed` for 150 K steps, below its 1 M-step plateau on the
+# The sweeps train `proposed` for 150 K steps, below its 1 M-step plateau on the
 # default scenario. Do the paper's trends for it (C3, C5-C8) hold at the plateau budget?
 # The two end points of each paper sweep (Figs. 5-10), one change per point from the
 # default scenario, `proposed` at 1 M steps, 2 seeds; compare with the sweeps' 150 K runs

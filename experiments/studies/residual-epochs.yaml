@@ -1,4 +1,4 @@
-# Issue 9, item 4, for the other PPO schemes: 3 epochs per update learn more than 10 for
+# For the other PPO schemes: 3 epochs per update learn more than 10 for
 # `proposed` (ppo-epochs.yaml), but a new default changes every PPO scheme. Does
 # residual-sat (residual PPO over heuristic-sat) learn as well at 3 epochs? 3 training
 # seeds at its budget of the quick reproduction (1 M steps); the 10-epoch point is the

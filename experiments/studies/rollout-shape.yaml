@@ -1,4 +1,4 @@
-# Issue 9, item 4: PPO rollout shape for throughput, at the same env-step budget.
+# PPO rollout shape for throughput, at the same env-step budget.
 # `proposed`, the old default (8 envs × 256 steps) against 64 envs × 32 steps (the same
 # 2,048-step rollout, 10 epochs, minibatch 256), 3 training seeds, 200 K steps each.
 # Run: uavsim sweep experiments/studies/rollout-shape.yaml --preset quick --results results/benchmarks

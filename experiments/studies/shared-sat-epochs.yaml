@@ -1,4 +1,4 @@
-# Issue 9, item 4, for the other PPO schemes: does shared-sat (the per-UAV actor with
+# For the other PPO schemes: does shared-sat (the per-UAV actor with
 # velocity commands, purely learned) learn as well at 3 epochs per update as at 10?
 # 3 training seeds at its budget of the quick reproduction (500 K steps); the 10-epoch
 # point is the current default (10). Run:
