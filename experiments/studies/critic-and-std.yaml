@@ -21,3 +21,23 @@ seeds: [0, 1, 2]
 presets:
   smoke: {seeds: [0], set: {training.n_envs: 2, training.ppo.n_steps: 40}}
   quick: {set: {training.total_steps: 200000}}
+answer: |
+  Neither change helps proposed, and neither saves the batteries. Against proposed's
+  defaults, on the same validation episodes:
+
+  | point | satisfaction [95 %] | − none [95 %] | violations per episode, − none [95 %] | approx KL (median) | explained variance (median) | UAV failures per episode | first failure (slot) |
+  |---|---|---|---|---|---|---|---|
+  | none (proposed) | {{ ci @summary x=0 scheme=proposed }} | | | {{ median sweeps/critic-and-std/proposed/x0-s*/diagnostics.csv col=approx_kl fmt=.2f }} | {{ median sweeps/critic-and-std/proposed/x0-s*/diagnostics.csv col=explained_variance fmt=.2f }} | {{ avg @csv x=0 col=uav_failures fmt=.1f }} | {{ avg @csv x=0 col=first_failure_slot fmt=.0f }} |
+  | 20 critic epochs per update | {{ ci @summary x=1 scheme=proposed }} | {{ ci @points x=1 scheme=proposed metric=mean_satisfaction }} | {{ ci @points x=1 scheme=proposed metric=violations fmt=+.1f }} | {{ median sweeps/critic-and-std/proposed/x1-s*/diagnostics.csv col=approx_kl fmt=.2f }} | {{ median sweeps/critic-and-std/proposed/x1-s*/diagnostics.csv col=explained_variance fmt=.2f }} | {{ avg @csv x=1 col=uav_failures fmt=.1f }} | {{ avg @csv x=1 col=first_failure_slot fmt=.0f }} |
+  | motion std 0.37 → 0.05 | {{ ci @summary x=2 scheme=proposed }} | {{ ci @points x=2 scheme=proposed metric=mean_satisfaction }} | {{ ci @points x=2 scheme=proposed metric=violations fmt=+.1f }} | {{ median sweeps/critic-and-std/proposed/x2-s*/diagnostics.csv col=approx_kl fmt=.2f }} | {{ median sweeps/critic-and-std/proposed/x2-s*/diagnostics.csv col=explained_variance fmt=.2f }} | {{ avg @csv x=2 col=uav_failures fmt=.1f }} | {{ avg @csv x=2 col=first_failure_slot fmt=.0f }} |
+
+  Twice the critic's epochs leave its explained variance (computed by SB3 on each
+  rollout, before the update) where it was and change nothing else: the critic's fit is
+  not what holds the policy back at this budget, so de-phasing the 64 scenarios' episode
+  starts, which would matter only through the critic's windows, is not pursued. A motion
+  std scheduled down to 0.05 makes the late rollouts play nearly the mean action, and the
+  UAVs still fail at the same slot (the mean action draws more than the battery lasts
+  for), while the boundary violations rise (less noise, no better steering). The speed the battery needs is not
+  found by shrinking the noise around a mean that never had it. Neither option is adopted;
+  both stay in the config (`training.ppo.value_epochs`, `training.ppo.motion_std_final`).
+  Point 0 is byte for byte association-frozen's point 0.
