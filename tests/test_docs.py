@@ -178,3 +178,26 @@ def test_docs_studies_md_is_what_uavsim_report_writes_from_the_committed_files()
     )  # fmt: skip
     assert text == doc.read_text(), "run `uavsim report --preset quick`"
     assert text.count("\n## ") == len(list((ROOT / "experiments" / "studies").glob("*.yaml")))
+
+
+def test_the_calibration_table_is_the_committed_evaluation() -> None:
+    """§5's calibration numbers are those of results/quick's fixed and random runs."""
+    import json
+
+    text = " ".join(MODEL_MD.read_text().split())
+    runs = ROOT / "results" / "quick" / "runs"
+    fixed, rand = (json.loads((runs / f"{s}-s0" / "eval" / "summary.json").read_text())
+                   for s in ("fixed", "random"))  # fmt: skip
+    for d, name in (
+        (fixed, "`fixed` (hover at start, gain association)"),
+        (rand, "`random` actions"),
+    ):
+        row = (f"| {name} | {d['mean_satisfaction']:.3f} ± {d['mean_satisfaction_std']:.3f} | "
+               f"{d['served_fraction']:.2f} |")  # fmt: skip
+        assert row in text, row
+    assert f"| slot {fixed['first_failure_slot']:.0f} |" in text
+    assert f"| slot {rand['first_failure_slot']:.0f} (mean) |" in text
+    served = fixed["mean_satisfaction"] / fixed["served_fraction"]
+    assert f"Hovering gives {fixed['mean_satisfaction']:.2f} ({served:.2f} over the slots" in text
+    longer = rand["first_failure_slot"] - fixed["first_failure_slot"]
+    assert f"random UAVs live {longer:.0f} slots longer" in text
