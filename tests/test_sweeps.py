@@ -590,9 +590,12 @@ def _committed_sweeps() -> list[tuple[Path, Path]]:
     out = []
     for path in sorted((repo / "experiments").glob("*/*.yaml")):
         for root in (repo / "results" / "quick", repo / "results" / "benchmarks"):
-            if (root / "sweeps" / f"{path.stem}.csv").is_file():
+            if any((root / "sweeps" / f"{path.stem}{s}.csv").is_file() for s in SPLIT_SUFFIXES):
                 out.append((path, root))
     return out
+
+
+SPLIT_SUFFIXES = ("", ".validation")  # a study on test or on validation episodes
 
 
 @pytest.mark.parametrize("path,root", _committed_sweeps(), ids=lambda v: v.stem)
@@ -603,7 +606,9 @@ def test_committed_sweep_runs_match_what_their_file_resolves_to_today(path, root
     from uavsim.runner.tasks import is_done
 
     name, sweep = load_sweep(str(path))
-    listed = set(pd.read_csv(root / "sweeps" / f"{name}.csv")["run_dir"])
+    csv = next(root / "sweeps" / f"{name}{s}.csv" for s in SPLIT_SUFFIXES
+               if (root / "sweeps" / f"{name}{s}.csv").is_file())  # fmt: skip
+    listed = set(pd.read_csv(csv)["run_dir"])
     specs = [
         s for s in sweep_specs(name, sweep, "quick", root)
         if str(s.run_dir.relative_to(root / "sweeps")) in listed
@@ -727,8 +732,9 @@ def test_committed_sweep_meta_is_what_its_file_writes_today(path, root) -> None:
     from uavsim.runner.sweep import load_sweep, sweep_meta
 
     name, sweep = load_sweep(str(path))
-    meta = json.loads((root / "sweeps" / f"{name}.json").read_text())
-    assert meta == sweep_meta(name, sweep)
+    split = next(s for s in SPLIT_SUFFIXES if (root / "sweeps" / f"{name}{s}.csv").is_file())
+    meta = json.loads((root / "sweeps" / f"{name}{split}.json").read_text())
+    assert meta == sweep_meta(name, sweep, split=split.lstrip(".") or "test")
 
 
 STUDY = """
