@@ -28,6 +28,9 @@ def write_sweep(path: Path, body: str) -> Path:
 
 
 GOOD = TINY_SWEEP
+# under pytest-xdist the Ray tests share one worker: a local Ray runtime started by one
+# must not be the cluster that another's `--ray-address auto` finds
+RAY_GROUP = pytest.mark.xdist_group("ray")
 
 
 def test_sweep_end_to_end_and_plot(tmp_path, monkeypatch) -> None:
@@ -178,6 +181,7 @@ def test_reproduce_dry_run_counts_runs() -> None:
     assert "runs" in res.output and "CPU-minutes" in res.output
 
 
+@RAY_GROUP
 def test_ray_backend_matches_local_backend(tmp_path) -> None:
     pytest.importorskip("ray")
     sweep = write_sweep(tmp_path / "uav-count.yaml", GOOD)  # fixed, and proposed trained
@@ -204,6 +208,7 @@ def test_ray_backend_matches_local_backend(tmp_path) -> None:
     assert len(tables["local"]) > 4 and tables["local"] == tables["ray"]
 
 
+@RAY_GROUP
 def test_ray_without_a_cluster_is_a_one_line_error(tmp_path) -> None:
     pytest.importorskip("ray")
     args = tiny_sweep_args(tmp_path)
@@ -221,6 +226,7 @@ def _closed_port() -> int:
         return s.getsockname()[1]
 
 
+@RAY_GROUP
 @pytest.mark.parametrize("command", ["sweep", "reproduce"])
 def test_an_unreachable_ray_address_fails_in_seconds_with_one_line(tmp_path, command) -> None:
     """An address nobody listens on: the uavsim console script stops within 30 s, with one
@@ -251,6 +257,7 @@ def test_an_unreachable_ray_address_fails_in_seconds_with_one_line(tmp_path, com
     assert not res_dir.exists() and took < 30
 
 
+@RAY_GROUP
 def test_a_malformed_ray_address_is_one_line(tmp_path) -> None:
     pytest.importorskip("ray")
     res = runner.invoke(app, [*tiny_sweep_args(tmp_path), "--backend", "ray",
@@ -260,6 +267,7 @@ def test_a_malformed_ray_address_is_one_line(tmp_path) -> None:
     assert not (tmp_path / "res").exists()
 
 
+@RAY_GROUP
 def test_reproduce_runs_on_ray_too(tmp_path) -> None:
     pytest.importorskip("ray")
     args = ["reproduce", "--preset", "smoke", "--results", str(tmp_path / "r")]
