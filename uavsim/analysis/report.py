@@ -13,6 +13,7 @@ import pandas as pd
 
 from uavsim.analysis.answers import fill_answer
 from uavsim.analysis.budgets import budget_note, learned_runs
+from uavsim.analysis.script_studies import anchor, script_study_section
 from uavsim.analysis.stats import MIN_SEEDS, interval_text
 from uavsim.config.loader import yaml_load
 from uavsim.errors import UserError
@@ -140,8 +141,15 @@ def study_index(results: Path, studies: Path, doc: Path, figures: Path) -> list[
         )
     scripted = sorted(p for p in (results / "studies").glob("*") if p.is_dir())
     if scripted:
-        rows += ["", "Studies made by a script of `studies/` (their folders):", ""]
-        rows += [f"- {_link(p, doc, p.name)}" for p in scripted]
+        rows += [
+            "",
+            "Studies made by a script of `studies/` (their folders; each has its "
+            "section in studies.md):",
+            "",
+        ]
+        scripts = studies.parent.parent / "studies"  # studies/*.py of a checkout
+        rows += [f"- [{p.name}](studies.md#{anchor(p, scripts)}): {_link(p, doc, 'files')}"
+                 for p in scripted]  # fmt: skip
     return rows
 
 
@@ -231,6 +239,9 @@ def studies_markdown(results: Path, preset: str, doc: Path, figures: Path, studi
                 learns = learned_schemes(results)
             lines += [fill_answer(str(answer), path, csv, results, learns), ""]
         lines += _answer(csv, spec.get("points"))
+    scripts = studies.parent.parent / "studies"  # studies/*.py of a checkout
+    for folder in sorted(p for p in (results / "studies").glob("*") if p.is_dir()):
+        lines += script_study_section(folder, doc, scripts)
     return "\n".join(lines).rstrip() + "\n"
 
 
