@@ -177,9 +177,11 @@ def test_docs_studies_md_is_what_uavsim_report_writes_from_the_committed_files()
         ROOT / "experiments" / "studies",
     )  # fmt: skip
     assert text == doc.read_text(), "run `uavsim report --preset quick`"
+    from uavsim.analysis.script_studies import script_studies
+
     files = len(list((ROOT / "experiments" / "studies").glob("*.yaml")))
-    folders = len([p for p in (ROOT / "results" / "quick" / "studies").glob("*") if p.is_dir()])
-    assert text.count("\n## ") == files + folders  # a section per study file and script study
+    scripted = len(script_studies(ROOT / "results" / "quick", ROOT / "studies"))
+    assert text.count("\n## ") == files + scripted  # a section per study file and script study
 
 
 def test_the_calibration_table_is_the_committed_evaluation() -> None:

@@ -13,7 +13,7 @@ import pandas as pd
 
 from uavsim.analysis.answers import fill_answer
 from uavsim.analysis.budgets import budget_note, learned_runs
-from uavsim.analysis.script_studies import anchor, script_study_section
+from uavsim.analysis.script_studies import script_studies, script_study_section
 from uavsim.analysis.stats import MIN_SEEDS, interval_text
 from uavsim.config.loader import yaml_load
 from uavsim.errors import UserError
@@ -139,17 +139,15 @@ def study_index(results: Path, studies: Path, doc: Path, figures: Path) -> list[
             + (", ".join(files) or "not run into these results")
             + " |"
         )
-    scripted = sorted(p for p in (results / "studies").glob("*") if p.is_dir())
+    scripted = script_studies(results, studies.parent.parent / "studies")  # studies/*.py
     if scripted:
         rows += [
             "",
-            "Studies made by a script of `studies/` (their folders; each has its "
-            "section in studies.md):",
+            "Studies made by a script of `studies/` (each has its section in studies.md):",
             "",
         ]
-        scripts = studies.parent.parent / "studies"  # studies/*.py of a checkout
-        rows += [f"- [{p.name}](studies.md#{anchor(p, scripts)}): {_link(p, doc, 'files')}"
-                 for p in scripted]  # fmt: skip
+        rows += [f"- [{s.name}](studies.md#{s.anchor}): "
+                 + ", ".join(_link(p, doc, p.name) for p in s.files) for s in scripted]  # fmt: skip
     return rows
 
 
@@ -239,9 +237,8 @@ def studies_markdown(results: Path, preset: str, doc: Path, figures: Path, studi
                 learns = learned_schemes(results)
             lines += [fill_answer(str(answer), path, csv, results, learns), ""]
         lines += _answer(csv, spec.get("points"))
-    scripts = studies.parent.parent / "studies"  # studies/*.py of a checkout
-    for folder in sorted(p for p in (results / "studies").glob("*") if p.is_dir()):
-        lines += script_study_section(folder, doc, scripts)
+    for study in script_studies(results, studies.parent.parent / "studies"):  # studies/*.py
+        lines += script_study_section(study, doc)
     return "\n".join(lines).rstrip() + "\n"
 
 

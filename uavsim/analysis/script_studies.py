@@ -1,45 +1,76 @@
-"""A section of docs/studies.md for a study made by a script of ``studies/`` rather than
-by a study file: its question and command from the script's docstring (or the folder's
-README.md), links to its files, and its summary table as the script wrote it.
+"""Sections of docs/studies.md for the studies made by a script of ``studies/`` rather
+than by a study file: each one's question and command from the script's docstring (or,
+for runs kept without a script, from their folder's README.md), links to its files, and
+its small tables as the script wrote them.
+
+A script study's files are either a folder ``results/P/studies/NAME`` or, for a script
+writing into ``results/benchmarks``, the files ``results/benchmarks/STEM*`` beside its
+``STEM.csv`` (``energy_gap.py`` → ``energy_gap.csv``, ``energy_gap_split.csv``, …).
 """
 
 from __future__ import annotations
 
 import ast
 import os
+from dataclasses import dataclass
 from pathlib import Path
 
 import pandas as pd
 
-SUMMARY_FILES = ("summary.csv", "plateau.csv")  # the table a study folder answers with
+MAX_TABLE_ROWS = 40  # a longer CSV (one row per episode or slot) is linked, not printed
 
 
-def _link(path: Path, doc: Path, text: str) -> str:
-    return f"[{text}]({os.path.relpath(path, doc.parent)})"
+@dataclass(frozen=True)
+class ScriptStudy:
+    name: str  # the folder's name, or the script's stem with dashes
+    files: tuple[Path, ...]
+    script: Path | None  # studies/NAME.py, if the checkout has it
+    readme: Path | None  # the folder's README.md, for runs kept without a script
+
+    @property
+    def heading(self) -> str:
+        return f"{self.name} ({'script' if self.script else 'kept runs'})"
+
+    @property
+    def anchor(self) -> str:
+        """The section's anchor in docs/studies.md, as GitHub renders the heading."""
+        return self.heading.lower().replace(" ", "-").replace("(", "").replace(")", "")
+
+
+def script_studies(results: Path, scripts: Path) -> list[ScriptStudy]:
+    """The folders of ``results/studies`` and the flat outputs in ``results/benchmarks``
+    of every script of ``scripts`` (studies/*.py) that wrote one."""
+    out = []
+    for folder in sorted(p for p in (results / "studies").glob("*") if p.is_dir()):
+        script = scripts / f"{folder.name.replace('-', '_')}.py"
+        readme = folder / "README.md"
+        out.append(ScriptStudy(
+            folder.name, tuple(sorted(p for p in folder.iterdir() if p.is_file())),
+            script if script.is_file() else None, readme if readme.is_file() else None,
+        ))  # fmt: skip
+    benchmarks = results.parent / "benchmarks"
+    for script in sorted(scripts.glob("*.py")):
+        if (benchmarks / f"{script.stem}.csv").is_file():
+            files = sorted(
+                p for p in benchmarks.glob(f"{script.stem}*") if p.suffix in (".csv", ".png")
+            )
+            out.append(ScriptStudy(script.stem.replace("_", "-"), tuple(files), script, None))
+    return out
 
 
 def _paragraphs(text: str) -> list[str]:
     return [" ".join(p.split()) for p in text.split("\n\n") if p.strip()]
 
 
-def script_of(folder: Path, scripts: Path) -> Path | None:
-    """``studies/NAME.py`` for the folder ``results/P/studies/NAME-WITH-DASHES``."""
-    path = scripts / f"{folder.name.replace('-', '_')}.py"
-    return path if path.is_file() else None
-
-
-def question_and_command(folder: Path, scripts: Path) -> tuple[str, str | None]:
-    """The script docstring's first paragraph and its usage line, or, for a folder kept
-    without a script, the first paragraph of its README.md after the title."""
-    script = script_of(folder, scripts)
-    if script is not None:
-        doc = ast.get_docstring(ast.parse(script.read_text())) or ""
+def question_and_command(study: ScriptStudy) -> tuple[str, str | None]:
+    """The script docstring's first paragraph and its usage line, or the first paragraph
+    of the kept folder's README.md after its title."""
+    if study.script is not None:
+        doc = ast.get_docstring(ast.parse(study.script.read_text())) or ""
         first, *rest = _paragraphs(doc) or [""]
-        usage = next((p for p in rest if p.startswith("python ")), None)
-        return first, usage
-    readme = folder / "README.md"
-    if readme.is_file():
-        body = [p for p in _paragraphs(readme.read_text()) if not p.startswith("#")]
+        return first, next((p for p in rest if p.startswith("python ")), None)
+    if study.readme is not None:
+        body = [p for p in _paragraphs(study.readme.read_text()) if not p.startswith("#")]
         return (body[0] if body else ""), None
     return "", None
 
@@ -50,7 +81,7 @@ def _cell(value: object) -> str:
     return str(value)
 
 
-def summary_table(csv: Path) -> list[str]:
+def csv_table(csv: Path) -> list[str]:
     """``csv`` as a markdown table, floats to 3 decimals (the values the script wrote)."""
     df = pd.read_csv(csv)
     lines = ["| " + " | ".join(df.columns) + " |", "|" + "---|" * len(df.columns)]
@@ -58,28 +89,27 @@ def summary_table(csv: Path) -> list[str]:
     return lines
 
 
-def heading(folder: Path, scripts: Path) -> str:
-    """The section's title: the folder's name and what made it."""
-    return f"{folder.name} ({'script' if script_of(folder, scripts) else 'kept runs'})"
+def _link(path: Path, doc: Path, text: str) -> str:
+    return f"[{text}]({os.path.relpath(path, doc.parent)})"
 
 
-def anchor(folder: Path, scripts: Path) -> str:
-    """The section's anchor in docs/studies.md, as GitHub's markdown renders it."""
-    return heading(folder, scripts).lower().replace(" ", "-").replace("(", "").replace(")", "")
+def _rows(csv: Path) -> int:
+    with csv.open() as f:
+        return sum(1 for _ in f) - 1
 
 
-def script_study_section(folder: Path, doc: Path, scripts: Path) -> list[str]:
-    """The lines of ``folder``'s section in docs/studies.md."""
-    question, command = question_and_command(folder, scripts)
-    script = script_of(folder, scripts)
-    lines = ["", f"## {heading(folder, scripts)}", ""]
-    lines += [f"**Question.** {question or 'see its files.'}", ""]
-    if script is not None:
+def script_study_section(study: ScriptStudy, doc: Path) -> list[str]:
+    """The lines of ``study``'s section in docs/studies.md (``doc``)."""
+    question, command = question_and_command(study)
+    lines = ["", f"## {study.heading}", "", f"**Question.** {question or 'see its files.'}", ""]
+    if study.script is not None:
         run = f" Run: `{command}`" if command else ""
-        lines += [f"**Script.** {_link(script, doc, f'studies/{script.name}')}.{run}", ""]
-    files = sorted(p for p in folder.iterdir() if p.is_file())
-    lines.append("**Results.** " + ", ".join(_link(p, doc, p.name) for p in files) + ".")
-    summary = next((folder / n for n in SUMMARY_FILES if (folder / n).is_file()), None)
-    if summary is not None:
-        lines += ["", f"**Answer** (`{summary.name}`).", "", *summary_table(summary)]
+        link = _link(study.script, doc, f"studies/{study.script.name}")
+        lines += [f"**Script.** {link}.{run}", ""]
+    lines.append("**Results.** " + ", ".join(_link(p, doc, p.name) for p in study.files) + ".")
+    tables = [p for p in study.files if p.suffix == ".csv" and _rows(p) <= MAX_TABLE_ROWS]
+    if tables:
+        lines += ["", "**Answer.**"]
+    for csv in tables:
+        lines += ["", f"`{csv.name}`:", "", *csv_table(csv)]
     return lines
