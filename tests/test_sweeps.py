@@ -592,30 +592,29 @@ def test_paper_sweeps_train_each_scheme_at_the_default_scenarios_paper_budget(
     assert {len({s.config["seed"] for s in specs if s.scheme == n}) for n in learned} == {3}
 
 
-def _committed_sweeps() -> list[tuple[Path, Path]]:
-    """(sweep or study file, the committed results folder holding its CSV)."""
+def _committed_sweeps() -> list:
+    """(sweep or study file, its committed CSV, the split it was evaluated on), found as
+    docs/studies.md finds them (``uavsim.analysis.report.study_files``)."""
+    from uavsim.analysis.report import study_files
+
     repo = Path(__file__).resolve().parents[1]
     out = []
     for path in sorted((repo / "experiments").glob("*/*.yaml")):
-        for root in (repo / "results" / "quick", repo / "results" / "benchmarks"):
-            if any((root / "sweeps" / f"{path.stem}{s}.csv").is_file() for s in SPLIT_SUFFIXES):
-                out.append((path, root))
+        csv, split = study_files(path, repo / "results" / "quick")
+        if csv is not None:  # id: the file and the results folder (quick or benchmarks)
+            out.append(pytest.param(path, csv, split, id=f"{path.stem}-{csv.parents[1].name}"))
     return out
 
 
-SPLIT_SUFFIXES = ("", ".validation")  # a study on test or on validation episodes
-
-
-@pytest.mark.parametrize("path,root", _committed_sweeps(), ids=lambda v: v.stem)
-def test_committed_sweep_runs_match_what_their_file_resolves_to_today(path, root) -> None:
+@pytest.mark.parametrize("path,csv,split", _committed_sweeps())
+def test_committed_sweep_runs_match_what_their_file_resolves_to_today(path, csv, split) -> None:
     """Rerunning a committed sweep or study finds every run of its CSV finished: a changed
     default that the file does not pin would otherwise retrain them silently."""
     from uavsim.runner.sweep import load_sweep, sweep_specs
     from uavsim.runner.tasks import is_done
 
     name, sweep = load_sweep(str(path))
-    csv = next(root / "sweeps" / f"{name}{s}.csv" for s in SPLIT_SUFFIXES
-               if (root / "sweeps" / f"{name}{s}.csv").is_file())  # fmt: skip
+    root = csv.parents[1]
     listed = set(pd.read_csv(csv)["run_dir"])
     specs = [
         s for s in sweep_specs(name, sweep, "quick", root)
@@ -733,16 +732,15 @@ def test_runs_training_now_are_reported_between_their_ends(tmp_path) -> None:
     assert running and all(" of 40 steps, mean satisfaction " in line for line in running)
 
 
-@pytest.mark.parametrize("path,root", _committed_sweeps(), ids=lambda v: v.stem)
-def test_committed_sweep_meta_is_what_its_file_writes_today(path, root) -> None:
+@pytest.mark.parametrize("path,csv,split", _committed_sweeps())
+def test_committed_sweep_meta_is_what_its_file_writes_today(path, csv, split) -> None:
     """A committed NAME.json (the x label, a study's title and point labels, which the
     figures read) is what the sweep or study file writes today."""
     from uavsim.runner.sweep import load_sweep, sweep_meta
 
     name, sweep = load_sweep(str(path))
-    split = next(s for s in SPLIT_SUFFIXES if (root / "sweeps" / f"{name}{s}.csv").is_file())
-    meta = json.loads((root / "sweeps" / f"{name}{split}.json").read_text())
-    assert meta == sweep_meta(name, sweep, split=split.lstrip(".") or "test")
+    meta = json.loads(csv.with_suffix(".json").read_text())
+    assert meta == sweep_meta(name, sweep, split=split)
 
 
 STUDY = """

@@ -123,7 +123,7 @@ def study_index(results: Path, studies: Path, doc: Path, figures: Path) -> list[
     rows = ["| study | question | episodes | result files |", "|---|---|---|---|"]
     for path in sorted(studies.glob("*.yaml")):
         spec = yaml_load(path.read_text()) or {}
-        found, split = study_files(path, results)
+        found, split = study_files(path, results, spec)
         csv = found or results / "sweeps" / f"{path.stem}.csv"
         files = []
         for suffix in (".csv", ".summary.csv", ".paired.csv", ".points.csv"):
@@ -139,7 +139,7 @@ def study_index(results: Path, studies: Path, doc: Path, figures: Path) -> list[
             + (", ".join(files) or "not run into these results")
             + " |"
         )
-    scripted = script_studies(results, studies.parent.parent / "studies")  # studies/*.py
+    scripted = script_studies(results, study_scripts(studies))
     if scripted:
         rows += [
             "",
@@ -151,19 +151,26 @@ def study_index(results: Path, studies: Path, doc: Path, figures: Path) -> list[
     return rows
 
 
-def _question(path: Path) -> str:
-    """The study file's header comment (its question and how to run it), as one text."""
+def study_scripts(studies: Path) -> Path:
+    """The checkout's ``studies/`` scripts beside ``experiments/studies``."""
+    return studies.parent.parent / "studies"
+
+
+def _question(text: str) -> str:
+    """A study file's header comment (its question and how to run it), as one text."""
     lines = []
-    for line in path.read_text().splitlines():
+    for line in text.splitlines():
         if not line.startswith("#"):
             break
         lines.append(line.lstrip("#").strip())
     return " ".join(x for x in lines if x)
 
 
-def study_files(path: Path, results: Path) -> tuple[Path | None, str]:
-    """(the study's CSV in results/PRESET or results/benchmarks, or None; its split)."""
-    spec = yaml_load(path.read_text()) or {}
+def study_files(path: Path, results: Path, spec: dict | None = None) -> tuple[Path | None, str]:
+    """(the study's CSV in results/PRESET or results/benchmarks, or None; its split).
+    ``spec``: the study file already parsed, else it is read here."""
+    if spec is None:
+        spec = yaml_load(path.read_text()) or {}
     split = spec.get("split", "test")
     stem = path.stem + ("" if split == "test" else f".{split}")
     for root in (results, results.parent / "benchmarks"):
@@ -215,8 +222,10 @@ def studies_markdown(results: Path, preset: str, doc: Path, figures: Path, studi
     ]
     learns: dict[str, bool] | None = None
     for path in sorted(studies.glob("*.yaml")):
-        csv, split = study_files(path, results)
-        lines += ["", f"## {path.stem}", "", f"**Question.** {_question(path)}", ""]
+        text = path.read_text()
+        spec = yaml_load(text) or {}
+        csv, split = study_files(path, results, spec)
+        lines += ["", f"## {path.stem}", "", f"**Question.** {_question(text)}", ""]
         lines.append(f"**File.** {_link(path, doc)} ({split} episodes).")
         if csv is None:
             lines += ["", "**Answer.** Not run into these results: run the command above."]
@@ -229,7 +238,6 @@ def studies_markdown(results: Path, preset: str, doc: Path, figures: Path, studi
         fig = figures / f"{path.stem}.png"
         lines += ["", "**Results.** " + ", ".join(files)
                   + (f"; {_link(fig, doc, 'figure')}" if fig.is_file() else "") + "."]  # fmt: skip
-        spec = yaml_load(path.read_text()) or {}
         answer = spec.get("answer")
         lines += ["", "**Answer.**", ""]
         if answer:
@@ -237,7 +245,7 @@ def studies_markdown(results: Path, preset: str, doc: Path, figures: Path, studi
                 learns = learned_schemes(results)
             lines += [fill_answer(str(answer), path, csv, results, learns), ""]
         lines += _answer(csv, spec.get("points"))
-    for study in script_studies(results, studies.parent.parent / "studies"):  # studies/*.py
+    for study in script_studies(results, study_scripts(studies)):
         lines += script_study_section(study, doc)
     return "\n".join(lines).rstrip() + "\n"
 
