@@ -85,6 +85,18 @@ def test_each_kind_of_placeholder_prints_the_value_the_files_hold(study) -> None
     assert fill(f"{{{{ max {runs} fmt=.0f }}}}", study) == "10"
 
 
+def test_a_selection_can_bound_a_column_and_take_any_of_several_values(study) -> None:
+    # the summary's ci_low: 0.4, 0.6, 0.85; its schemes a, a, b
+    assert fill("{{ count @summary ci_low>0.5 }}", study) == "2"
+    assert fill("{{ count @summary ci_low<0.5 }}", study) == "1"
+    assert fill("{{ count @summary ci_low>0.5 ci_high<0.9 }}", study) == "1"
+    assert fill("{{ count @summary scheme=a|b }}", study) == "3"
+    assert fill("{{ count @summary x=0|1 scheme=b }}", study) == "1"
+    assert fill("{{ cell @summary scheme=b col=scheme fmt=s }}", study) == "b"
+    # a value placed at the start of a line is no list item ("3." after a line break)
+    assert fill("Rows:\n{{ count @csv x=1 }}. Next.", study) == "Rows: 2. Next."
+
+
 def test_a_learned_scheme_with_one_seed_prints_too_few_seeds_and_a_planner_its_interval(
     study,
 ) -> None:
@@ -121,6 +133,7 @@ def test_paragraphs_are_joined_into_lines_and_kept_apart(study) -> None:
         ("{{ ci @other x=0 }}", "unknown file @other"),
         ("{{ ci studies/none.csv x=0 }}", "does not exist: run the study"),
         ("{{ ci @summary x }}", "'x' is not COLUMN=VALUE"),
+        ("{{ count @summary nope>1 }}", "no column 'nope'"),
     ],
 )
 def test_a_placeholder_that_does_not_resolve_names_the_study_and_says_why(

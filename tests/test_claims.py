@@ -25,6 +25,7 @@ from uavsim.analysis.claims import (
     c6_power_gain,
     c9_dominance,
     c10_obstacles,
+    claims_csv,
     claims_markdown,
     judge_all,
     steps_to_converge,
@@ -390,6 +391,7 @@ def test_claims_md_is_what_the_rules_give_on_the_committed_quick_results() -> No
     claims = judge_all(REPO / "results" / "quick")
     text = claims_markdown(claims, "quick")
     assert text == (REPO / "results" / "quick" / "claims.md").read_text()
+    assert claims_csv(claims) == (REPO / "results" / "quick" / "claims.csv").read_text()
     verdicts = {c.cid: c.verdict for c in claims}
     assert INCONCLUSIVE not in [verdicts[c] for c in ("C3", "C5", "C7", "C8")]
     assert text.count("\n| **C") == 10 and "Welch–Satterthwaite" in text

@@ -184,6 +184,25 @@ def test_docs_studies_md_is_what_uavsim_report_writes_from_the_committed_files()
     assert text.count("\n## ") == files + scripted  # a section per study file and script study
 
 
+def test_docs_findings_md_is_its_template_filled_from_the_committed_files() -> None:
+    """docs/findings.md is experiments/findings/quick.md with its placeholders filled by
+    `uavsim report --preset quick`; the template types no result: every number with a
+    decimal point or a sign is a placeholder."""
+    import re
+
+    from uavsim.analysis.answers import PLACEHOLDER
+    from uavsim.analysis.report import findings_markdown
+
+    template = ROOT / "experiments" / "findings" / "quick.md"
+    text = findings_markdown(ROOT / "results" / "quick", template)
+    assert text == (ROOT / "docs" / "findings.md").read_text(), "run `uavsim report --preset quick`"
+    assert "{{" not in text
+    prose = PLACEHOLDER.sub("", template.read_text())
+    typed = re.findall(r"(?<![\w.])[+−-]?\d+\.\d+|(?<![\w.])[+−]\d+", prose)
+    assert not typed, f"type these as placeholders: {typed}"
+    assert len(PLACEHOLDER.findall(template.read_text())) >= 30
+
+
 def test_the_calibration_table_is_the_committed_evaluation() -> None:
     """§5's calibration numbers are those of results/quick's fixed and random runs."""
     import json

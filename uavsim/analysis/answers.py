@@ -17,9 +17,11 @@ page. A placeholder is ``{{ KIND FILE COLUMN=VALUE ... [col=C] [fmt=F] }}``:
 ``@points``) or a path below the preset's results folder (``studies/NAME/summary.csv``);
 a path with ``*`` reads every file it matches as one table (each run's
 ``sweeps/NAME/SCHEME/x1-s*/diagnostics.csv``).
-The selection ``COLUMN=VALUE`` compares numbers as numbers; ``ci`` and ``cell`` need
-exactly one row. ``fmt`` is a Python format spec (default ``.3f``; ``+.3f`` for a
-difference; ``.0f`` for a count).
+The selection ``COLUMN=VALUE`` compares numbers as numbers; ``COLUMN>VALUE`` and
+``COLUMN<VALUE`` select by a bound (``count … ci_low>0``: the rows whose interval lies
+above 0), ``COLUMN=A|B`` by any of its values; ``ci`` and ``cell`` need exactly one
+row. ``fmt`` is a Python format spec (default ``.3f``; ``+.3f`` for a difference; ``.0f``
+for a count; ``s`` for text, such as a verdict of ``claims.csv``).
 """
 
 from __future__ import annotations
@@ -61,16 +63,27 @@ def _table(name: str, csv: Path, results: Path) -> pd.DataFrame:
     return pd.concat([pd.read_csv(p) for p in paths], ignore_index=True)
 
 
-def _select(df: pd.DataFrame, where: dict[str, str]) -> pd.DataFrame:
-    """The rows of ``df`` whose every column of ``where`` equals its value."""
+CONDITION = re.compile(r"([^=<>]+)([=<>])(.*)", re.S)
+
+
+def _select(df: pd.DataFrame, where: list[tuple[str, str, str]]) -> pd.DataFrame:
+    """The rows of ``df`` that meet every ``(column, op, value)`` of ``where``: ``=``
+    equals one of the values ``A|B`` (numbers as numbers), ``<`` and ``>`` compare with
+    a number."""
     keep = pd.Series(True, index=df.index)
-    for column, value in where.items():
+    for column, op, value in where:
         if column not in df.columns:
             raise ValueError(f"no column {column!r} (columns: {', '.join(df.columns)})")
-        if pd.api.types.is_numeric_dtype(df[column]):
-            keep &= df[column] == float(value)
-        else:
-            keep &= df[column].astype(str) == value
+        numeric = pd.api.types.is_numeric_dtype(df[column])
+        if op == "=":  # A|B: any of them
+            values = value.split("|")
+            if numeric:
+                keep &= df[column].isin([float(v) for v in values])
+            else:
+                keep &= df[column].astype(str).isin(values)
+        else:  # a missing or non-numeric value is not selected
+            number = pd.to_numeric(df[column], errors="coerce")
+            keep &= number < float(value) if op == "<" else number > float(value)
     return df[keep]
 
 
@@ -84,7 +97,7 @@ def _own_seeds(csv: Path, row: pd.Series) -> int:
     """The seeds of a paired row's own scheme at its point (the study's summary): its
     ``min_seeds`` also counts the reference's, one for a planner."""
     summary = pd.read_csv(csv.with_suffix(".summary.csv"))
-    own = _select(summary, {"x": str(row["x"]), "scheme": str(row["scheme"])})
+    own = _select(summary, [("x", "=", str(row["x"])), ("scheme", "=", str(row["scheme"]))])
     return int(own["n_seeds"].iloc[0]) if len(own) == 1 else int(row["min_seeds"])
 
 
@@ -98,13 +111,18 @@ def fill_placeholder(
         raise ValueError(f"write {{{{ KIND FILE COLUMN=VALUE ... }}}}, KIND one of {KINDS}")
     kind, name, *pairs = words
     opts: dict[str, str] = {}
+    where: list[tuple[str, str, str]] = []
     for pair in pairs:
-        column, sep, value = pair.partition("=")
-        if not sep:
-            raise ValueError(f"{pair!r} is not COLUMN=VALUE")
-        opts[column] = value
-    col, fmt = opts.pop("col", None), opts.pop("fmt", None)
-    rows = _select(_table(name, csv, results), opts)
+        match = CONDITION.fullmatch(pair)
+        if not match:
+            raise ValueError(f"{pair!r} is not COLUMN=VALUE, COLUMN<VALUE or COLUMN>VALUE")
+        column, op, value = match.groups()
+        if column in ("col", "fmt") and op == "=":
+            opts[column] = value
+        else:
+            where.append((column, op, value))
+    col, fmt = opts.get("col"), opts.get("fmt")
+    rows = _select(_table(name, csv, results), where)
     if kind == "count":
         return f"{len(rows):{fmt or '.0f'}}"
     if kind == "ci":
@@ -141,8 +159,9 @@ def fill_answer(
         except (ValueError, KeyError) as exc:
             raise UserError(f"{study.name}: answer: {match.group(0)}: {exc}") from None
 
-    paragraphs = re.split(r"\n\s*\n", PLACEHOLDER.sub(one, answer).strip())
-    return "\n\n".join(_paragraph(p) for p in paragraphs)
+    paragraphs = re.split(r"\n\s*\n", answer.strip())  # laid out before it is filled, so
+    # that a value at the start of a line ("156.") is no list item
+    return PLACEHOLDER.sub(one, "\n\n".join(_paragraph(p) for p in paragraphs))
 
 
 LIST_ITEM = re.compile(r"(?:\d+\.|[-*]) ")

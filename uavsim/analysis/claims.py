@@ -606,6 +606,14 @@ def preset_label(presets: Sequence[str | None]) -> str:
     return "mixed presets: " + ", ".join(p or "none" for p in presets)
 
 
+def claims_csv(claims: list[Claim]) -> str:
+    """claims.csv: each claim's id, statement, verdict and label, one row per claim, for
+    pages that quote a verdict (``{{ cell claims.csv claim=C3 col=shown fmt=s }}``)."""
+    rows = [(c.cid, c.text, c.verdict, c.label, c.shown) for c in claims]
+    table = pd.DataFrame(rows, columns=["claim", "statement", "verdict", "label", "shown"])
+    return table.to_csv(index=False)
+
+
 def claims_markdown(claims: list[Claim], presets: str | Sequence[str | None]) -> str:
     """claims.md; ``presets``: those the judged files came from (:func:`results_presets`)."""
     presets = [presets] if isinstance(presets, str) else list(presets)

@@ -294,10 +294,29 @@ def report_markdown(results: Path, preset: str, doc: Path, figures: Path, studie
     return "\n".join(lines).rstrip() + "\n"
 
 
+def findings_template(studies: Path, preset: str) -> Path:
+    """The prose of docs/findings.md for ``preset``: ``experiments/findings/PRESET.md``,
+    beside ``studies`` (experiments/studies)."""
+    return studies.parent / "findings" / f"{preset}.md"
+
+
+def findings_markdown(results: Path, template: Path) -> str:
+    """docs/findings.md: ``template``'s prose with every placeholder filled from the files
+    below ``results`` (its links are written for docs/)."""
+    text = fill_answer(template.read_text(), template, results / "evaluation.csv", results,
+                       learned_schemes(results))  # fmt: skip
+    return text.rstrip() + "\n"
+
+
 def write_report(results: Path, preset: str, doc: Path, figures: Path, studies: Path) -> list[Path]:
-    """``doc`` (docs/results.md) and docs/studies.md beside it."""
+    """``doc`` (docs/results.md), docs/studies.md beside it, and docs/findings.md if the
+    preset has a findings template (:func:`findings_template`)."""
     doc.parent.mkdir(parents=True, exist_ok=True)
-    doc.write_text(report_markdown(results, preset, doc, figures, studies))
+    pages = {doc: report_markdown(results, preset, doc, figures, studies)}
     page = doc.with_name("studies.md")
-    page.write_text(studies_markdown(results, preset, page, figures, studies))
-    return [doc, page]
+    pages[page] = studies_markdown(results, preset, page, figures, studies)
+    if (template := findings_template(studies, preset)).is_file():
+        pages[doc.with_name("findings.md")] = findings_markdown(results, template)
+    for path, text in pages.items():  # every page is filled before one is written
+        path.write_text(text)
+    return list(pages)

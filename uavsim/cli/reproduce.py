@@ -109,13 +109,15 @@ def reproduce_command(
 
 
 def _write_claims(root: Path) -> None:
-    """claims.md, headed by the presets its files came from (their manifests); a
-    UserError, and nothing written, for a folder without results."""
-    from uavsim.analysis.claims import claims_markdown, judge_all, results_presets
+    """claims.md, headed by the presets its files came from (their manifests), and
+    claims.csv (each verdict); a UserError, and nothing written, for a folder without
+    results."""
+    from uavsim.analysis.claims import claims_csv, claims_markdown, judge_all, results_presets
     from uavsim.runner.run_folder import atomic_write_text
 
     claims = judge_all(root)
     atomic_write_text(root / "claims.md", claims_markdown(claims, results_presets(root)))
+    atomic_write_text(root / "claims.csv", claims_csv(claims))
     typer.echo(f"wrote {root}/claims.md: " + ", ".join(f"{c.cid} {c.shown}" for c in claims))
 
 
@@ -128,7 +130,8 @@ def claims_command(
     ] = "quick",
     results: Annotated[Path | None, typer.Option(help="Default results/PRESET.")] = None,
 ) -> None:
-    """Judge the paper's claims C1–C10 from existing result files into claims.md.
+    """Judge the paper's claims C1–C10 from existing result files into claims.md (and
+    claims.csv).
 
     Example: uavsim claims --preset quick   (reads results/quick, no simulation)
     """
@@ -153,8 +156,9 @@ def report_command(
     figures: Annotated[Path | None, typer.Option(help="Default figures/PRESET.")] = None,
 ) -> None:
     """Write docs/results.md and docs/studies.md from the result files: the evaluation
-    table, the claims, every sweep's means, and each study's question and answer.
-    Nothing is simulated.
+    table, the claims, every sweep's means, and each study's question and answer; and
+    docs/findings.md from experiments/findings/PRESET.md if there is one. Nothing is
+    simulated.
 
     Example: uavsim report --preset quick   (after uavsim reproduce --preset quick)
     """
