@@ -6,13 +6,13 @@ the studies. Nothing in it is typed by hand; a test regenerates it and compares.
 
 from __future__ import annotations
 
-import os
 from pathlib import Path
 
 import pandas as pd
 
 from uavsim.analysis.answers import fill_answer
 from uavsim.analysis.budgets import budget_note, learned_runs
+from uavsim.analysis.markdown import link as _link
 from uavsim.analysis.script_studies import script_studies, script_study_section
 from uavsim.analysis.stats import MIN_SEEDS, interval_text
 from uavsim.config.loader import yaml_load
@@ -21,12 +21,6 @@ from uavsim.result_files import RunFolder, read_result_csv, read_result_json
 
 PAPER_SWEEPS = ("uav-count", "ud-count", "antennas", "power", "obstacle-height", "rect-count")
 BEYOND_SWEEPS = ("spectrum",)
-
-
-def _link(path: Path, doc: Path, text: str | None = None) -> str:
-    """A markdown link from ``doc`` to ``path``."""
-    rel = os.path.relpath(path, doc.parent)
-    return f"[{text or f'`{rel}`'}]({rel})"
 
 
 def provenance(results: Path) -> str:

@@ -11,11 +11,12 @@ writing into ``results/benchmarks``, the files ``results/benchmarks/STEM*`` besi
 from __future__ import annotations
 
 import ast
-import os
 from dataclasses import dataclass
 from pathlib import Path
 
 import pandas as pd
+
+from uavsim.analysis.markdown import link as _link
 
 MAX_TABLE_ROWS = 40  # a longer CSV (one row per episode or slot) is linked, not printed
 
@@ -87,10 +88,6 @@ def csv_table(csv: Path) -> list[str]:
     lines = ["| " + " | ".join(df.columns) + " |", "|" + "---|" * len(df.columns)]
     lines += ["| " + " | ".join(_cell(v) for v in row) + " |" for row in df.itertuples(False)]
     return lines
-
-
-def _link(path: Path, doc: Path, text: str) -> str:
-    return f"[{text}]({os.path.relpath(path, doc.parent)})"
 
 
 def _rows(csv: Path) -> int:
