@@ -6,11 +6,12 @@
 
 Every trained policy of ``--runs`` whose actions come from a Gaussian (the PPO schemes;
 DDPG's actor is deterministic and is left out) is evaluated with
-``training.eval_policy`` = ``mean`` (its deterministic mean action, how every committed
-number was made) and ``sample`` (a draw of its Gaussian each slot, as in training, the
-noise from each episode's own stream), on the validation and on the test episodes. The
-test split's mean-action episodes are the committed ``eval/metrics.csv`` (this machine's
-re-evaluation agrees within the cross-CPU tolerance); the rest is evaluated here.
+``training.eval_policy`` = ``mean`` (its deterministic mean action) and ``sample`` (a
+draw of its Gaussian each slot, as in training, the noise from each episode's own
+stream), on the validation and on the test episodes. The test split's episodes in the
+mode the run was evaluated with (its own ``training.eval_policy``) are the committed
+``eval/metrics.csv`` (this machine's re-evaluation agrees within the cross-CPU
+tolerance); the rest is evaluated here.
 
 Writes into ``--out``: ``episodes.csv`` (one row per scheme, seed, split, mode and
 episode: mean satisfaction, UAV failures, first failure slot, violations) and
@@ -59,13 +60,15 @@ def gaussian_runs(runs: Path, only: list[str]) -> list[Path]:
 
 
 def run_episodes(folder: Path, split: str, mode: str, episodes: int) -> pd.DataFrame:
-    """One run's episodes in one split and mode (committed files for test × mean)."""
+    """One run's episodes in one split and mode (its committed files for the test split
+    in the mode the run was evaluated with, ``training.eval_policy``)."""
     manifest = read_manifest(folder)
-    if split == "test" and mode == "mean" and episodes == _committed_episodes(folder):
+    cfg = read_run_config(folder)
+    own = split == "test" and mode == cfg.training.eval_policy
+    if own and episodes == _committed_episodes(folder):
         m = read_result_csv(folder / "eval" / "metrics.csv", ["episode", "mean_satisfaction"])
     else:
         scheme = get_scheme(manifest["scheme"])
-        cfg = read_run_config(folder)
         cfg = cfg.model_copy(
             update={"training": cfg.training.model_copy(update={"eval_policy": mode})}
         )

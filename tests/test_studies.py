@@ -38,6 +38,27 @@ def test_eval_modes_scores_both_modes_on_both_splits(tmp_path: Path) -> None:
     assert (valid["mean"] != valid["sample"]).all()
 
 
+def test_eval_modes_reads_a_runs_committed_episodes_in_the_mode_it_was_evaluated_with(
+    tmp_path: Path,
+) -> None:
+    """A run evaluated by sampling (its training.eval_policy) has committed sampled test
+    episodes: those are read, and its mean-action test episodes are evaluated here."""
+    run = tmp_path / "runs" / "proposed-s0"
+    shutil.copytree(RUNS / "proposed-s0", run)
+    cfg = (run / "config.yaml").read_text()
+    (run / "config.yaml").write_text(
+        cfg.replace("\ntraining:\n", "\ntraining:\n  eval_policy: sample\n", 1)
+    )
+    metrics = pd.read_csv(run / "eval" / "metrics.csv").head(2).assign(mean_satisfaction=0.123)
+    metrics.to_csv(run / "eval" / "metrics.csv", index=False)  # marked: only a read gives 0.123
+    args = ["--runs", str(tmp_path / "runs"), "--episodes", "2", "--out", str(tmp_path / "o")]
+    load_study("eval_modes").main(args)
+    test = pd.read_csv(tmp_path / "o" / "episodes.csv").query("split == 'test'")
+    by_mode = test.groupby("mode")["mean_satisfaction"]
+    assert (by_mode.get_group("sample") == 0.123).all()
+    assert (by_mode.get_group("mean") != 0.123).all()
+
+
 def test_eval_modes_chooses_sampling_only_over_enough_seeds(tmp_path: Path) -> None:
     """A clear gain of sampling is adopted over 3 seeds, never over 1 (the committed
     summary is what its episodes give under this rule)."""
