@@ -149,5 +149,6 @@ def main(argv: list[str] | None = None) -> pd.DataFrame:
 if __name__ == "__main__":
     try:
         main()
-    except UserError as exc:
-        sys.exit(f"error: {exc}")
+    except UserError as exc:  # one line and exit code 2, as the uavsim commands do
+        print(f"error: {exc}", file=sys.stderr)
+        sys.exit(2)

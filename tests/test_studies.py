@@ -314,3 +314,23 @@ def test_every_study_script_runs_in_this_file() -> None:
     scripts, called = scripts_and_their_tests(STUDIES, Path(__file__), "load_study")
     assert all((STUDIES / f"{s}.py").is_file() for s in scripts), scripts
     assert scripts <= called, f"study scripts whose main() no test calls: {scripts - called}"
+
+
+@pytest.mark.parametrize(
+    ("script", "option"),
+    [("eval_modes", "--runs"), ("plan_search_budget", "--results"), ("unseen_layouts", "--runs")],
+)
+def test_a_study_script_given_an_empty_folder_says_so_in_one_line_and_exits_2(
+    tmp_path: Path, script: str, option: str
+) -> None:
+    import subprocess
+    import sys
+
+    out = tmp_path / "out"
+    proc = subprocess.run(
+        [sys.executable, str(STUDIES / f"{script}.py"), option, str(tmp_path), "--out", str(out)],
+        capture_output=True, text=True, check=False, cwd=tmp_path,
+    )  # fmt: skip
+    assert proc.returncode == 2, proc.stderr
+    assert proc.stderr.startswith("error: ") and len(proc.stderr.strip().splitlines()) == 1
+    assert "Traceback" not in proc.stderr and not out.exists()
