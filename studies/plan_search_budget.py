@@ -26,7 +26,7 @@ from pathlib import Path
 import pandas as pd
 
 from uavsim.analysis.stats import mean_interval, paired_difference, score_matrix
-from uavsim.errors import UserError
+from uavsim.errors import UserError, run_script
 from uavsim.runner.controllers import scheme_controller
 from uavsim.runner.evaluation import evaluate_controller
 from uavsim.runner.run_folder import atomic_write_csv, read_manifest, read_run_config
@@ -88,8 +88,4 @@ def main(argv: list[str] | None = None) -> pd.DataFrame:
 
 
 if __name__ == "__main__":
-    try:
-        main()
-    except UserError as exc:  # one line and exit code 2, as the uavsim commands do
-        print(f"error: {exc}", file=sys.stderr)
-        sys.exit(2)
+    run_script(main)

@@ -34,7 +34,7 @@ from uavsim.analysis.stats import (
     paired_difference,
     score_matrix,
 )
-from uavsim.errors import UserError
+from uavsim.errors import UserError, run_script
 from uavsim.result_files import read_result_csv
 from uavsim.runner.controllers import scheme_controller
 from uavsim.runner.evaluation import evaluate_controller
@@ -160,8 +160,4 @@ def main(argv: list[str] | None = None) -> pd.DataFrame:
 
 
 if __name__ == "__main__":
-    try:
-        main()
-    except UserError as exc:  # one line and exit code 2, as the uavsim commands do
-        print(f"error: {exc}", file=sys.stderr)
-        sys.exit(2)
+    run_script(main)

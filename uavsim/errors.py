@@ -3,7 +3,8 @@
 from __future__ import annotations
 
 import difflib
-from collections.abc import Iterable
+import sys
+from collections.abc import Callable, Iterable
 
 
 class UserError(ValueError):
@@ -20,3 +21,13 @@ def suggestion(word: object, known: Iterable[str]) -> str:
     """``" (did you mean 'x'?)"`` to append to a message about ``word``, or ``""``."""
     close = did_you_mean(word, known)
     return f" ({close})" if close else ""
+
+
+def run_script(main: Callable[[], object]) -> None:
+    """Run a script's ``main()`` (``studies/*.py``): a :class:`UserError` becomes one line
+    on stderr and exit code 2, as the uavsim commands do."""
+    try:
+        main()
+    except UserError as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        sys.exit(2)

@@ -203,9 +203,13 @@ def _answer(csv: Path, points: list[dict] | None) -> list[str]:
     return lines
 
 
-def studies_markdown(results: Path, preset: str, doc: Path, figures: Path, studies: Path) -> str:
+def studies_markdown(
+    results: Path, preset: str, doc: Path, figures: Path, studies: Path,
+    learns: dict[str, bool] | None = None,
+) -> str:  # fmt: skip
     """docs/studies.md: one section per study file: its question, its file, its result
-    files and figure, and its answer as tables from the files."""
+    files and figure, and its answer as tables from the files. ``learns``: the schemes
+    that learn (:func:`learned_schemes`), read here if an answer needs it."""
     lines = [
         "# Studies",
         "",
@@ -214,7 +218,6 @@ def studies_markdown(results: Path, preset: str, doc: Path, figures: Path, studi
         "page and compares. Each study changes one thing per point; what each answer "
         "means: [model.md §6](model.md#6-known-limitations) and §7.",
     ]
-    learns: dict[str, bool] | None = None
     for path in sorted(studies.glob("*.yaml")):
         text = path.read_text()
         spec = yaml_load(text) or {}
@@ -294,11 +297,13 @@ def findings_template(studies: Path, preset: str) -> Path:
     return studies.parent / "findings" / f"{preset}.md"
 
 
-def findings_markdown(results: Path, template: Path) -> str:
+def findings_markdown(results: Path, template: Path, learns: dict[str, bool] | None = None) -> str:
     """docs/findings.md: ``template``'s prose with every placeholder filled from the files
-    below ``results`` (its links are written for docs/)."""
-    text = fill_answer(template.read_text(), template, results / "evaluation.csv", results,
-                       learned_schemes(results))  # fmt: skip
+    below ``results`` (its links are written for docs/); ``learns`` as for
+    :func:`studies_markdown`."""
+    if learns is None:
+        learns = learned_schemes(results)
+    text = fill_answer(template.read_text(), template, results / "evaluation.csv", results, learns)
     return text.rstrip() + "\n"
 
 
@@ -306,11 +311,12 @@ def write_report(results: Path, preset: str, doc: Path, figures: Path, studies: 
     """``doc`` (docs/results.md), docs/studies.md beside it, and docs/findings.md if the
     preset has a findings template (:func:`findings_template`)."""
     doc.parent.mkdir(parents=True, exist_ok=True)
+    learns = learned_schemes(results)  # read once for both pages that fill placeholders
     pages = {doc: report_markdown(results, preset, doc, figures, studies)}
     page = doc.with_name("studies.md")
-    pages[page] = studies_markdown(results, preset, page, figures, studies)
+    pages[page] = studies_markdown(results, preset, page, figures, studies, learns)
     if (template := findings_template(studies, preset)).is_file():
-        pages[doc.with_name("findings.md")] = findings_markdown(results, template)
+        pages[doc.with_name("findings.md")] = findings_markdown(results, template, learns)
     for path, text in pages.items():  # every page is filled before one is written
         path.write_text(text)
     return list(pages)
