@@ -47,6 +47,8 @@ COLUMNS = ["mean_satisfaction", "uav_failures", "first_failure_slot",
 
 def gaussian_runs(runs: Path, only: list[str]) -> list[Path]:
     """The run folders below ``runs`` of PPO schemes (a Gaussian policy), or ``only``."""
+    if not runs.is_dir():
+        raise UserError(f"no folder {runs}: give --runs the runs/ folder of a reproduction")
     folders = [runs / name for name in only] if only else sorted(runs.iterdir())
     out = []
     for f in folders:

@@ -320,15 +320,18 @@ def test_every_study_script_runs_in_this_file() -> None:
     ("script", "option"),
     [("eval_modes", "--runs"), ("plan_search_budget", "--results"), ("unseen_layouts", "--runs")],
 )
+@pytest.mark.parametrize("folder", ["empty", "missing"])
 def test_a_study_script_given_an_empty_folder_says_so_in_one_line_and_exits_2(
-    tmp_path: Path, script: str, option: str
+    tmp_path: Path, script: str, option: str, folder: str
 ) -> None:
     import subprocess
     import sys
 
-    out = tmp_path / "out"
+    out, given = tmp_path / "out", tmp_path / folder
+    if folder == "empty":
+        given.mkdir()
     proc = subprocess.run(
-        [sys.executable, str(STUDIES / f"{script}.py"), option, str(tmp_path), "--out", str(out)],
+        [sys.executable, str(STUDIES / f"{script}.py"), option, str(given), "--out", str(out)],
         capture_output=True, text=True, check=False, cwd=tmp_path,
     )  # fmt: skip
     assert proc.returncode == 2, proc.stderr
